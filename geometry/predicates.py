@@ -1,0 +1,110 @@
+"""Vectorized exact orientation predicates.
+
+All predicates work on :attr:`PointConfiguration.integer_points` (rational coordinates
+scaled to a common denominator).  numpy ``int64`` is used only where
+:meth:`PointConfiguration.int64_safe` proves that no intermediate value overflows;
+otherwise the same code runs on numpy ``object`` arrays of Python integers, which is exact
+for any size.
+
+Examples
+--------
+>>> from geometry.configuration import PointConfiguration
+>>> A = PointConfiguration([[0, 0], [2, 0], [0, 2], [1, 1]])
+>>> orientations(A, np.array([[0, 1, 2], [1, 2, 3]])).tolist()
+[1, 0]
+>>> first_degenerate_subset(A)
+(1, 2, 3)
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterator
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from geometry.linalg import det_int
+
+if TYPE_CHECKING:
+    from geometry.configuration import PointConfiguration
+
+
+def _array(config: PointConfiguration) -> np.ndarray:
+    return config.int_array
+
+
+def determinants(config: PointConfiguration, index: np.ndarray) -> np.ndarray:
+    """Exact ``det`` of the difference vectors of each row of ``index`` (shape ``(m, d+1)``).
+
+    Returns an int64 or object array of the integer determinants (in scaled coordinates).
+    """
+    P = _array(config)
+    index = np.asarray(index, dtype=np.intp)
+    d = config.d
+    if index.ndim != 2 or index.shape[1] != d + 1:
+        raise ValueError(f"index must have shape (m, {d + 1})")
+    if index.shape[0] == 0:
+        return np.zeros(0, dtype=P.dtype)
+    base = P[index[:, 0]]
+    V = [P[index[:, k]] - base for k in range(1, d + 1)]
+    if d == 1:
+        return V[0][:, 0]
+    if d == 2:
+        return V[0][:, 0] * V[1][:, 1] - V[0][:, 1] * V[1][:, 0]
+    if d == 3:
+        a, b, c = V
+        return (
+            a[:, 0] * (b[:, 1] * c[:, 2] - b[:, 2] * c[:, 1])
+            - a[:, 1] * (b[:, 0] * c[:, 2] - b[:, 2] * c[:, 0])
+            + a[:, 2] * (b[:, 0] * c[:, 1] - b[:, 1] * c[:, 0])
+        )
+    out = np.empty(index.shape[0], dtype=object)
+    for r in range(index.shape[0]):
+        out[r] = det_int([[int(x) for x in V[k][r]] for k in range(d)])
+    return out
+
+
+def orientations(config: PointConfiguration, index: np.ndarray) -> np.ndarray:
+    """Chirotope values (``-1, 0, +1`` as int8) for each row of ``index``."""
+    det = determinants(config, index)
+    return (np.sign(det)).astype(np.int8)
+
+
+def combinations_array(n: int, k: int, chunk: int = 200_000) -> Iterator[np.ndarray]:
+    """All ``k``-subsets of ``range(n)`` in lexicographic order, as int arrays in chunks."""
+    it = itertools.combinations(range(n), k)
+    while True:
+        block = list(itertools.islice(it, chunk))
+        if not block:
+            return
+        yield np.array(block, dtype=np.intp).reshape(len(block), k)
+
+
+def all_orientations(config: PointConfiguration) -> np.ndarray:
+    """Chirotope values of all ``(d+1)``-subsets, in lexicographic order of the subsets."""
+    parts = [orientations(config, block) for block in combinations_array(config.n, config.d + 1)]
+    return np.concatenate(parts) if parts else np.zeros(0, dtype=np.int8)
+
+
+def first_degenerate_subset(config: PointConfiguration) -> tuple[int, ...] | None:
+    """The lexicographically first ``d+1`` points on a common hyperplane, or ``None``."""
+    n, d = config.n, config.d
+    if n < d + 1:
+        return None
+    P: Any = config.int_array
+    if d == 2:
+        for i in range(n - 2):
+            Q = P[i + 1 :] - P[i]
+            cross = np.outer(Q[:, 0], Q[:, 1]) - np.outer(Q[:, 1], Q[:, 0])
+            zero = np.argwhere(np.triu(cross == 0, k=1))
+            if zero.size:
+                j, k = (int(x) for x in zero[0])
+                return (i, i + 1 + j, i + 1 + k)
+        return None
+    for block in combinations_array(n, d + 1):
+        det = determinants(config, block)
+        hits = np.flatnonzero(det == 0)
+        if hits.size:
+            return tuple(int(x) for x in block[hits[0]])
+    return None
