@@ -1,0 +1,860 @@
+"""Cutting planes for the edge and triangle formulations of planar triangulations.
+
+Every family is a generator of :class:`Cut` objects on the coordinates of an intersection
+graph (:class:`~polytopes.edge.EdgeGraph` for edges, :class:`~polytopes.edge.TriangleGraph`
+for triangles), usable both to build a polytope (:func:`polytopes.edge.build`) and for
+separation (:func:`separate`).  A cut is ``sum coeffs . x <= rhs`` (``>=`` stored negated),
+named ``"family:support"``.
+
+Edge families (Kyoda-Imai-Takeuchi-Tajima, KITT §3.1 and §5):
+
+``"clique"``
+    maximal cliques ``K`` (``|K| >= 3``) of the edge intersection graph: ``x(K) <= 1``.
+``"odd-cycle"``
+    chordless odd cycles ``C`` (``|C| >= 5``): ``x(C) <= (|C| - 1) / 2``.
+``"convex-polygon"``
+    KITT Thm. 1: for ``P`` in strictly convex position and ``V = S ∩ conv(P)``, the edges
+    with both ends in ``V`` not on the boundary of conv(V) sum to at most
+    ``m = 3|V| - 3 - 2 b(V)`` (``b(V)`` = points of V on that boundary; ``3|V| - 3 - b(V)``
+    edges in a triangulation of V, ``b(V)`` of them on its hull, so ``b(V) = |P|`` and
+    ``m = 3|V| - 3 - 2|P|`` in general position).  Triangles ``P`` count when ``V`` has
+    interior points; cuts with at most ``m`` terms (trivial) are skipped.
+``"dominance"``
+    ``x_e + sum_{f crossing e} x_f >= 1``: valid for triangulations (maximal independent
+    sets), not for ``P_ind``.
+``"polygon-face"``
+    KITT Prop. 2: the diagonals of a convex ``k``-gon (``k >= 4``) sum to at most ``k - 3``.
+
+Triangle families (Tajima-Imai, TI §2.5):
+
+``"triangle-clique"``, ``"triangle-odd-cycle"``
+    the same on the triangle intersection graph (TI: ``x123 + x234 + x345 + x145 + x125 <= 2``
+    cuts off the half-integral point of pentagon+center).
+``"triangle-convex-polygon"``
+    TI Definition 1: for ``V ⊆ A`` with ``A ∩ conv(V) = V``, the triangles with vertices in
+    ``V`` sum to at most ``M(V) = 2|V| - 2 - b(V)``.  The sets ``V`` with
+    ``A ∩ conv(V) = V`` are exactly ``A ∩ conv(P)`` for ``P`` in strictly convex position
+    (``P`` = the vertices of conv(V)), so one enumeration serves both KITT and TI; the option
+    ``kind="convex-position"`` keeps only ``V = P`` (empty convex polygons).
+
+Examples
+--------
+>>> from geometry.configuration import PointConfiguration
+>>> from polytopes.edge import EdgeGraph
+>>> hexagon = PointConfiguration([[2, 0], [1, 2], [-1, 2], [-2, 0], [-1, -2], [1, -2]])
+>>> G = EdgeGraph(hexagon)
+>>> [c.name for c in convex_polygon_cuts(G) if len(c.support) == 6]
+['convex-polygon:0,1,2,3,4,5']
+>>> c = convex_polygon_face(G, (0, 1, 2, 3, 4, 5)); c.constraint.rhs, len(c.terms)
+(Fraction(3, 1), 9)
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from fractions import Fraction
+from functools import cmp_to_key, lru_cache
+from typing import Any, Literal
+
+import networkx as nx
+import numpy as np
+
+from geometry.configuration import PointConfiguration
+from polytopes.edge import (
+    EdgeGraph,
+    IntersectionGraph,
+    TriangleGraph,
+    edge_graph,
+    triangle_graph,
+)
+from polytopes.polytope import Constraint, as_fraction
+from tripoly.errors import InvalidConfiguration, NotInGeneralPosition
+
+Label = Hashable
+_ZERO = Fraction(0)
+_ONE = Fraction(1)
+
+EDGE_FAMILIES: tuple[str, ...] = ("clique", "odd-cycle", "convex-polygon", "dominance",
+                                  "polygon-face")
+TRIANGLE_FAMILIES: tuple[str, ...] = ("triangle-clique", "triangle-odd-cycle",
+                                      "triangle-convex-polygon")
+FAMILIES: tuple[str, ...] = EDGE_FAMILIES + TRIANGLE_FAMILIES
+
+__all__ = [
+    "EDGE_FAMILIES",
+    "FAMILIES",
+    "TRIANGLE_FAMILIES",
+    "ConvexRegion",
+    "Cut",
+    "clique_cuts",
+    "convex_polygon_cuts",
+    "convex_polygon_face",
+    "convex_regions",
+    "dominance_cuts",
+    "generate",
+    "odd_cycle_cuts",
+    "polygon_face_cuts",
+    "polygon_triangulations",
+    "prop2_facet_criterion",
+    "separate",
+    "triangle_convex_polygon_cuts",
+]
+
+
+# ------------------------------------------------------------------------------ the cut
+@dataclass(frozen=True)
+class Cut:
+    """One cutting plane: its family, its support and the constraint.
+
+    Attributes
+    ----------
+    family : str
+        One of :data:`FAMILIES`.
+    support : tuple
+        What the cut is about: the clique or cycle (labels, cycle in order), the dominated
+        coordinate, or the convex polygon (point indices, counter-clockwise).
+    constraint : Constraint
+        ``coeffs . x <= rhs`` on the coordinates of the graph it was made for; its ``name``
+        is ``"family:support"``.
+    terms : tuple of (label, Fraction)
+        The nonzero coefficients by label (sparse form of the constraint).
+    """
+
+    family: str
+    support: tuple[Any, ...]
+    constraint: Constraint
+    terms: tuple[tuple[Label, Fraction], ...]
+
+    @property
+    def name(self) -> str:
+        """``"family:support"``."""
+        return self.constraint.name or self.family
+
+    @property
+    def rhs(self) -> Fraction:
+        """The right-hand side (``<=`` form)."""
+        return self.constraint.rhs
+
+    def lhs(self, x: Mapping[Label, Any]) -> Fraction:
+        """``coeffs . x`` for a point given as ``{label: value}`` (missing labels are 0)."""
+        total = _ZERO
+        for lab, a in self.terms:
+            v = x.get(lab)
+            if v:
+                total += a * as_fraction(v, f"x[{lab!r}]")
+        return total
+
+    def violation(self, x: Mapping[Label, Any]) -> Fraction:
+        """``lhs - rhs``: positive exactly when ``x`` violates the cut."""
+        return self.lhs(x) - self.constraint.rhs
+
+    def to_row(self, index: Mapping[Label, int]) -> Any:
+        """The cut as a :class:`formulations.system.Row` (``<=``) with column ``index``."""
+        from formulations.system import Row
+
+        return Row({index[lab]: a for lab, a in self.terms}, "<=", self.constraint.rhs, self.name)
+
+
+def _fmt(item: object) -> str:
+    if isinstance(item, tuple):
+        return "(" + ",".join(str(v) for v in item) + ")"
+    return str(item)
+
+
+def _make(G: IntersectionGraph, family: str, support: Sequence[Any],
+          coeffs: Mapping[Label, int | Fraction], rhs: int | Fraction) -> Cut:
+    """A ``<=`` cut on G's coordinates (coefficients integral, so no conversion issues)."""
+    support = tuple(support)
+    name = f"{family}:{','.join(_fmt(s) for s in support)}"
+    vec = [_ZERO] * len(G.labels)
+    for lab, a in coeffs.items():
+        vec[G.index[lab]] += Fraction(a)
+    terms = tuple((G.labels[k], a) for k, a in enumerate(vec) if a)
+    return Cut(family, support, Constraint(tuple(vec), Fraction(rhs), False, name), terms)
+
+
+def _prefix(G: IntersectionGraph) -> str:
+    return "triangle-" if G.kind == "triangle" else ""
+
+
+# ------------------------------------------------------------------------- graph families
+def clique_cuts(G: IntersectionGraph, min_size: int = 3) -> Iterator[Cut]:
+    """Clique cuts ``x(K) <= 1`` for the maximal cliques ``|K| >= min_size`` (KITT §3.1).
+
+    Examples
+    --------
+    >>> from geometry.configuration import PointConfiguration
+    >>> from polytopes.edge import EdgeGraph
+    >>> G = EdgeGraph(PointConfiguration([[0, 0], [3, 0], [4, 2], [2, 4], [0, 3]]))
+    >>> sorted(c.name for c in clique_cuts(G))[:2]
+    ['clique:(0,2),(1,3),(1,4)', 'clique:(0,2),(1,4),(3,4)']
+    """
+    fam = _prefix(G) + "clique"
+    cliques = sorted(tuple(sorted(K)) for K in nx.find_cliques(G.graph) if len(K) >= min_size)
+    for K in cliques:
+        yield _make(G, fam, K, {v: 1 for v in K}, 1)
+
+
+def _canonical_cycle(cycle: Sequence[Label]) -> tuple[Label, ...]:
+    """Rotate a cycle to start at its least label, oriented towards the smaller neighbour."""
+    c = list(cycle)
+    k = c.index(min(c))
+    c = c[k:] + c[:k]
+    if len(c) > 2 and c[-1] < c[1]:  # type: ignore[operator]
+        c = [c[0], *reversed(c[1:])]
+    return tuple(c)
+
+
+def odd_cycle_cuts(G: IntersectionGraph, max_length: int | None = None) -> Iterator[Cut]:
+    """Odd-cycle cuts ``x(C) <= (|C| - 1)/2`` for chordless odd cycles ``|C| >= 5``.
+
+    Triangles are clique cuts; an odd cycle with a chord is implied by a shorter odd cycle
+    and the crossing constraints, so only chordless cycles are listed (KITT §3.1).
+    ``max_length`` bounds the cycle length (KITT use 5).
+    """
+    fam = _prefix(G) + "odd-cycle"
+    found = set()
+    for cyc in nx.chordless_cycles(G.graph, length_bound=max_length):
+        if len(cyc) >= 5 and len(cyc) % 2 == 1:
+            found.add(_canonical_cycle(cyc))
+    for C in sorted(found):
+        yield _make(G, fam, C, {v: 1 for v in C}, (len(C) - 1) // 2)
+
+
+def dominance_cuts(G: EdgeGraph) -> Iterator[Cut]:
+    """Dominance cuts ``x_e + sum_{f crossing e} x_f >= 1`` (KITT §3.1), stored negated.
+
+    Valid for every triangulation (a maximal non-crossing set meets every closed
+    neighbourhood), but not for ``P_ind``.
+    """
+    _require_edges(G, "dominance")
+    for e in G.labels:
+        coeffs = {e: -1}
+        coeffs.update({f: -1 for f in G.graph[e]})
+        yield _make(G, "dominance", (e,), coeffs, -1)
+
+
+def _require_edges(G: IntersectionGraph, family: str) -> None:
+    if not isinstance(G, EdgeGraph):
+        raise InvalidConfiguration(f"{family} cuts live on edge coordinates (an EdgeGraph), "
+                                   f"got {type(G).__name__}")
+
+
+def _require_triangles(G: IntersectionGraph, family: str) -> None:
+    if not isinstance(G, TriangleGraph):
+        raise InvalidConfiguration(f"{family} cuts live on triangle coordinates (a "
+                                   f"TriangleGraph), got {type(G).__name__}")
+
+
+# --------------------------------------------------------------------- convex polygons
+@dataclass(frozen=True)
+class ConvexRegion:
+    """A convex polygon ``P`` of the configuration and the points ``V = A ∩ conv(P)``.
+
+    Attributes
+    ----------
+    polygon : tuple of int
+        The vertices of ``P`` counter-clockwise, starting at the lowest (then leftmost).
+    points : frozenset of int
+        ``V``: every point of A in the closed polygon.
+    sides : tuple of frozenset of int
+        For each side ``polygon[t] -> polygon[t+1]``, the points of V on it.
+    """
+
+    polygon: tuple[int, ...]
+    points: frozenset[int]
+    sides: tuple[frozenset[int], ...]
+
+    @property
+    def boundary(self) -> frozenset[int]:
+        """Points of V on the boundary of conv(V)."""
+        return frozenset().union(*self.sides)
+
+    @property
+    def interior(self) -> frozenset[int]:
+        """Points of V in the interior of conv(V)."""
+        return self.points - self.boundary
+
+    def on_boundary(self, i: int, j: int) -> bool:
+        """Whether the segment ``ij`` lies on the boundary of conv(V)."""
+        return any(i in s and j in s for s in self.sides)
+
+    @property
+    def edge_bound(self) -> int:
+        """KITT Thm. 1's ``m``: interior edges of a triangulation of V, ``3|V|-3-2b(V)``."""
+        return 3 * len(self.points) - 3 - 2 * len(self.boundary)
+
+    @property
+    def triangle_bound(self) -> int:
+        """TI Def. 1's ``M``: triangles of a spanning triangulation of V, ``2|V|-2-b(V)``."""
+        return 2 * len(self.points) - 2 - len(self.boundary)
+
+
+@lru_cache(maxsize=32)
+def _orientation_table(A: PointConfiguration) -> np.ndarray:
+    """``O[i, j, k]`` = orientation of the triple ``(i, j, k)`` (int8, exact)."""
+    P = A.int_array
+    X, Y = P[:, 0], P[:, 1]
+    dx = X[None, :] - X[:, None]  # dx[i, j] = x_j - x_i
+    dy = Y[None, :] - Y[:, None]
+    cross = dx[:, :, None] * dy[:, None, :] - dy[:, :, None] * dx[:, None, :]
+    return np.sign(cross).astype(np.int8)
+
+
+def convex_regions(A: PointConfiguration, min_size: int = 3, max_size: int | None = None,
+                   candidates: Iterable[int] | None = None,
+                   kind: Literal["closed", "convex-position"] = "closed"
+                   ) -> Iterator[ConvexRegion]:
+    """Every convex polygon ``P ⊆ candidates`` in strictly convex position, with V.
+
+    Depth-first over counter-clockwise chains from the lowest vertex in angular order, so
+    each polygon is produced once and non-convex subsets are pruned early.
+
+    Parameters
+    ----------
+    A : PointConfiguration
+        Planar.
+    min_size, max_size : int
+        Bounds on ``|P|`` (``max_size=None``: no bound).
+    candidates : iterable of int, optional
+        Restrict the vertices of ``P`` (``V`` still takes every point of A in conv(P)).
+    kind : ``"closed"`` or ``"convex-position"``
+        ``"convex-position"`` keeps only the polygons with ``V = P``.
+
+    Examples
+    --------
+    >>> from geometry.configuration import PointConfiguration
+    >>> A = PointConfiguration([[0, 0], [4, 0], [4, 4], [0, 4], [1, 2]])
+    >>> [(r.polygon, sorted(r.interior)) for r in convex_regions(A, min_size=4)]
+    [((0, 1, 2, 3), [4])]
+    """
+    if A.d != 2:
+        raise InvalidConfiguration(f"convex polygons are planar; the configuration is in R^{A.d}")
+    O = _orientation_table(A)
+    P = A.integer_points
+    cand = sorted(set(range(A.n) if candidates is None else candidates))
+    top = len(cand) if max_size is None else max_size
+    for p0 in cand:
+        # p0 is the lowest (then leftmost) vertex; the others lie above or to the right.
+        later = [q for q in cand if (P[q][1], P[q][0]) > (P[p0][1], P[p0][0])]
+
+        def cmp(a: int, b: int, p0: int = p0) -> int:
+            o = int(O[p0, a, b])
+            if o:
+                return -o
+            da = abs(P[a][0] - P[p0][0]) + abs(P[a][1] - P[p0][1])
+            db = abs(P[b][0] - P[p0][0]) + abs(P[b][1] - P[p0][1])
+            return (da > db) - (da < db)
+
+        order = sorted(later, key=cmp_to_key(cmp))
+        chain = [p0]
+
+        def extend(start: int) -> Iterator[ConvexRegion]:
+            k = len(chain)
+            if k >= 3 and k >= min_size and O[chain[-1], p0, chain[1]] > 0 \
+                    and O[chain[-2], chain[-1], p0] > 0:
+                region = _region(O, tuple(chain))
+                if kind == "closed" or len(region.points) == k:
+                    yield region
+            if k >= top:
+                return
+            for t in range(start, len(order)):
+                q = order[t]
+                if k >= 2 and O[chain[-2], chain[-1], q] <= 0:
+                    continue
+                if k >= 2 and O[chain[1], p0, q] == 0:  # q on the ray p0 -> chain[1]
+                    continue
+                chain.append(q)
+                yield from extend(t + 1)
+                chain.pop()
+
+        yield from extend(0)
+
+
+def _region(O: np.ndarray, polygon: tuple[int, ...]) -> ConvexRegion:
+    k = len(polygon)
+    rows = O[list(polygon), [polygon[(t + 1) % k] for t in range(k)], :]
+    inside = rows.min(axis=0) >= 0
+    pts = frozenset(int(q) for q in np.flatnonzero(inside))
+    sides = tuple(frozenset(int(q) for q in np.flatnonzero(inside & (rows[t] == 0)))
+                  for t in range(k))
+    return ConvexRegion(polygon, pts, sides)
+
+
+def convex_polygon_cuts(G: EdgeGraph, min_size: int = 3, max_size: int | None = None,
+                        candidates: Iterable[int] | None = None) -> Iterator[Cut]:
+    """KITT Thm. 1 convex polygon cuts (edge form), one per convex polygon of the points.
+
+    Skips the trivial ones (at most ``m`` terms).  The support is the polygon.
+    """
+    _require_edges(G, "convex-polygon")
+    for R in convex_regions(G.A, min_size, max_size, candidates):
+        cut = _edge_polygon_cut(G, R)
+        if cut is not None:
+            yield cut
+
+
+def _edge_polygon_cut(G: EdgeGraph, R: ConvexRegion) -> Cut | None:
+    V = sorted(R.points)
+    terms = [(i, j) for a, i in enumerate(V) for j in V[a + 1:]
+             if (i, j) in G.index and not R.on_boundary(i, j)]
+    m = R.edge_bound
+    if len(terms) <= m:
+        return None
+    return _make(G, "convex-polygon", R.polygon, {e: 1 for e in terms}, m)
+
+
+def triangle_convex_polygon_cuts(G: TriangleGraph, min_size: int = 3,
+                                 max_size: int | None = None,
+                                 kind: Literal["closed", "convex-position"] = "closed",
+                                 candidates: Iterable[int] | None = None) -> Iterator[Cut]:
+    """TI Definition 1 convex polygon cuts (triangle form) for every ``V = A ∩ conv(V)``.
+
+    ``sum_{t ⊆ V} x_t <= 2|V| - 2 - b(V)``; trivial ones (at most ``M`` terms) skipped.
+    """
+    _require_triangles(G, "triangle-convex-polygon")
+    for R in convex_regions(G.A, min_size, max_size, candidates, kind):
+        cut = _triangle_polygon_cut(G, R)
+        if cut is not None:
+            yield cut
+
+
+def _triangle_polygon_cut(G: TriangleGraph, R: ConvexRegion) -> Cut | None:
+    V = R.points
+    terms = [t for t in G.labels if V.issuperset(t)]
+    M = R.triangle_bound
+    if len(terms) <= M:
+        return None
+    return _make(G, "triangle-convex-polygon", R.polygon, {t: 1 for t in terms}, M)
+
+
+# ----------------------------------------------------------------- KITT Prop. 2 faces
+def _polygon_order(A: PointConfiguration, polygon: Iterable[int]) -> tuple[int, ...]:
+    pts = sorted(set(polygon))
+    if len(pts) < 3:
+        raise InvalidConfiguration(f"a convex polygon needs at least 3 vertices, got {pts}")
+    for R in convex_regions(A, len(pts), len(pts), pts):
+        if set(R.polygon) == set(pts):
+            return R.polygon
+    raise InvalidConfiguration(f"points {pts} are not in strictly convex position")
+
+
+def convex_polygon_face(G: EdgeGraph | PointConfiguration, polygon: Iterable[int]) -> Cut:
+    """KITT Prop. 2: ``sum of x over the diagonals of the convex k-gon <= k - 3``.
+
+    Valid for every non-crossing edge set; defines a face of ``P_ind``
+    (:func:`prop2_facet_criterion` says when it is a facet).  In degenerate input a
+    diagonal through another point is not a coordinate and is left out (still valid).
+    """
+    G = edge_graph(G) if isinstance(G, PointConfiguration) else G
+    _require_edges(G, "polygon-face")
+    order = _polygon_order(G.A, polygon)
+    diags = [e for e in _diagonals(order) if e in G.index]
+    return _make(G, "polygon-face", order, {e: 1 for e in diags}, len(order) - 3)
+
+
+def polygon_face_cuts(G: EdgeGraph, min_size: int = 4, max_size: int | None = None
+                      ) -> Iterator[Cut]:
+    """:func:`convex_polygon_face` for every convex polygon with ``k >= min_size``."""
+    _require_edges(G, "polygon-face")
+    for R in convex_regions(G.A, max(min_size, 4), max_size):
+        diags = [e for e in _diagonals(R.polygon) if e in G.index]
+        yield _make(G, "polygon-face", R.polygon, {e: 1 for e in diags}, len(R.polygon) - 3)
+
+
+def _diagonals(order: Sequence[int]) -> list[tuple[int, int]]:
+    k = len(order)
+    return sorted((min(order[s], order[t]), max(order[s], order[t]))
+                  for s in range(k) for t in range(s + 2, k) if not (s == 0 and t == k - 1))
+
+
+@lru_cache(maxsize=16)
+def polygon_triangulations(k: int) -> tuple[frozenset[tuple[int, int]], ...]:
+    """The triangulations of a convex k-gon with vertices ``0..k-1``, as diagonal sets.
+
+    Examples
+    --------
+    >>> [len(polygon_triangulations(k)) for k in range(3, 9)]
+    [1, 2, 5, 14, 42, 132]
+    """
+
+    def tri(i: int, j: int) -> list[frozenset[tuple[int, int]]]:
+        if j - i < 2:
+            return [frozenset()]
+        out = []
+        for m in range(i + 1, j):
+            for left in tri(i, m):
+                for right in tri(m, j):
+                    extra = {(i, m)} if m - i >= 2 else set()
+                    if j - m >= 2:
+                        extra.add((m, j))
+                    out.append(left | right | extra)
+        return out
+
+    return tuple(tri(0, k - 1))
+
+
+def prop2_facet_criterion(G: EdgeGraph, polygon: Iterable[int]
+                          ) -> tuple[bool, tuple[int, int] | None]:
+    """KITT Prop. 2's test: the k-gon face is a facet of ``P_ind`` iff no edge outside the
+    diagonals crosses some diagonal of every triangulation of the k-gon.
+
+    Returns ``(is_facet, witness)`` with ``witness`` such an edge (or None).
+
+    Raises
+    ------
+    NotInGeneralPosition
+        When a diagonal of the polygon passes through a point (Prop. 2 assumes general
+        position).
+    """
+    _require_edges(G, "polygon-face")
+    order = _polygon_order(G.A, polygon)
+    diag = _diagonals(order)
+    for e in diag:
+        if e not in G.index:
+            raise NotInGeneralPosition(f"diagonal {e} of polygon {order} passes through a "
+                                       "point; KITT Prop. 2 assumes general position")
+    k = len(order)
+    tris = [[_edge_of(order, s, t) for s, t in T] for T in polygon_triangulations(k)]
+    dset = set(diag)
+    for e in G.labels:
+        if e in dset:
+            continue
+        nb = G.graph[e]
+        if all(any(d in nb for d in T) for T in tris):
+            return False, e
+    return True, None
+
+
+def _edge_of(order: Sequence[int], s: int, t: int) -> tuple[int, int]:
+    a, b = order[s], order[t]
+    return (a, b) if a < b else (b, a)
+
+
+# ---------------------------------------------------------------------- registry
+def generate(family: str, G: IntersectionGraph, **options: Any) -> Iterator[Cut]:
+    """All cuts of one family on G's coordinates (options go to the family's generator).
+
+    Examples
+    --------
+    >>> from geometry.configuration import PointConfiguration
+    >>> from polytopes.edge import EdgeGraph
+    >>> G = EdgeGraph(PointConfiguration([[0, 0], [3, 0], [4, 2], [2, 4], [0, 3]]))
+    >>> [len(list(generate(f, G))) for f in EDGE_FAMILIES]
+    [5, 1, 6, 5, 6]
+    """
+    gens: dict[str, Callable[..., Iterator[Cut]]] = {
+        "clique": clique_cuts,
+        "odd-cycle": odd_cycle_cuts,
+        "convex-polygon": convex_polygon_cuts,
+        "dominance": dominance_cuts,
+        "polygon-face": polygon_face_cuts,
+        "triangle-clique": clique_cuts,
+        "triangle-odd-cycle": odd_cycle_cuts,
+        "triangle-convex-polygon": triangle_convex_polygon_cuts,
+    }
+    if family not in gens:
+        raise InvalidConfiguration(f"unknown cut family {family!r}; choose from {FAMILIES}")
+    if family in TRIANGLE_FAMILIES:
+        _require_triangles(G, family)
+    else:
+        _require_edges(G, family)
+    return gens[family](G, **options)
+
+
+# ---------------------------------------------------------------------- separation
+def _point(x: Mapping[Label, Any] | Sequence[Any], G: IntersectionGraph) -> dict[int, Fraction]:
+    """Nonzero coordinates of x by position; hull edges not among G's labels are ignored."""
+    out: dict[int, Fraction] = {}
+    if isinstance(x, Mapping):
+        hull = set(getattr(G, "hull", ()))
+        for lab, v in x.items():
+            k = G.index.get(lab)
+            if k is None:
+                if lab in hull:
+                    continue
+                raise InvalidConfiguration(f"x has a value for {lab!r}, which is not a "
+                                           f"coordinate of {G!r}")
+            f = as_fraction(v, f"x[{lab!r}]")
+            if f:
+                out[k] = f
+        return out
+    vals = list(x)
+    if len(vals) != len(G.labels):
+        raise InvalidConfiguration(f"x has {len(vals)} coordinates, {G!r} has {len(G.labels)}")
+    for k, v in enumerate(vals):
+        f = as_fraction(v, f"x[{G.labels[k]!r}]")
+        if f:
+            out[k] = f
+    return out
+
+
+def _sep_cliques(G: IntersectionGraph, xv: dict[int, Fraction]) -> Iterator[Cut]:
+    """Violated maximal cliques: each maximal clique Q of the support graph with x(Q) > 1,
+    extended to a maximal clique of G by zero-valued nodes (lowest label first)."""
+    fam = _prefix(G) + "clique"
+    adj = G.adjacency
+    S = sorted(xv)
+    sub = nx.Graph()
+    sub.add_nodes_from(S)
+    Sset = set(S)
+    sub.add_edges_from((u, v) for u in S for v in adj[u] if v in Sset and u < v)
+    for Q in nx.find_cliques(sub):
+        if sum((xv[k] for k in Q), _ZERO) <= 1:
+            continue
+        common = set.intersection(*(set(adj[k]) for k in Q)) - Sset
+        K = list(Q)
+        for c in sorted(common):
+            if all(c in adj[k] for k in K[len(Q):]):
+                K.append(c)
+        if len(K) >= 3:
+            labs = tuple(sorted(G.labels[k] for k in K))
+            yield _make(G, fam, labs, {v: 1 for v in labs}, 1)
+
+
+def _sep_odd_cycles(G: IntersectionGraph, xv: dict[int, Fraction], max_length: int | None,
+                    method: str) -> Iterator[Cut]:
+    """Violated chordless odd cycles (length >= 5) in the support graph, per component."""
+    fam = _prefix(G) + "odd-cycle"
+    adj = G.adjacency
+    S = [k for k in sorted(xv) if xv[k] < 1]
+    Sset = set(S)
+    sub = nx.Graph()
+    sub.add_nodes_from(S)
+    sub.add_edges_from((u, v) for u in S for v in adj[u] if v in Sset and u < v)
+    found: set[tuple[int, ...]] = set()
+    for comp in nx.connected_components(sub):
+        if len(comp) < 5:
+            continue
+        H = sub.subgraph(comp)
+        use_enum = method == "enumerate" or (method == "auto" and len(comp) <= 30)
+        cycles = nx.chordless_cycles(H, length_bound=max_length) if use_enum \
+            else _gls_cycles(H, xv, max_length)
+        for cyc in cycles:
+            if len(cyc) >= 5 and len(cyc) % 2 == 1 and \
+                    2 * sum((xv[k] for k in cyc), _ZERO) > len(cyc) - 1:
+                found.add(tuple(cyc))
+    seen = set()
+    for cyc in found:
+        C = _canonical_cycle([G.labels[k] for k in cyc])
+        if C not in seen:
+            seen.add(C)
+            yield _make(G, fam, C, {v: 1 for v in C}, (len(C) - 1) // 2)
+
+
+def _gls_cycles(H: nx.Graph, xv: dict[int, Fraction], max_length: int | None
+                ) -> Iterator[list[int]]:
+    """Grötschel-Lovász-Schrijver odd-cycle separation on the bipartite double cover.
+
+    Edge weights ``1 - x_u - x_v`` (floats only for the search; candidates are checked
+    exactly by the caller).  For each start node, the shortest odd closed walk is reduced to
+    a simple odd cycle and then, along chords, to a chordless one (neither step lowers the
+    violation when ``x`` satisfies the crossing constraints).
+    """
+    xf = {k: float(xv[k]) for k in H}
+    for s in sorted(H):
+        dist = {(s, 0): 0.0}
+        prev: dict[tuple[int, int], tuple[int, int]] = {}
+        heap = [(0.0, s, 0)]
+        while heap:
+            d, u, p = heapq.heappop(heap)
+            if d > dist.get((u, p), float("inf")) or d >= 1.0:
+                continue
+            if (u, p) == (s, 1):
+                break
+            for v in H[u]:
+                nd = d + max(0.0, 1.0 - xf[u] - xf[v])
+                key = (v, 1 - p)
+                if nd < dist.get(key, float("inf")):
+                    dist[key] = nd
+                    prev[key] = (u, p)
+                    heapq.heappush(heap, (nd, v, 1 - p))
+        if (s, 1) not in prev:
+            continue
+        walk = [s]
+        node = (s, 1)
+        while node != (s, 0):
+            node = prev[node]
+            walk.append(node[0])
+        cyc = _odd_simple_cycle(walk[:-1])
+        if cyc is not None:
+            cyc = _chordless_odd(H, cyc)
+            if max_length is None or len(cyc) <= max_length:
+                yield cyc
+
+
+def _odd_simple_cycle(walk: list[int]) -> list[int] | None:
+    """An odd simple cycle inside an odd closed walk (vertex list, last joins first)."""
+    while True:
+        pos: dict[int, int] = {}
+        for i, v in enumerate(walk):
+            if v in pos:
+                j = pos[v]
+                inner, outer = walk[j:i], walk[:j] + walk[i:]
+                walk = inner if len(inner) % 2 == 1 else outer
+                break
+            pos[v] = i
+        else:
+            return walk if len(walk) % 2 == 1 and len(walk) >= 3 else None
+
+
+def _chordless_odd(H: nx.Graph, cyc: list[int]) -> list[int]:
+    while True:
+        k = len(cyc)
+        chord = next(((a, b) for a in range(k) for b in range(a + 2, k)
+                      if not (a == 0 and b == k - 1) and H.has_edge(cyc[a], cyc[b])), None)
+        if chord is None:
+            return cyc
+        a, b = chord
+        inner = cyc[a:b + 1]
+        cyc = inner if len(inner) % 2 == 1 else cyc[:a + 1] + cyc[b:]
+
+
+def _sep_dominance(G: EdgeGraph, xv: dict[int, Fraction]) -> Iterator[Cut]:
+    total = [_ZERO] * len(G.labels)
+    adj = G.adjacency
+    for k, v in xv.items():
+        total[k] += v
+        for j in adj[k]:
+            total[j] += v
+    for k, t in enumerate(total):
+        if t < 1:
+            e = G.labels[k]
+            coeffs = {e: -1}
+            coeffs.update({G.labels[j]: -1 for j in adj[k]})
+            yield _make(G, "dominance", (e,), coeffs, -1)
+
+
+def _polygon_candidates(G: IntersectionGraph, xv: dict[int, Fraction],
+                        all_points_up_to: int) -> list[list[int]]:
+    """Vertex candidates for polygon separation: every point for small n, else the
+    endpoints of the fractional coordinates of each connected fractional component."""
+    if G.A.n <= all_points_up_to:
+        return [list(range(G.A.n))]
+    frac = [k for k, v in xv.items() if v < 1]
+    sub = nx.Graph()
+    sub.add_nodes_from(frac)
+    fs = set(frac)
+    sub.add_edges_from((u, v) for u in frac for v in G.adjacency[u] if v in fs)
+    return [sorted({p for k in comp for p in G.labels[k]})
+            for comp in nx.connected_components(sub) if len(comp) > 1]
+
+
+def _sep_polygons(G: IntersectionGraph, xv: dict[int, Fraction], family: str,
+                  max_size: int | None, all_points_up_to: int) -> Iterator[Cut]:
+    x = {G.labels[k]: v for k, v in xv.items()}
+    seen: set[tuple[int, ...]] = set()
+    for cand in _polygon_candidates(G, xv, all_points_up_to):
+        size = max_size
+        if size is None and len(cand) > all_points_up_to:
+            size = 6
+        min_size = 4 if family == "polygon-face" else 3
+        for R in convex_regions(G.A, min_size, size, cand):
+            if R.polygon in seen:
+                continue
+            seen.add(R.polygon)
+            if family == "convex-polygon":
+                cut = _edge_polygon_cut(G, R)  # type: ignore[arg-type]
+            elif family == "triangle-convex-polygon":
+                cut = _triangle_polygon_cut(G, R)  # type: ignore[arg-type]
+            else:
+                diags = [e for e in _diagonals(R.polygon) if e in G.index]
+                cut = _make(G, "polygon-face", R.polygon, {e: 1 for e in diags},
+                            len(R.polygon) - 3)
+            if cut is not None and cut.violation(x) > 0:
+                yield cut
+
+
+def separate(x: Mapping[Label, Any] | Sequence[Any], families: Iterable[str],
+             A: PointConfiguration | IntersectionGraph, *, hull_edges: bool = False,
+             fine: bool | None = None, max_cuts: int | None = None,
+             odd_cycle_max_length: int | None = None, odd_cycle_method: str = "auto",
+             polygon_max_size: int | None = None, polygon_all_points_up_to: int = 12
+             ) -> list[Cut]:
+    """The cuts of the given families violated by ``x``, most violated first (exact).
+
+    Parameters
+    ----------
+    x : mapping ``{label: value}`` or sequence in the graph's label order
+        A point, normally of ``P_rel`` (or of P2 for triangle families).  Values are exact
+        (int, Fraction, rational string).  With an :class:`EdgeGraph` without hull edges,
+        values given for hull edges are ignored.
+    families : iterable of str
+        From :data:`EDGE_FAMILIES` or from :data:`TRIANGLE_FAMILIES` (not both).
+    A : PointConfiguration or IntersectionGraph
+        The configuration (the graph is then built and cached with ``hull_edges``/``fine``;
+        ``fine`` defaults to True for edges, False for triangles) or the graph itself.
+    max_cuts : int, optional
+        Keep only the most violated ones.
+    odd_cycle_max_length : int, optional
+        Longest cycle searched (None: any).
+    odd_cycle_method : ``"auto"``, ``"enumerate"`` or ``"shortest-path"``
+        ``"enumerate"`` lists every violated chordless odd cycle of the support graph
+        (exact); ``"shortest-path"`` is the Grötschel-Lovász-Schrijver search (a most
+        violated cycle through each node).  ``"auto"`` enumerates on components with at
+        most 30 fractional nodes.
+    polygon_max_size : int, optional
+        Largest polygon searched.  Polygons are searched over all points when
+        ``n <= polygon_all_points_up_to`` (then exact for the family), else over the
+        endpoints of each connected component of fractional coordinates with at most 6
+        vertices unless ``polygon_max_size`` says otherwise (a heuristic).
+
+    Returns
+    -------
+    list of Cut
+        Violated cuts (``violation > 0``), sorted by decreasing violation, then name.
+
+    Notes
+    -----
+    For clique cuts, a violated maximal clique of the graph meets the support in a clique
+    of the support graph; one violated cut is returned per maximal clique of the support
+    graph (extended by zero-valued nodes).  Odd cycles: when ``x`` satisfies the crossing
+    constraints a violated odd cycle has no zero nor one node, so only fractional nodes are
+    searched.
+    """
+    fams = list(dict.fromkeys(families))
+    for f in fams:
+        if f not in FAMILIES:
+            raise InvalidConfiguration(f"unknown cut family {f!r}; choose from {FAMILIES}")
+    tri = [f for f in fams if f in TRIANGLE_FAMILIES]
+    if tri and len(tri) != len(fams):
+        raise InvalidConfiguration("separate edge and triangle families separately: x lives "
+                                   "on one kind of coordinates")
+    if isinstance(A, IntersectionGraph):
+        G = A
+        want = "triangle" if tri else "edge"
+        if fams and G.kind != want:
+            raise InvalidConfiguration(f"families {fams} need a {want} graph, got {G!r}")
+    elif tri:
+        G = triangle_graph(A, False if fine is None else fine)
+    else:
+        G = edge_graph(A, hull_edges, True if fine is None else fine)
+    xv = _point(x, G)
+    out: list[Cut] = []
+    for f in fams:
+        base = f.removeprefix("triangle-")
+        if base == "clique":
+            out.extend(_sep_cliques(G, xv))
+        elif base == "odd-cycle":
+            out.extend(_sep_odd_cycles(G, xv, odd_cycle_max_length, odd_cycle_method))
+        elif f == "dominance":
+            out.extend(_sep_dominance(G, xv))  # type: ignore[arg-type]
+        else:
+            out.extend(_sep_polygons(G, xv, f, polygon_max_size, polygon_all_points_up_to))
+    xl = {G.labels[k]: v for k, v in xv.items()}
+    scored = [(c.violation(xl), c) for c in out]
+    scored = [(v, c) for v, c in scored if v > 0]
+    scored.sort(key=lambda vc: (-vc[0], vc[1].name))
+    cuts = [c for _, c in scored]
+    return cuts if max_cuts is None else cuts[:max_cuts]
+
+
+def _all_violated(x: Mapping[Label, Any], cuts: Iterable[Cut]) -> list[Cut]:
+    """Brute force: the cuts of an explicit list violated by x (reference for tests)."""
+    return sorted((c for c in cuts if c.violation(x) > 0), key=lambda c: (-c.violation(x), c.name))
+
+
+_ = itertools  # itertools kept for callers doing product enumerations in doctests

@@ -1,0 +1,522 @@
+"""Reading and writing polytopes: cdd ``.ine``/``.ext``, polymake JSON, CPLEX LP and MPS.
+
+Formats
+-------
+cdd (exact, read and written)
+    cddlib's text format as read by ``scdd_gmp`` [Fukuda]_: ``H-representation`` (or
+    ``V-representation``), an optional ``linearity k i1 ... ik`` line (1-based row numbers),
+    ``begin``, ``m n rational``, m rows, ``end``.  H rows are ``b -a1 ... -ad`` meaning
+    ``b - a.x >= 0`` (``= 0`` on linearity rows); V rows are ``1 v`` for points, ``0 r`` for
+    rays and ``0 l`` on linearity rows for lines.  tripoly stores its coordinate labels and
+    constraint names in comment lines ``* tripoly-labels <json>`` and ``* tripoly-names <json>``
+    before the header (cddlib skips lines starting with ``*``); without them the labels are
+    ``0 .. d-1``.
+polymake JSON (exact, read and written)
+    A JSON object ``{"_ns": {"polymake": ["https://polymake.org", "4.0"]},
+    "_type": "polytope::Polytope<Rational>", ...}`` with either ``INEQUALITIES`` and
+    ``EQUATIONS`` (rows ``[b, -a1, ..., -ad]`` as for cdd) or ``POINTS`` (rows ``[1, v]`` and
+    ``[0, r]``) and ``INPUT_LINEALITY`` (rows ``[0, l]``): polymake's homogenized
+    convention.  Entries are strings ``"p/q"`` (integers as ``"p"``), as polymake writes
+    rationals.  ``COORDINATE_LABELS`` holds ``str(label)``; the exact labels and constraint
+    names go under the tripoly key ``"_tripoly": {"schema": "tripoly.polytope/1",
+    "labels": [...], "names": {"row": "name"}}`` (labels as JSON: tuples become lists).
+    polymake is not installed here, so reading these files in polymake is untested.
+CPLEX LP (written, decimal)
+    LP files cannot hold rationals: integers are written exactly, other rationals as
+    decimals with ``digits`` significant digits, and the file says so in a comment.
+MPS (written, binary64)
+    Through HiGHS (``Highs.passModel`` then ``writeModel``); coefficients are doubles.
+
+The exact formats round-trip: ``from_cdd(to_ine(P))`` has the same constraints as P.
+
+Examples
+--------
+>>> from polytopes.polytope import Polytope
+>>> sq = Polytope.from_v("xy", [(0, 0), (1, 0), (0, 1), ("1/2", "1")])
+>>> text = to_ext(sq)
+>>> print(text.splitlines()[2])
+V-representation
+>>> from_cdd(text).labels, from_cdd(text).equals(sq)
+(('x', 'y'), True)
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Hashable, Mapping, Sequence
+from dataclasses import dataclass
+from decimal import Decimal, localcontext
+from fractions import Fraction
+from pathlib import Path
+from typing import Any, Literal
+
+from polytopes.polytope import Constraint, Polytope, Sense, Vector, as_fraction
+from tripoly.errors import InvalidConfiguration, SolverFailed
+
+__all__ = [
+    "CddFile",
+    "from_cdd",
+    "from_polymake_json",
+    "highs_lp",
+    "parse_cdd",
+    "read_cdd",
+    "read_polymake_json",
+    "to_ext",
+    "to_ine",
+    "to_lp",
+    "to_polymake_json",
+    "write_ext",
+    "write_ine",
+    "write_lp",
+    "write_mps",
+    "write_polymake_json",
+]
+
+_CHUNK = 200  # comment lines stay far below cddlib's line buffer
+
+
+# ------------------------------------------------------------------------------ helpers
+def _num(x: Fraction) -> str:
+    return str(x.numerator) if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
+
+
+def _encode_label(label: Hashable) -> Any:
+    if isinstance(label, bool) or not isinstance(label, int | str | tuple):
+        raise InvalidConfiguration(
+            f"label {label!r} cannot be written: use ints, strings or tuples of them"
+        )
+    return [_encode_label(x) for x in label] if isinstance(label, tuple) else label
+
+
+def _decode_label(value: Any) -> Hashable:
+    return tuple(_decode_label(x) for x in value) if isinstance(value, list) else value
+
+
+def _h_rows(p: Polytope, facets: bool) -> tuple[list[list[Fraction]], list[int], list[str | None]]:
+    cons = p.facets if facets else p.constraints
+    rows = [[c.rhs, *(-a for a in c.coeffs)] for c in cons]
+    return rows, [i for i, c in enumerate(cons) if c.equality], [c.name for c in cons]
+
+
+def _v_rows(p: Polytope) -> tuple[list[list[Fraction]], list[int]]:
+    one, zero = Fraction(1), Fraction(0)
+    if p.given == "V" and p._points is not None:
+        pts, rays, lines = p._points, p._rays, p._lines
+    else:
+        pts, rays, lines = p.vertices, p.rays, p.lines
+    if not pts:
+        raise InvalidConfiguration("the empty polytope has no V-representation to write")
+    rows = [[one, *v] for v in pts] + [[zero, *r] for r in (*rays, *lines)]
+    return rows, list(range(len(pts) + len(rays), len(rows)))
+
+
+# ---------------------------------------------------------------------------------- cdd
+def _cdd_text(
+    kind: str, rows: list[list[Fraction]], lin: list[int], p: Polytope, names: list[str | None]
+) -> str:
+    out = [f"* tripoly {kind} export, {len(p.labels)} coordinates"]
+    meta = {"labels": [_encode_label(lab) for lab in p.labels]}
+    named = {str(i): nm for i, nm in enumerate(names) if nm}
+    for key, obj in (("labels", meta["labels"]), ("names", named)):
+        if obj:
+            text = json.dumps(obj, separators=(",", ":"))
+            out += [f"* tripoly-{key} {text[k : k + _CHUNK]}" for k in range(0, len(text), _CHUNK)]
+    out.append(f"{kind}-representation")
+    if lin:
+        out.append(f"linearity {len(lin)} " + " ".join(str(i + 1) for i in lin))
+    out += ["begin", f" {len(rows)} {len(p.labels) + 1} rational"]
+    out += [" " + " ".join(map(_num, r)) for r in rows]
+    out.append("end")
+    return "\n".join(out) + "\n"
+
+
+def to_ine(p: Polytope, *, facets: bool = False) -> str:
+    """The H-representation as cdd ``.ine`` text (:attr:`~Polytope.constraints`, or the
+    canonical facets with ``facets=True``)."""
+    rows, lin, names = _h_rows(p, facets)
+    if not rows:  # cdd cannot read 0 rows: write 0 <= 1
+        rows = [[Fraction(1)] + [Fraction(0)] * len(p.labels)]
+        names = [None]
+    return _cdd_text("H", rows, lin, p, names)
+
+
+def to_ext(p: Polytope) -> str:
+    """The V-representation as cdd ``.ext`` text (given generators, else the computed ones)."""
+    rows, lin = _v_rows(p)
+    return _cdd_text("V", rows, lin, p, [])
+
+
+def write_ine(p: Polytope, path: str | Path, *, facets: bool = False) -> Path:
+    """Write :func:`to_ine` to ``path``."""
+    path = Path(path)
+    path.write_text(to_ine(p, facets=facets))
+    return path
+
+
+def write_ext(p: Polytope, path: str | Path) -> Path:
+    """Write :func:`to_ext` to ``path``."""
+    path = Path(path)
+    path.write_text(to_ext(p))
+    return path
+
+
+@dataclass(frozen=True)
+class CddFile:
+    """The content of a cdd file: rows as written, 0-based linearity rows, metadata."""
+
+    representation: Literal["H", "V"]
+    rows: tuple[Vector, ...]
+    linearity: frozenset[int]
+    labels: tuple[Hashable, ...] | None
+    names: Mapping[int, str]
+
+
+def parse_cdd(text: str) -> CddFile:
+    """Parse cdd ``.ine``/``.ext`` text, including the files ``scdd_gmp`` writes.
+
+    Raises
+    ------
+    InvalidConfiguration
+        For a malformed file or a floating-point (``real``) one.
+    """
+    rep: Literal["H", "V"] | None = None
+    lin: list[int] = []
+    chunks: dict[str, list[str]] = {"labels": [], "names": []}
+    lines = text.splitlines()
+    k = 0
+    while k < len(lines) and lines[k].strip() != "begin":
+        line = lines[k].strip()
+        k += 1
+        if line.startswith("* tripoly-"):
+            key, _, payload = line[len("* tripoly-") :].partition(" ")
+            if key in chunks:
+                chunks[key].append(payload)
+        elif line.startswith("*") or not line:
+            continue
+        elif line.startswith("H-representation"):
+            rep = "H"
+        elif line.startswith("V-representation"):
+            rep = "V"
+        elif line.startswith("linearity"):
+            parts = line.split()[1:]
+            lin = [int(t) - 1 for t in parts[1 : 1 + int(parts[0])]]
+    if k == len(lines):
+        raise InvalidConfiguration("cdd file has no 'begin' line")
+    body: list[str] = []
+    for line in lines[k + 1 :]:
+        if line.strip() == "end":
+            break
+        if not line.lstrip().startswith("*"):
+            body += line.split()
+    else:
+        raise InvalidConfiguration("cdd file has no 'end' line")
+    if len(body) < 3:
+        raise InvalidConfiguration("cdd file lacks the 'm n type' line after 'begin'")
+    m, n, kind = int(body[0]), int(body[1]), body[2]
+    if kind not in ("rational", "integer"):
+        raise InvalidConfiguration(f"cdd number type {kind!r}: tripoly reads only exact files")
+    entries = [as_fraction(t, "cdd entry") for t in body[3:]]
+    if len(entries) != m * n:
+        raise InvalidConfiguration(f"cdd file declares {m}x{n} but has {len(entries)} entries")
+    rows = tuple(tuple(entries[i * n : (i + 1) * n]) for i in range(m))
+    labels = None
+    if chunks["labels"]:
+        labels = tuple(_decode_label(x) for x in json.loads("".join(chunks["labels"])))
+        if len(labels) != n - 1:
+            raise InvalidConfiguration(f"{len(labels)} tripoly labels for {n - 1} columns")
+    names = {int(i): v for i, v in json.loads("".join(chunks["names"]) or "{}").items()}
+    return CddFile(rep or "H", rows, frozenset(lin), labels, names)
+
+
+def _from_rows(
+    rep: str,
+    rows: Sequence[Sequence[Fraction]],
+    lin: frozenset[int] | set[int],
+    labels: Sequence[Hashable],
+    names: Mapping[int, str],
+) -> Polytope:
+    if rep == "H":
+        cons = [
+            Constraint(tuple(-a for a in r[1:]), r[0], i in lin, names.get(i))
+            for i, r in enumerate(rows)
+        ]
+        return Polytope.from_h(labels, cons)
+    pts, rays, lines = [], [], []
+    for i, r in enumerate(rows):
+        if i in lin:
+            lines.append(r[1:])
+        elif r[0] == 0:
+            rays.append(r[1:])
+        else:
+            pts.append(tuple(x / r[0] for x in r[1:]))
+    return Polytope.from_v(labels, pts, rays, lines)
+
+
+def from_cdd(text: str, labels: Sequence[Hashable] | None = None) -> Polytope:
+    """A polytope from cdd text; ``labels`` overrides the labels stored in the file."""
+    f = parse_cdd(text)
+    n = len(f.rows[0]) - 1 if f.rows else len(labels or f.labels or ())
+    labs = tuple(labels) if labels is not None else f.labels or tuple(range(n))
+    return _from_rows(f.representation, f.rows, f.linearity, labs, f.names)
+
+
+def read_cdd(path: str | Path, labels: Sequence[Hashable] | None = None) -> Polytope:
+    """Read a ``.ine`` or ``.ext`` file (see :func:`from_cdd`)."""
+    return from_cdd(Path(path).read_text(), labels)
+
+
+# ------------------------------------------------------------------------------ polymake
+def to_polymake_json(p: Polytope, rep: Literal["given", "H", "V"] = "given") -> dict[str, Any]:
+    """A polymake-style JSON object for P (schema in the module docstring)."""
+    rep = p.given if rep == "given" else rep
+    data: dict[str, Any] = {
+        "_ns": {"polymake": ["https://polymake.org", "4.0"]},
+        "_type": "polytope::Polytope<Rational>",
+    }
+    names: dict[str, str] = {}
+    if rep == "H":
+        rows, lin, nms = _h_rows(p, facets=False)
+        lin_set = set(lin)
+        data["INEQUALITIES"] = [
+            [_num(x) for x in r] for i, r in enumerate(rows) if i not in lin_set
+        ]
+        data["EQUATIONS"] = [[_num(x) for x in r] for i, r in enumerate(rows) if i in lin_set]
+        order = [i for i in range(len(rows)) if i not in lin_set] + sorted(lin_set)
+        names = {str(k): nms[i] for k, i in enumerate(order) if nms[i]}  # type: ignore[misc]
+    else:
+        vrows, vlin = _v_rows(p)
+        data["POINTS"] = [[_num(x) for x in r] for i, r in enumerate(vrows) if i not in vlin]
+        data["INPUT_LINEALITY"] = [[_num(x) for x in vrows[i]] for i in vlin]
+    data["COORDINATE_LABELS"] = [str(lab) for lab in p.labels]
+    data["_tripoly"] = {
+        "schema": "tripoly.polytope/1",
+        "labels": [_encode_label(lab) for lab in p.labels],
+        "names": names,
+    }
+    return data
+
+
+def _matrix(value: Any, what: str) -> list[list[Fraction]]:
+    if isinstance(value, dict):
+        value = value.get("data", [])
+    if not isinstance(value, list):
+        raise InvalidConfiguration(f"polymake property {what} is not a matrix")
+    return [[as_fraction(x, what) for x in row] for row in value]
+
+
+def from_polymake_json(data: Mapping[str, Any]) -> Polytope:
+    """A polytope from :func:`to_polymake_json` output or a polymake JSON file's object.
+
+    H side: ``INEQUALITIES``/``FACETS`` and ``EQUATIONS``/``AFFINE_HULL``; V side:
+    ``POINTS``/``VERTICES`` and ``INPUT_LINEALITY``/``LINEALITY_SPACE``.
+    """
+    extra = data.get("_tripoly", {})
+    ineq = _matrix(data.get("INEQUALITIES", data.get("FACETS", [])), "INEQUALITIES")
+    eq = _matrix(data.get("EQUATIONS", data.get("AFFINE_HULL", [])), "EQUATIONS")
+    pts = _matrix(data.get("POINTS", data.get("VERTICES", [])), "POINTS")
+    lin = _matrix(data.get("INPUT_LINEALITY", data.get("LINEALITY_SPACE", [])), "LINEALITY")
+    width = next((len(r) for r in (*ineq, *eq, *pts, *lin)), None)
+    if "labels" in extra:
+        labels: tuple[Hashable, ...] = tuple(_decode_label(x) for x in extra["labels"])
+    elif "COORDINATE_LABELS" in data:
+        labels = tuple(data["COORDINATE_LABELS"])
+    elif width is not None:
+        labels = tuple(range(width - 1))
+    else:
+        raise InvalidConfiguration("polymake object has no rows and no labels")
+    names = {int(k): v for k, v in extra.get("names", {}).items()}
+    if ineq or eq or not pts:
+        return _from_rows("H", ineq + eq, set(range(len(ineq), len(ineq) + len(eq))), labels, names)
+    return _from_rows("V", pts + lin, set(range(len(pts), len(pts) + len(lin))), labels, {})
+
+
+def write_polymake_json(
+    p: Polytope, path: str | Path, rep: Literal["given", "H", "V"] = "given"
+) -> Path:
+    """Write :func:`to_polymake_json` to ``path``."""
+    path = Path(path)
+    path.write_text(json.dumps(to_polymake_json(p, rep), indent=1))
+    return path
+
+
+def read_polymake_json(path: str | Path) -> Polytope:
+    """Read a JSON file written by :func:`write_polymake_json` (or polymake)."""
+    return from_polymake_json(json.loads(Path(path).read_text()))
+
+
+# ------------------------------------------------------------------------- solver formats
+def _decimal(x: Fraction, digits: int) -> str:
+    if x.denominator == 1:
+        return str(x.numerator)
+    with localcontext() as ctx:
+        ctx.prec = digits
+        return str(Decimal(x.numerator) / Decimal(x.denominator))
+
+
+def _objective(p: Polytope, objective: Mapping[Hashable, object] | Sequence[object]) -> Vector:
+    from polytopes.polytope import _vector
+
+    return _vector(objective, p.labels, "objective")
+
+
+def to_lp(
+    p: Polytope,
+    objective: Mapping[Hashable, object] | Sequence[object],
+    sense: Sense = "max",
+    *,
+    digits: int = 20,
+) -> str:
+    """CPLEX-LP text for ``sense objective.x`` over :attr:`~Polytope.constraints`.
+
+    Variables are ``x0 .. x{d-1}`` (free), rows ``c0 ..``; comments map them to labels and
+    constraint names.  Non-integer rationals are rounded to ``digits`` significant digits.
+
+    Examples
+    --------
+    >>> from polytopes.polytope import Polytope, Constraint
+    >>> p = Polytope.from_h("ab", [Constraint((1, 1), 1), Constraint((-1, 0), 0)])
+    >>> print(to_lp(p, {"a": 1, "b": "1/3"}).split("Maximize")[1].strip())
+    obj: x0 + 0.33333333333333333333 x1
+    Subject To
+     c0: x0 + x1 <= 1
+     c1: - x0 <= 0
+    Bounds
+     x0 free
+     x1 free
+    End
+    """
+    c = _objective(p, objective)
+
+    def expr(coeffs: Sequence[Fraction]) -> str:
+        terms = []
+        for j, a in enumerate(coeffs):
+            if a:
+                mag = "" if abs(a) == 1 else _decimal(abs(a), digits) + " "
+                terms.append(f"{'-' if a < 0 else '+'} {mag}x{j}")
+        text = " ".join(terms) or "0 x0"
+        text = text[2:] if text.startswith("+ ") else text
+        out, line = [], ""
+        for tok in text.split(" "):  # LP lines must stay short: wrap between tokens
+            if len(line) > 200 and tok in "+-":
+                out.append(line)
+                line = "  "
+            line += tok if not line or line.endswith(" ") else " " + tok
+        return "\n".join([*out, line])
+
+    exact = all(x.denominator == 1 for x in c) and all(
+        a.denominator == 1 for con in p.constraints for a in (*con.coeffs, con.rhs)
+    )
+    head = [f"\\ tripoly export: variables x0..x{len(c) - 1} are the coordinates labelled:"]
+    head += [f"\\   x{j} = {lab!r}" for j, lab in enumerate(p.labels)]
+    head += [f"\\   c{i} = {con.name}" for i, con in enumerate(p.constraints) if con.name]
+    head.append(
+        "\\ all coefficients are integers, written exactly"
+        if exact
+        else f"\\ LP format has no rationals: non-integers rounded to {digits} significant digits"
+    )
+    body = [("Maximize" if sense == "max" else "Minimize"), " obj: " + expr(c), "Subject To"]
+    for i, con in enumerate(p.constraints):
+        op = "=" if con.equality else "<="
+        body.append(f" c{i}: {expr(con.coeffs)} {op} {_decimal(con.rhs, digits)}")
+    body += ["Bounds", *(f" x{j} free" for j in range(len(c))), "End"]
+    return "\n".join(head + body) + "\n"
+
+
+def write_lp(
+    p: Polytope,
+    objective: Mapping[Hashable, object] | Sequence[object],
+    path: str | Path,
+    sense: Sense = "max",
+    *,
+    digits: int = 20,
+) -> Path:
+    """Write :func:`to_lp` to ``path``."""
+    path = Path(path)
+    path.write_text(to_lp(p, objective, sense, digits=digits))
+    return path
+
+
+def highs_lp(
+    constraints: Sequence[Constraint],
+    objective: Sequence[Fraction],
+    sense: Sense,
+    *,
+    bounds: bool = True,
+) -> tuple[Any, list[int], list[int | None], list[int | None]]:
+    """A ``highspy.HighsLp`` for ``sense objective.x`` subject to ``constraints`` (doubles).
+
+    With ``bounds=True`` single-variable constraints become column bounds (the tightest per
+    side; the others are implied) and empty rows are dropped; with ``bounds=False`` every
+    constraint is a row and columns are free.  Returns the model, the constraint index of
+    each row, and per column the index of the constraint giving its lower / upper bound.
+    """
+    import highspy
+    import numpy as np
+
+    n = len(objective)
+    inf = highspy.kHighsInf
+    lo: list[Fraction | None] = [None] * n
+    up: list[Fraction | None] = [None] * n
+    lo_src: list[int | None] = [None] * n
+    up_src: list[int | None] = [None] * n
+    row_src: list[int] = []
+    start: list[int] = [0]
+    index: list[int] = []
+    value: list[float] = []
+    rlo: list[float] = []
+    rup: list[float] = []
+    for i, c in enumerate(constraints):
+        sp = c._sparse
+        if bounds and len(sp) == 1:
+            j, a = sp[0]
+            bnd = c.rhs / a
+            u, low = up[j], lo[j]
+            if (c.equality or a > 0) and (u is None or bnd < u):
+                up[j], up_src[j] = bnd, i
+            if (c.equality or a < 0) and (low is None or bnd > low):
+                lo[j], lo_src[j] = bnd, i
+            continue
+        if bounds and not sp:
+            continue  # 0 <= b: the caller checks it exactly
+        row_src.append(i)
+        index.extend(j for j, _ in sp)
+        value.extend(float(a) for _, a in sp)
+        start.append(len(index))
+        rup.append(float(c.rhs))
+        rlo.append(float(c.rhs) if c.equality else -inf)
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = n, len(row_src)
+    lp.col_cost_ = np.array([float(x) for x in objective], dtype=np.float64)
+    lp.col_lower_ = np.array([-inf if v is None else float(v) for v in lo], dtype=np.float64)
+    lp.col_upper_ = np.array([inf if v is None else float(v) for v in up], dtype=np.float64)
+    lp.row_lower_ = np.array(rlo, dtype=np.float64)
+    lp.row_upper_ = np.array(rup, dtype=np.float64)
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
+    lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = n, len(row_src)
+    lp.a_matrix_.start_ = np.array(start, dtype=np.int32)
+    lp.a_matrix_.index_ = np.array(index, dtype=np.int32)
+    lp.a_matrix_.value_ = np.array(value, dtype=np.float64)
+    lp.sense_ = highspy.ObjSense.kMaximize if sense == "max" else highspy.ObjSense.kMinimize
+    return lp, row_src, lo_src, up_src
+
+
+def write_mps(
+    p: Polytope,
+    objective: Mapping[Hashable, object] | Sequence[object],
+    path: str | Path,
+    sense: Sense = "max",
+) -> Path:
+    """Write the LP as MPS through HiGHS; columns ``x<j>``, rows ``c<i>``, doubles."""
+    import highspy
+
+    lp, row_src, _, _ = highs_lp(p.constraints, _objective(p, objective), sense, bounds=False)
+    lp.col_names_ = [f"x{j}" for j in range(len(p.labels))]
+    lp.row_names_ = [f"c{i}" for i in row_src]
+    h = highspy.Highs()
+    h.setOptionValue("output_flag", False)
+    path = Path(path)
+    if h.passModel(lp) == highspy.HighsStatus.kError or (
+        h.writeModel(str(path)) == highspy.HighsStatus.kError
+    ):
+        raise SolverFailed(f"HiGHS could not write the model to {path}")
+    return path

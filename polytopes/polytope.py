@@ -1,0 +1,1217 @@
+"""Exact polytopes with labelled coordinates, backed by cddlib's GMP arithmetic.
+
+The representation convention (labels, :class:`Constraint` rows, V-representation) is stated
+once in the package docstring of :mod:`polytopes`.  Every number here is a
+:class:`fractions.Fraction`; floats are refused at the boundary (:func:`as_fraction`).  The
+only floating-point code is the optional HiGHS path of :meth:`Polytope.optimize`, whose
+answer is re-derived and re-checked in exact arithmetic before it is reported.
+
+References
+----------
+.. [Fukuda] K. Fukuda, cddlib reference manual, version 0.94 (double description method,
+   exact LP by the criss-cross / dual simplex method over GMP rationals).
+.. [Schrijver] A. Schrijver, Theory of Linear and Integer Programming, Wiley 1986,
+   Section 8.3 (faces, facets, implicit equalities) and Section 7.8 (duality).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Hashable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any, Literal, NamedTuple
+
+import cdd
+import cdd.gmp
+
+from tripoly.errors import CertificateRejected, InvalidConfiguration, SolverFailed
+
+try:  # python-flint is an optional extra; it is ~5x faster than sympy for exact ranks.
+    import flint
+except ImportError:  # pragma: no cover - exercised only without python-flint
+    flint = None  # type: ignore[assignment]
+
+Vector = tuple[Fraction, ...]
+VRep = tuple[tuple[Vector, ...], tuple[Vector, ...], tuple[Vector, ...]]
+Sense = Literal["min", "max"]
+ProjectMethod = Literal["auto", "vertices", "elimination"]
+LPMethod = Literal["auto", "cdd", "highs", "vertices"]
+
+#: Above this many constraints or coordinates, ``optimize(method="auto")`` uses HiGHS.
+HIGHS_THRESHOLD = 2000
+#: ``project(method="auto")`` enumerates vertices when rows <= this and coordinates <= 40.
+SMALL_ROWS = 200
+_ZERO = Fraction(0)
+_ONE = Fraction(1)
+
+__all__ = [
+    "Constraint",
+    "Face",
+    "IntegralityResult",
+    "LPResult",
+    "NonContainment",
+    "Polytope",
+    "as_fraction",
+    "check_lp_certificate",
+    "exact_rank",
+    "exact_rref",
+    "exact_solve",
+]
+
+
+# ----------------------------------------------------------------------------- numbers
+def as_fraction(value: object, what: str = "value") -> Fraction:
+    """Convert an exact number to a :class:`~fractions.Fraction`, refusing floats.
+
+    Parameters
+    ----------
+    value : int, Fraction, numbers.Rational or str
+        Strings are parsed by :class:`~fractions.Fraction` (``"1/2"``, ``"0.25"`` exactly).
+    what : str
+        Names the value in the error message.
+
+    Raises
+    ------
+    InvalidConfiguration
+        For floats, bools, NaN and anything that is not an exact rational.
+
+    Examples
+    --------
+    >>> as_fraction("3/6")
+    Fraction(1, 2)
+    >>> as_fraction(0.5)
+    Traceback (most recent call last):
+    ...
+    tripoly.errors.InvalidConfiguration: value: 0.5 is a float; exact code takes int, \
+Fraction or a rational string
+    """
+    if type(value) is Fraction:
+        return value
+    if isinstance(value, bool):
+        raise InvalidConfiguration(f"{what}: {value!r} is a bool, not a number")
+    if isinstance(value, int):
+        return Fraction(value)
+    if isinstance(value, numbers.Rational):
+        return Fraction(int(value.numerator), int(value.denominator))
+    if isinstance(value, str):
+        try:
+            return Fraction(value.strip())
+        except (ValueError, ZeroDivisionError):
+            raise InvalidConfiguration(f"{what}: {value!r} is not a rational number") from None
+    raise InvalidConfiguration(
+        f"{what}: {value!r} is a {type(value).__name__}; exact code takes int, Fraction "
+        "or a rational string"
+    )
+
+
+def _vector(values: object, labels: tuple[Hashable, ...], what: str) -> Vector:
+    """A coordinate vector from a sequence, or from a mapping ``{label: value}`` (0 if absent)."""
+    n = len(labels)
+    if isinstance(values, Mapping):
+        index = {lab: i for i, lab in enumerate(labels)}
+        out = [_ZERO] * n
+        for lab, val in values.items():
+            if lab not in index:
+                raise InvalidConfiguration(f"{what}: unknown label {lab!r}")
+            out[index[lab]] = as_fraction(val, f"{what}[{lab!r}]")
+        return tuple(out)
+    if not isinstance(values, Iterable) or isinstance(values, str):
+        raise InvalidConfiguration(f"{what}: expected a sequence or mapping, got {values!r}")
+    vec = tuple(as_fraction(v, what) for v in values)
+    if len(vec) != n:
+        raise InvalidConfiguration(f"{what} has {len(vec)} coordinates, expected {n}")
+    return vec
+
+
+def _primitive(vec: Sequence[Fraction]) -> Vector:
+    """The positive multiple of ``vec`` with coprime integer entries (zero stays zero)."""
+    lcm = 1
+    for x in vec:
+        if x.denominator != 1:
+            lcm = lcm * x.denominator // math.gcd(lcm, x.denominator)
+    ints = [x.numerator * (lcm // x.denominator) for x in vec]
+    g = math.gcd(*ints)
+    if g > 1:
+        ints = [v // g for v in ints]
+    return tuple(Fraction(v) for v in ints)
+
+
+def _dot(sparse: tuple[tuple[int, Fraction], ...], x: Sequence[Fraction]) -> Fraction:
+    return sum((a * x[i] for i, a in sparse), _ZERO)
+
+
+# ------------------------------------------------------------------ exact linear algebra
+def _fmpq_mat(rows: Sequence[Sequence[Fraction]], ncols: int) -> Any:
+    entries = [flint.fmpq(x.numerator, x.denominator) for r in rows for x in r]
+    return flint.fmpq_mat(len(rows), ncols, entries)
+
+
+def exact_rank(rows: Sequence[Sequence[Fraction]]) -> int:
+    """Rank over Q of a list of rational rows (python-flint if present, else sympy).
+
+    Measured on 2000x100 sparse rationals: flint ``fmpq_mat.rank`` 94 ms, sympy
+    ``DomainMatrix`` over QQ 520 ms, so flint is used when installed.
+
+    Examples
+    --------
+    >>> from fractions import Fraction as F
+    >>> exact_rank([[F(1), F(2)], [F(2), F(4)], [F(0), F(0)]])
+    1
+    >>> exact_rank([])
+    0
+    """
+    rows = [r for r in rows if any(r)]
+    if not rows:
+        return 0
+    if flint is not None:
+        return int(_fmpq_mat(rows, len(rows[0])).rank())
+    from sympy import QQ  # pragma: no cover
+    from sympy.polys.matrices import DomainMatrix  # pragma: no cover
+
+    dm = DomainMatrix(
+        [[QQ(x.numerator, x.denominator) for x in r] for r in rows], (len(rows), len(rows[0])), QQ
+    )  # pragma: no cover
+    return int(dm.rank())  # pragma: no cover
+
+
+def exact_rref(rows: Sequence[Sequence[Fraction]]) -> tuple[list[Vector], list[int]]:
+    """Reduced row echelon form over Q: the nonzero rows and their pivot columns."""
+    rows = [r for r in rows if any(r)]
+    if not rows:
+        return [], []
+    n = len(rows[0])
+    if flint is not None:
+        mat, rank = _fmpq_mat(rows, n).rref()
+        table = [[Fraction(int(x.p), int(x.q)) for x in r] for r in mat.table()[: int(rank)]]
+    else:  # pragma: no cover
+        import sympy
+
+        red, _ = sympy.Matrix(rows).rref()
+        table = [[Fraction(str(x)) for x in red.row(i)] for i in range(red.rows)]
+        table = [r for r in table if any(r)]
+    pivots = [next(j for j, x in enumerate(r) if x) for r in table]
+    return [tuple(r) for r in table], pivots
+
+
+def exact_solve(matrix: Sequence[Sequence[Fraction]], rhs: Sequence[Fraction]) -> Vector | None:
+    """The unique solution of the square system ``matrix @ x = rhs``, or None if singular."""
+    k = len(rhs)
+    if k == 0:
+        return ()
+    if flint is not None:
+        try:
+            sol = _fmpq_mat(matrix, k).solve(_fmpq_mat([[b] for b in rhs], 1))
+        except ZeroDivisionError:
+            return None
+        return tuple(Fraction(int(x.p), int(x.q)) for x in sol.entries())
+    import sympy  # pragma: no cover
+
+    m = sympy.Matrix(matrix)  # pragma: no cover
+    if m.det() == 0:  # pragma: no cover
+        return None
+    return tuple(Fraction(str(x)) for x in m.LUsolve(sympy.Matrix(rhs)))  # pragma: no cover
+
+
+# ---------------------------------------------------------------------------- constraints
+@dataclass(frozen=True, slots=True)
+class Constraint:
+    """The linear constraint ``sum(coeffs[i] * x[i]) <= rhs`` (``==`` when ``equality``).
+
+    Parameters
+    ----------
+    coeffs : tuple of Fraction
+        One coefficient per coordinate, in the order of the polytope's labels.
+    rhs : Fraction
+        The right-hand side.
+    equality : bool
+        ``True`` for an equation.
+    name : str, optional
+        A free label, e.g. ``"clique:(0,2),(1,3)"``; not part of equality of constraints.
+
+    Examples
+    --------
+    >>> c = Constraint.from_dict(("a", "b"), {"a": 1, "b": 1}, 1, name="edge")
+    >>> c.coeffs, c.rhs, c.value((Fraction(1, 2), Fraction(1, 2)))
+    ((Fraction(1, 1), Fraction(1, 1)), Fraction(1, 1), Fraction(1, 1))
+    >>> Constraint.from_dict(("a", "b"), {"a": 1}, 0, sense=">=").coeffs
+    (Fraction(-1, 1), Fraction(0, 1))
+    """
+
+    coeffs: tuple[Fraction, ...]
+    rhs: Fraction
+    equality: bool = False
+    name: str | None = field(default=None, compare=False)
+    _sparse: tuple[tuple[int, Fraction], ...] = field(
+        default=(), init=False, repr=False, compare=False
+    )
+
+    def __post_init__(self) -> None:
+        what = f"constraint {self.name!r}" if self.name else "constraint"
+        if not isinstance(self.coeffs, tuple) or any(type(a) is not Fraction for a in self.coeffs):
+            if isinstance(self.coeffs, str | Mapping) or not isinstance(self.coeffs, Iterable):
+                raise InvalidConfiguration(f"{what}: coeffs must be a sequence of numbers")
+            object.__setattr__(
+                self, "coeffs", tuple(as_fraction(a, f"{what} coefficient") for a in self.coeffs)
+            )
+        if type(self.rhs) is not Fraction:
+            object.__setattr__(self, "rhs", as_fraction(self.rhs, f"{what} rhs"))
+        object.__setattr__(self, "_sparse", tuple((i, a) for i, a in enumerate(self.coeffs) if a))
+
+    @classmethod
+    def from_dict(
+        cls,
+        labels: Sequence[Hashable],
+        coeffs: Mapping[Hashable, object],
+        rhs: object,
+        *,
+        sense: Literal["<=", ">=", "=="] = "<=",
+        name: str | None = None,
+    ) -> Constraint:
+        """Build ``sum coeffs[label] * x[label]  sense  rhs``; ``>=`` is stored negated."""
+        index = {lab: i for i, lab in enumerate(labels)}
+        vec = [_ZERO] * len(index)
+        for lab, a in coeffs.items():
+            if lab not in index:
+                raise InvalidConfiguration(f"constraint {name!r}: unknown label {lab!r}")
+            vec[index[lab]] += as_fraction(a, f"constraint {name!r} coefficient of {lab!r}")
+        b = as_fraction(rhs, f"constraint {name!r} rhs")
+        if sense not in ("<=", ">=", "=="):
+            raise InvalidConfiguration(f"constraint {name!r}: sense must be <=, >= or ==")
+        if sense == ">=":
+            return cls(tuple(-a for a in vec), -b, False, name)
+        return cls(tuple(vec), b, sense == "==", name)
+
+    def as_dict(self, labels: Sequence[Hashable]) -> dict[Hashable, Fraction]:
+        """The nonzero coefficients keyed by label."""
+        return {labels[i]: a for i, a in self._sparse}
+
+    def value(self, point: Sequence[Fraction]) -> Fraction:
+        """``sum coeffs[i] * point[i]`` exactly."""
+        return _dot(self._sparse, point)
+
+    def slack(self, point: Sequence[Fraction]) -> Fraction:
+        """``rhs - coeffs . point`` (negative when an inequality is violated)."""
+        return self.rhs - _dot(self._sparse, point)
+
+    def is_satisfied_by(self, point: Sequence[Fraction]) -> bool:
+        """Whether ``point`` satisfies the constraint, exactly."""
+        s = self.rhs - _dot(self._sparse, point)
+        return s == 0 if self.equality else s >= 0
+
+    def direction_ok(self, direction: Sequence[Fraction], line: bool = False) -> bool:
+        """Whether the recession direction (ray, or line if ``line``) respects the constraint."""
+        v = _dot(self._sparse, direction)
+        return v == 0 if (self.equality or line) else v <= 0
+
+    def __str__(self) -> str:
+        terms = " + ".join(f"{a}*x{i}" for i, a in self._sparse) or "0"
+        return f"{terms} {'==' if self.equality else '<='} {self.rhs}" + (
+            f"  [{self.name}]" if self.name else ""
+        )
+
+
+# -------------------------------------------------------------------------- result types
+class NonContainment(NamedTuple):
+    """A generator of the other polytope outside this one, and the constraint it violates."""
+
+    point: Vector
+    constraint: Constraint
+    kind: Literal["vertex", "ray", "line"] = "vertex"
+
+
+@dataclass(frozen=True)
+class IntegralityResult:
+    """Whether every vertex is integral; the fractional vertices are the certificate."""
+
+    integral: bool
+    fractional_vertices: tuple[Vector, ...]
+    integral_vertices: tuple[Vector, ...]
+
+
+@dataclass(frozen=True)
+class Face:
+    """The face cut out of P by a constraint ``a.x <= b`` (see :meth:`Polytope.face`).
+
+    ``valid`` says whether ``a.x <= b`` holds on all of P; ``max_value`` is max a.x over P
+    (None if unbounded); ``violated_by`` lists vertices with a.x > b.  When valid,
+    ``vertices``/``rays`` generate the face, ``dimension`` is its dimension (-1 if empty) and
+    ``is_facet`` is ``dimension == dim P - 1``.  ``tight_vertices`` are the vertices of P on the
+    hyperplane a.x = b whether or not the constraint is valid.
+    """
+
+    constraint: Constraint
+    valid: bool
+    max_value: Fraction | None
+    tight_vertices: tuple[Vector, ...]
+    rays: tuple[Vector, ...]
+    dimension: int | None
+    is_facet: bool
+    violated_by: tuple[Vector, ...]
+
+    @property
+    def vertices(self) -> tuple[Vector, ...]:
+        """The vertices of the face (empty when the constraint is not valid)."""
+        return self.tight_vertices if self.valid else ()
+
+
+@dataclass(frozen=True)
+class LPResult:
+    """Outcome of :meth:`Polytope.optimize`.
+
+    ``status`` is ``"optimal"``, ``"infeasible"`` or ``"unbounded"``.  ``guarantee`` says why
+    the answer is exact: ``"exact-cdd"`` (cddlib's GMP LP), ``"highs+exact-check"`` (HiGHS's
+    basis, re-solved and re-checked in rationals), or ``"exact-vertices"`` (the optimum over the
+    exact vertex list).  ``duals`` (one per entry of ``constraints``, >= 0 on inequalities)
+    satisfy ``sum duals[i] * a_i = s * c`` and ``sum duals[i] * b_i = s * value`` with
+    ``s = +1`` for max and ``-1`` for min; :meth:`check` re-verifies this from scratch.
+    """
+
+    status: Literal["optimal", "infeasible", "unbounded"]
+    value: Fraction | None
+    vertex: Vector | None
+    sense: Sense
+    objective: Vector
+    guarantee: str
+    duals: Vector | None = None
+    constraints: tuple[Constraint, ...] | None = field(default=None, repr=False)
+    note: str = ""
+
+    def check(self) -> None:
+        """Re-verify feasibility and dual optimality exactly; raise CertificateRejected."""
+        if self.status != "optimal" or self.vertex is None:
+            raise CertificateRejected(f"no optimality certificate for status {self.status}")
+        if self.constraints is None or self.duals is None:
+            raise CertificateRejected(f"{self.guarantee} result carries no dual certificate")
+        check_lp_certificate(self.constraints, self.objective, self.sense, self.vertex, self.duals)
+
+
+def check_lp_certificate(
+    constraints: Sequence[Constraint],
+    objective: Sequence[Fraction],
+    sense: Sense,
+    vertex: Sequence[Fraction],
+    duals: Sequence[Fraction],
+) -> None:
+    """Check exactly that ``vertex`` is optimal, using the dual multipliers ``duals``.
+
+    Checks: the vertex satisfies every constraint; ``duals[i] >= 0`` for inequalities;
+    ``sum duals[i] * a_i == s * objective`` and ``sum duals[i] * b_i == s * objective.vertex``
+    (``s = 1`` for max, ``-1`` for min), so weak duality proves optimality.  Raises
+    :class:`CertificateRejected` naming the failing constraint or coordinate.
+    """
+    s = 1 if sense == "max" else -1
+    if len(duals) != len(constraints):
+        raise CertificateRejected(f"{len(duals)} duals for {len(constraints)} constraints")
+    n = len(objective)
+    combo = [_ZERO] * n
+    rhs = _ZERO
+    for i, (c, y) in enumerate(zip(constraints, duals, strict=True)):
+        if not c.is_satisfied_by(vertex):
+            raise CertificateRejected(f"vertex violates constraint {i} ({c})")
+        if y == 0:
+            continue
+        if y < 0 and not c.equality:
+            raise CertificateRejected(f"negative multiplier {y} on inequality {i} ({c})")
+        for j, a in c._sparse:
+            combo[j] += y * a
+        rhs += y * c.rhs
+    for j in range(n):
+        if combo[j] != s * objective[j]:
+            raise CertificateRejected(f"dual combination differs from the objective at x{j}")
+    value = sum((a * x for a, x in zip(objective, vertex, strict=True)), _ZERO)
+    if rhs != s * value:
+        raise CertificateRejected(f"duality gap: dual bound {s * rhs} != primal value {value}")
+
+
+# ----------------------------------------------------------------------- cdd conversions
+def _h_rows(constraints: Sequence[Constraint], n: int) -> tuple[list[list[Any]], set[int]]:
+    """cdd rows ``[b, -a]`` (b - a.x >= 0) with ints where possible, and the lin_set."""
+    rows: list[list[Any]] = []
+    lin: set[int] = set()
+    for i, c in enumerate(constraints):
+        row: list[Any] = [c.rhs.numerator if c.rhs.denominator == 1 else c.rhs]
+        row.extend(-a.numerator if a.denominator == 1 else -a for a in c.coeffs)
+        rows.append(row)
+        if c.equality:
+            lin.add(i)
+    if not rows:  # cdd needs a row to know the width: 0 <= 1
+        rows.append([1] + [0] * n)
+    return rows, lin
+
+
+def _v_rows(
+    points: Sequence[Vector], rays: Sequence[Vector], lines: Sequence[Vector]
+) -> tuple[list[list[Any]], set[int]]:
+    rows: list[list[Any]] = [[1, *p] for p in points]
+    rows += [[0, *r] for r in rays]
+    lin = set(range(len(rows), len(rows) + len(lines)))
+    rows += [[0, *ln] for ln in lines]
+    return rows, lin
+
+
+def _generators(
+    array: Sequence[Sequence[Fraction]], lin: Iterable[int]
+) -> tuple[list[Vector], list[Vector], list[Vector]]:
+    """Split cdd generator rows into points, rays and lines."""
+    lin = set(lin)
+    points: list[Vector] = []
+    rays: list[Vector] = []
+    lines: list[Vector] = []
+    for i, row in enumerate(array):
+        r0 = row[0]
+        if i in lin:
+            if r0 != 0:
+                raise SolverFailed(f"cdd returned a linearity generator with x0 = {r0}")
+            lines.append(tuple(row[1:]))
+        elif r0 == 0:
+            rays.append(_primitive(row[1:]))
+        elif r0 == 1:
+            points.append(tuple(row[1:]))
+        else:
+            points.append(tuple(x / r0 for x in row[1:]))
+    return points, rays, lines
+
+
+def _canonical_vrep(points: list[Vector], rays: list[Vector], lines: list[Vector]) -> VRep:
+    """Sorted, deduplicated generators; with lines, reduced modulo the lineality space."""
+    if lines:
+        basis, pivots = exact_rref(lines)
+
+        def reduce(v: Vector) -> Vector:
+            out = list(v)
+            for row, p in zip(basis, pivots, strict=True):
+                if out[p]:
+                    f = out[p]
+                    out = [x - f * y for x, y in zip(out, row, strict=True)]
+            return tuple(out)
+
+        points = [reduce(p) for p in points]
+        rays = [_primitive(reduce(r)) for r in rays]
+        lines = [_primitive(b) for b in basis]
+    rays = [r for r in rays if any(r)]
+    return tuple(sorted(set(points))), tuple(sorted(set(rays))), tuple(lines)
+
+
+def _canonical_h(
+    eqs: Sequence[tuple[Vector, Fraction]],
+    ineqs: Sequence[tuple[Vector, Fraction, str | None]],
+    n: int,
+) -> tuple[Constraint, ...] | None:
+    """Canonical irredundant H-rep: equations in primitive RREF; each inequality reduced
+    modulo the equations (zero in the pivot columns), scaled to coprime integers, sorted.
+    Returns None when the equations are inconsistent (empty polytope)."""
+    basis, pivots = exact_rref([(*a, b) for a, b in eqs])
+    if n in pivots:
+        return None
+    equalities = [Constraint(p[:n], p[n], True) for p in map(_primitive, basis)]
+    seen: dict[Vector, str | None] = {}
+    for a, b, name in ineqs:
+        row = [*a, b]
+        for brow, p in zip(basis, pivots, strict=True):
+            f = row[p]
+            if f:
+                row = [x - f * y for x, y in zip(row, brow, strict=True)]
+        if not any(row[:n]):
+            if row[n] < 0:
+                return None
+            continue
+        key = _primitive(row)
+        if key not in seen or seen[key] is None:
+            seen[key] = name
+    inequalities = [Constraint(k[:n], k[n], False, seen[k]) for k in sorted(seen)]
+    return (*equalities, *inequalities)
+
+
+def _empty_h(n: int) -> tuple[Constraint, ...]:
+    return (Constraint((_ZERO,) * n, Fraction(-1)),)
+
+
+# -------------------------------------------------------------------------------- polytope
+class Polytope:
+    """An exact polyhedron in R^labels, given by an H- or a V-representation.
+
+    Build with :meth:`from_h` or :meth:`from_v`; the other representation is computed by
+    cddlib (GMP rationals) on demand and cached.  Instances are immutable: modifiers
+    (:meth:`intersect`, :meth:`project`) return new objects.  Equality of polytopes is
+    geometric, via :meth:`equals`; ``==`` is identity.
+
+    Examples
+    --------
+    >>> cube = Polytope.from_v(("x", "y"), [(0, 0), (1, 0), (0, 1), (1, 1), ("1/2", "1/2")])
+    >>> len(cube.vertices), len(cube.facets), cube.dimension
+    (4, 4, 2)
+    >>> tri = Polytope.from_h((1, 2, 3), [Constraint.from_dict((1, 2, 3), {i: 1}, 0, sense=">=")
+    ...                                   for i in (1, 2, 3)]
+    ...                                  + [Constraint.from_dict((1, 2, 3), {i: 1, j: 1}, 1)
+    ...                                     for i, j in ((1, 2), (1, 3), (2, 3))])
+    >>> tri.is_integral().fractional_vertices
+    ((Fraction(1, 2), Fraction(1, 2), Fraction(1, 2)),)
+    >>> tri.optimize({1: 1, 2: 1, 3: 1}, sense="max").value
+    Fraction(3, 2)
+    """
+
+    __slots__ = ("_cache", "_h", "_index", "_labels", "_lines", "_origin", "_points", "_rays")
+    _labels: tuple[Hashable, ...]
+    _index: dict[Hashable, int]
+    _h: tuple[Constraint, ...] | None
+    _points: tuple[Vector, ...] | None
+    _rays: tuple[Vector, ...]
+    _lines: tuple[Vector, ...]
+    _origin: str
+    _cache: dict[str, Any]
+
+    def __init__(
+        self,
+        labels: Sequence[Hashable],
+        constraints: Sequence[Constraint] | None = None,
+        points: Sequence[Vector] | None = None,
+        rays: Sequence[Vector] = (),
+        lines: Sequence[Vector] = (),
+        origin: str = "",
+    ) -> None:
+        labels = tuple(labels)
+        if not labels:
+            raise InvalidConfiguration("a polytope needs at least one coordinate label")
+        index: dict[Hashable, int] = {}
+        for i, lab in enumerate(labels):
+            try:
+                if lab in index:
+                    raise InvalidConfiguration(f"duplicate coordinate label {lab!r}")
+            except TypeError:
+                raise InvalidConfiguration(f"coordinate label {lab!r} is not hashable") from None
+            index[lab] = i
+        if (constraints is None) == (points is None):
+            raise InvalidConfiguration("give exactly one of constraints (H) or points (V)")
+        s = object.__setattr__
+        s(self, "_labels", labels)
+        s(self, "_index", index)
+        s(self, "_h", None if constraints is None else tuple(constraints))
+        s(self, "_points", None if points is None else tuple(points))
+        s(self, "_rays", tuple(rays))
+        s(self, "_lines", tuple(lines))
+        s(self, "_origin", origin)
+        s(self, "_cache", {})
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError("Polytope is immutable; modifiers return new polytopes")
+
+    # ------------------------------------------------------------------ constructors
+    @classmethod
+    def from_h(
+        cls, labels: Sequence[Hashable], constraints: Iterable[Constraint], origin: str = ""
+    ) -> Polytope:
+        """The polyhedron ``{x : every constraint holds}`` on coordinates ``labels``."""
+        labels = tuple(labels)
+        cons = tuple(constraints)
+        for i, c in enumerate(cons):
+            if not isinstance(c, Constraint):
+                raise InvalidConfiguration(
+                    f"constraint {i} is a {type(c).__name__}, not a Constraint"
+                )
+            if len(c.coeffs) != len(labels):
+                raise InvalidConfiguration(
+                    f"constraint {i} ({c.name or c}) has {len(c.coeffs)} coefficients, "
+                    f"expected {len(labels)}"
+                )
+        return cls(labels, constraints=cons, origin=origin)
+
+    @classmethod
+    def from_v(
+        cls,
+        labels: Sequence[Hashable],
+        vertices: Iterable[object],
+        rays: Iterable[object] = (),
+        lines: Iterable[object] = (),
+        origin: str = "",
+    ) -> Polytope:
+        """``conv(vertices) + cone(rays) + span(lines)``; redundant points are allowed.
+
+        Each generator is a sequence of exact numbers or a mapping ``{label: value}``.
+        """
+        labels = tuple(labels)
+        pts = tuple(_vector(v, labels, f"vertex {i}") for i, v in enumerate(vertices))
+        rs = tuple(_vector(v, labels, f"ray {i}") for i, v in enumerate(rays))
+        ls = tuple(_vector(v, labels, f"line {i}") for i, v in enumerate(lines))
+        if not pts and (rs or ls):
+            raise InvalidConfiguration("a V-representation with rays or lines needs a point")
+        return cls(labels, points=pts, rays=rs, lines=ls, origin=origin)
+
+    # ------------------------------------------------------------------ basic data
+    @property
+    def labels(self) -> tuple[Hashable, ...]:
+        """Coordinate labels; coordinate i is ``labels[i]``."""
+        return self._labels
+
+    @property
+    def ambient_dimension(self) -> int:
+        """The number of coordinates."""
+        return len(self._labels)
+
+    @property
+    def origin(self) -> str:
+        """Free-text provenance, e.g. ``"project:vertices"`` for a projection."""
+        return self._origin
+
+    @property
+    def given(self) -> Literal["H", "V"]:
+        """Which representation this polytope was built from."""
+        return "H" if self._h is not None else "V"
+
+    @property
+    def constraints(self) -> tuple[Constraint, ...]:
+        """The H-representation as given (possibly redundant), or :attr:`facets` if built
+        from V."""
+        return self._h if self._h is not None else self.facets
+
+    @property
+    def has_vrep(self) -> bool:
+        """Whether a V-representation is known without running cdd."""
+        return self._points is not None or "vrep" in self._cache
+
+    def _cached(self, key: str) -> Any:
+        return self._cache.get(key)
+
+    def _store(self, key: str, value: Any) -> Any:
+        self._cache[key] = value
+        return value
+
+    def point_dict(self, point: Sequence[Fraction]) -> dict[Hashable, Fraction]:
+        """A point as ``{label: value}`` over its nonzero coordinates."""
+        return {self._labels[i]: x for i, x in enumerate(point) if x}
+
+    def __repr__(self) -> str:
+        size = (
+            f"{len(self._h)} constraints"
+            if self._h is not None
+            else f"{len(self._points or ())} points"
+        )
+        tail = f" ({self._origin})" if self._origin else ""
+        return f"<Polytope in R^{len(self._labels)} given by {size}{tail}>"
+
+    # ------------------------------------------------------------------ cdd plumbing
+    def h_matrix_rows(self) -> tuple[list[list[Any]], set[int]]:
+        """The cdd rows ``[b, -a]`` (meaning b - a.x >= 0) of :attr:`constraints`, lin_set."""
+        got = self._cached("h_rows")
+        return (
+            got
+            if got is not None
+            else self._store("h_rows", _h_rows(self.constraints, len(self._labels)))
+        )
+
+    def _vrep(self) -> VRep:
+        got = self._cached("vrep")
+        if got is not None:
+            return got
+        n = len(self._labels)
+        if self._points is not None:
+            pts, rays, lines = list(self._points), list(self._rays), list(self._lines)
+            zero_one = all(x == 0 or x == 1 for p in pts for x in p)
+            if pts and not (zero_one and not rays and not lines):  # distinct 0/1 points: extreme
+                rows, lin = _v_rows(pts, rays, lines)
+                mat = cdd.gmp.matrix_from_array(rows, lin_set=lin, rep_type=cdd.RepType.GENERATOR)
+                cdd.gmp.matrix_canonicalize(mat)
+                pts, rays, lines = _generators(mat.array, mat.lin_set)
+        else:
+            rows, lin = self.h_matrix_rows()
+            mat = cdd.gmp.matrix_from_array(rows, lin_set=lin, rep_type=cdd.RepType.INEQUALITY)
+            gen = cdd.gmp.copy_generators(cdd.gmp.polyhedron_from_matrix(mat))
+            pts, rays, lines = _generators(gen.array, gen.lin_set)
+            if all(c.rhs == 0 for c in self.constraints):  # a cone: cdd omits its apex 0
+                pts = [(_ZERO,) * n]
+        return self._store("vrep", _canonical_vrep(pts, rays, lines))
+
+    # ------------------------------------------------------------------ V side
+    @property
+    def vertices(self) -> tuple[Vector, ...]:
+        """The vertices (extreme points), sorted; with lines, minimal-face representatives."""
+        return self._vrep()[0]
+
+    @property
+    def rays(self) -> tuple[Vector, ...]:
+        """Extreme rays as primitive integer directions (empty for a polytope)."""
+        return self._vrep()[1]
+
+    @property
+    def lines(self) -> tuple[Vector, ...]:
+        """A basis of the lineality space (empty for polytopes, which is the expected case)."""
+        return self._vrep()[2]
+
+    def is_empty(self) -> bool:
+        """Whether the polyhedron has no point (exact cdd LP if only H is known)."""
+        if self.has_vrep:
+            return not self._vrep()[0]
+        facets = self._cached("facets")
+        if facets is not None:
+            return facets == _empty_h(len(self._labels))
+        return self._lp_cdd((_ZERO,) * len(self._labels), "max").status == "infeasible"
+
+    def is_bounded(self) -> bool:
+        """Whether there are no rays and no lines."""
+        return not self.rays and not self.lines
+
+    @property
+    def dimension(self) -> int:
+        """Dimension of the affine hull (-1 when empty).
+
+        From the V-representation's rank when it is known, else ``n - rank`` of the implicit
+        equations found by canonicalizing the H-representation.
+        """
+        got = self._cached("dim")
+        if got is not None:
+            return int(got)
+        if self.has_vrep:
+            pts = self._points if self._points is not None else self.vertices
+            rays, lines = (
+                (self._rays, self._lines) if self._points is not None else (self.rays, self.lines)
+            )
+            if not pts:
+                dim = -1
+            else:
+                p0 = pts[0]
+                diffs = [tuple(x - y for x, y in zip(p, p0, strict=True)) for p in pts[1:]]
+                dim = exact_rank(diffs + list(rays) + list(lines))
+        else:
+            facets = self.facets
+            dim = (
+                -1
+                if facets == _empty_h(len(self._labels))
+                else (len(self._labels) - sum(1 for c in facets if c.equality))
+            )
+        return int(self._store("dim", dim))
+
+    def is_integral(self) -> IntegralityResult:
+        """Whether every vertex has integer coordinates; lists the fractional ones."""
+        if self.lines:
+            raise InvalidConfiguration(
+                "integrality of a polyhedron with lines is not defined "
+                "by its vertices; it has no vertices"
+            )
+        frac = tuple(v for v in self.vertices if any(x.denominator != 1 for x in v))
+        fs = set(frac)
+        return IntegralityResult(not frac, frac, tuple(v for v in self.vertices if v not in fs))
+
+    @property
+    def integral_vertices(self) -> tuple[Vector, ...]:
+        """Vertices with integer coordinates."""
+        return self.is_integral().integral_vertices
+
+    @property
+    def fractional_vertices(self) -> tuple[Vector, ...]:
+        """Vertices with a non-integer coordinate."""
+        return self.is_integral().fractional_vertices
+
+    # ------------------------------------------------------------------ H side
+    @property
+    def facets(self) -> tuple[Constraint, ...]:
+        """The canonical irredundant H-representation: implicit equations first (primitive
+        integer reduced row echelon form), then one inequality per facet, reduced modulo the
+        equations, scaled to coprime integers and sorted.  Equal polyhedra have equal facet
+        tuples.  The empty polyhedron has the single facet ``0 <= -1``.  Names of input
+        constraints are kept on the facets they define.
+        """
+        got = self._cached("facets")
+        if got is not None:
+            return got
+        n = len(self._labels)
+        if self._h is None:
+            if not self._points:
+                return self._store("facets", _empty_h(n))
+            rows, lin = _v_rows(self._points, self._rays, self._lines)
+            mat = cdd.gmp.matrix_from_array(rows, lin_set=lin, rep_type=cdd.RepType.GENERATOR)
+            out = cdd.gmp.copy_inequalities(cdd.gmp.polyhedron_from_matrix(mat))
+            names: list[str | None] = [None] * len(out.array)
+            array, lin_out = out.array, set(out.lin_set)
+        else:
+            if self.is_empty():
+                return self._store("facets", _empty_h(n))
+            rows, lin = self.h_matrix_rows()
+            mat = cdd.gmp.matrix_from_array(rows, lin_set=lin, rep_type=cdd.RepType.INEQUALITY)
+            _, _, positions = cdd.gmp.matrix_canonicalize(mat)
+            array, lin_out = mat.array, set(mat.lin_set)
+            names = [None] * len(array)
+            for old, new in enumerate(positions):
+                if new is not None and old < len(self._h) and names[new] is None:
+                    names[new] = self._h[old].name
+        eqs, ineqs = [], []
+        for i, row in enumerate(array):
+            a = tuple(-x for x in row[1:])
+            if i in lin_out:
+                eqs.append((a, row[0]))
+            else:
+                ineqs.append((a, row[0], names[i]))
+        facets = _canonical_h(eqs, ineqs, n)
+        return self._store("facets", facets if facets is not None else _empty_h(n))
+
+    @property
+    def equations(self) -> tuple[Constraint, ...]:
+        """The implicit equations of the canonical H-representation."""
+        return tuple(c for c in self.facets if c.equality)
+
+    @property
+    def facet_inequalities(self) -> tuple[Constraint, ...]:
+        """The facet-defining inequalities of the canonical H-representation."""
+        return tuple(c for c in self.facets if not c.equality)
+
+    # ------------------------------------------------------------------ containment
+    def _aligned(self, other: Polytope) -> list[int] | None:
+        """Index map from self's coordinates into other's (None when identical order)."""
+        if other._labels == self._labels:
+            return None
+        if set(other._labels) != set(self._labels):
+            extra = set(other._labels) ^ set(self._labels)
+            raise InvalidConfiguration(f"polytopes live on different coordinates: {extra!r}")
+        return [other._index[lab] for lab in self._labels]
+
+    def violated_constraints(self, point: object) -> list[Constraint]:
+        """The constraints of :attr:`constraints` that ``point`` violates."""
+        x = _vector(point, self._labels, "point")
+        return [c for c in self.constraints if not c.is_satisfied_by(x)]
+
+    def contains(self, item: object) -> bool:
+        """Whether a point (sequence or ``{label: value}``) or a whole polytope lies in self.
+
+        For a polytope, every vertex, ray and line of ``item`` is tested against
+        :attr:`constraints` (see :meth:`non_containment_witness`).
+        """
+        if isinstance(item, Polytope):
+            return self.non_containment_witness(item) is None
+        x = _vector(item, self._labels, "point")
+        return all(c.is_satisfied_by(x) for c in self.constraints)
+
+    def non_containment_witness(self, other: Polytope) -> NonContainment | None:
+        """A vertex (or ray, line) of ``other`` outside self with the violated constraint,
+        or None when ``other`` is contained in self.  ``point`` is in self's coordinate order.
+        """
+        perm = self._aligned(other)
+        cons = self.constraints
+
+        def order(v: Vector) -> Vector:
+            return v if perm is None else tuple(v[j] for j in perm)
+
+        for v in other.vertices:
+            w = order(v)
+            for c in cons:
+                if not c.is_satisfied_by(w):
+                    return NonContainment(w, c, "vertex")
+        for kind, gens in (("ray", other.rays), ("line", other.lines)):
+            for r in gens:
+                w = order(r)
+                for c in cons:
+                    if not c.direction_ok(w, line=kind == "line"):
+                        return NonContainment(w, c, kind)  # type: ignore[arg-type]
+        return None
+
+    def equals(self, other: Polytope) -> bool:
+        """Geometric equality (mutual containment), exactly."""
+        return self.contains(other) and other.contains(self)
+
+    # ------------------------------------------------------------------ faces
+    def face(self, constraint: Constraint) -> Face:
+        """The face of P defined by ``constraint`` (see :class:`Face`).
+
+        An equation ``a.x == b`` is valid when it holds on all of P (the face is then P).
+
+        Examples
+        --------
+        >>> sq = Polytope.from_v("xy", [(0, 0), (1, 0), (0, 1), (1, 1)])
+        >>> f = sq.face(Constraint.from_dict("xy", {"x": 1, "y": 1}, 2))
+        >>> f.valid, f.dimension, f.is_facet, f.vertices
+        (True, 0, False, ((Fraction(1, 1), Fraction(1, 1)),))
+        """
+        if len(constraint.coeffs) != len(self._labels):
+            raise InvalidConfiguration(
+                f"constraint {constraint.name or constraint} has "
+                f"{len(constraint.coeffs)} coefficients, expected "
+                f"{len(self._labels)}"
+            )
+        verts, rays, lines = self._vrep()
+        values = [constraint.value(v) for v in verts]
+        b = constraint.rhs
+        ray_vals = [constraint.value(r) for r in rays]
+        unbounded = any(constraint.value(ln) != 0 for ln in lines) or any(
+            rv > 0 if not constraint.equality else rv != 0 for rv in ray_vals
+        )
+        tight = tuple(v for v, val in zip(verts, values, strict=True) if val == b)
+        if constraint.equality:
+            violated = tuple(v for v, val in zip(verts, values, strict=True) if val != b)
+        else:
+            violated = tuple(v for v, val in zip(verts, values, strict=True) if val > b)
+        valid = not unbounded and not violated
+        max_value = None if unbounded or not verts else max(values)
+        face_rays = tuple(r for r, rv in zip(rays, ray_vals, strict=True) if rv == 0)
+        dim: int | None = None
+        if valid:
+            if not tight:
+                dim = -1
+            else:
+                p0 = tight[0]
+                diffs = [tuple(x - y for x, y in zip(p, p0, strict=True)) for p in tight[1:]]
+                dim = exact_rank(diffs + list(face_rays) + list(lines))
+        is_facet = valid and dim is not None and dim == self.dimension - 1 and dim >= 0
+        return Face(
+            constraint, valid, max_value, tight, face_rays if valid else (), dim, is_facet, violated
+        )
+
+    # ------------------------------------------------------------------ modifiers
+    def intersect(self, constraints: Iterable[Constraint], origin: str = "") -> Polytope:
+        """A new H-polytope: :attr:`constraints` plus the given ones (e.g. cuts)."""
+        return Polytope.from_h(
+            self._labels, (*self.constraints, *constraints), origin=origin or "intersect"
+        )
+
+    def project(
+        self, labels_subset: Sequence[Hashable], method: ProjectMethod = "auto"
+    ) -> Polytope:
+        """The image of P under the coordinate projection onto ``labels_subset`` (in that
+        order).  ``method="vertices"`` projects the generators (result given by V);
+        ``"elimination"`` runs ``cdd.gmp.block_elimination`` and canonicalizes (result given
+        by H).  ``"auto"`` picks vertices when the V-representation is known or P is small
+        (at most :data:`SMALL_ROWS` constraints and 40 coordinates).  The choice is recorded
+        in the result's :attr:`origin` as ``"project:<method>"``.
+
+        Examples
+        --------
+        >>> sq = Polytope.from_v("xyz", [(0, 0, 0), (1, 0, 1), (0, 1, 1), (1, 1, 2)])
+        >>> a, b = sq.project("xz", "vertices"), sq.project("xz", "elimination")
+        >>> a.origin, b.origin, a.equals(b), len(a.vertices)
+        ('project:vertices', 'project:elimination', True, 4)
+        """
+        keep = tuple(labels_subset)
+        if not keep or len(set(keep)) != len(keep):
+            raise InvalidConfiguration(f"projection labels must be distinct, got {keep!r}")
+        for lab in keep:
+            if lab not in self._index:
+                raise InvalidConfiguration(f"cannot project onto unknown label {lab!r}")
+        if method == "auto":
+            small = len(self.constraints if self._h is not None else ()) <= SMALL_ROWS
+            method = (
+                "vertices"
+                if self.has_vrep or (small and len(self._labels) <= 40)
+                else "elimination"
+            )
+        idx = [self._index[lab] for lab in keep]
+        if method == "vertices":
+            verts, rays, lines = self._vrep()
+            return Polytope.from_v(
+                keep,
+                [tuple(v[i] for i in idx) for v in verts],
+                [r for r in (tuple(r[i] for i in idx) for r in rays) if any(r)],
+                [ln for ln in (tuple(ln[i] for i in idx) for ln in lines) if any(ln)],
+                origin="project:vertices",
+            )
+        if method != "elimination":
+            raise InvalidConfiguration(f"unknown projection method {method!r}")
+        n = len(self._labels)
+        if self.is_empty():
+            return Polytope.from_h(keep, _empty_h(len(keep)), origin="project:elimination")
+        rows, lin = self.h_matrix_rows()
+        drop = {j + 1 for j in range(n) if j not in set(idx)}
+        mat = cdd.gmp.matrix_from_array(rows, lin_set=lin, rep_type=cdd.RepType.INEQUALITY)
+        if drop:
+            mat = cdd.gmp.block_elimination(mat, drop)
+        cdd.gmp.matrix_canonicalize(mat)
+        kept_sorted = sorted(idx)  # block_elimination keeps the remaining columns in order
+        col = [1 + kept_sorted.index(i) for i in idx]
+        cons = [
+            Constraint(tuple(-row[j] for j in col), row[0], i in mat.lin_set)
+            for i, row in enumerate(mat.array)
+        ]
+        return Polytope.from_h(keep, cons, origin="project:elimination")
+
+    # ------------------------------------------------------------------ linear programming
+    def optimize(
+        self,
+        objective: Mapping[Hashable, object] | Sequence[object],
+        sense: Sense = "max",
+        method: LPMethod = "auto",
+    ) -> LPResult:
+        """Exact optimum of a linear objective over P.
+
+        Parameters
+        ----------
+        objective : mapping {label: coefficient} or sequence of coefficients
+        sense : "max" or "min"
+        method : "auto", "cdd", "highs" or "vertices"
+            ``"cdd"``: cddlib's exact GMP LP on :attr:`constraints`.  ``"highs"``: HiGHS
+            (floating point), then the basis is re-solved in rationals and primal feasibility
+            and dual optimality are checked exactly; if that fails the answer comes from cdd.
+            ``"vertices"``: the best vertex.  ``"auto"``: vertices when P was given by V,
+            HiGHS when there are more than :data:`HIGHS_THRESHOLD` constraints or
+            coordinates, else cdd.
+        """
+        if sense not in ("max", "min"):
+            raise InvalidConfiguration(f"sense must be 'max' or 'min', got {sense!r}")
+        c = _vector(objective, self._labels, "objective")
+        if method == "auto":
+            if self._h is None:
+                method = "vertices"
+            else:
+                big = max(len(self._h), len(self._labels)) > HIGHS_THRESHOLD
+                method = "highs" if big else "cdd"
+        if method == "vertices":
+            return self._lp_vertices(c, sense)
+        if method == "cdd":
+            return self._lp_cdd(c, sense)
+        if method == "highs":
+            res = _lp_highs(self.constraints, c, sense)
+            if isinstance(res, LPResult):
+                return res
+            fallback = self._lp_cdd(c, sense)
+            return LPResult(
+                fallback.status,
+                fallback.value,
+                fallback.vertex,
+                sense,
+                c,
+                fallback.guarantee,
+                fallback.duals,
+                fallback.constraints,
+                f"HiGHS answer not certified ({res}); solved by cdd",
+            )
+        raise InvalidConfiguration(f"unknown LP method {method!r}")
+
+    def _lp_vertices(self, c: Vector, sense: Sense) -> LPResult:
+        verts, rays, lines = self._vrep()
+        s = 1 if sense == "max" else -1
+        if not verts:
+            return LPResult("infeasible", None, None, sense, c, "exact-vertices")
+
+        def val(v: Vector) -> Fraction:
+            return sum((a * x for a, x in zip(c, v, strict=True) if a), _ZERO)
+
+        if any(val(ln) != 0 for ln in lines) or any(s * val(r) > 0 for r in rays):
+            return LPResult("unbounded", None, None, sense, c, "exact-vertices")
+        best = max(verts, key=lambda v: s * val(v))
+        return LPResult("optimal", val(best), best, sense, c, "exact-vertices")
+
+    def _lp_cdd(self, c: Vector, sense: Sense) -> LPResult:
+        cons = self.constraints
+        n = len(self._labels)
+        rows: list[list[Any]] = []
+        owner: list[tuple[int, int]] = []
+        for i, con in enumerate(cons):
+            b, a = con.rhs, con.coeffs
+            rows.append([b, *(-x for x in a)])
+            owner.append((i, 1))
+            if con.equality:
+                rows.append([-b, *a])
+                owner.append((i, -1))
+        if not rows:
+            rows.append([_ONE] + [_ZERO] * n)
+            owner.append((-1, 0))
+        obj = cdd.LPObjType.MAX if sense == "max" else cdd.LPObjType.MIN
+        lp = cdd.gmp.linprog_from_array([*rows, [_ZERO, *c]], obj)
+        cdd.gmp.linprog_solve(lp)
+        st = cdd.LPStatusType
+        status = lp.status
+        if status in (st.INCONSISTENT, st.STRUC_INCONSISTENT, st.DUAL_UNBOUNDED):
+            return LPResult("infeasible", None, None, sense, c, "exact-cdd", constraints=cons)
+        if status in (st.UNBOUNDED, st.DUAL_INCONSISTENT, st.STRUC_DUAL_INCONSISTENT):
+            if status != st.UNBOUNDED and self.is_empty():
+                return LPResult("infeasible", None, None, sense, c, "exact-cdd", constraints=cons)
+            return LPResult("unbounded", None, None, sense, c, "exact-cdd", constraints=cons)
+        if status != st.OPTIMAL:
+            raise SolverFailed(f"cdd LP ended with status {status.name}")
+        x = tuple(lp.primal_solution)
+        sign = 1 if sense == "max" else -1
+        y = [_ZERO] * len(cons)
+        for r, v in lp.dual_solution:
+            i, o = owner[r]
+            if i >= 0:
+                y[i] += sign * o * v
+        value = sum((a * xi for a, xi in zip(c, x, strict=True)), _ZERO)
+        duals: Vector | None = tuple(y)
+        note = ""
+        try:
+            check_lp_certificate(cons, c, sense, x, tuple(y))
+        except CertificateRejected as exc:  # pragma: no cover - cdd is exact
+            duals, note = None, f"cdd dual certificate rejected: {exc}"
+        return LPResult("optimal", value, x, sense, c, "exact-cdd", duals, cons, note)
+
+
+# ------------------------------------------------------------------------------- HiGHS
+def _lp_highs(constraints: tuple[Constraint, ...], c: Vector, sense: Sense) -> LPResult | str:
+    """Solve with HiGHS, then snap to an exact vertex and certify it; a reason on failure.
+
+    The nonbasic columns sit at their (exact) bounds and the nonbasic rows are tight, so the
+    basic columns solve a square rational system.  Duals solve the transposed system on the
+    basic columns; reduced costs give the bound multipliers.  Everything is then re-checked
+    by :func:`check_lp_certificate`.
+    """
+    import highspy
+
+    from polytopes.io import highs_lp
+
+    if any(not con._sparse and con.rhs < 0 for con in constraints):
+        return "a constraint 0 <= b with b < 0 is present"
+    lp, row_src, lo_src, up_src = highs_lp(constraints, c, sense)
+    h = highspy.Highs()
+    h.setOptionValue("output_flag", False)
+    h.passModel(lp)
+    h.run()
+    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+        return f"HiGHS status {h.modelStatusToString(h.getModelStatus())}"
+    basis = h.getBasis()
+    if not basis.valid:
+        return "HiGHS returned no valid basis"
+    bs = highspy.HighsBasisStatus
+    n = len(c)
+    x: list[Fraction | None] = [None] * n
+    at: dict[int, int] = {}  # nonbasic column -> constraint index of its active bound
+    basic: list[int] = []
+    for j, stat in enumerate(basis.col_status):
+        src = lo_src[j] if stat == bs.kLower else up_src[j] if stat == bs.kUpper else None
+        if stat == bs.kBasic:
+            basic.append(j)
+        elif src is None:
+            return f"column {j} is nonbasic without a finite bound ({stat})"
+        else:
+            con = constraints[src]
+            x[j] = con.rhs / con.coeffs[j]
+            at[j] = src
+    tight = [
+        row_src[r] for r, stat in enumerate(basis.row_status) if stat in (bs.kLower, bs.kUpper)
+    ]
+    if len(tight) != len(basic):
+        return f"{len(tight)} tight rows for {len(basic)} basic columns"
+    pos = {j: k for k, j in enumerate(basic)}
+    mat = [[_ZERO] * len(basic) for _ in tight]
+    rhs = []
+    for r, i in enumerate(tight):
+        b = constraints[i].rhs
+        for j, a in constraints[i]._sparse:
+            if j in pos:
+                mat[r][pos[j]] = a
+            else:
+                b -= a * x[j]  # type: ignore[operator]
+        rhs.append(b)
+    xb = exact_solve(mat, rhs)
+    if xb is None:
+        return "the HiGHS basis matrix is singular in exact arithmetic"
+    for j, v in zip(basic, xb, strict=True):
+        x[j] = v
+    vertex = tuple(v if v is not None else _ZERO for v in x)
+    s = 1 if sense == "max" else -1
+    yt = exact_solve(
+        [list(col) for col in zip(*mat, strict=True)] if mat else [], [s * c[j] for j in basic]
+    )
+    if yt is None:  # pragma: no cover - same matrix as above
+        return "singular dual system"
+    duals = [_ZERO] * len(constraints)
+    reduced = [s * cj for cj in c]
+    for i, yi in zip(tight, yt, strict=True):
+        duals[i] = yi
+        for j, a in constraints[i]._sparse:
+            reduced[j] -= yi * a
+    for j, src in at.items():
+        duals[src] += reduced[j] / constraints[src].coeffs[j]
+    value = sum((a * v for a, v in zip(c, vertex, strict=True)), _ZERO)
+    try:
+        check_lp_certificate(constraints, c, sense, vertex, duals)
+    except CertificateRejected as exc:
+        return f"exact check failed: {exc}"
+    return LPResult(
+        "optimal", value, vertex, sense, c, "highs+exact-check", tuple(duals), constraints
+    )

@@ -1,0 +1,148 @@
+"""Certificates: the JSON a user re-checks without trusting the code that found it.
+
+Schema (every rational is a string ``"p/q"`` or ``"p"``)::
+
+    {
+      "format": "tripoly-certificate/1",
+      "claim": "TI-pentagon",
+      "verdict": "verified" | "refuted" | "holds-on-instances" | "inconclusive",
+      "configuration": {"name": ..., "points": [["0", "0"], ...], "sha256": ...},
+        -- or "configurations": [{...}, ...] for claims checked on several instances
+      "witness": {...}          -- claim specific, documented by each verifier function
+      "numbers": {...}          -- informational only; the verifier never trusts them
+    }
+
+``sha256`` is the digest of the canonical point list (:func:`proofs.exact.canonical_digest`).
+It is an integrity check only -- a certificate whose points were edited is rejected before
+anything else -- while every verifier also recomputes from the points all it uses and
+compares the configuration-dependent numbers the witness states (counts of simplices,
+pairs, triangulations...), so a changed configuration fails even with a matching digest.
+
+Examples
+--------
+>>> cert = make_certificate("X", "verified", {"points": [["0", "0"], ["1", "0"]]}, {})
+>>> points_of(cert["configuration"])[1]
+(Fraction(1, 1), Fraction(0, 1))
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+from proofs.exact import Point, canonical_digest, fstr, points_from_strings
+from tripoly.errors import MalformedCertificate
+
+FORMAT = "tripoly-certificate/1"
+
+
+def q(x: Fraction | int) -> str:
+    """A rational as a certificate string."""
+    return fstr(Fraction(x))
+
+
+def config_entry(points: Sequence[Sequence[Any]], name: str = "") -> dict[str, Any]:
+    """A configuration block with its digest, from Fractions or strings."""
+    strs = [[q(Fraction(x)) if not isinstance(x, str) else x for x in p] for p in points]
+    pts = points_from_strings(strs)
+    return {"name": name, "points": strs, "sha256": canonical_digest(pts)}
+
+
+def config_from(A: Any) -> dict[str, Any]:
+    """A configuration block from a :class:`geometry.PointConfiguration`."""
+    return config_entry(A.points, A.name)
+
+
+def make_certificate(
+    claim: str,
+    verdict: str,
+    configuration: dict[str, Any] | list[dict[str, Any]] | None,
+    witness: dict[str, Any],
+    numbers: dict[str, Any] | None = None,
+) -> dict[str, Any]:
+    """Assemble a certificate dict (adding digests where missing)."""
+    cert: dict[str, Any] = {"format": FORMAT, "claim": claim, "verdict": verdict}
+    if isinstance(configuration, list):
+        cert["configurations"] = [_with_digest(c) for c in configuration]
+    elif configuration is not None:
+        cert["configuration"] = _with_digest(configuration)
+    cert["witness"] = witness
+    if numbers:
+        cert["numbers"] = numbers
+    return cert
+
+
+def _with_digest(c: dict[str, Any]) -> dict[str, Any]:
+    if "sha256" in c:
+        return c
+    return config_entry(c["points"], c.get("name", ""))
+
+
+def points_of(entry: Any) -> list[Point]:
+    """Parse a configuration block and check its digest."""
+    if not isinstance(entry, dict) or "points" not in entry:
+        raise MalformedCertificate("a configuration block must be an object with 'points'")
+    pts = points_from_strings(entry["points"])
+    digest = entry.get("sha256")
+    if digest is not None and digest != canonical_digest(pts):
+        from tripoly.errors import CertificateRejected
+
+        raise CertificateRejected(
+            f"configuration {entry.get('name', '')!r} was changed after the certificate was made "
+            "(sha256 mismatch)"
+        )
+    return pts
+
+
+def write_certificate(cert: dict[str, Any], path: str | Path) -> None:
+    """Write a certificate as indented JSON."""
+    Path(path).write_text(json.dumps(cert, indent=1, sort_keys=False) + "\n")
+
+
+def read_certificate(path: str | Path) -> dict[str, Any]:
+    """Read and structurally validate a certificate file."""
+    try:
+        text = Path(path).read_text()
+    except OSError as e:
+        raise MalformedCertificate(f"cannot read {path}: {e.strerror}") from None
+    try:
+        cert = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise MalformedCertificate(f"{path}: not JSON ({e.msg} at line {e.lineno})") from None
+    if not isinstance(cert, dict):
+        raise MalformedCertificate(f"{path}: a certificate is a JSON object")
+    for key in ("claim", "verdict", "witness"):
+        if key not in cert:
+            raise MalformedCertificate(f"{path}: missing key {key!r}")
+    if "configuration" not in cert and "configurations" not in cert:
+        raise MalformedCertificate(f"{path}: missing 'configuration' or 'configurations'")
+    return cert
+
+
+def simplex_key(s: Any, where: str = "simplex") -> tuple[int, ...]:
+    """A simplex from a JSON list of indices (sorted tuple)."""
+    if not isinstance(s, list) or not all(isinstance(i, int) and not isinstance(i, bool) for i in s):
+        raise MalformedCertificate(f"{where}: a simplex is a list of point indices, got {s!r}")
+    return tuple(sorted(s))
+
+
+def vector_from(entries: Any, where: str = "point") -> dict[tuple[int, ...], Fraction]:
+    """A sparse vector ``[[simplex, "p/q"], ...]`` → dict."""
+    from proofs.exact import parse_rational
+
+    if not isinstance(entries, list):
+        raise MalformedCertificate(f"{where}: expected a list of [simplex, value] pairs")
+    out: dict[tuple[int, ...], Fraction] = {}
+    for e in entries:
+        if not isinstance(e, list) or len(e) != 2:
+            raise MalformedCertificate(f"{where}: entries are [simplex, value] pairs, got {e!r}")
+        out[simplex_key(e[0], where)] = parse_rational(e[1], where)
+    return out
+
+
+def vector_to(x: dict[tuple[int, ...], Fraction]) -> list[list[Any]]:
+    """dict → ``[[simplex, "p/q"], ...]`` (nonzeros, sorted)."""
+    return [[list(k), q(v)] for k, v in sorted(x.items()) if v != 0]

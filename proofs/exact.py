@@ -1,0 +1,373 @@
+"""The independent checker's own small exact code path.
+
+:mod:`proofs.verifier` re-checks certificates with this module only: it imports nothing
+from :mod:`geometry`, :mod:`polytopes` or :mod:`formulations`, uses only
+:class:`fractions.Fraction` and the standard library, and favours short, obviously correct
+algorithms over fast ones (certificates hold small instances).
+
+Everything is recomputed from the point coordinates: orientations, simplices, emptiness,
+proper intersection (by the circuit criterion: simplices ``s``, ``t`` intersect improperly
+iff some affine dependence ``c != 0`` on ``s ∪ t`` has ``c >= 0`` on ``s \\ t`` and ``c <= 0``
+on ``t \\ s``, De Loera-Rambau-Santos Thm. 4.1.?/Lemma 2.4.2), the hull volume, and the
+constraint rows of Formulations 0 and 2 and of the edge polytope ``P_rel``.
+
+Examples
+--------
+>>> P = points_from_strings([["0", "0"], ["1", "0"], ["0", "1"], ["1", "1"]])
+>>> d_simplices(P)
+[(0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)]
+>>> properly_intersect(P, (0, 3), (1, 2)), properly_intersect(P, (0, 1, 2), (1, 2, 3))
+(False, True)
+>>> hull_volume(P)
+Fraction(2, 1)
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+from collections.abc import Sequence
+from fractions import Fraction
+from typing import Any
+
+from tripoly.errors import MalformedCertificate
+
+Point = tuple[Fraction, ...]
+Simp = tuple[int, ...]
+
+
+# ---------------------------------------------------------------------- input
+def parse_rational(s: Any, where: str) -> Fraction:
+    """Parse ``"p/q"`` / ``"p"`` (or an int) strictly."""
+    if isinstance(s, bool) or not isinstance(s, str | int):
+        raise MalformedCertificate(f"{where}: expected a rational string 'p/q', got {s!r}")
+    try:
+        return Fraction(s)
+    except (ValueError, ZeroDivisionError):
+        raise MalformedCertificate(f"{where}: {s!r} is not a rational 'p/q'") from None
+
+
+def points_from_strings(rows: Any) -> list[Point]:
+    """Read a configuration's points; reject ragged rows, duplicates, non-rationals."""
+    if not isinstance(rows, list) or not rows:
+        raise MalformedCertificate("configuration.points must be a non-empty list")
+    pts: list[Point] = []
+    for i, r in enumerate(rows):
+        if not isinstance(r, list) or not r:
+            raise MalformedCertificate(f"configuration point {i} is not a list of coordinates")
+        pts.append(tuple(parse_rational(x, f"point {i}") for x in r))
+    if len({len(p) for p in pts}) != 1:
+        raise MalformedCertificate("configuration has ragged rows")
+    if len(set(pts)) != len(pts):
+        raise MalformedCertificate("configuration has duplicate points")
+    return pts
+
+
+def canonical_digest(points: Sequence[Point]) -> str:
+    """SHA-256 of the canonical text of the points (integrity of a certificate)."""
+    text = json.dumps([[str(x) for x in p] for p in points], separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def fstr(x: Fraction) -> str:
+    """``"p/q"`` or ``"p"``."""
+    return str(x.numerator) if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
+
+
+# ---------------------------------------------------------------------- linear algebra
+def rref(rows: Sequence[Sequence[Fraction]]) -> tuple[list[list[Fraction]], list[int]]:
+    """Reduced row echelon form and pivot columns (Gauss-Jordan over Fraction)."""
+    m = [list(map(Fraction, r)) for r in rows]
+    if not m:
+        return m, []
+    piv: list[int] = []
+    r = 0
+    for c in range(len(m[0])):
+        p = next((i for i in range(r, len(m)) if m[i][c] != 0), None)
+        if p is None:
+            continue
+        m[r], m[p] = m[p], m[r]
+        pv = m[r][c]
+        m[r] = [x / pv for x in m[r]]
+        for i in range(len(m)):
+            if i != r and m[i][c] != 0:
+                f = m[i][c]
+                m[i] = [a - f * b for a, b in zip(m[i], m[r], strict=True)]
+        piv.append(c)
+        r += 1
+        if r == len(m):
+            break
+    return m, piv
+
+
+def rank(rows: Sequence[Sequence[Fraction]]) -> int:
+    """Exact rank."""
+    return len(rref(rows)[1])
+
+
+def kernel(rows: Sequence[Sequence[Fraction]], ncols: int) -> list[list[Fraction]]:
+    """Basis of ``{x : rows x = 0}``."""
+    if not rows:
+        return [[Fraction(int(i == j)) for j in range(ncols)] for i in range(ncols)]
+    m, piv = rref(rows)
+    out = []
+    for f in (c for c in range(ncols) if c not in piv):
+        v = [Fraction(0)] * ncols
+        v[f] = Fraction(1)
+        for i, p in enumerate(piv):
+            v[p] = -m[i][f]
+        out.append(v)
+    return out
+
+
+def det(rows: Sequence[Sequence[Fraction]]) -> Fraction:
+    """Exact determinant by elimination."""
+    m = [list(map(Fraction, r)) for r in rows]
+    n = len(m)
+    result = Fraction(1)
+    for c in range(n):
+        p = next((i for i in range(c, n) if m[i][c] != 0), None)
+        if p is None:
+            return Fraction(0)
+        if p != c:
+            m[c], m[p] = m[p], m[c]
+            result = -result
+        result *= m[c][c]
+        for i in range(c + 1, n):
+            f = m[i][c] / m[c][c]
+            if f:
+                m[i] = [a - f * b for a, b in zip(m[i], m[c], strict=True)]
+    return result
+
+
+# ---------------------------------------------------------------------- geometry
+def orient(P: Sequence[Point], idx: Sequence[int]) -> int:
+    """Sign of ``det`` of the difference vectors of ``d+1`` points."""
+    base = P[idx[0]]
+    v = det([[a - b for a, b in zip(P[i], base, strict=True)] for i in idx[1:]])
+    return (v > 0) - (v < 0)
+
+
+def independent(P: Sequence[Point], idx: Sequence[int]) -> bool:
+    """Affine independence."""
+    if len(idx) <= 1:
+        return True
+    base = P[idx[0]]
+    return rank([[a - b for a, b in zip(P[i], base, strict=True)] for i in idx[1:]]) == len(idx) - 1
+
+
+def d_simplices(P: Sequence[Point]) -> list[Simp]:
+    """All d-simplices, lexicographically."""
+    d = len(P[0])
+    return [s for s in itertools.combinations(range(len(P)), d + 1) if orient(P, s) != 0]
+
+
+def volume(P: Sequence[Point], s: Sequence[int]) -> Fraction:
+    """Normalized volume ``|det|`` of a d-simplex."""
+    base = P[s[0]]
+    return abs(det([[a - b for a, b in zip(P[i], base, strict=True)] for i in s[1:]]))
+
+
+def in_closed_simplex(P: Sequence[Point], p: int, s: Simp) -> bool:
+    """Whether point ``p`` lies in the closed d-simplex ``s``."""
+    o = orient(P, s)
+    for k in range(len(s)):
+        q = list(s)
+        q[k] = p
+        ok = orient(P, q)
+        if ok != 0 and ok != o:
+            return False
+    return True
+
+
+def is_empty(P: Sequence[Point], s: Simp) -> bool:
+    """No other point in the closed d-simplex."""
+    return not any(in_closed_simplex(P, p, s) for p in range(len(P)) if p not in s)
+
+
+def properly_intersect(P: Sequence[Point], s: Sequence[int], t: Sequence[int]) -> bool:
+    """Whether simplices ``s``, ``t`` (any dimensions) meet in a common face (or not at all).
+
+    Improper iff some circuit ``Z`` inside ``W = s ∪ t`` has ``Z+ ⊆ s`` and ``Z- ⊆ t`` (up to
+    sign).  Circuits are found as subsets of ``W`` whose affine dependences form a
+    one-dimensional space with full support.
+    """
+    S, T = set(s), set(t)
+    W = sorted(S | T)
+    for k in range(2, len(W) + 1):
+        for Z in itertools.combinations(W, k):
+            if set(Z) <= S or set(Z) <= T:
+                continue
+            cols = [[*P[i], Fraction(1)] for i in Z]
+            rows = [[cols[j][r] for j in range(k)] for r in range(len(cols[0]))]
+            K = kernel(rows, k)
+            if len(K) != 1 or any(x == 0 for x in K[0]):
+                continue
+            c = dict(zip(Z, K[0], strict=True))
+            for sign in (1, -1):
+                pos = {i for i in Z if sign * c[i] > 0}
+                neg = {i for i in Z if sign * c[i] < 0}
+                if pos <= S and neg <= T:
+                    return False
+    return True
+
+
+def boundary_side(P: Sequence[Point], face: Simp) -> int:
+    """For a (d-1)-simplex: ``+1``/``-1`` if all points lie on that closed side of its
+    hyperplane (a boundary face), ``0`` if points lie strictly on both sides."""
+    signs = {orient(P, (*face, a)) for a in range(len(P)) if a not in face}
+    signs.discard(0)
+    if signs == {1}:
+        return 1
+    if signs == {-1}:
+        return -1
+    return 0 if signs else 1
+
+
+def hull_volume(P: Sequence[Point]) -> Fraction:
+    """Normalized volume of conv(P) by a placing triangulation (own implementation)."""
+    d = len(P[0])
+    first: list[int] = []
+    rest: list[int] = []
+    for i in range(len(P)):
+        if len(first) < d + 1 and independent(P, [*first, i]):
+            first.append(i)
+        else:
+            rest.append(i)
+    if len(first) < d + 1:
+        return Fraction(0)
+    total = volume(P, first)
+    bnd: dict[Simp, int] = {}
+    s0 = tuple(sorted(first))
+    for v in s0:
+        bnd[tuple(x for x in s0 if x != v)] = v
+    for p in rest:
+        vis = [f for f, o in bnd.items() if orient(P, (*f, p)) == -orient(P, (*f, o)) != 0]
+        for f in vis:
+            del bnd[f]
+            new = tuple(sorted((*f, p)))
+            total += volume(P, new)
+            for v in f:
+                sub = tuple(x for x in new if x != v)
+                if sub in bnd:
+                    del bnd[sub]
+                else:
+                    bnd[sub] = v
+    return total
+
+
+def general_position(P: Sequence[Point]) -> bool:
+    """No d+1 points on a hyperplane."""
+    d = len(P[0])
+    return all(orient(P, s) != 0 for s in itertools.combinations(range(len(P)), d + 1))
+
+
+# ---------------------------------------------------------------------- systems
+Row = tuple[dict[Simp, Fraction], str, Fraction]
+"""A constraint row: (coefficients by label, sense '<=' | '==' | '>=', right-hand side)."""
+
+
+def p2_rows(P: Sequence[Point], simplices: Sequence[Simp]) -> list[Row]:
+    """Formulation 2 over the given d-simplices (TI §2.3.1), ``x >= 0`` included.
+
+    General position: one cocircuit equation per (d-1)-simplex.  Otherwise: equations for
+    the interior (d-1)-simplices and the volume equation.
+    """
+    d = len(P[0])
+    gp = general_position(P)
+    pool = set(simplices)
+    rows: list[Row] = []
+    for e in itertools.combinations(range(len(P)), d):
+        if not independent(P, e):
+            continue
+        side = boundary_side(P, e)
+        if side != 0 and not gp:
+            continue
+        coeffs: dict[Simp, Fraction] = {}
+        for a in range(len(P)):
+            if a in e:
+                continue
+            o = orient(P, (*e, a))
+            s = tuple(sorted((*e, a)))
+            if o != 0 and s in pool:
+                coeffs[s] = Fraction(o)
+        rows.append((coeffs, "==", Fraction(side)))
+    if not gp:
+        rows.append(({s: volume(P, s) for s in simplices}, "==", hull_volume(P)))
+    for s in simplices:
+        rows.append(({s: Fraction(1)}, ">=", Fraction(0)))
+    return rows
+
+
+def p0_rows(P: Sequence[Point], simplices: Sequence[Simp]) -> list[Row]:
+    """Formulation 0 (TI §2.1): bounds, ``x_s + x_t <= 1`` for improper pairs, volume."""
+    rows: list[Row] = []
+    for s in simplices:
+        rows.append(({s: Fraction(1)}, ">=", Fraction(0)))
+        rows.append(({s: Fraction(1)}, "<=", Fraction(1)))
+    for s, t in itertools.combinations(simplices, 2):
+        if not properly_intersect(P, s, t):
+            rows.append(({s: Fraction(1), t: Fraction(1)}, "<=", Fraction(1)))
+    rows.append(({s: volume(P, s) for s in simplices}, "==", hull_volume(P)))
+    return rows
+
+
+def row_value(row: Row, x: dict[Simp, Fraction]) -> Fraction:
+    """``a . x`` for a row."""
+    return sum((c * x.get(k, Fraction(0)) for k, c in row[0].items()), Fraction(0))
+
+
+def satisfied(row: Row, x: dict[Simp, Fraction]) -> bool:
+    """Whether ``x`` satisfies the row exactly."""
+    v = row_value(row, x)
+    return v == row[2] if row[1] == "==" else (v <= row[2] if row[1] == "<=" else v >= row[2])
+
+
+def is_vertex(rows: Sequence[Row], x: dict[Simp, Fraction], labels: Sequence[Simp]) -> bool:
+    """Feasible, and the tight rows have rank = number of coordinates."""
+    if not all(satisfied(r, x) for r in rows):
+        return False
+    tight = [[r[0].get(k, Fraction(0)) for k in labels] for r in rows if row_value(r, x) == r[2]]
+    return rank(tight) == len(labels)
+
+
+def is_triangulation(P: Sequence[Point], simplices: Sequence[Simp]) -> tuple[bool, str]:
+    """Exact validity: full-dimensional, pairwise proper, volumes add up to the hull's."""
+    d = len(P[0])
+    for s in simplices:
+        if len(s) != d + 1 or orient(P, s) == 0:
+            return False, f"{list(s)} is not a d-simplex"
+    for s, t in itertools.combinations(simplices, 2):
+        if not properly_intersect(P, s, t):
+            return False, f"{list(s)} and {list(t)} intersect improperly"
+    vol = sum((volume(P, s) for s in simplices), Fraction(0))
+    if vol != hull_volume(P):
+        return False, f"volumes add up to {vol}, the hull has {hull_volume(P)}"
+    return True, ""
+
+
+def all_triangulations(P: Sequence[Point], simplices: Sequence[Simp] | None = None) -> list[frozenset[Simp]]:
+    """Every triangulation of P using the given d-simplices (default: all), by brute force.
+
+    A depth-first search over pairwise properly intersecting sets, keeping those whose
+    volumes add up to the hull's.  Meant for the small instances of certificates.
+    """
+    S = list(d_simplices(P) if simplices is None else simplices)
+    vol = [volume(P, s) for s in S]
+    target = hull_volume(P)
+    ok = [[properly_intersect(P, S[i], S[j]) for j in range(len(S))] for i in range(len(S))]
+    out: list[frozenset[Simp]] = []
+
+    def dfs(start: int, chosen: list[int], v: Fraction) -> None:
+        if v == target:
+            out.append(frozenset(S[i] for i in chosen))
+            return
+        for k in range(start, len(S)):
+            if v + vol[k] <= target and all(ok[k][c] for c in chosen):
+                chosen.append(k)
+                dfs(k + 1, chosen, v + vol[k])
+                chosen.pop()
+
+    dfs(0, [], Fraction(0))
+    return out

@@ -1,0 +1,433 @@
+"""The ``tripoly`` command line: a small framework of subcommands and the basic commands.
+
+Built-in commands: ``triangulations`` (enumerate or count the triangulations of a
+configuration), ``info`` (dimension, general position, hull, simplices) and ``convert``
+(between the file formats of :mod:`tripoly.io`).  A ``CONFIG`` argument is a file (JSON,
+text or TOPCOM, see :mod:`tripoly.io`), ``-`` for standard input, or a name spec of
+:mod:`geometry.named` such as ``pentagon-center``, ``convex:7`` or ``grid:3x3``.
+
+Exit codes
+----------
+0 success; 1 internal error (one line on stderr, ``--debug`` shows the traceback) or a
+rejected certificate (:class:`~tripoly.errors.CertificateRejected`, with the reason);
+2 bad input (:class:`~tripoly.errors.InvalidConfiguration`,
+:class:`~tripoly.errors.MalformedCertificate`, usage errors), reported as one line
+``tripoly: error: <message>``, never a traceback; 130 interrupted (Ctrl-C).
+
+Adding a command from another module
+------------------------------------
+A command module exposes ``register(subparsers)``, which adds its parsers to the
+``argparse`` subparsers object and sets ``func`` on each; ``func(args)`` returns the exit
+code (``None`` means 0) and reports problems by raising tripoly's exceptions, which
+:func:`main` turns into exit codes and one-line messages::
+
+    # formulations/cli.py
+    from tripoly.cli import add_config_argument, config_from_args, print_json
+
+    def register(subparsers):
+        p = subparsers.add_parser("formulation", help="build a formulation")
+        add_config_argument(p)
+        p.add_argument("--json", action="store_true")
+        p.set_defaults(func=run)
+
+    def run(args):
+        A = config_from_args(args)
+        ...
+        print_json({...}) if args.json else print(...)
+
+Then add the module to :data:`COMMAND_MODULES` (already done for the planned ones:
+``polytopes.cli``, ``proofs.cli``, ``formulations.cli``, ``tripoly.search_cli``).  Modules
+that do not exist yet are skipped (checked with :func:`importlib.util.find_spec`); a module
+that exists but fails to import is a bug and is reported as an internal error.  Keep
+``register`` cheap: import heavy dependencies inside the handler.  Helpers for handlers:
+:func:`add_config_argument`, :func:`config_from_args`, :func:`print_json`,
+:func:`progress_for`, and :class:`UsageError` for bad option combinations (exit 2).
+
+Examples
+--------
+>>> args = build_parser().parse_args(["triangulations", "pentagon-center", "--fine"])
+>>> args.command, args.config, args.fine, args.count
+('triangulations', 'pentagon-center', True, False)
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import importlib.util
+import json
+import os
+import sys
+import traceback
+from collections.abc import Sequence
+from typing import IO, Any, NoReturn
+
+import numpy as np
+
+from geometry.configuration import PointConfiguration, format_fraction
+from tripoly import __version__
+from tripoly.errors import (
+    CertificateRejected,
+    InvalidConfiguration,
+    MalformedCertificate,
+    SolverFailed,
+    TripolyError,
+)
+from tripoly.io import FORMATS, format_configuration, load_configuration, write_configuration
+from tripoly.progress import Progress, progress_bar
+
+COMMAND_MODULES: tuple[str, ...] = (
+    "polytopes.cli",  # polytope
+    "proofs.cli",  # reproduce, verify, check
+    "formulations.cli",  # formulation, mwt
+    "tripoly.search_cli",  # search
+)
+"""Modules whose ``register(subparsers)`` adds commands; missing ones are skipped."""
+
+PROG = "tripoly"
+
+
+class UsageError(TripolyError):
+    """The command line itself is wrong (unknown option, bad combination): exit code 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line (raised, then printed by :func:`main`)."""
+
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(f"{message} (see '{self.prog} --help')")
+
+
+# ---------------------------------------------------------------------------- helpers
+def add_config_argument(
+    parser: argparse.ArgumentParser, dest: str = "config", nargs: str | None = None
+) -> None:
+    """Add the ``CONFIG`` positional argument and the input options ``--from``, ``--floats``.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+    dest : str
+        Attribute name of the argument.
+    nargs : str, optional
+        ``"+"`` for several configurations.
+    """
+    parser.add_argument(
+        dest,
+        metavar="CONFIG",
+        nargs=nargs,
+        help="a .json, .txt/.dat/.pts or .topcom file, '-' for stdin, or a name such as "
+        "pentagon-center, convex:7, grid:3x3",
+    )
+    group = parser.add_argument_group("input")
+    group.add_argument(
+        "--from",
+        dest="input_format",
+        choices=FORMATS,
+        default=None,
+        help="input format (default: from the extension and the content)",
+    )
+    group.add_argument(
+        "--floats",
+        action="store_true",
+        help="accept JSON floats, converted to their exact binary value",
+    )
+
+
+def config_from_args(args: argparse.Namespace, dest: str = "config") -> PointConfiguration:
+    """Load the configuration named by ``args.<dest>`` (see :func:`add_config_argument`)."""
+    return load_configuration(
+        getattr(args, dest),
+        getattr(args, "input_format", None),
+        allow_floats=getattr(args, "floats", False),
+    )
+
+
+def print_json(obj: Any, stream: IO[str] | None = None) -> None:
+    """Print ``obj`` as one line of JSON (numpy integers become ints)."""
+
+    def default(x: Any) -> Any:
+        if isinstance(x, np.integer):
+            return int(x)
+        if isinstance(x, frozenset | set | tuple):
+            return sorted(x) if isinstance(x, frozenset | set) else list(x)
+        raise TypeError(f"{type(x).__name__} is not JSON-serializable")
+
+    print(json.dumps(obj, default=default), file=stream if stream is not None else sys.stdout)
+
+
+def progress_for(args: argparse.Namespace, total: int | None = None, desc: str = "") -> Progress:
+    """A progress bar on an interactive stderr, silent under ``--json``."""
+    quiet = bool(getattr(args, "json", False)) or bool(getattr(args, "quiet", False))
+    return progress_bar(total=total, desc=desc, enabled=False if quiet else None)
+
+
+def _simplex_str(s: Sequence[int]) -> str:
+    return "[" + ",".join(str(int(i)) for i in s) + "]"
+
+
+# ---------------------------------------------------------------------------- triangulations
+def _cmd_triangulations(args: argparse.Namespace) -> int:
+    A = config_from_args(args)
+    A.require_full_dimension("a triangulation")
+    from geometry.enumeration import count_triangulations, triangulations
+
+    kind = "fine triangulations" if args.fine else "triangulations"
+    tris: list[list[list[int]]] | None = None
+    with progress_for(args, desc=kind) as bar:
+        if args.count:
+            count = int(count_triangulations(A, fine=args.fine, progress=bar))
+        else:
+            tris = sorted(
+                [[int(i) for i in s] for s in t.sorted_simplices()]
+                for t in triangulations(A, fine=args.fine, progress=bar)
+            )
+            count = len(tris)
+    if args.json:
+        out: dict[str, Any] = {"count": count}
+        if tris is not None:
+            out["triangulations"] = tris
+        print_json(out)
+        return 0
+    label = A.name or args.config
+    print(f"{label}: {A.n} points in R^{A.d}")
+    print(f"{count} {kind}" + (" (using every point)" if args.fine else ""))
+    if tris is not None:
+        width = len(str(len(tris)))
+        for k, t in enumerate(tris, start=1):
+            print(f"{k:>{width}}: " + " ".join(_simplex_str(s) for s in t))
+    return 0
+
+
+def _register_triangulations(sub: Any) -> None:
+    p = sub.add_parser(
+        "triangulations",
+        help="enumerate or count the triangulations of a configuration",
+        description="Enumerate (or count) all triangulations of a full-dimensional point "
+        "configuration; with --fine only those using every point.  Simplices are lists of "
+        "point indices in input order.",
+    )
+    add_config_argument(p)
+    p.add_argument("--fine", action="store_true", help="only fine triangulations")
+    p.add_argument("--count", action="store_true", help="print only the number")
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help='print {"count": N, "triangulations": [[[i, j, k], ...], ...]}',
+    )
+    p.set_defaults(func=_cmd_triangulations)
+
+
+# ---------------------------------------------------------------------------- info
+def configuration_info(A: PointConfiguration) -> dict[str, Any]:
+    """The data shown by ``tripoly info``, JSON-able (volume as ``"p/q"``).
+
+    A d-simplex is *empty* when no other point of ``A`` lies in the closed simplex
+    (:func:`geometry.empty.empty_simplices`).  Hull data are ``None`` for a configuration
+    that is not full-dimensional.
+
+    Examples
+    --------
+    >>> sq = PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]])
+    >>> info = configuration_info(sq)
+    >>> info["d_simplices"], info["empty_d_simplices"], info["hull_volume"]
+    (8, 4, '8')
+    >>> info["general_position_witness"]
+    [0, 2, 4]
+    """
+    from geometry.empty import empty_simplices
+    from geometry.hull import hull_facets, hull_vertices, hull_volume
+    from geometry.simplices import simplices
+
+    full = A.is_full_dimensional and A.n >= A.d + 1
+    witness = A.general_position_witness
+    info: dict[str, Any] = {
+        "name": A.name,
+        "n": A.n,
+        "d": A.d,
+        "affine_dimension": A.affine_dimension,
+        "full_dimensional": full,
+        "general_position": witness is None,
+        "general_position_witness": None if witness is None else list(witness),
+        "hull_facets": None,
+        "hull_vertices": None,
+        "hull_volume": None,
+        "d_simplices": len(simplices(A, A.d)),
+        "empty_d_simplices": len(empty_simplices(A)),
+    }
+    if full:
+        info["hull_facets"] = sorted(sorted(f) for f in hull_facets(A))
+        info["hull_vertices"] = sorted(hull_vertices(A))
+        info["hull_volume"] = format_fraction(hull_volume(A))
+    return info
+
+
+def _cmd_info(args: argparse.Namespace) -> int:
+    A = config_from_args(args)
+    info = configuration_info(A)
+    if args.json:
+        print_json(info)
+        return 0
+    print(f"name:               {A.name or args.config}")
+    print(f"points:             {A.n} in R^{A.d}, affine dimension {A.affine_dimension}")
+    w = info["general_position_witness"]
+    if w is None:
+        print("general position:   yes")
+    else:
+        pts = ", ".join(f"{i} {A.point_string(i)}" for i in w)
+        print(f"general position:   no (points {pts} lie on a common hyperplane)")
+    if info["full_dimensional"]:
+        facets = " ".join(_simplex_str(f) for f in info["hull_facets"])
+        verts = info["hull_vertices"]
+        print(f"hull vertices:      {len(verts)}: {_simplex_str(verts)}")
+        print(f"hull facets:        {len(info['hull_facets'])}: {facets}")
+        print(f"hull volume:        {info['hull_volume']} (normalized, d! vol)")
+    else:
+        print("hull:               not full-dimensional, no hull facets")
+    print(f"{A.d}-simplices:        {info['d_simplices']} ({info['empty_d_simplices']} empty)")
+    return 0
+
+
+def _register_info(sub: Any) -> None:
+    p = sub.add_parser(
+        "info",
+        help="dimension, general position, hull and simplices of a configuration",
+        description="Number of points, dimension, affine dimension, general position (with "
+        "a witness), hull facets and vertices, normalized hull volume, number of d-simplices "
+        "and of empty ones (no other point in the closed simplex).",
+    )
+    add_config_argument(p)
+    p.add_argument("--json", action="store_true", help="print the data as JSON")
+    p.set_defaults(func=_cmd_info)
+
+
+# ---------------------------------------------------------------------------- convert
+def _cmd_convert(args: argparse.Namespace) -> int:
+    A = config_from_args(args)
+    fmt = args.to
+    if fmt is None:
+        if args.output in (None, "-"):
+            raise UsageError("convert needs --to json|text|topcom (or an --output file name)")
+        fmt = None  # from the extension of the output file
+    if args.output in (None, "-"):
+        sys.stdout.write(format_configuration(A, fmt))
+    else:
+        write_configuration(A, args.output, fmt)
+    return 0
+
+
+def _register_convert(sub: Any) -> None:
+    p = sub.add_parser(
+        "convert",
+        help="convert a configuration between JSON, text and TOPCOM formats",
+        description="Write a configuration in another format, exactly.",
+    )
+    add_config_argument(p)
+    p.add_argument("--to", choices=FORMATS, default=None, help="output format")
+    p.add_argument(
+        "-o",
+        "--output",
+        default=None,
+        help="output file (default: stdout; its extension gives the format when --to is omitted)",
+    )
+    p.set_defaults(func=_cmd_convert)
+
+
+# ---------------------------------------------------------------------------- framework
+def _module_exists(name: str) -> bool:
+    try:
+        return importlib.util.find_spec(name) is not None
+    except ModuleNotFoundError:  # a parent package is missing
+        return False
+
+
+def build_parser(modules: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """The full parser: built-in commands plus those of every existing command module.
+
+    Parameters
+    ----------
+    modules : sequence of str, optional
+        Command modules to ask for commands (default :data:`COMMAND_MODULES`); names that
+        :func:`importlib.util.find_spec` cannot find are skipped.
+    """
+    parser = _Parser(
+        prog=PROG,
+        description="Exact polyhedral analysis of integer-programming formulations of "
+        "triangulations.",
+    )
+    parser.add_argument("--version", action="version", version=f"{PROG} {__version__}")
+    parser.add_argument(
+        "--debug", action="store_true", help="show the traceback of internal errors"
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    _register_triangulations(sub)
+    _register_info(sub)
+    _register_convert(sub)
+    for name in COMMAND_MODULES if modules is None else modules:
+        if _module_exists(name):
+            importlib.import_module(name).register(sub)
+    return parser
+
+
+def _strip_debug(argv: list[str]) -> tuple[list[str], bool]:
+    """Remove ``--debug`` wherever it stands (before ``--``), so it works after a command."""
+    end = argv.index("--") if "--" in argv else len(argv)
+    debug = "--debug" in argv[:end]
+    return [a for i, a in enumerate(argv) if i >= end or a != "--debug"], debug
+
+
+def _say(message: str) -> None:
+    print(f"{PROG}: " + " ".join(message.split()), file=sys.stderr)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit code (see the module docstring).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments (default ``sys.argv[1:]``).
+    """
+    args_list, debug = _strip_debug(list(sys.argv[1:] if argv is None else argv))
+    try:
+        parser = build_parser()
+        args = parser.parse_args(args_list)
+        args.debug = debug
+        rc = args.func(args)
+        sys.stdout.flush()
+        return 0 if rc is None else int(rc)
+    except SystemExit as e:  # --help, --version, or a handler calling sys.exit
+        if e.code is None or isinstance(e.code, int):
+            return e.code or 0
+        _say(f"error: {e.code}")
+        return 1
+    except KeyboardInterrupt:
+        _say("interrupted")
+        return 130
+    except BrokenPipeError:  # e.g. `tripoly triangulations X | head`
+        try:
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+        except (OSError, ValueError, AttributeError):
+            pass
+        return 141
+    except BaseException as e:
+        if debug:
+            traceback.print_exc()
+        if isinstance(e, UsageError | InvalidConfiguration | MalformedCertificate):
+            _say(f"error: {e}")
+            return 2
+        if isinstance(e, CertificateRejected):
+            _say(f"certificate rejected: {e}")
+            return 1
+        if isinstance(e, SolverFailed):
+            _say(f"error: solver failed: {e}")
+            return 1
+        if isinstance(e, TripolyError):
+            _say(f"error: {e}")
+            return 1
+        if not isinstance(e, Exception):
+            raise
+        hint = "" if debug else " (rerun with --debug for the traceback)"
+        _say(f"internal error: {type(e).__name__}: {e}{hint}")
+        return 1
