@@ -17,34 +17,34 @@ References
 from __future__ import annotations
 
 import math
-import numbers
-from collections.abc import Hashable, Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Hashable, Iterable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any, Literal, NamedTuple
+from typing import Any, Literal
 
 import cdd
 import cdd.gmp
 
+from polytopes.constraint import (
+    _ONE,
+    _ZERO,
+    HIGHS_THRESHOLD,
+    SMALL_ROWS,
+    Constraint,
+    LPMethod,
+    ProjectMethod,
+    Sense,
+    Vector,
+    VRep,
+    _primitive,
+    _vector,
+    as_fraction,
+    exact_rank,
+    exact_rref,
+    exact_solve,
+)
+from polytopes.lp import LPResult, _lp_highs, check_lp_certificate
 from tripoly.errors import CertificateRejected, InvalidConfiguration, SolverFailed
-
-try:  # python-flint is an optional extra; it is ~5x faster than sympy for exact ranks.
-    import flint
-except ImportError:  # pragma: no cover - exercised only without python-flint
-    flint = None  # type: ignore[assignment]
-
-Vector = tuple[Fraction, ...]
-VRep = tuple[tuple[Vector, ...], tuple[Vector, ...], tuple[Vector, ...]]
-Sense = Literal["min", "max"]
-ProjectMethod = Literal["auto", "vertices", "elimination"]
-LPMethod = Literal["auto", "cdd", "highs", "vertices"]
-
-#: Above this many constraints or coordinates, ``optimize(method="auto")`` uses HiGHS.
-HIGHS_THRESHOLD = 2000
-#: ``project(method="auto")`` enumerates vertices when rows <= this and coordinates <= 40.
-SMALL_ROWS = 200
-_ZERO = Fraction(0)
-_ONE = Fraction(1)
 
 __all__ = [
     "Constraint",
@@ -61,264 +61,21 @@ __all__ = [
 ]
 
 
-# ----------------------------------------------------------------------------- numbers
-def as_fraction(value: object, what: str = "value") -> Fraction:
-    """Convert an exact number to a :class:`~fractions.Fraction`, refusing floats.
-
-    Parameters
-    ----------
-    value : int, Fraction, numbers.Rational or str
-        Strings are parsed by :class:`~fractions.Fraction` (``"1/2"``, ``"0.25"`` exactly).
-    what : str
-        Names the value in the error message.
-
-    Raises
-    ------
-    InvalidConfiguration
-        For floats, bools, NaN and anything that is not an exact rational.
-
-    Examples
-    --------
-    >>> as_fraction("3/6")
-    Fraction(1, 2)
-    >>> as_fraction(0.5)
-    Traceback (most recent call last):
-    ...
-    tripoly.errors.InvalidConfiguration: value: 0.5 is a float; exact code takes int, \
-Fraction or a rational string
-    """
-    if type(value) is Fraction:
-        return value
-    if isinstance(value, bool):
-        raise InvalidConfiguration(f"{what}: {value!r} is a bool, not a number")
-    if isinstance(value, int):
-        return Fraction(value)
-    if isinstance(value, numbers.Rational):
-        return Fraction(int(value.numerator), int(value.denominator))
-    if isinstance(value, str):
-        try:
-            return Fraction(value.strip())
-        except (ValueError, ZeroDivisionError):
-            raise InvalidConfiguration(f"{what}: {value!r} is not a rational number") from None
-    raise InvalidConfiguration(
-        f"{what}: {value!r} is a {type(value).__name__}; exact code takes int, Fraction "
-        "or a rational string"
-    )
-
-
-def _vector(values: object, labels: tuple[Hashable, ...], what: str) -> Vector:
-    """A coordinate vector from a sequence, or from a mapping ``{label: value}`` (0 if absent)."""
-    n = len(labels)
-    if isinstance(values, Mapping):
-        index = {lab: i for i, lab in enumerate(labels)}
-        out = [_ZERO] * n
-        for lab, val in values.items():
-            if lab not in index:
-                raise InvalidConfiguration(f"{what}: unknown label {lab!r}")
-            out[index[lab]] = as_fraction(val, f"{what}[{lab!r}]")
-        return tuple(out)
-    if not isinstance(values, Iterable) or isinstance(values, str):
-        raise InvalidConfiguration(f"{what}: expected a sequence or mapping, got {values!r}")
-    vec = tuple(as_fraction(v, what) for v in values)
-    if len(vec) != n:
-        raise InvalidConfiguration(f"{what} has {len(vec)} coordinates, expected {n}")
-    return vec
-
-
-def _primitive(vec: Sequence[Fraction]) -> Vector:
-    """The positive multiple of ``vec`` with coprime integer entries (zero stays zero)."""
-    lcm = 1
-    for x in vec:
-        if x.denominator != 1:
-            lcm = lcm * x.denominator // math.gcd(lcm, x.denominator)
-    ints = [x.numerator * (lcm // x.denominator) for x in vec]
-    g = math.gcd(*ints)
-    if g > 1:
-        ints = [v // g for v in ints]
-    return tuple(Fraction(v) for v in ints)
-
-
-def _dot(sparse: tuple[tuple[int, Fraction], ...], x: Sequence[Fraction]) -> Fraction:
-    return sum((a * x[i] for i, a in sparse), _ZERO)
-
-
-# ------------------------------------------------------------------ exact linear algebra
-def _fmpq_mat(rows: Sequence[Sequence[Fraction]], ncols: int) -> Any:
-    entries = [flint.fmpq(x.numerator, x.denominator) for r in rows for x in r]
-    return flint.fmpq_mat(len(rows), ncols, entries)
-
-
-def exact_rank(rows: Sequence[Sequence[Fraction]]) -> int:
-    """Rank over Q of a list of rational rows (python-flint if present, else sympy).
-
-    Measured on 2000x100 sparse rationals: flint ``fmpq_mat.rank`` 94 ms, sympy
-    ``DomainMatrix`` over QQ 520 ms, so flint is used when installed.
-
-    Examples
-    --------
-    >>> from fractions import Fraction as F
-    >>> exact_rank([[F(1), F(2)], [F(2), F(4)], [F(0), F(0)]])
-    1
-    >>> exact_rank([])
-    0
-    """
-    rows = [r for r in rows if any(r)]
-    if not rows:
-        return 0
-    if flint is not None:
-        return int(_fmpq_mat(rows, len(rows[0])).rank())
-    from sympy import QQ  # pragma: no cover
-    from sympy.polys.matrices import DomainMatrix  # pragma: no cover
-
-    dm = DomainMatrix(
-        [[QQ(x.numerator, x.denominator) for x in r] for r in rows], (len(rows), len(rows[0])), QQ
-    )  # pragma: no cover
-    return int(dm.rank())  # pragma: no cover
-
-
-def exact_rref(rows: Sequence[Sequence[Fraction]]) -> tuple[list[Vector], list[int]]:
-    """Reduced row echelon form over Q: the nonzero rows and their pivot columns."""
-    rows = [r for r in rows if any(r)]
-    if not rows:
-        return [], []
-    n = len(rows[0])
-    if flint is not None:
-        mat, rank = _fmpq_mat(rows, n).rref()
-        table = [[Fraction(int(x.p), int(x.q)) for x in r] for r in mat.table()[: int(rank)]]
-    else:  # pragma: no cover
-        import sympy
-
-        red, _ = sympy.Matrix(rows).rref()
-        table = [[Fraction(str(x)) for x in red.row(i)] for i in range(red.rows)]
-        table = [r for r in table if any(r)]
-    pivots = [next(j for j, x in enumerate(r) if x) for r in table]
-    return [tuple(r) for r in table], pivots
-
-
-def exact_solve(matrix: Sequence[Sequence[Fraction]], rhs: Sequence[Fraction]) -> Vector | None:
-    """The unique solution of the square system ``matrix @ x = rhs``, or None if singular."""
-    k = len(rhs)
-    if k == 0:
-        return ()
-    if flint is not None:
-        try:
-            sol = _fmpq_mat(matrix, k).solve(_fmpq_mat([[b] for b in rhs], 1))
-        except ZeroDivisionError:
-            return None
-        return tuple(Fraction(int(x.p), int(x.q)) for x in sol.entries())
-    import sympy  # pragma: no cover
-
-    m = sympy.Matrix(matrix)  # pragma: no cover
-    if m.det() == 0:  # pragma: no cover
-        return None
-    return tuple(Fraction(str(x)) for x in m.LUsolve(sympy.Matrix(rhs)))  # pragma: no cover
-
-
-# ---------------------------------------------------------------------------- constraints
-@dataclass(frozen=True, slots=True)
-class Constraint:
-    """The linear constraint ``sum(coeffs[i] * x[i]) <= rhs`` (``==`` when ``equality``).
-
-    Parameters
-    ----------
-    coeffs : tuple of Fraction
-        One coefficient per coordinate, in the order of the polytope's labels.
-    rhs : Fraction
-        The right-hand side.
-    equality : bool
-        ``True`` for an equation.
-    name : str, optional
-        A free label, e.g. ``"clique:(0,2),(1,3)"``; not part of equality of constraints.
-
-    Examples
-    --------
-    >>> c = Constraint.from_dict(("a", "b"), {"a": 1, "b": 1}, 1, name="edge")
-    >>> c.coeffs, c.rhs, c.value((Fraction(1, 2), Fraction(1, 2)))
-    ((Fraction(1, 1), Fraction(1, 1)), Fraction(1, 1), Fraction(1, 1))
-    >>> Constraint.from_dict(("a", "b"), {"a": 1}, 0, sense=">=").coeffs
-    (Fraction(-1, 1), Fraction(0, 1))
-    """
-
-    coeffs: tuple[Fraction, ...]
-    rhs: Fraction
-    equality: bool = False
-    name: str | None = field(default=None, compare=False)
-    _sparse: tuple[tuple[int, Fraction], ...] = field(
-        default=(), init=False, repr=False, compare=False
-    )
-
-    def __post_init__(self) -> None:
-        what = f"constraint {self.name!r}" if self.name else "constraint"
-        if not isinstance(self.coeffs, tuple) or any(type(a) is not Fraction for a in self.coeffs):
-            if isinstance(self.coeffs, str | Mapping) or not isinstance(self.coeffs, Iterable):
-                raise InvalidConfiguration(f"{what}: coeffs must be a sequence of numbers")
-            object.__setattr__(
-                self, "coeffs", tuple(as_fraction(a, f"{what} coefficient") for a in self.coeffs)
-            )
-        if type(self.rhs) is not Fraction:
-            object.__setattr__(self, "rhs", as_fraction(self.rhs, f"{what} rhs"))
-        object.__setattr__(self, "_sparse", tuple((i, a) for i, a in enumerate(self.coeffs) if a))
-
-    @classmethod
-    def from_dict(
-        cls,
-        labels: Sequence[Hashable],
-        coeffs: Mapping[Hashable, object],
-        rhs: object,
-        *,
-        sense: Literal["<=", ">=", "=="] = "<=",
-        name: str | None = None,
-    ) -> Constraint:
-        """Build ``sum coeffs[label] * x[label]  sense  rhs``; ``>=`` is stored negated."""
-        index = {lab: i for i, lab in enumerate(labels)}
-        vec = [_ZERO] * len(index)
-        for lab, a in coeffs.items():
-            if lab not in index:
-                raise InvalidConfiguration(f"constraint {name!r}: unknown label {lab!r}")
-            vec[index[lab]] += as_fraction(a, f"constraint {name!r} coefficient of {lab!r}")
-        b = as_fraction(rhs, f"constraint {name!r} rhs")
-        if sense not in ("<=", ">=", "=="):
-            raise InvalidConfiguration(f"constraint {name!r}: sense must be <=, >= or ==")
-        if sense == ">=":
-            return cls(tuple(-a for a in vec), -b, False, name)
-        return cls(tuple(vec), b, sense == "==", name)
-
-    def as_dict(self, labels: Sequence[Hashable]) -> dict[Hashable, Fraction]:
-        """The nonzero coefficients keyed by label."""
-        return {labels[i]: a for i, a in self._sparse}
-
-    def value(self, point: Sequence[Fraction]) -> Fraction:
-        """``sum coeffs[i] * point[i]`` exactly."""
-        return _dot(self._sparse, point)
-
-    def slack(self, point: Sequence[Fraction]) -> Fraction:
-        """``rhs - coeffs . point`` (negative when an inequality is violated)."""
-        return self.rhs - _dot(self._sparse, point)
-
-    def is_satisfied_by(self, point: Sequence[Fraction]) -> bool:
-        """Whether ``point`` satisfies the constraint, exactly."""
-        s = self.rhs - _dot(self._sparse, point)
-        return s == 0 if self.equality else s >= 0
-
-    def direction_ok(self, direction: Sequence[Fraction], line: bool = False) -> bool:
-        """Whether the recession direction (ray, or line if ``line``) respects the constraint."""
-        v = _dot(self._sparse, direction)
-        return v == 0 if (self.equality or line) else v <= 0
-
-    def __str__(self) -> str:
-        terms = " + ".join(f"{a}*x{i}" for i, a in self._sparse) or "0"
-        return f"{terms} {'==' if self.equality else '<='} {self.rhs}" + (
-            f"  [{self.name}]" if self.name else ""
-        )
-
-
 # -------------------------------------------------------------------------- result types
-class NonContainment(NamedTuple):
-    """A generator of the other polytope outside this one, and the constraint it violates."""
+@dataclass(frozen=True)
+class NonContainment:
+    """A generator of the other polytope outside this one, and the constraint it violates.
+
+    Unpacks as the pair ``point, constraint``; ``kind`` says whether ``point`` is a vertex,
+    a ray or a line direction of the other polytope.
+    """
 
     point: Vector
     constraint: Constraint
     kind: Literal["vertex", "ray", "line"] = "vertex"
+
+    def __iter__(self) -> Iterator[Any]:
+        return iter((self.point, self.constraint))
 
 
 @dataclass(frozen=True)
@@ -354,75 +111,6 @@ class Face:
     def vertices(self) -> tuple[Vector, ...]:
         """The vertices of the face (empty when the constraint is not valid)."""
         return self.tight_vertices if self.valid else ()
-
-
-@dataclass(frozen=True)
-class LPResult:
-    """Outcome of :meth:`Polytope.optimize`.
-
-    ``status`` is ``"optimal"``, ``"infeasible"`` or ``"unbounded"``.  ``guarantee`` says why
-    the answer is exact: ``"exact-cdd"`` (cddlib's GMP LP), ``"highs+exact-check"`` (HiGHS's
-    basis, re-solved and re-checked in rationals), or ``"exact-vertices"`` (the optimum over the
-    exact vertex list).  ``duals`` (one per entry of ``constraints``, >= 0 on inequalities)
-    satisfy ``sum duals[i] * a_i = s * c`` and ``sum duals[i] * b_i = s * value`` with
-    ``s = +1`` for max and ``-1`` for min; :meth:`check` re-verifies this from scratch.
-    """
-
-    status: Literal["optimal", "infeasible", "unbounded"]
-    value: Fraction | None
-    vertex: Vector | None
-    sense: Sense
-    objective: Vector
-    guarantee: str
-    duals: Vector | None = None
-    constraints: tuple[Constraint, ...] | None = field(default=None, repr=False)
-    note: str = ""
-
-    def check(self) -> None:
-        """Re-verify feasibility and dual optimality exactly; raise CertificateRejected."""
-        if self.status != "optimal" or self.vertex is None:
-            raise CertificateRejected(f"no optimality certificate for status {self.status}")
-        if self.constraints is None or self.duals is None:
-            raise CertificateRejected(f"{self.guarantee} result carries no dual certificate")
-        check_lp_certificate(self.constraints, self.objective, self.sense, self.vertex, self.duals)
-
-
-def check_lp_certificate(
-    constraints: Sequence[Constraint],
-    objective: Sequence[Fraction],
-    sense: Sense,
-    vertex: Sequence[Fraction],
-    duals: Sequence[Fraction],
-) -> None:
-    """Check exactly that ``vertex`` is optimal, using the dual multipliers ``duals``.
-
-    Checks: the vertex satisfies every constraint; ``duals[i] >= 0`` for inequalities;
-    ``sum duals[i] * a_i == s * objective`` and ``sum duals[i] * b_i == s * objective.vertex``
-    (``s = 1`` for max, ``-1`` for min), so weak duality proves optimality.  Raises
-    :class:`CertificateRejected` naming the failing constraint or coordinate.
-    """
-    s = 1 if sense == "max" else -1
-    if len(duals) != len(constraints):
-        raise CertificateRejected(f"{len(duals)} duals for {len(constraints)} constraints")
-    n = len(objective)
-    combo = [_ZERO] * n
-    rhs = _ZERO
-    for i, (c, y) in enumerate(zip(constraints, duals, strict=True)):
-        if not c.is_satisfied_by(vertex):
-            raise CertificateRejected(f"vertex violates constraint {i} ({c})")
-        if y == 0:
-            continue
-        if y < 0 and not c.equality:
-            raise CertificateRejected(f"negative multiplier {y} on inequality {i} ({c})")
-        for j, a in c._sparse:
-            combo[j] += y * a
-        rhs += y * c.rhs
-    for j in range(n):
-        if combo[j] != s * objective[j]:
-            raise CertificateRejected(f"dual combination differs from the objective at x{j}")
-    value = sum((a * x for a, x in zip(objective, vertex, strict=True)), _ZERO)
-    if rhs != s * value:
-        raise CertificateRejected(f"duality gap: dual bound {s * rhs} != primal value {value}")
 
 
 # ----------------------------------------------------------------------- cdd conversions
@@ -491,7 +179,16 @@ def _canonical_vrep(points: list[Vector], rays: list[Vector], lines: list[Vector
         rays = [_primitive(reduce(r)) for r in rays]
         lines = [_primitive(b) for b in basis]
     rays = [r for r in rays if any(r)]
-    return tuple(sorted(set(points))), tuple(sorted(set(rays))), tuple(lines)
+    return _sorted_unique(points), _sorted_unique(rays), tuple(lines)
+
+
+def _sorted_unique(vectors: list[Vector]) -> tuple[Vector, ...]:
+    """Deduplicate and sort lexicographically by value, using integer keys (all entries
+    scaled by the lcm of all denominators): ~10x faster than comparing Fractions."""
+    dens = {x.denominator for v in vectors for x in v}
+    lcm = math.lcm(*dens) if dens else 1
+    keyed = {tuple(x.numerator * (lcm // x.denominator) for x in v): v for v in vectors}
+    return tuple(keyed[k] for k in sorted(keyed))
 
 
 def _canonical_h(
@@ -520,7 +217,8 @@ def _canonical_h(
         key = _primitive(row)
         if key not in seen or seen[key] is None:
             seen[key] = name
-    inequalities = [Constraint(k[:n], k[n], False, seen[k]) for k in sorted(seen)]
+    order = sorted(seen, key=lambda k: tuple(x.numerator for x in k))  # integer entries
+    inequalities = [Constraint(k[:n], k[n], False, seen[k]) for k in order]
     return (*equalities, *inequalities)
 
 
@@ -607,13 +305,10 @@ class Polytope:
         cons = tuple(constraints)
         for i, c in enumerate(cons):
             if not isinstance(c, Constraint):
-                raise InvalidConfiguration(
-                    f"constraint {i} is a {type(c).__name__}, not a Constraint"
-                )
+                raise InvalidConfiguration(f"constraint {i} is a {type(c).__name__}, not a Constraint")
             if len(c.coeffs) != len(labels):
                 raise InvalidConfiguration(
-                    f"constraint {i} ({c.name or c}) has {len(c.coeffs)} coefficients, "
-                    f"expected {len(labels)}"
+                    f"constraint {i} ({c.name or c}) has {len(c.coeffs)} coefficients, expected {len(labels)}"
                 )
         return cls(labels, constraints=cons, origin=origin)
 
@@ -682,11 +377,7 @@ class Polytope:
         return {self._labels[i]: x for i, x in enumerate(point) if x}
 
     def __repr__(self) -> str:
-        size = (
-            f"{len(self._h)} constraints"
-            if self._h is not None
-            else f"{len(self._points or ())} points"
-        )
+        size = f"{len(self._h)} constraints" if self._h is not None else f"{len(self._points or ())} points"
         tail = f" ({self._origin})" if self._origin else ""
         return f"<Polytope in R^{len(self._labels)} given by {size}{tail}>"
 
@@ -694,11 +385,7 @@ class Polytope:
     def h_matrix_rows(self) -> tuple[list[list[Any]], set[int]]:
         """The cdd rows ``[b, -a]`` (meaning b - a.x >= 0) of :attr:`constraints`, lin_set."""
         got = self._cached("h_rows")
-        return (
-            got
-            if got is not None
-            else self._store("h_rows", _h_rows(self.constraints, len(self._labels)))
-        )
+        return got if got is not None else self._store("h_rows", _h_rows(self.constraints, len(self._labels)))
 
     def _vrep(self) -> VRep:
         got = self._cached("vrep")
@@ -763,9 +450,7 @@ class Polytope:
             return int(got)
         if self.has_vrep:
             pts = self._points if self._points is not None else self.vertices
-            rays, lines = (
-                (self._rays, self._lines) if self._points is not None else (self.rays, self.lines)
-            )
+            rays, lines = (self._rays, self._lines) if self._points is not None else (self.rays, self.lines)
             if not pts:
                 dim = -1
             else:
@@ -785,8 +470,7 @@ class Polytope:
         """Whether every vertex has integer coordinates; lists the fractional ones."""
         if self.lines:
             raise InvalidConfiguration(
-                "integrality of a polyhedron with lines is not defined "
-                "by its vertices; it has no vertices"
+                "integrality of a polyhedron with lines is not defined by its vertices; it has no vertices"
             )
         frac = tuple(v for v in self.vertices if any(x.denominator != 1 for x in v))
         fs = set(frac)
@@ -950,20 +634,14 @@ class Polytope:
                 diffs = [tuple(x - y for x, y in zip(p, p0, strict=True)) for p in tight[1:]]
                 dim = exact_rank(diffs + list(face_rays) + list(lines))
         is_facet = valid and dim is not None and dim == self.dimension - 1 and dim >= 0
-        return Face(
-            constraint, valid, max_value, tight, face_rays if valid else (), dim, is_facet, violated
-        )
+        return Face(constraint, valid, max_value, tight, face_rays if valid else (), dim, is_facet, violated)
 
     # ------------------------------------------------------------------ modifiers
     def intersect(self, constraints: Iterable[Constraint], origin: str = "") -> Polytope:
         """A new H-polytope: :attr:`constraints` plus the given ones (e.g. cuts)."""
-        return Polytope.from_h(
-            self._labels, (*self.constraints, *constraints), origin=origin or "intersect"
-        )
+        return Polytope.from_h(self._labels, (*self.constraints, *constraints), origin=origin or "intersect")
 
-    def project(
-        self, labels_subset: Sequence[Hashable], method: ProjectMethod = "auto"
-    ) -> Polytope:
+    def project(self, labels_subset: Sequence[Hashable], method: ProjectMethod = "auto") -> Polytope:
         """The image of P under the coordinate projection onto ``labels_subset`` (in that
         order).  ``method="vertices"`` projects the generators (result given by V);
         ``"elimination"`` runs ``cdd.gmp.block_elimination`` and canonicalizes (result given
@@ -985,12 +663,8 @@ class Polytope:
             if lab not in self._index:
                 raise InvalidConfiguration(f"cannot project onto unknown label {lab!r}")
         if method == "auto":
-            small = len(self.constraints if self._h is not None else ()) <= SMALL_ROWS
-            method = (
-                "vertices"
-                if self.has_vrep or (small and len(self._labels) <= 40)
-                else "elimination"
-            )
+            small = len(self._h or ()) <= SMALL_ROWS
+            method = "vertices" if self.has_vrep or (small and len(self._labels) <= 40) else "elimination"
         idx = [self._index[lab] for lab in keep]
         if method == "vertices":
             verts, rays, lines = self._vrep()
@@ -1129,89 +803,3 @@ class Polytope:
         except CertificateRejected as exc:  # pragma: no cover - cdd is exact
             duals, note = None, f"cdd dual certificate rejected: {exc}"
         return LPResult("optimal", value, x, sense, c, "exact-cdd", duals, cons, note)
-
-
-# ------------------------------------------------------------------------------- HiGHS
-def _lp_highs(constraints: tuple[Constraint, ...], c: Vector, sense: Sense) -> LPResult | str:
-    """Solve with HiGHS, then snap to an exact vertex and certify it; a reason on failure.
-
-    The nonbasic columns sit at their (exact) bounds and the nonbasic rows are tight, so the
-    basic columns solve a square rational system.  Duals solve the transposed system on the
-    basic columns; reduced costs give the bound multipliers.  Everything is then re-checked
-    by :func:`check_lp_certificate`.
-    """
-    import highspy
-
-    from polytopes.io import highs_lp
-
-    if any(not con._sparse and con.rhs < 0 for con in constraints):
-        return "a constraint 0 <= b with b < 0 is present"
-    lp, row_src, lo_src, up_src = highs_lp(constraints, c, sense)
-    h = highspy.Highs()
-    h.setOptionValue("output_flag", False)
-    h.passModel(lp)
-    h.run()
-    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
-        return f"HiGHS status {h.modelStatusToString(h.getModelStatus())}"
-    basis = h.getBasis()
-    if not basis.valid:
-        return "HiGHS returned no valid basis"
-    bs = highspy.HighsBasisStatus
-    n = len(c)
-    x: list[Fraction | None] = [None] * n
-    at: dict[int, int] = {}  # nonbasic column -> constraint index of its active bound
-    basic: list[int] = []
-    for j, stat in enumerate(basis.col_status):
-        src = lo_src[j] if stat == bs.kLower else up_src[j] if stat == bs.kUpper else None
-        if stat == bs.kBasic:
-            basic.append(j)
-        elif src is None:
-            return f"column {j} is nonbasic without a finite bound ({stat})"
-        else:
-            con = constraints[src]
-            x[j] = con.rhs / con.coeffs[j]
-            at[j] = src
-    tight = [
-        row_src[r] for r, stat in enumerate(basis.row_status) if stat in (bs.kLower, bs.kUpper)
-    ]
-    if len(tight) != len(basic):
-        return f"{len(tight)} tight rows for {len(basic)} basic columns"
-    pos = {j: k for k, j in enumerate(basic)}
-    mat = [[_ZERO] * len(basic) for _ in tight]
-    rhs = []
-    for r, i in enumerate(tight):
-        b = constraints[i].rhs
-        for j, a in constraints[i]._sparse:
-            if j in pos:
-                mat[r][pos[j]] = a
-            else:
-                b -= a * x[j]  # type: ignore[operator]
-        rhs.append(b)
-    xb = exact_solve(mat, rhs)
-    if xb is None:
-        return "the HiGHS basis matrix is singular in exact arithmetic"
-    for j, v in zip(basic, xb, strict=True):
-        x[j] = v
-    vertex = tuple(v if v is not None else _ZERO for v in x)
-    s = 1 if sense == "max" else -1
-    yt = exact_solve(
-        [list(col) for col in zip(*mat, strict=True)] if mat else [], [s * c[j] for j in basic]
-    )
-    if yt is None:  # pragma: no cover - same matrix as above
-        return "singular dual system"
-    duals = [_ZERO] * len(constraints)
-    reduced = [s * cj for cj in c]
-    for i, yi in zip(tight, yt, strict=True):
-        duals[i] = yi
-        for j, a in constraints[i]._sparse:
-            reduced[j] -= yi * a
-    for j, src in at.items():
-        duals[src] += reduced[j] / constraints[src].coeffs[j]
-    value = sum((a * v for a, v in zip(c, vertex, strict=True)), _ZERO)
-    try:
-        check_lp_certificate(constraints, c, sense, vertex, duals)
-    except CertificateRejected as exc:
-        return f"exact check failed: {exc}"
-    return LPResult(
-        "optimal", value, vertex, sense, c, "highs+exact-check", tuple(duals), constraints
-    )

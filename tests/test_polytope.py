@@ -9,7 +9,7 @@ the d-simplex d+1 of each; the fractional stable-set polytope of a triangle
 from __future__ import annotations
 
 import itertools
-from fractions import Fraction as F
+from fractions import Fraction as F  # noqa: N817
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -63,9 +63,7 @@ def slab_with_equality():
 
 
 def fstab_triangle():
-    rows = nonneg(L3) + [
-        le(L3, {i: 1, j: 1}, 1, name=f"edge{i}{j}") for i, j in ((1, 2), (1, 3), (2, 3))
-    ]
+    rows = nonneg(L3) + [le(L3, {i: 1, j: 1}, 1, name=f"edge{i}{j}") for i, j in ((1, 2), (1, 3), (2, 3))]
     return Polytope.from_h(L3, rows)
 
 
@@ -81,9 +79,7 @@ REFERENCE = [
 ]
 
 
-@pytest.mark.parametrize(
-    ("name", "make", "nv", "nf", "ne", "dim"), REFERENCE, ids=[r[0] for r in REFERENCE]
-)
+@pytest.mark.parametrize(("name", "make", "nv", "nf", "ne", "dim"), REFERENCE, ids=[r[0] for r in REFERENCE])
 def test_reference_counts(name, make, nv, nf, ne, dim):
     p = make()
     assert len(p.vertices) == nv
@@ -94,16 +90,11 @@ def test_reference_counts(name, make, nv, nf, ne, dim):
     assert p.is_bounded() and not p.is_empty()
 
 
-@pytest.mark.parametrize(
-    ("name", "make", "nv", "nf", "ne", "dim"), REFERENCE, ids=[r[0] for r in REFERENCE]
-)
+@pytest.mark.parametrize(("name", "make", "nv", "nf", "ne", "dim"), REFERENCE, ids=[r[0] for r in REFERENCE])
 def test_other_side_round_trip(name, make, nv, nf, ne, dim):
     """Recompute: build the other representation and come back; canonical forms agree."""
     p = make()
-    if p.given == "H":
-        q = Polytope.from_v(p.labels, p.vertices)
-    else:
-        q = Polytope.from_h(p.labels, p.facets)
+    q = Polytope.from_v(p.labels, p.vertices) if p.given == "H" else Polytope.from_h(p.labels, p.facets)
     assert q.vertices == p.vertices
     assert q.facets == p.facets
     assert q.dimension == p.dimension
@@ -113,18 +104,14 @@ def test_other_side_round_trip(name, make, nv, nf, ne, dim):
 def test_cube_vertices_and_facets_exact():
     p = cube_h()
     assert set(p.vertices) == {tuple(F(x) for x in v) for v in itertools.product((0, 1), repeat=3)}
-    expected = {
-        (tuple(F(s * (i == j)) for j in range(3)), F(max(s, 0))) for i in range(3) for s in (1, -1)
-    }
+    expected = {(tuple(F(s * (i == j)) for j in range(3)), F(max(s, 0))) for i in range(3) for s in (1, -1)}
     assert {(c.coeffs, c.rhs) for c in p.facets} == expected
     assert cube_v().facets == p.facets
 
 
 def test_cross_polytope_facets_are_sign_vectors():
     facets = {(c.coeffs, c.rhs) for c in cross_v().facets}
-    assert facets == {
-        (tuple(F(s) for s in signs), F(1)) for signs in itertools.product((1, -1), repeat=3)
-    }
+    assert facets == {(tuple(F(s) for s in signs), F(1)) for signs in itertools.product((1, -1), repeat=3)}
 
 
 def test_implicit_equality_is_reported():
@@ -158,8 +145,9 @@ def test_containment_and_witness():
     assert frac.contains(hull)
     assert not hull.contains(frac)
     assert frac.non_containment_witness(hull) is None
-    point, violated, kind = hull.non_containment_witness(frac)
-    assert point == (HALF, HALF, HALF) and kind == "vertex"
+    witness = hull.non_containment_witness(frac)
+    point, violated = witness
+    assert point == (HALF, HALF, HALF) and witness.kind == "vertex"
     assert violated.coeffs == (F(1), F(1), F(1)) and violated.rhs == 1  # the clique inequality
     assert not violated.is_satisfied_by(point)
     assert frac.contains({1: HALF, 2: HALF, 3: HALF})
@@ -173,7 +161,7 @@ def test_containment_with_permuted_labels():
     q = Polytope.from_v((3, 1, 2), [(0, 0, 0), (1, 0, 0), (0, 1, 1)])
     assert p.contains(q)
     r = Polytope.from_v((3, 1, 2), [(2, 0, 0)])
-    point, _, _ = p.non_containment_witness(r)
+    point, _ = p.non_containment_witness(r)
     assert point == (F(0), F(0), F(2))  # reported in p's coordinate order
 
 
@@ -181,8 +169,7 @@ def test_containment_of_unbounded():
     orthant = Polytope.from_h(L3, nonneg(L3))
     assert orthant.vertices == ((F(0), F(0), F(0)),) and len(orthant.rays) == 3
     assert orthant.contains(cube_h()) and not cube_h().contains(orthant)
-    _, _, kind = cube_h().non_containment_witness(orthant)
-    assert kind == "ray"
+    assert cube_h().non_containment_witness(orthant).kind == "ray"
 
 
 def test_faces_of_cube():
@@ -304,7 +291,7 @@ def test_certificate_checker_rejects_bad_duals():
     p = fstab_triangle()
     res = p.optimize({1: 1, 2: 1, 3: 1})
     bad = tuple(y + 1 if i == 0 else y for i, y in enumerate(res.duals))
-    with pytest.raises(CertificateRejected, match="objective|gap|negative"):
+    with pytest.raises(CertificateRejected, match=r"objective|gap|negative"):
         check_lp_certificate(res.constraints, res.objective, "max", res.vertex, bad)
     with pytest.raises(CertificateRejected, match="violates constraint 3"):
         check_lp_certificate(res.constraints, res.objective, "max", (F(1), F(1), F(0)), res.duals)
@@ -383,9 +370,7 @@ def test_v_to_h_to_v(points):
     assert (
         q.dimension
         == p.dimension
-        == exact_rank(
-            [tuple(F(a - b) for a, b in zip(pt, points[0], strict=True)) for pt in points]
-        )
+        == exact_rank([tuple(F(a - b) for a, b in zip(pt, points[0], strict=True)) for pt in points])
     )
 
 
@@ -401,3 +386,125 @@ def test_lp_over_vertices_matches_cdd(points, obj):
         b = q.optimize(obj[:d], sense)
         assert a.value == b.value
         b.check()
+
+
+def test_unbounded_v_input_with_rays_and_lines():
+    """conv{(0,0,0),(1,0,0),(2,0,0)} + cone{(0,1,0),(0,2,0)} + span{(0,0,1)}: a half-strip
+    times a line; redundant generators are removed and the H side agrees."""
+    p = Polytope.from_v(L3, [(0, 0, 0), (1, 0, 0), (2, 0, 0)], rays=[(0, 1, 0), (0, 2, 0)], lines=[(0, 0, 1)])
+    assert p.vertices == ((F(0), F(0), F(0)), (F(2), F(0), F(0)))
+    assert p.rays == ((F(0), F(1), F(0)),) and p.lines == ((F(0), F(0), F(1)),)
+    assert p.dimension == 3 and not p.is_bounded()
+    assert {(c.coeffs, c.rhs) for c in p.facets} == {
+        ((F(-1), F(0), F(0)), F(0)),
+        ((F(1), F(0), F(0)), F(2)),
+        ((F(0), F(-1), F(0)), F(0)),
+    }
+    q = Polytope.from_h(L3, p.facets)
+    assert q.vertices == p.vertices and q.rays == p.rays and q.lines == p.lines
+    assert q.equals(p)
+    assert p.optimize({3: 1}).status == "unbounded" and p.optimize({1: 1}).value == 2
+    with pytest.raises(InvalidConfiguration, match="lines"):
+        p.is_integral()
+
+
+def test_whole_space_and_halfspace():
+    space = Polytope.from_h(L3, [])
+    assert space.vertices == ((F(0), F(0), F(0)),) and len(space.lines) == 3
+    assert space.dimension == 3 and space.facets == ()
+    half = Polytope.from_h(L3, nonneg(L3)[:1])
+    assert half.rays == ((F(1), F(0), F(0)),) and len(half.lines) == 2
+    assert half.contains(cube_h()) and not cube_h().contains(half)
+
+
+def test_v_input_redundant_non_01_points():
+    pts = [(0, 0), (4, 0), (0, 4), (1, 1), (2, 2), (2, 0), (3, 1)]
+    p = Polytope.from_v("xy", pts)
+    assert p.vertices == ((F(0), F(0)), (F(0), F(4)), (F(4), F(0)))
+    assert p.dimension == 2 and len(p.facets) == 3
+
+
+def test_equality_of_differently_written_systems():
+    """Scaled, duplicated and equation-shifted rows give the same canonical facets."""
+    a = slab_with_equality()
+    rows = [
+        Constraint((2, 2, 2), 2, equality=True),
+        Constraint((-3, 0, 0), 0),
+        Constraint((1, 0, 1), 1),  # x2 >= 0 written modulo the equation
+        Constraint((1, 1, 0), 1),  # x3 >= 0 written modulo the equation
+        Constraint((-1, 0, 0), 5),  # redundant
+    ]
+    b = Polytope.from_h(L3, rows)
+    assert b.facets == a.facets and b.equals(a)
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    st.lists(st.tuples(*[st.integers(-3, 3)] * 3), min_size=1, max_size=8), st.sampled_from(["xy", "zx", "y"])
+)
+def test_projection_methods_agree_on_random_polytopes(points, keep):
+    p = Polytope.from_v("xyz", points)
+    by_vertices = p.project(tuple(keep), method="vertices")
+    by_elimination = Polytope.from_h("xyz", p.facets).project(tuple(keep), method="elimination")
+    assert by_vertices.facets == by_elimination.facets
+    assert by_vertices.vertices == by_elimination.vertices
+
+
+def test_auto_uses_highs_for_large_systems():
+    import random
+
+    rng = random.Random(7)
+    labels = tuple(range(30))
+    rows = nonneg(labels) + [le(labels, {i: 1}, 1) for i in labels]
+    while len(rows) <= 2000:
+        support = rng.sample(labels, 3)
+        rows.append(le(labels, {i: rng.randint(1, 3) for i in support}, rng.randint(2, 5)))
+    p = Polytope.from_h(labels, rows)
+    res = p.optimize({i: F(rng.randint(1, 5), rng.randint(1, 3)) for i in labels})
+    assert res.status == "optimal" and res.guarantee == "highs+exact-check"
+    res.check()  # exact: feasibility of all 2001 rows and the dual certificate
+
+
+def test_highs_fallback_when_exact_snap_fails(monkeypatch):
+    import polytopes.lp as mod
+
+    monkeypatch.setattr(mod, "exact_solve", lambda matrix, rhs: None)
+    res = fstab_triangle().optimize({1: 1, 2: 1, 3: 1}, method="highs")
+    assert res.guarantee == "exact-cdd" and res.value == F(3, 2)
+    assert "singular" in res.note
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    st.lists(
+        st.tuples(st.integers(-3, 3), st.integers(-3, 3), st.integers(-3, 3), st.integers(-4, 6)),
+        max_size=6,
+    )
+)
+def test_h_input_vertices_are_certified(rows):
+    """Random (redundant, possibly degenerate or empty) H-systems inside a box: every vertex
+    satisfies all rows and is tight at 3 linearly independent ones; H->V->H agrees."""
+    box = [le(L3, {i: 1}, 2) for i in L3] + [Constraint.from_dict(L3, {i: 1}, -2, sense=">=") for i in L3]
+    cons = [Constraint((a, b, c), r) for a, b, c, r in rows] + box
+    p = Polytope.from_h(L3, cons)
+    for v in p.vertices:
+        assert all(c.is_satisfied_by(v) for c in cons)
+        assert exact_rank([c.coeffs for c in cons if c.value(v) == c.rhs]) == 3
+    if p.vertices:
+        q = Polytope.from_v(L3, p.vertices)
+        assert q.facets == p.facets and q.dimension == p.dimension
+    else:
+        assert p.is_empty() and p.dimension == -1
+
+
+@pytest.mark.parametrize("sense", ["max", "min"])
+def test_highs_fixed_column_from_two_inequalities(sense):
+    """x1 <= 1 and x1 >= 1 fix x1; the certificate must use the bound with the right sign."""
+    rows = [*nonneg(L3), le(L3, {1: 1}, 1), Constraint.from_dict(L3, {1: 1}, 1, sense=">=")]
+    rows += [le(L3, {2: 1, 3: 1}, 1)]
+    p = Polytope.from_h(L3, rows)
+    for obj in ({1: 3, 2: 1}, {1: -3, 3: 1}):
+        res = p.optimize(obj, sense, method="highs")
+        assert res.value == p.optimize(obj, sense, method="cdd").value
+        assert res.guarantee == "highs+exact-check"
+        res.check()
