@@ -17,7 +17,13 @@ strictly inside or strictly outside every triangle.
 
 Degenerate configurations (collinear points, overlapping segments, vertical segments) are
 handled: overlapping segments have equal heights and bound no band; vertical segments do
-not meet open slabs.
+not meet open slabs.  There, however, the chamber equations are weaker than the cocircuit
+equations of :func:`formulations.formulation2.formulation2`: they also admit dissections
+that are not face-to-face.  For the square ``(0,0), (2,0), (2,2), (0,2)`` with its center
+4, ``{014, 124, 023}`` covers every chamber once although ``124`` meets ``023`` in the
+segment ``24``, not a face of ``023``; the chamber polytope has 7 (integral) vertices, P2
+3.  Always P2 ⊆ chamber polytope (the interior cocircuit equations make the coverage
+constant across every wall), with equality in general position (tested).
 
 References
 ----------
@@ -117,30 +123,52 @@ def chamber_points(A: PointConfiguration) -> list[Point]:
 def chamber_sets(A: PointConfiguration, simps: tuple[Simplex, ...] | None = None) -> list[frozenset[int]]:
     """The distinct sets ``{j : simps[j] contains the chamber}`` over all chambers, sorted.
 
-    ``simps`` defaults to all triangles of A.
+    ``simps`` defaults to all triangles of A.  Each sample point is classified once against
+    the ``C(n, 2)`` lines through pairs of points (exact integer signs); a triangle contains
+    it iff it lies strictly on the inner side of the triangle's three edge lines.
     """
     _require_plane(A)
     if simps is None:
         simps = d_simplices(A)
     P = A.integer_points
-    # sign of the line through (i, j) at a sample point, per oriented triangle edge
-    tri_edges = []
+    pairs = list(itertools.combinations(range(A.n), 2))
+    bit = {e: 1 << k for k, e in enumerate(pairs)}
+    # L_ij(x, y) = cross(b - a, p - a) = ux*y - uy*x + (uy*ax - ux*ay), a = P[i], b = P[j]
+    lines = []
+    for i, j in pairs:
+        (ax, ay), (bx, by) = P[i], P[j]
+        ux, uy = bx - ax, by - ay
+        lines.append((ux, -uy, uy * ax - ux * ay))
+    need: list[tuple[int, int]] = []  # per triangle: (bits that must be > 0, bits that must be < 0)
     for t in simps:
-        a, b, c = (P[i] for i in t)
-        o = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-        if o < 0:
-            b, c = c, b
-        tri_edges.append(((a, b), (b, c), (c, a)))
-    found: set[frozenset[int]] = set()
-    for px, py in chamber_points(A):
-        inside = []
-        for j, edges in enumerate(tri_edges):
-            for (ux, uy), (vx, vy) in edges:
-                if (vx - ux) * (py - uy) - (vy - uy) * (px - ux) <= 0:
-                    break
+        a, b, c = t
+        (ax, ay), (bx, by), (cx, cy) = P[a], P[b], P[c]
+        o = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+        ccw = (a, b, c) if o > 0 else (a, c, b)
+        pos = neg = 0
+        for u, v in ((ccw[0], ccw[1]), (ccw[1], ccw[2]), (ccw[2], ccw[0])):
+            if u < v:
+                pos |= bit[(u, v)]
             else:
-                inside.append(j)
-        found.add(frozenset(inside))
+                neg |= bit[(v, u)]
+        need.append((pos, neg))
+    found: set[frozenset[int]] = set()
+    seen: set[tuple[int, int]] = set()
+    for px, py in chamber_points(A):
+        # p = (X/Q, Y/S): sign(L) = sign(A*Y*Q + B*X*S + C*Q*S)
+        X, Q, Y, S = px.numerator, px.denominator, py.numerator, py.denominator
+        YQ, XS, QS = Y * Q, X * S, Q * S
+        pos = neg = 0
+        for k, (la, lb, lc) in enumerate(lines):
+            v = la * YQ + lb * XS + lc * QS
+            if v > 0:
+                pos |= 1 << k
+            elif v < 0:
+                neg |= 1 << k
+        if (pos, neg) in seen:
+            continue
+        seen.add((pos, neg))
+        found.add(frozenset(j for j, (rp, rn) in enumerate(need) if pos & rp == rp and neg & rn == rn))
     return sorted(found, key=lambda s: sorted(s))
 
 

@@ -97,12 +97,14 @@ def formulation0(A: PointConfiguration, fine: bool = False) -> LinearSystem:
     simps = d_simplices(A, fine)
     masks = incompatibility_masks(A, list(simps))
     rows: list[Row] = []
+    text = [str(s) for s in simps]
     for i, m in enumerate(masks):
         m >>= i + 1  # each pair once: partners j > i
+        head = "intersect " + text[i] + " "
         while m:
             low = m & -m
             j = i + low.bit_length()
-            rows.append(Row({i: ONE, j: ONE}, "<=", ONE, f"intersect {simps[i]} {simps[j]}"))
+            rows.append(Row({i: ONE, j: ONE}, "<=", ONE, head + text[j]))
             m ^= low
     rows.append(volume_row(A, simps))
     n = len(simps)

@@ -34,12 +34,9 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-import numpy as np
-
 from formulations.formulation0 import volume_row
 from formulations.system import MINUS_ONE, ONE, LinearSystem, Row
 from geometry.configuration import PointConfiguration, Simplex
-from geometry.predicates import determinants
 from tripoly.errors import TripolyError
 
 
@@ -55,69 +52,28 @@ def all_simplices(A: PointConfiguration, fine: bool = False) -> tuple[tuple[Simp
     return tuple(simplices(A, k) for k in range(A.d + 1))
 
 
-def points_in_simplices(A: PointConfiguration, simps: tuple[Simplex, ...]) -> list[list[int]]:
-    """For each d-simplex, the points of A (not its vertices) in the closed simplex.
-
-    Exact and vectorized: point ``p`` lies in ``s`` iff replacing any vertex of ``s`` by ``p``
-    never flips the orientation's sign.
-    """
-    n, d = A.n, A.d
-    if not simps:
-        return []
-    S = np.array(simps, dtype=np.intp)
-    m = S.shape[0]
-    base = np.sign(determinants(A, S)).astype(np.int8)
-    inside = np.ones((m, n), dtype=bool)
-    pts = np.arange(n, dtype=np.intp)
-    for v in range(d + 1):
-        idx = np.repeat(S, n, axis=0)
-        idx[:, v] = np.tile(pts, m)
-        sg = np.sign(determinants(A, idx)).astype(np.int8).reshape(m, n)
-        inside &= (sg == 0) | (sg == base[:, None])
-    for v in range(d + 1):
-        inside[np.arange(m), S[:, v]] = False
-    return [[int(p) for p in np.flatnonzero(row)] for row in inside]
-
-
-def _bbox(A: PointConfiguration, simps: tuple[Simplex, ...]) -> tuple[np.ndarray, np.ndarray]:
-    P = np.array(A.integer_points, dtype=object)
-    S = np.array(simps, dtype=np.intp)
-    coords = P[S]  # (m, k+1, d)
-    return coords.min(axis=1), coords.max(axis=1)
-
-
-def improper_pairs(
-    A: PointConfiguration, left: tuple[Simplex, ...], right: tuple[Simplex, ...], same: bool
+def cross_improper_pairs(
+    A: PointConfiguration, left: tuple[Simplex, ...], right: tuple[Simplex, ...]
 ) -> list[tuple[int, int]]:
-    """Index pairs ``(i, j)`` with ``left[i]``, ``right[j]`` intersecting improperly.
+    """Index pairs ``(i, j)`` with ``left[i]`` and ``right[j]`` intersecting improperly.
 
-    ``same`` means ``left is right`` and only pairs ``i < j`` are reported.  Pairs with
-    disjoint bounding boxes are skipped (they are disjoint); in general position, pairs
-    sharing a vertex are skipped too (a k- and a (d-k)-simplex sharing vertices meet only
-    in their common face).  The rest are decided by
-    :func:`geometry.intersection.intersect_properly`.
+    When ``left is right`` only pairs ``i < j`` are reported.  Exact, any configuration,
+    via :func:`geometry.intersection.incompatibility_masks` (circuit criterion).
     """
-    from geometry.intersection import intersect_properly
+    from geometry.intersection import incompatibility_masks
 
-    if not left or not right:
-        return []
-    lo_l, hi_l = _bbox(A, left)
-    lo_r, hi_r = _bbox(A, right)
-    general = A.in_general_position
+    same = left is right
+    items = list(left) if same else [*left, *right]
+    masks = incompatibility_masks(A, items)
+    m = len(left)
     out: list[tuple[int, int]] = []
-    right_sets = [frozenset(s) for s in right]
-    for i, s in enumerate(left):
-        overlap = np.all((lo_r <= hi_l[i]) & (hi_r >= lo_l[i]), axis=1)
-        cand = np.flatnonzero(overlap)
-        ss = frozenset(s)
-        for j in cand:
-            j = int(j)
-            if same and j <= i:
-                continue
-            if general and not ss.isdisjoint(right_sets[j]):
-                continue
-            if not intersect_properly(A, s, right[j]):
-                out.append((i, j))
+    for i in range(m):
+        mask = masks[i] >> (i + 1 if same else m)
+        base = i + 1 if same else 0
+        while mask:
+            low = mask & -mask
+            out.append((i, base + low.bit_length() - 1))
+            mask ^= low
     return out
 
 
@@ -146,18 +102,15 @@ def formulation1(A: PointConfiguration, fine: bool = False) -> LinearSystem:
         offset.append(offset[-1] + len(layer))
     col = {s: j for j, s in enumerate(labels)}
     rows: list[Row] = []
-    # intersection constraints, k = 0: points inside d-simplices
-    for j, inner in enumerate(points_in_simplices(A, layers[d])):
-        s = layers[d][j]
-        for p in inner:
-            if (p,) in col:
-                rows.append(Row({col[(p,)]: ONE, offset[d] + j: ONE}, "<=", ONE, f"intersect ({p},) {s}"))
-    # intersection constraints, 1 <= k <= d/2
-    for k in range(1, d // 2 + 1):
+    # intersection constraints x^k_i + x^{d-k}_j <= 1, 0 <= k <= d/2 (k = 0: a point in a
+    # closed d-simplex of which it is not a vertex)
+    for k in range(d // 2 + 1):
         left, right = layers[k], layers[d - k]
-        for i, j in improper_pairs(A, left, right, same=k == d - k):
+        for i, j in cross_improper_pairs(A, left, right):
             rows.append(
-                Row({offset[k] + i: ONE, offset[d - k] + j: ONE}, "<=", ONE, f"intersect {left[i]} {right[j]}")
+                Row(
+                    {offset[k] + i: ONE, offset[d - k] + j: ONE}, "<=", ONE, f"intersect {left[i]} {right[j]}"
+                )
             )
     # lattice constraints x_f - x_g >= 0
     for k in range(1, d + 1):

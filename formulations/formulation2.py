@@ -95,28 +95,54 @@ def resolve_form(A: PointConfiguration, form: str) -> Literal["cocircuit", "inte
 
 def cocircuit_coefficients(
     A: PointConfiguration, simps: tuple[Simplex, ...]
-) -> dict[Simplex, dict[int, Fraction]]:
-    """For every (d-1)-simplex ``e`` that is a facet of some ``simps[j]``: ``{j: ±1}``, the
-    sign being ``orientation(e, a)`` for ``simps[j] = e ∪ {a}`` (``e`` sorted).
+) -> dict[Simplex, tuple[dict[int, Fraction], int]]:
+    """For every (d-1)-simplex ``e`` that is a facet of some ``simps[j]``: the row
+    ``{j: ±1}``, the sign being ``orientation(e, a)`` for ``simps[j] = e ∪ {a}`` (``e``
+    sorted), and a side mask (1: some ``a`` on the + side, 2: on the - side, 3: both).
 
-    One vectorized determinant per d-simplex: moving vertex ``v`` of the sorted simplex to
-    the end takes ``d - v`` transpositions, so ``orientation(e, a) = sign(t) (-1)^(d-v)``.
+    Vectorized, one determinant per d-simplex: moving vertex ``v`` of the sorted simplex to
+    the end takes ``d - v`` transpositions, so ``orientation(e, a) = sign(t) (-1)^(d-v)``;
+    the facets are grouped by a lexicographic integer key.  Keys are sorted, so the result's
+    order is lexicographic in ``e``.
     """
-    d = A.d
-    out: dict[Simplex, dict[int, Fraction]] = {}
-    if not simps:
+    d, n = A.d, A.n
+    out: dict[Simplex, tuple[dict[int, Fraction], int]] = {}
+    m = len(simps)
+    if not m:
         return out
-    sign = np.sign(determinants(A, np.array(simps, dtype=np.intp)))
-    for j, t in enumerate(simps):
-        s = int(sign[j])
-        for v in range(d + 1):
-            e = t[:v] + t[v + 1 :]
-            c = ONE if s * (-1) ** (d - v) > 0 else MINUS_ONE
-            row = out.get(e)
-            if row is None:
-                out[e] = {j: c}
-            else:
-                row[j] = c
+    S = np.array(simps, dtype=np.int64)
+    sign = np.sign(determinants(A, S.astype(np.intp))).astype(np.int64)
+    base = np.int64(n) if n**d < 2**62 else None
+    keys, cols, sgns = [], [], []
+    jj = np.arange(m, dtype=np.int64)
+    for v in range(d + 1):
+        E = np.delete(S, v, axis=1)
+        if base is not None:
+            key = np.zeros(m, dtype=np.int64)
+            for k in range(d):
+                key = key * base + E[:, k]
+        else:  # pragma: no cover - n^d >= 2^62
+            key = np.array([sum(int(x) * n ** (d - 1 - k) for k, x in enumerate(r)) for r in E], dtype=object)
+        keys.append(key)
+        cols.append(jj)
+        sgns.append(sign * (-1) ** (d - v))
+    K = np.concatenate(keys)
+    J = np.concatenate(cols)
+    C = np.concatenate(sgns)
+    V = np.concatenate([np.full(m, v, dtype=np.int64) for v in range(d + 1)])
+    order = np.argsort(K, kind="stable")
+    K, J, C, V = K[order], J[order], C[order], V[order]
+    starts = np.flatnonzero(np.r_[True, K[1:] != K[:-1]])
+    ends = np.r_[starts[1:], len(K)]
+    pos = np.maximum.reduceat(C, starts) > 0
+    neg = np.minimum.reduceat(C, starts) < 0
+    Jl, Cl = J.tolist(), C.tolist()
+    for g, (a, b) in enumerate(zip(starts.tolist(), ends.tolist(), strict=True)):
+        t = simps[Jl[a]]
+        v = int(V[a])
+        e = t[:v] + t[v + 1 :]
+        row = {Jl[k]: (ONE if Cl[k] > 0 else MINUS_ONE) for k in range(a, b)}
+        out[e] = (row, int(pos[g]) | (2 * int(neg[g])))
     return out
 
 
@@ -158,21 +184,20 @@ def formulation2(A: PointConfiguration, fine: bool = False, form: Form | str = "
         # e is on the boundary iff all points lie on one side of it; each nonempty side
         # holds an empty simplex e ∪ {a} (take a nearest to the hyperplane of e), so the
         # signs of e's row decide, also when fine=True.
-        boundary = {e for e, row in coeffs.items() if len(set(row.values())) == 1}
+        boundary = {e for e, (_, sides) in coeffs.items() if sides != 3}
     else:
         from geometry.hull import boundary_simplices
 
         boundary = set(boundary_simplices(A))
     rows: list[Row] = []
-    for e in sorted(set(coeffs) | boundary):
-        row = coeffs.get(e, {})
+    extra = boundary.difference(coeffs)
+    for e in sorted(set(coeffs) | extra) if extra else coeffs:
+        row = coeffs[e][0] if e in coeffs else {}
         if e in boundary:
             if chosen != "cocircuit":
                 continue
-            if row:
-                sigma = next(iter(row.values()))
-            else:
-                sigma = ONE if _outer_side(A, e) > 0 else MINUS_ONE
+            # all points on one side: the row's signs, or a point's side if the row is empty
+            sigma = next(iter(row.values())) if row else _outer_side(A, e)
             if sigma < 0:
                 row = {j: -c for j, c in row.items()}
             rows.append(Row(row, "==", ONE, f"cocircuit {e}"))

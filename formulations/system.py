@@ -28,9 +28,8 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Hashable, Mapping, Sequence
-from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any, Literal
+from typing import TYPE_CHECKING, Any, Literal, NamedTuple
 
 from tripoly.errors import InvalidConfiguration
 
@@ -46,9 +45,8 @@ ONE = Fraction(1)
 MINUS_ONE = Fraction(-1)
 
 
-@dataclass(frozen=True, slots=True)
-class Row:
-    """One sparse row ``sum_j coeffs[j] * x_j  sense  rhs``.
+class Row(NamedTuple):
+    """One sparse row ``sum_j coeffs[j] * x_j  sense  rhs`` (a named tuple: cheap to build).
 
     Parameters
     ----------
@@ -87,8 +85,9 @@ class LinearSystem:
     labels : tuple of hashable
         One label per variable (column); column ``j`` is variable ``labels[j]``.
     rows : list of Row
-    lower : sequence of Fraction or None, optional
-        Lower bound per variable; ``None`` (default) means 0 for every variable.
+    lower : sequence of (Fraction or None) or None, optional
+        Lower bound per variable (``None`` entries: free); ``None`` (default) means 0 for
+        every variable.
     upper : sequence of (Fraction or None) or None, optional
         Upper bound per variable (``None`` entries: unbounded); ``None`` (default) means no
         upper bounds.
@@ -107,14 +106,14 @@ class LinearSystem:
         self,
         labels: Sequence[Hashable],
         rows: list[Row],
-        lower: Sequence[Fraction] | None = None,
+        lower: Sequence[Fraction | None] | None = None,
         upper: Sequence[Fraction | None] | None = None,
         name: str = "",
     ) -> None:
         self.labels: tuple[Hashable, ...] = tuple(labels)
         n = len(self.labels)
         self.rows = rows
-        self.lower: tuple[Fraction, ...] = (ZERO,) * n if lower is None else tuple(lower)
+        self.lower: tuple[Fraction | None, ...] = (ZERO,) * n if lower is None else tuple(lower)
         self.upper: tuple[Fraction | None, ...] = (None,) * n if upper is None else tuple(upper)
         if len(self.lower) != n or len(self.upper) != n:
             raise ValueError(f"bounds must have one entry per variable ({n})")
@@ -260,7 +259,9 @@ class LinearSystem:
         """
         from polytopes.polytope import Polytope
 
-        return Polytope.from_h(self.labels, self.to_constraints(), origin=self.name if origin is None else origin)
+        return Polytope.from_h(
+            self.labels, self.to_constraints(), origin=self.name if origin is None else origin
+        )
 
     def scipy_sparse(self) -> scipy.sparse.csr_matrix:
         """The row matrix as a float CSR matrix (solver boundary: floats on purpose).
@@ -309,7 +310,9 @@ class LinearSystem:
     # ------------------------------------------------------------------ modifiers
     def with_rows(self, rows: Sequence[Row], name: str | None = None) -> LinearSystem:
         """A new system with extra rows (same variables and bounds)."""
-        return LinearSystem(self.labels, [*self.rows, *rows], self.lower, self.upper, self.name if name is None else name)
+        return LinearSystem(
+            self.labels, [*self.rows, *rows], self.lower, self.upper, self.name if name is None else name
+        )
 
     def restrict(self, keep: Sequence[Hashable], name: str | None = None) -> LinearSystem:
         """The system on the variables ``keep``, the others fixed to 0.

@@ -165,7 +165,7 @@ def _raw_circuits(A: PointConfiguration, W: Sequence[int]) -> list[tuple[Simplex
     W = sorted(W)
     w, d = len(W), A.d
     P = A.int_array[np.array(W, dtype=np.intp)] if W else A.int_array[:0]
-    general = A.in_general_position
+    general = w == A.n and A.in_general_position  # small subsets: the levels are cheap
     out: list[tuple[Simplex, Simplex]] = []
     binom = _binomials(w, d + 2)
     prev: np.ndarray | None = None  # dependent (m-1)-subsets, by colex rank

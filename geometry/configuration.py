@@ -147,7 +147,9 @@ class PointConfiguration:
         try:
             rows = list(points)
         except TypeError:
-            raise InvalidConfiguration(f"points must be a list of rows, got {type(points).__name__}") from None
+            raise InvalidConfiguration(
+                f"points must be a list of rows, got {type(points).__name__}"
+            ) from None
         if not rows:
             raise InvalidConfiguration("the configuration has no points")
         conv: list[tuple[Fraction, ...]] = []
@@ -191,9 +193,9 @@ class PointConfiguration:
         >>> PointConfiguration.from_floats([[0.1, 0], [1, 0], [0, 1]], denominator=10).points[0]
         (Fraction(1, 10), Fraction(0, 1))
         """
-        rows = []
+        rows: list[list[Fraction]] = []
         for i, row in enumerate(points):
-            r = []
+            r: list[Fraction] = []
             for j, x in enumerate(row):
                 if isinstance(x, bool) or not isinstance(x, numbers.Real):
                     raise InvalidConfiguration(f"point {i}, coordinate {j}: {x!r} is not a number")
@@ -291,8 +293,7 @@ class PointConfiguration:
         """Raise :class:`InvalidConfiguration` unless the points span ``R^d``."""
         if self.n < self.d + 1:
             raise InvalidConfiguration(
-                f"too few points: {what} needs at least d+1 = {self.d + 1} points in R^{self.d}, "
-                f"got {self.n}"
+                f"too few points: {what} needs at least d+1 = {self.d + 1} points in R^{self.d}, got {self.n}"
             )
         if not self.is_full_dimensional:
             raise InvalidConfiguration(

@@ -86,9 +86,14 @@ def _work_array(A: PointConfiguration, bound_ok: bool) -> np.ndarray:
 
 
 def _fits_int64(A: PointConfiguration, size: int) -> bool:
-    """Whether ``size! * D^size < 2^62`` (D = largest integer coordinate)."""
+    """Whether ``size! * D^size < 2^63`` (D = largest integer coordinate).
+
+    ``size! * D^size`` bounds the sum of the absolute values of the Leibniz terms of a
+    ``size x size`` determinant of coordinate differences, hence every partial sum formed
+    while expanding it (see :func:`_batch_det`).
+    """
     D = max(A.max_abs_coordinate, 1)
-    return math.factorial(size) * D**size < 2**62
+    return math.factorial(size) * D**size < 2**63
 
 
 def _batch_det(M: np.ndarray) -> np.ndarray:
@@ -131,23 +136,63 @@ def _cofactor_columns(R: np.ndarray) -> np.ndarray:
     return N
 
 
+@lru_cache(maxsize=256)
+def _subsets(m: int, k: int) -> np.ndarray:
+    """All k-subsets of ``range(m)`` in lexicographic order, shape ``(C(m, k), k)``."""
+    if k == 0:
+        out = np.zeros((1, 0), dtype=np.intp)
+    elif k > m:
+        out = np.zeros((0, k), dtype=np.intp)
+    elif k == 1:
+        out = np.arange(m, dtype=np.intp)[:, None]
+    else:
+        parts = []
+        for a in range(m - k + 1):
+            rest = a + 1 + _subsets(m - a - 1, k - 1)
+            parts.append(np.concatenate([np.full((rest.shape[0], 1), a, dtype=np.intp), rest], 1))
+        out = np.concatenate(parts)
+    out.flags.writeable = False
+    return out
+
+
 def _combinations(n: int, k: int, chunk: int) -> Iterator[np.ndarray]:
-    """All k-subsets of ``range(n)`` in lexicographic order, in blocks of ``chunk`` rows."""
-    it = itertools.combinations(range(n), k)
-    while True:
-        block = list(itertools.islice(it, chunk))
-        if not block:
-            return
-        yield np.array(block, dtype=np.intp).reshape(len(block), k)
+    """All k-subsets of ``range(n)`` in lexicographic order, in blocks of about ``chunk``
+    rows (grouped by their smallest element)."""
+    if k == 0 or k > n:
+        return
+    block: list[np.ndarray] = []
+    size = 0
+    for a in range(n - k + 1):
+        rest = a + 1 + _subsets(n - a - 1, k - 1)
+        block.append(np.concatenate([np.full((rest.shape[0], 1), a, dtype=np.intp), rest], 1))
+        size += rest.shape[0]
+        if size >= chunk:
+            yield np.concatenate(block)
+            block, size = [], 0
+    if block:
+        yield np.concatenate(block)
 
 
-def _sorted_rows(S: np.ndarray) -> tuple[Simplex, ...]:
-    """Rows of an index array as sorted tuples, in lexicographic order."""
+def _sorted_rows(S: np.ndarray, n: int) -> tuple[Simplex, ...]:
+    """Rows of an index array (entries in ``range(n)``) as sorted tuples, lexicographically."""
     if S.shape[0] == 0:
         return ()
     S = np.sort(S, axis=1)
-    S = S[np.lexsort(S.T[::-1])]
-    return tuple(map(tuple, S.tolist()))
+    k1 = S.shape[1]
+    if n ** max(k1, 1) < 2**62:  # sort by one integer key per row
+        key = S[:, 0].astype(np.int64)
+        for t in range(1, k1):
+            key = key * n + S[:, t]
+        key.sort()
+        cols = []
+        for _ in range(k1):
+            cols.append(key % n)
+            key = key // n
+        cols.reverse()
+    else:
+        S = S[np.lexsort(S.T[::-1])]
+        cols = [S[:, t] for t in range(k1)]
+    return tuple(zip(*(c.tolist() for c in cols), strict=True))
 
 
 # ---------------------------------------------------------------------- containment
@@ -189,7 +234,9 @@ def containment(A: PointConfiguration, S: np.ndarray) -> tuple[np.ndarray, np.nd
     m, k1 = S.shape
     k, d, n = k1 - 1, A.d, A.n
     if k < 0 or k > d:
-        raise InvalidConfiguration(f"k-simplices exist for 0 <= k <= d = {d}, got rows of {k1} points")
+        raise InvalidConfiguration(
+            f"k-simplices exist for 0 <= k <= d = {d}, got rows of {k1} points"
+        )
     P = _work_array(A, _fits_int64(A, k + 1))
     inside = np.zeros((m, n), dtype=bool)
     degenerate = np.zeros(m, dtype=bool)
@@ -242,34 +289,45 @@ def containment(A: PointConfiguration, S: np.ndarray) -> tuple[np.ndarray, np.nd
 
 
 # ---------------------------------------------------------------------- fast paths
+def _lex_order(A: PointConfiguration) -> np.ndarray:
+    pts = A.integer_points
+    return np.array(sorted(range(A.n), key=pts.__getitem__), dtype=np.intp)
+
+
 def _planar_empty_triangles(A: PointConfiguration) -> np.ndarray:
     """Empty triangles of a planar configuration, ``(m, 3)`` array of original indices."""
     n = A.n
     P = _work_array(A, A.int64_safe(2))
-    pts = A.integer_points
-    order = np.array(sorted(range(n), key=pts.__getitem__), dtype=np.intp)
+    order = _lex_order(A)
     Q = P[order]
-    B = np.zeros((n, n), dtype=np.int64)  # B[i, j]: strictly below ij, between in order
-    BE = np.zeros((n, n), dtype=np.int64)  # B + E, E[i, j]: on the open segment ij
+    lower = np.tri(n, n, -1, dtype=bool)  # strict lower triangle
+    upper = lower.T.copy()
+    B = np.zeros((n, n), dtype=np.int32)  # B[i, j]: strictly below ij, between in order
+    BE = np.zeros((n, n), dtype=np.int32)  # B + E, E[i, j]: on the open segment ij
     found: list[np.ndarray] = []
     for i in range(n - 2, -1, -1):
+        m = n - 1 - i
         R = Q[i + 1 :] - Q[i]
-        C = np.multiply.outer(R[:, 0], R[:, 1]) - np.multiply.outer(R[:, 1], R[:, 0])
-        neg = C < 0  # C[a, b] = orientation of (i, i+1+a, i+1+b)
+        C = np.multiply.outer(R[:, 0], R[:, 1])
+        C -= np.multiply.outer(R[:, 1], R[:, 0])  # C[a, b] = orientation (i, i+1+a, i+1+b)
+        neg = C < 0
         zero = C == 0
-        Bi = np.tril(neg, -1).sum(axis=1)
-        BEi = Bi + np.tril(zero, -1).sum(axis=1)
+        low = lower[:m, :m]
+        Bi = np.count_nonzero(neg & low, axis=1).astype(np.int32)
+        BEi = Bi + np.count_nonzero(zero & low, axis=1).astype(np.int32)
         B[i, i + 1 :] = Bi
         BE[i, i + 1 :] = BEi
-        if n - 1 - i < 2:
+        if m < 2:
             continue
-        Bs = B[i + 1 :, i + 1 :]
-        BEs = BE[i + 1 :, i + 1 :]
-        # j = i+1+a above ik (C < 0) / below ik (C > 0), k = i+1+b, a < b
-        above = BEi[:, None] + BEs - Bi[None, :]
-        below = BEi[None, :] - 1 - Bi[:, None] - Bs
-        empty = np.where(neg, above == 0, (below == 0) & ~zero)
-        a, b = np.nonzero(np.triu(empty, 1))
+        # triangle (i, j, k), j = i+1+a < k = i+1+b: if j is above ik (C < 0) the count of
+        # other points in it is BE[i,j] + BE[j,k] - B[i,k]; if below, BE[i,k] - 1 - B[i,j] - B[j,k]
+        above = BE[i + 1 :, i + 1 :] == Bi[None, :] - BEi[:, None]
+        below = B[i + 1 :, i + 1 :] == (BEi - 1)[None, :] - Bi[:, None]
+        empty = np.where(neg, above, below)
+        if zero.any():
+            empty &= ~zero
+        empty &= upper[:m, :m]
+        a, b = np.nonzero(empty)
         if a.size:
             found.append(np.stack([np.full(a.size, i), i + 1 + a, i + 1 + b], axis=1))
     if not found:
@@ -281,8 +339,7 @@ def _planar_empty_edges(A: PointConfiguration) -> np.ndarray:
     """Edges of a planar configuration with no point on the closed segment but the ends."""
     n = A.n
     P = _work_array(A, A.int64_safe(2))
-    pts = A.integer_points
-    order = np.array(sorted(range(n), key=pts.__getitem__), dtype=np.intp)
+    order = _lex_order(A)
     Q = P[order]
     found: list[np.ndarray] = []
     for i in range(n - 1):
@@ -305,7 +362,7 @@ def _colex_rank(C: np.ndarray, binom: np.ndarray) -> np.ndarray:
 def _facet_table(A: PointConfiguration) -> tuple[np.ndarray, np.ndarray]:
     """Orientations ``chi(f, p)`` for all d-subsets ``f`` (colex rank) and points ``p``."""
     n, d = A.n, A.d
-    P = _work_array(A, A.int64_safe(d))
+    P = _work_array(A, _fits_int64(A, d))
     binom = np.zeros((n + 1, d + 2), dtype=np.int64)
     for x in range(n + 1):
         for t in range(d + 2):
@@ -368,19 +425,19 @@ def _check_k(A: PointConfiguration, k: int | None) -> int:
     return k
 
 
-@lru_cache(maxsize=64)
+@lru_cache(maxsize=32)
 def _empty_cached(A: PointConfiguration, k: int) -> tuple[Simplex, ...]:
     if k == 0:
         return tuple((i,) for i in range(A.n))
     if A.n < k + 1:
         return ()
     if A.d == 2 and k == 2:
-        return _sorted_rows(_planar_empty_triangles(A))
+        return _sorted_rows(_planar_empty_triangles(A), A.n)
     if A.d == 2 and k == 1:
-        return _sorted_rows(_planar_empty_edges(A))
+        return _sorted_rows(_planar_empty_edges(A), A.n)
     if k == A.d:
-        return _sorted_rows(_empty_full_simplices(A))
-    return _sorted_rows(_empty_by_containment(A, k))
+        return _sorted_rows(_empty_full_simplices(A), A.n)
+    return _sorted_rows(_empty_by_containment(A, k), A.n)
 
 
 def empty_simplices(A: PointConfiguration, k: int | None = None) -> tuple[Simplex, ...]:
@@ -417,8 +474,8 @@ def empty_simplices(A: PointConfiguration, k: int | None = None) -> tuple[Simple
     --------
     >>> from geometry.configuration import PointConfiguration
     >>> grid = PointConfiguration([[x, y] for x in range(3) for y in range(3)])
-    >>> len(empty_simplices(grid)), len(empty_simplices(grid, 1))
-    (76, 20)
+    >>> len(empty_simplices(grid)), len(empty_simplices(grid, 1))  # unimodular triangles
+    (32, 28)
     """
     return _empty_cached(A, _check_k(A, k))
 
@@ -439,14 +496,16 @@ def empty_simplices_bruteforce(A: PointConfiguration, k: int | None = None) -> t
     k = _check_k(A, k)
     if A.n < k + 1:
         return ()
-    return _sorted_rows(_empty_by_containment(A, k))
+    return _sorted_rows(_empty_by_containment(A, k), A.n)
 
 
 def _check_simplex(A: PointConfiguration, simplex: Sequence[int]) -> Simplex:
     try:
         raw = tuple(simplex)
     except TypeError:
-        raise InvalidConfiguration(f"a simplex is a sequence of point indices, got {simplex!r}") from None
+        raise InvalidConfiguration(
+            f"a simplex is a sequence of point indices, got {simplex!r}"
+        ) from None
     for i in raw:
         if isinstance(i, bool) or not isinstance(i, int | np.integer):
             raise InvalidConfiguration(f"simplex {raw}: {i!r} is not a point index")
@@ -475,10 +534,10 @@ def points_in_simplex(A: PointConfiguration, simplex: Sequence[int]) -> tuple[in
     >>> A = PointConfiguration([[0, 0], [4, 0], [0, 4], [2, 0], [1, 1], [3, 3]])
     >>> points_in_simplex(A, (0, 1, 2)), points_in_simplex(A, (0, 1))
     ((3, 4), (3,))
-    >>> points_in_simplex(A, (0, 1, 3))
+    >>> points_in_simplex(A, (0, 1, 3))  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    tripoly.errors.InvalidConfiguration: (0, 1, 3) is not a simplex: points 0 (0, 0), 1 (4, 0), 3 (2, 0) are affinely dependent
+    tripoly.errors.InvalidConfiguration: (0, 1, 3) is not a simplex: points 0 (0, 0), ... dependent
     """
     s = _check_simplex(A, simplex)
     inside, degenerate = containment(A, np.array([s], dtype=np.intp))

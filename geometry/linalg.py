@@ -101,7 +101,9 @@ def rank_frac(rows: Sequence[Sequence[Fraction | int]]) -> int:
     return len(_rref(rows)[1])
 
 
-def nullspace_frac(rows: Sequence[Sequence[Fraction | int]], ncols: int | None = None) -> list[list[Fraction]]:
+def nullspace_frac(
+    rows: Sequence[Sequence[Fraction | int]], ncols: int | None = None
+) -> list[list[Fraction]]:
     """A basis of the right null space ``{x : A x = 0}`` of a rational matrix.
 
     Parameters
@@ -132,7 +134,9 @@ def nullspace_frac(rows: Sequence[Sequence[Fraction | int]], ncols: int | None =
     return basis
 
 
-def solve_frac(rows: Sequence[Sequence[Fraction | int]], rhs: Sequence[Fraction | int]) -> list[Fraction] | None:
+def solve_frac(
+    rows: Sequence[Sequence[Fraction | int]], rhs: Sequence[Fraction | int]
+) -> list[Fraction] | None:
     """One exact solution of ``A x = b``, or ``None`` when the system is inconsistent."""
     if not rows:
         return []

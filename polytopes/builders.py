@@ -81,16 +81,22 @@ def P1(A: PointConfiguration, fine: bool = False, method: str = "auto") -> Polyt
 
     Parameters
     ----------
-    method : {"auto", "vertices", "elimination"}
-        Passed to :meth:`Polytope.project`: ``"vertices"`` enumerates the vertices of
-        :math:`P_1'` and projects them; ``"elimination"`` eliminates the lower-dimensional
-        simplex coordinates from the H-representation (cddlib block elimination, Fourier-
-        Motzkin) and removes redundancy; ``"auto"`` picks vertices for small inputs (at most
-        200 rows and 40 coordinates), else elimination.  The method used is recorded in the
-        result's :attr:`~Polytope.origin` (``"project:vertices"`` / ``"project:elimination"``).
-        Both are exponential in the worst case; by TI Prop. 2 the result equals
-        :func:`P0`, which is cheaper to build (see :func:`polytopes.compare.p0_lifts_into_p1prime`).
+    method : {"auto", "elimination", "vertices"}
+        ``"elimination"`` (what ``"auto"`` means) eliminates the lower-dimensional simplex
+        coordinates from the H-representation of :math:`P_1'` (cddlib's
+        ``block_elimination``, Fourier-Motzkin) and removes redundancy; ``"vertices"``
+        enumerates the vertices of :math:`P_1'` and projects them.  :math:`P_1'` has far
+        more vertices than :math:`P_1` (5 points in R^3: vertex enumeration does not finish
+        in 5 minutes, elimination takes 15 s), hence the default.  Measured: convex pentagon
+        3.4 s (41 facets), pentagon+center 147 s (136 facets).  The method is recorded in
+        the result's :attr:`~Polytope.origin` (``"project:elimination"`` /
+        ``"project:vertices"``).  By TI Prop. 2 the result equals :func:`P0`, which is
+        far cheaper; :func:`polytopes.compare.p0_lifts_into_p1prime` and
+        :func:`polytopes.compare.p1_within_p0` prove the equality on an instance without
+        projecting.
     """
+    if method == "auto":
+        method = "elimination"
     Pp = P1prime(A, fine)
     return Pp.project(d_simplices(A, fine), method=method)  # type: ignore[arg-type]
 
@@ -120,7 +126,9 @@ def universal(A: PointConfiguration, fine: bool = False) -> Polytope:
     labels = d_simplices(A, fine)
     verts = [t.incidence_vector(labels) for t in triangulations(A, fine=fine)]
     if not verts:
-        raise InvalidConfiguration(f"{A.name or 'the configuration'} has no {'fine ' if fine else ''}triangulation")
+        raise InvalidConfiguration(
+            f"{A.name or 'the configuration'} has no {'fine ' if fine else ''}triangulation"
+        )
     return Polytope.from_v(labels, verts, origin=f"{_tag(fine)}universal polytope")
 
 

@@ -15,10 +15,12 @@ their interior); without it the simplex polytopes use all simplices and the edge
 keep the KITT default (spanning); ``--no-fine`` forces all edges.
 
 ``--cuts`` takes a comma-separated list of cut families from :mod:`polytopes.cuts`
-(``clique``, ``odd-cycle``, ``convex-polygon``, ``dominance``).  For the edge polytopes they
-are the KITT edge cuts; for the simplex polytopes the triangle-form cuts of Tajima-Imai
-§2.5 (convex polygon cut of Definition 1, odd-cycle and clique cuts of the triangle
-intersection graph).
+(``clique``, ``odd-cycle``, ``convex-polygon``, ``dominance``, or any full family name such
+as ``polygon-face``).  For the edge polytopes they are the KITT edge cuts; for the simplex
+polytopes (plane only) ``clique``, ``odd-cycle`` and ``convex-polygon`` mean the
+triangle-form cuts of Tajima-Imai §2.5 (clique and odd-cycle cuts of the triangle
+intersection graph, the convex polygon cut of Definition 1); ``dominance`` has no triangle
+form and is refused there.
 
 JSON output (``--json``), one line::
 
@@ -87,56 +89,90 @@ def register(subparsers: Any) -> None:
 
 
 def parse_cuts(text: str) -> list[str]:
-    """Split ``--cuts`` and check the family names.
+    """Split ``--cuts`` and check the family names (short names or those of
+    :data:`polytopes.cuts.FAMILIES`).
 
     Examples
     --------
     >>> parse_cuts("clique, odd-cycle")
     ['clique', 'odd-cycle']
-    >>> parse_cuts("cliques")
+    >>> parse_cuts("cliques")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    tripoly.cli.UsageError: unknown cut family 'cliques'; choose from clique, odd-cycle, convex-polygon, dominance
+    tripoly.cli.UsageError: unknown cut family 'cliques'; choose from clique, odd-cycle, ...
     """
     from tripoly.cli import UsageError
 
+    known = list(CUT_FAMILIES)
+    try:
+        from polytopes.cuts import FAMILIES
+
+        known += [f for f in FAMILIES if f not in known]
+    except ImportError:  # pragma: no cover - polytopes.cuts is part of tripoly
+        pass
     names = [c.strip() for c in text.split(",") if c.strip()]
     for c in names:
-        if c not in CUT_FAMILIES:
-            raise UsageError(f"unknown cut family {c!r}; choose from {', '.join(CUT_FAMILIES)}")
+        if c not in known:
+            raise UsageError(f"unknown cut family {c!r}; choose from {', '.join(known)}")
     return names
 
 
-def _triangle_cuts(A: PointConfiguration, fine: bool, families: Sequence[str], labels: Sequence[Any]) -> list[Any]:
-    """Triangle-form cut constraints on the simplex coordinates ``labels`` (plane only)."""
+#: Short cut names on the simplex (triangle) coordinates -> families of polytopes.cuts.
+TRIANGLE_CUTS = {
+    "clique": "triangle-clique",
+    "odd-cycle": "triangle-odd-cycle",
+    "convex-polygon": "triangle-convex-polygon",
+    "triangle-clique": "triangle-clique",
+    "triangle-odd-cycle": "triangle-odd-cycle",
+    "triangle-convex-polygon": "triangle-convex-polygon",
+}
+
+
+def _triangle_cuts(
+    A: PointConfiguration, fine: bool, families: Sequence[str], labels: Sequence[Any]
+) -> list[Any]:
+    """Triangle-form cut constraints (TI §2.5) on the simplex coordinates ``labels``."""
     from polytopes.polytope import Constraint
+    from tripoly.cli import UsageError
     from tripoly.errors import InvalidConfiguration
 
     if A.d != 2:
         raise InvalidConfiguration(f"triangle-form cuts are planar; the configuration lies in R^{A.d}")
-    try:
-        from polytopes.cuts import generate
-    except ImportError:
-        raise InvalidConfiguration("cuts are not available: polytopes.cuts is missing") from None
+    from polytopes.cuts import generate
     from polytopes.edge import triangle_graph
 
     G = triangle_graph(A, fine=fine)
     if tuple(G.labels) != tuple(labels):
-        raise InvalidConfiguration("the triangle intersection graph and the polytope have different coordinates")
+        raise InvalidConfiguration(
+            "the triangle intersection graph and the polytope have different coordinates"
+        )
     out: list[Constraint] = []
     for fam in families:
-        for cut in generate(fam, G):
+        if fam not in TRIANGLE_CUTS:
+            raise UsageError(
+                f"cut family {fam!r} is not defined on triangle coordinates; use "
+                + ", ".join(sorted(set(TRIANGLE_CUTS)))
+            )
+        for cut in generate(TRIANGLE_CUTS[fam], G):
             out.append(cut.constraint)
     return out
 
 
-def build_polytope(name: str, A: PointConfiguration, fine: bool | None = None, cuts: Sequence[str] = (),
-                   hull_edges: bool = False, form: str = "auto") -> Any:
+def build_polytope(
+    name: str,
+    A: PointConfiguration,
+    fine: bool | None = None,
+    cuts: Sequence[str] = (),
+    hull_edges: bool = False,
+    form: str = "auto",
+) -> Any:
     """The polytope ``name`` of ``A`` as the CLI builds it (see the module docstring)."""
     if name in EDGE_POLYTOPES:
         from polytopes.edge import build as edge_build
 
-        return edge_build(name, A, fine=True if fine is None else fine, cuts=list(cuts), hull_edges=hull_edges)
+        return edge_build(
+            name, A, fine=True if fine is None else fine, cuts=list(cuts), hull_edges=hull_edges
+        )
     from polytopes.builders import build
 
     fine_ = bool(fine)
@@ -195,17 +231,24 @@ def run(args: argparse.Namespace) -> int:
         print_json(info)
         return 0
     label = A.name or args.config
-    print(f"{args.name} of {label} ({A.n} points in R^{A.d}){' with cuts ' + ', '.join(cuts) if cuts else ''}")
+    print(
+        f"{args.name} of {label} ({A.n} points in R^{A.d}){' with cuts ' + ', '.join(cuts) if cuts else ''}"
+    )
     print(f"ambient dimension: {info['ambient_dimension']}, dimension: {info['dimension']}")
-    print(f"vertices: {info['n_vertices']} ({info['n_integral_vertices']} integral, "
-          f"{len(info['fractional_vertices'])} fractional)")
+    print(
+        f"vertices: {info['n_vertices']} ({info['n_integral_vertices']} integral, "
+        f"{len(info['fractional_vertices'])} fractional)"
+    )
     for v in P.fractional_vertices:
         print("  fractional: " + _sparse(P, v))
     if args.facets:
-        print(f"facets: {info['n_facets']} inequalities, "
-              f"{len(info['facets']) - info['n_facets']} equations")
+        print(f"facets: {info['n_facets']} inequalities, {len(info['facets']) - info['n_facets']} equations")
         for c in P.facets:
-            terms = " + ".join(f"{format_fraction(a)}*x{list(_label(P.labels[i]))}"
-                               for i, a in enumerate(c.coeffs) if a) or "0"
+            terms = (
+                " + ".join(
+                    f"{format_fraction(a)}*x{list(_label(P.labels[i]))}" for i, a in enumerate(c.coeffs) if a
+                )
+                or "0"
+            )
             print(f"  {terms} {'==' if c.equality else '<='} {format_fraction(c.rhs)}")
     return 0

@@ -65,6 +65,8 @@ class Containment:
         ``violated``'s left-hand side at the witness.
     n_lps : int
         Number of LPs solved.
+    n_linear : int
+        Number of constraints settled by linear algebra (see :func:`contains_by_lp`).
     certificates : tuple of LPResult
         When contained: the optimal LP results, one per (constraint, sense), each carrying
         exact dual multipliers (re-check with ``LPResult.check()``).
@@ -75,11 +77,45 @@ class Containment:
     violated: Constraint | None = None
     value: Fraction | None = None
     n_lps: int = 0
+    n_linear: int = 0
     certificates: tuple[LPResult, ...] = field(default=(), repr=False)
 
 
 def _objective(outer: Polytope, inner: Polytope, c: Constraint) -> dict[Hashable, Fraction]:
     return {outer.labels[i]: a for i, a in enumerate(c.coeffs) if a}
+
+
+class _RowSpan:
+    """Row space of a polytope's equations (augmented ``[a | b]``), exact RREF."""
+
+    def __init__(self, constraints: tuple[Constraint, ...], perm: list[int] | None) -> None:
+        from polytopes.polytope import exact_rref
+
+        rows = []
+        for c in constraints:
+            if c.equality:
+                a = c.coeffs if perm is None else tuple(c.coeffs[j] for j in perm)
+                rows.append((*a, c.rhs))
+        self.basis, self.pivots = exact_rref(rows) if rows else ([], [])
+        self.ineqs = {
+            ((c.coeffs if perm is None else tuple(c.coeffs[j] for j in perm)), c.rhs)
+            for c in constraints
+            if not c.equality
+        }
+
+    def implies(self, c: Constraint) -> bool:
+        """Whether ``c`` is a combination of the equations, or one of the inequalities."""
+        if not c.equality and (c.coeffs, c.rhs) in self.ineqs:
+            return True
+        v = [*c.coeffs, c.rhs]
+        for row, p in zip(self.basis, self.pivots, strict=True):
+            f = v[p]
+            if f:
+                v = [x - f * y for x, y in zip(v, row, strict=True)]
+        if not any(v):
+            return True
+        # a.x <= b with a in the span of the equations: a.x is constant = b' on inner
+        return not c.equality and not any(v[:-1]) and v[-1] >= 0
 
 
 def contains_by_lp(
@@ -104,15 +140,34 @@ def contains_by_lp(
     Containment
         ``contained`` is exact; when False, ``witness`` is a point of ``inner`` outside
         ``outer``.
+
+    Notes
+    -----
+    When both polytopes are given by H on the same labels, a constraint of ``outer`` that is
+    a linear combination of ``inner``'s equations (exact RREF), or literally one of
+    ``inner``'s inequalities, is valid without an LP (a Farkas certificate with zero
+    multipliers on the inequalities); ``n_linear`` counts them.  Only the other constraints
+    are optimized.
     """
-    missing = [lab for lab in outer.labels if lab not in set(inner.labels)]
+    inner_labels = set(inner.labels)
+    missing = [lab for lab in outer.labels if lab not in inner_labels]
     if missing:
-        raise InvalidConfiguration(f"labels of the outer polytope missing from the inner one: {missing[:5]!r}")
+        raise InvalidConfiguration(
+            f"labels of the outer polytope missing from the inner one: {missing[:5]!r}"
+        )
     if inner.is_empty():
         return Containment(True)
+    span = None
+    if inner.given == "H" and len(inner.labels) == len(outer.labels):
+        index = {lab: i for i, lab in enumerate(inner.labels)}
+        perm = None if inner.labels == outer.labels else [index[lab] for lab in outer.labels]
+        span = _RowSpan(inner.constraints, perm)
     certs: list[LPResult] = []
-    n_lps = 0
+    n_lps = n_linear = 0
     for c in outer.constraints:
+        if span is not None and span.implies(c):
+            n_linear += 1
+            continue
         obj = _objective(outer, inner, c)
         senses = ("max", "min") if c.equality else ("max",)
         for sense in senses:
@@ -122,19 +177,19 @@ def contains_by_lp(
                 ok = (c.rhs == 0) if c.equality else (c.rhs >= 0)
                 if not ok:
                     v = inner.optimize({}, "max", method=method)  # type: ignore[arg-type]
-                    return Containment(False, v.vertex, c, Fraction(0), n_lps)
+                    return Containment(False, v.vertex, c, Fraction(0), n_lps, n_linear)
                 continue
             res = inner.optimize(obj, sense, method=method)  # type: ignore[arg-type]
             if res.status == "unbounded":
-                return Containment(False, None, c, None, n_lps)
+                return Containment(False, None, c, None, n_lps, n_linear)
             if res.status != "optimal" or res.value is None:
                 continue  # infeasible cannot happen here (inner is not empty)
             bad = res.value > c.rhs if sense == "max" else res.value < c.rhs
             if bad:
-                return Containment(False, res.vertex, c, res.value, n_lps)
+                return Containment(False, res.vertex, c, res.value, n_lps, n_linear)
             if keep_certificates:
                 certs.append(res)
-    return Containment(True, n_lps=n_lps, certificates=tuple(certs))
+    return Containment(True, n_lps=n_lps, n_linear=n_linear, certificates=tuple(certs))
 
 
 def equal_by_lp(P: Polytope, Q: Polytope, method: str = "auto") -> tuple[Containment, Containment]:

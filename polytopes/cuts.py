@@ -53,7 +53,7 @@ from __future__ import annotations
 
 import heapq
 import itertools
-from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import cmp_to_key, lru_cache
@@ -73,14 +73,12 @@ from polytopes.edge import (
 from polytopes.polytope import Constraint, as_fraction
 from tripoly.errors import InvalidConfiguration, NotInGeneralPosition
 
-Label = Hashable
+Label = tuple[int, ...]
 _ZERO = Fraction(0)
 _ONE = Fraction(1)
 
-EDGE_FAMILIES: tuple[str, ...] = ("clique", "odd-cycle", "convex-polygon", "dominance",
-                                  "polygon-face")
-TRIANGLE_FAMILIES: tuple[str, ...] = ("triangle-clique", "triangle-odd-cycle",
-                                      "triangle-convex-polygon")
+EDGE_FAMILIES: tuple[str, ...] = ("clique", "odd-cycle", "convex-polygon", "dominance", "polygon-face")
+TRIANGLE_FAMILIES: tuple[str, ...] = ("triangle-clique", "triangle-odd-cycle", "triangle-convex-polygon")
 FAMILIES: tuple[str, ...] = EDGE_FAMILIES + TRIANGLE_FAMILIES
 
 __all__ = [
@@ -164,8 +162,13 @@ def _fmt(item: object) -> str:
     return str(item)
 
 
-def _make(G: IntersectionGraph, family: str, support: Sequence[Any],
-          coeffs: Mapping[Label, int | Fraction], rhs: int | Fraction) -> Cut:
+def _make(
+    G: IntersectionGraph,
+    family: str,
+    support: Sequence[Any],
+    coeffs: Mapping[Label, int | Fraction],
+    rhs: int | Fraction,
+) -> Cut:
     """A ``<=`` cut on G's coordinates (coefficients integral, so no conversion issues)."""
     support = tuple(support)
     name = f"{family}:{','.join(_fmt(s) for s in support)}"
@@ -188,9 +191,9 @@ def clique_cuts(G: IntersectionGraph, min_size: int = 3) -> Iterator[Cut]:
     --------
     >>> from geometry.configuration import PointConfiguration
     >>> from polytopes.edge import EdgeGraph
-    >>> G = EdgeGraph(PointConfiguration([[0, 0], [3, 0], [4, 2], [2, 4], [0, 3]]))
-    >>> sorted(c.name for c in clique_cuts(G))[:2]
-    ['clique:(0,2),(1,3),(1,4)', 'clique:(0,2),(1,4),(3,4)']
+    >>> hexagon = PointConfiguration([[2, 0], [1, 2], [-1, 2], [-2, 0], [-1, -2], [1, -2]])
+    >>> [c.name for c in clique_cuts(EdgeGraph(hexagon))]
+    ['clique:(0,3),(1,4),(2,5)']
     """
     fam = _prefix(G) + "clique"
     cliques = sorted(tuple(sorted(K)) for K in nx.find_cliques(G.graph) if len(K) >= min_size)
@@ -239,14 +242,16 @@ def dominance_cuts(G: EdgeGraph) -> Iterator[Cut]:
 
 def _require_edges(G: IntersectionGraph, family: str) -> None:
     if not isinstance(G, EdgeGraph):
-        raise InvalidConfiguration(f"{family} cuts live on edge coordinates (an EdgeGraph), "
-                                   f"got {type(G).__name__}")
+        raise InvalidConfiguration(
+            f"{family} cuts live on edge coordinates (an EdgeGraph), got {type(G).__name__}"
+        )
 
 
 def _require_triangles(G: IntersectionGraph, family: str) -> None:
     if not isinstance(G, TriangleGraph):
-        raise InvalidConfiguration(f"{family} cuts live on triangle coordinates (a "
-                                   f"TriangleGraph), got {type(G).__name__}")
+        raise InvalidConfiguration(
+            f"{family} cuts live on triangle coordinates (a TriangleGraph), got {type(G).__name__}"
+        )
 
 
 # --------------------------------------------------------------------- convex polygons
@@ -257,7 +262,7 @@ class ConvexRegion:
     Attributes
     ----------
     polygon : tuple of int
-        The vertices of ``P`` counter-clockwise, starting at the lowest (then leftmost).
+        The vertices of ``P`` counter-clockwise, starting at the least index.
     points : frozenset of int
         ``V``: every point of A in the closed polygon.
     sides : tuple of frozenset of int
@@ -304,10 +309,13 @@ def _orientation_table(A: PointConfiguration) -> np.ndarray:
     return np.sign(cross).astype(np.int8)
 
 
-def convex_regions(A: PointConfiguration, min_size: int = 3, max_size: int | None = None,
-                   candidates: Iterable[int] | None = None,
-                   kind: Literal["closed", "convex-position"] = "closed"
-                   ) -> Iterator[ConvexRegion]:
+def convex_regions(
+    A: PointConfiguration,
+    min_size: int = 3,
+    max_size: int | None = None,
+    candidates: Iterable[int] | None = None,
+    kind: Literal["closed", "convex-position"] = "closed",
+) -> Iterator[ConvexRegion]:
     """Every convex polygon ``P ⊆ candidates`` in strictly convex position, with V.
 
     Depth-first over counter-clockwise chains from the lowest vertex in angular order, so
@@ -329,7 +337,7 @@ def convex_regions(A: PointConfiguration, min_size: int = 3, max_size: int | Non
     >>> from geometry.configuration import PointConfiguration
     >>> A = PointConfiguration([[0, 0], [4, 0], [4, 4], [0, 4], [1, 2]])
     >>> [(r.polygon, sorted(r.interior)) for r in convex_regions(A, min_size=4)]
-    [((0, 1, 2, 3), [4])]
+    [((0, 1, 2, 4), []), ((0, 1, 2, 3), [4]), ((1, 2, 3, 4), [])]
     """
     if A.d != 2:
         raise InvalidConfiguration(f"convex polygons are planar; the configuration is in R^{A.d}")
@@ -350,95 +358,106 @@ def convex_regions(A: PointConfiguration, min_size: int = 3, max_size: int | Non
             return (da > db) - (da < db)
 
         order = sorted(later, key=cmp_to_key(cmp))
-        chain = [p0]
+        yield from _chains(O, [p0], order, 0, min_size, top, kind)
 
-        def extend(start: int) -> Iterator[ConvexRegion]:
-            k = len(chain)
-            if k >= 3 and k >= min_size and O[chain[-1], p0, chain[1]] > 0 \
-                    and O[chain[-2], chain[-1], p0] > 0:
-                region = _region(O, tuple(chain))
-                if kind == "closed" or len(region.points) == k:
-                    yield region
-            if k >= top:
-                return
-            for t in range(start, len(order)):
-                q = order[t]
-                if k >= 2 and O[chain[-2], chain[-1], q] <= 0:
-                    continue
-                if k >= 2 and O[chain[1], p0, q] == 0:  # q on the ray p0 -> chain[1]
-                    continue
-                chain.append(q)
-                yield from extend(t + 1)
-                chain.pop()
 
-        yield from extend(0)
+def _chains(
+    O: np.ndarray, chain: list[int], order: list[int], start: int, min_size: int, top: int, kind: str
+) -> Iterator[ConvexRegion]:
+    """Convex counter-clockwise chains from ``chain[0]`` extended by ``order[start:]``."""
+    k, p0 = len(chain), chain[0]
+    if k >= 3 and k >= min_size and O[chain[-1], p0, chain[1]] > 0 and O[chain[-2], chain[-1], p0] > 0:
+        region = _region(O, tuple(chain))
+        if kind == "closed" or len(region.points) == k:
+            yield region
+    if k >= top:
+        return
+    for t in range(start, len(order)):
+        q = order[t]
+        if k >= 2 and O[chain[-2], chain[-1], q] <= 0:
+            continue
+        chain.append(q)
+        yield from _chains(O, chain, order, t + 1, min_size, top, kind)
+        chain.pop()
 
 
 def _region(O: np.ndarray, polygon: tuple[int, ...]) -> ConvexRegion:
     k = len(polygon)
+    r = polygon.index(min(polygon))
+    polygon = polygon[r:] + polygon[:r]
     rows = O[list(polygon), [polygon[(t + 1) % k] for t in range(k)], :]
     inside = rows.min(axis=0) >= 0
     pts = frozenset(int(q) for q in np.flatnonzero(inside))
-    sides = tuple(frozenset(int(q) for q in np.flatnonzero(inside & (rows[t] == 0)))
-                  for t in range(k))
+    sides = tuple(frozenset(int(q) for q in np.flatnonzero(inside & (rows[t] == 0))) for t in range(k))
     return ConvexRegion(polygon, pts, sides)
 
 
-def convex_polygon_cuts(G: EdgeGraph, min_size: int = 3, max_size: int | None = None,
-                        candidates: Iterable[int] | None = None) -> Iterator[Cut]:
+def convex_polygon_cuts(
+    G: EdgeGraph, min_size: int = 3, max_size: int | None = None, candidates: Iterable[int] | None = None
+) -> Iterator[Cut]:
     """KITT Thm. 1 convex polygon cuts (edge form), one per convex polygon of the points.
 
     Skips the trivial ones (at most ``m`` terms).  The support is the polygon.
     """
     _require_edges(G, "convex-polygon")
     for R in convex_regions(G.A, min_size, max_size, candidates):
-        cut = _edge_polygon_cut(G, R)
+        cut = _polygon_cut(G, R, "convex-polygon")
         if cut is not None:
             yield cut
 
 
-def _edge_polygon_cut(G: EdgeGraph, R: ConvexRegion) -> Cut | None:
+def _polygon_terms(G: IntersectionGraph, R: ConvexRegion, family: str) -> tuple[list[Label], int] | None:
+    """The terms and right-hand side of a polygon family's cut for region R (None when
+    the cut is trivial: at most rhs terms, each at most 1)."""
+    if family == "polygon-face":
+        return [e for e in _diagonals(R.polygon) if e in G.index], len(R.polygon) - 3
     V = sorted(R.points)
-    terms = [(i, j) for a, i in enumerate(V) for j in V[a + 1:]
-             if (i, j) in G.index and not R.on_boundary(i, j)]
-    m = R.edge_bound
-    if len(terms) <= m:
-        return None
-    return _make(G, "convex-polygon", R.polygon, {e: 1 for e in terms}, m)
+    terms: list[Label]
+    if family == "convex-polygon":
+        terms = [
+            (i, j)
+            for a, i in enumerate(V)
+            for j in V[a + 1 :]
+            if (i, j) in G.index and not R.on_boundary(i, j)
+        ]
+        rhs = R.edge_bound
+    else:
+        terms = [t for t in itertools.combinations(V, 3) if t in G.index]
+        rhs = R.triangle_bound
+    return (terms, rhs) if len(terms) > rhs else None
 
 
-def triangle_convex_polygon_cuts(G: TriangleGraph, min_size: int = 3,
-                                 max_size: int | None = None,
-                                 kind: Literal["closed", "convex-position"] = "closed",
-                                 candidates: Iterable[int] | None = None) -> Iterator[Cut]:
+def _polygon_cut(G: IntersectionGraph, R: ConvexRegion, family: str) -> Cut | None:
+    tr = _polygon_terms(G, R, family)
+    return None if tr is None else _make(G, family, R.polygon, dict.fromkeys(tr[0], 1), tr[1])
+
+
+def triangle_convex_polygon_cuts(
+    G: TriangleGraph,
+    min_size: int = 3,
+    max_size: int | None = None,
+    kind: Literal["closed", "convex-position"] = "closed",
+    candidates: Iterable[int] | None = None,
+) -> Iterator[Cut]:
     """TI Definition 1 convex polygon cuts (triangle form) for every ``V = A ∩ conv(V)``.
 
     ``sum_{t ⊆ V} x_t <= 2|V| - 2 - b(V)``; trivial ones (at most ``M`` terms) skipped.
     """
     _require_triangles(G, "triangle-convex-polygon")
     for R in convex_regions(G.A, min_size, max_size, candidates, kind):
-        cut = _triangle_polygon_cut(G, R)
+        cut = _polygon_cut(G, R, "triangle-convex-polygon")
         if cut is not None:
             yield cut
 
 
-def _triangle_polygon_cut(G: TriangleGraph, R: ConvexRegion) -> Cut | None:
-    V = R.points
-    terms = [t for t in G.labels if V.issuperset(t)]
-    M = R.triangle_bound
-    if len(terms) <= M:
-        return None
-    return _make(G, "triangle-convex-polygon", R.polygon, {t: 1 for t in terms}, M)
-
-
 # ----------------------------------------------------------------- KITT Prop. 2 faces
-def _polygon_order(A: PointConfiguration, polygon: Iterable[int]) -> tuple[int, ...]:
+def _polygon_region(A: PointConfiguration, polygon: Iterable[int]) -> ConvexRegion:
     pts = sorted(set(polygon))
     if len(pts) < 3:
         raise InvalidConfiguration(f"a convex polygon needs at least 3 vertices, got {pts}")
     for R in convex_regions(A, len(pts), len(pts), pts):
         if set(R.polygon) == set(pts):
-            return R.polygon
+            return R
     raise InvalidConfiguration(f"points {pts} are not in strictly convex position")
 
 
@@ -451,24 +470,28 @@ def convex_polygon_face(G: EdgeGraph | PointConfiguration, polygon: Iterable[int
     """
     G = edge_graph(G) if isinstance(G, PointConfiguration) else G
     _require_edges(G, "polygon-face")
-    order = _polygon_order(G.A, polygon)
+    order = _polygon_region(G.A, polygon).polygon
     diags = [e for e in _diagonals(order) if e in G.index]
-    return _make(G, "polygon-face", order, {e: 1 for e in diags}, len(order) - 3)
+    return _make(G, "polygon-face", order, dict.fromkeys(diags, 1), len(order) - 3)
 
 
-def polygon_face_cuts(G: EdgeGraph, min_size: int = 4, max_size: int | None = None
-                      ) -> Iterator[Cut]:
+def polygon_face_cuts(G: EdgeGraph, min_size: int = 4, max_size: int | None = None) -> Iterator[Cut]:
     """:func:`convex_polygon_face` for every convex polygon with ``k >= min_size``."""
     _require_edges(G, "polygon-face")
     for R in convex_regions(G.A, max(min_size, 4), max_size):
-        diags = [e for e in _diagonals(R.polygon) if e in G.index]
-        yield _make(G, "polygon-face", R.polygon, {e: 1 for e in diags}, len(R.polygon) - 3)
+        cut = _polygon_cut(G, R, "polygon-face")
+        if cut is not None:
+            yield cut
 
 
-def _diagonals(order: Sequence[int]) -> list[tuple[int, int]]:
+def _diagonals(order: Sequence[int]) -> list[tuple[int, ...]]:
     k = len(order)
-    return sorted((min(order[s], order[t]), max(order[s], order[t]))
-                  for s in range(k) for t in range(s + 2, k) if not (s == 0 and t == k - 1))
+    return sorted(
+        (min(order[s], order[t]), max(order[s], order[t]))
+        for s in range(k)
+        for t in range(s + 2, k)
+        if not (s == 0 and t == k - 1)
+    )
 
 
 @lru_cache(maxsize=16)
@@ -497,8 +520,7 @@ def polygon_triangulations(k: int) -> tuple[frozenset[tuple[int, int]], ...]:
     return tuple(tri(0, k - 1))
 
 
-def prop2_facet_criterion(G: EdgeGraph, polygon: Iterable[int]
-                          ) -> tuple[bool, tuple[int, int] | None]:
+def prop2_facet_criterion(G: EdgeGraph, polygon: Iterable[int]) -> tuple[bool, tuple[int, ...] | None]:
     """KITT Prop. 2's test: the k-gon face is a facet of ``P_ind`` iff no edge outside the
     diagonals crosses some diagonal of every triangulation of the k-gon.
 
@@ -511,12 +533,14 @@ def prop2_facet_criterion(G: EdgeGraph, polygon: Iterable[int]
         position).
     """
     _require_edges(G, "polygon-face")
-    order = _polygon_order(G.A, polygon)
+    order = _polygon_region(G.A, polygon).polygon
     diag = _diagonals(order)
     for e in diag:
         if e not in G.index:
-            raise NotInGeneralPosition(f"diagonal {e} of polygon {order} passes through a "
-                                       "point; KITT Prop. 2 assumes general position")
+            raise NotInGeneralPosition(
+                f"diagonal {e} of polygon {order} passes through a "
+                "point; KITT Prop. 2 assumes general position"
+            )
     k = len(order)
     tris = [[_edge_of(order, s, t) for s, t in T] for T in polygon_triangulations(k)]
     dset = set(diag)
@@ -544,7 +568,7 @@ def generate(family: str, G: IntersectionGraph, **options: Any) -> Iterator[Cut]
     >>> from polytopes.edge import EdgeGraph
     >>> G = EdgeGraph(PointConfiguration([[0, 0], [3, 0], [4, 2], [2, 4], [0, 3]]))
     >>> [len(list(generate(f, G))) for f in EDGE_FAMILIES]
-    [5, 1, 6, 5, 6]
+    [0, 1, 6, 5, 6]
     """
     gens: dict[str, Callable[..., Iterator[Cut]]] = {
         "clique": clique_cuts,
@@ -576,8 +600,7 @@ def _point(x: Mapping[Label, Any] | Sequence[Any], G: IntersectionGraph) -> dict
             if k is None:
                 if lab in hull:
                     continue
-                raise InvalidConfiguration(f"x has a value for {lab!r}, which is not a "
-                                           f"coordinate of {G!r}")
+                raise InvalidConfiguration(f"x has a value for {lab!r}, which is not a coordinate of {G!r}")
             f = as_fraction(v, f"x[{lab!r}]")
             if f:
                 out[k] = f
@@ -592,65 +615,66 @@ def _point(x: Mapping[Label, Any] | Sequence[Any], G: IntersectionGraph) -> dict
     return out
 
 
+def _induced(G: IntersectionGraph, nodes: Iterable[int]) -> nx.Graph:
+    """The subgraph of G induced by some coordinates (as positions)."""
+    S = set(nodes)
+    sub = nx.Graph()
+    sub.add_nodes_from(S)
+    sub.add_edges_from((u, v) for u in S for v in G.adjacency[u] if v in S and u < v)
+    return sub
+
+
 def _sep_cliques(G: IntersectionGraph, xv: dict[int, Fraction]) -> Iterator[Cut]:
     """Violated maximal cliques: each maximal clique Q of the support graph with x(Q) > 1,
     extended to a maximal clique of G by zero-valued nodes (lowest label first)."""
     fam = _prefix(G) + "clique"
     adj = G.adjacency
-    S = sorted(xv)
-    sub = nx.Graph()
-    sub.add_nodes_from(S)
-    Sset = set(S)
-    sub.add_edges_from((u, v) for u in S for v in adj[u] if v in Sset and u < v)
-    for Q in nx.find_cliques(sub):
+    Sset = set(xv)
+    for Q in nx.find_cliques(_induced(G, xv)):
         if sum((xv[k] for k in Q), _ZERO) <= 1:
             continue
         common = set.intersection(*(set(adj[k]) for k in Q)) - Sset
         K = list(Q)
         for c in sorted(common):
-            if all(c in adj[k] for k in K[len(Q):]):
+            if all(c in adj[k] for k in K[len(Q) :]):
                 K.append(c)
         if len(K) >= 3:
             labs = tuple(sorted(G.labels[k] for k in K))
             yield _make(G, fam, labs, {v: 1 for v in labs}, 1)
 
 
-def _sep_odd_cycles(G: IntersectionGraph, xv: dict[int, Fraction], max_length: int | None,
-                    method: str) -> Iterator[Cut]:
+def _sep_odd_cycles(
+    G: IntersectionGraph, xv: dict[int, Fraction], max_length: int | None, method: str
+) -> Iterator[Cut]:
     """Violated chordless odd cycles (length >= 5) in the support graph, per component."""
     fam = _prefix(G) + "odd-cycle"
-    adj = G.adjacency
-    S = [k for k in sorted(xv) if xv[k] < 1]
-    Sset = set(S)
-    sub = nx.Graph()
-    sub.add_nodes_from(S)
-    sub.add_edges_from((u, v) for u in S for v in adj[u] if v in Sset and u < v)
-    found: set[tuple[int, ...]] = set()
+    sub = _induced(G, (k for k, v in xv.items() if v < 1))
+    found: set[tuple[Label, ...]] = set()
     for comp in nx.connected_components(sub):
         if len(comp) < 5:
             continue
         H = sub.subgraph(comp)
         use_enum = method == "enumerate" or (method == "auto" and len(comp) <= 30)
-        cycles = nx.chordless_cycles(H, length_bound=max_length) if use_enum \
-            else _gls_cycles(H, xv, max_length)
+        cycles = (
+            nx.chordless_cycles(H, length_bound=max_length) if use_enum else _gls_cycles(H, xv, max_length)
+        )
         for cyc in cycles:
-            if len(cyc) >= 5 and len(cyc) % 2 == 1 and \
-                    2 * sum((xv[k] for k in cyc), _ZERO) > len(cyc) - 1:
-                found.add(tuple(cyc))
-    seen = set()
-    for cyc in found:
-        C = _canonical_cycle([G.labels[k] for k in cyc])
-        if C not in seen:
-            seen.add(C)
-            yield _make(G, fam, C, {v: 1 for v in C}, (len(C) - 1) // 2)
+            if len(cyc) >= 5 and len(cyc) % 2 == 1 and 2 * sum((xv[k] for k in cyc), _ZERO) > len(cyc) - 1:
+                found.add(_canonical_cycle([G.labels[k] for k in cyc]))
+    for C in sorted(found):
+        yield _make(G, fam, C, dict.fromkeys(C, 1), (len(C) - 1) // 2)
 
 
-def _gls_cycles(H: nx.Graph, xv: dict[int, Fraction], max_length: int | None
-                ) -> Iterator[list[int]]:
+#: Walks of float weight at least this are not followed (weight 1 means violation 0; the
+#: margin keeps float rounding from losing a barely violated cycle).
+_GLS_CUTOFF = 1.0 + 1e-9
+
+
+def _gls_cycles(H: nx.Graph, xv: dict[int, Fraction], max_length: int | None) -> Iterator[list[int]]:
     """Grötschel-Lovász-Schrijver odd-cycle separation on the bipartite double cover.
 
-    Edge weights ``1 - x_u - x_v`` (floats only for the search; candidates are checked
-    exactly by the caller).  For each start node, the shortest odd closed walk is reduced to
+    Edge weights ``1 - x_u - x_v``; a cycle of weight ``w`` has violation ``(1 - w)/2``.
+    The search runs in floats; the caller checks every candidate exactly.  For each start node, the shortest odd closed walk is reduced to
     a simple odd cycle and then, along chords, to a chordless one (neither step lowers the
     violation when ``x`` satisfies the crossing constraints).
     """
@@ -661,7 +685,7 @@ def _gls_cycles(H: nx.Graph, xv: dict[int, Fraction], max_length: int | None
         heap = [(0.0, s, 0)]
         while heap:
             d, u, p = heapq.heappop(heap)
-            if d > dist.get((u, p), float("inf")) or d >= 1.0:
+            if d > dist.get((u, p), float("inf")) or d >= _GLS_CUTOFF:
                 continue
             if (u, p) == (s, 1):
                 break
@@ -704,13 +728,20 @@ def _odd_simple_cycle(walk: list[int]) -> list[int] | None:
 def _chordless_odd(H: nx.Graph, cyc: list[int]) -> list[int]:
     while True:
         k = len(cyc)
-        chord = next(((a, b) for a in range(k) for b in range(a + 2, k)
-                      if not (a == 0 and b == k - 1) and H.has_edge(cyc[a], cyc[b])), None)
+        chord = next(
+            (
+                (a, b)
+                for a in range(k)
+                for b in range(a + 2, k)
+                if not (a == 0 and b == k - 1) and H.has_edge(cyc[a], cyc[b])
+            ),
+            None,
+        )
         if chord is None:
             return cyc
         a, b = chord
-        inner = cyc[a:b + 1]
-        cyc = inner if len(inner) % 2 == 1 else cyc[:a + 1] + cyc[b:]
+        inner = cyc[a : b + 1]
+        cyc = inner if len(inner) % 2 == 1 else cyc[: a + 1] + cyc[b:]
 
 
 def _sep_dominance(G: EdgeGraph, xv: dict[int, Fraction]) -> Iterator[Cut]:
@@ -728,52 +759,65 @@ def _sep_dominance(G: EdgeGraph, xv: dict[int, Fraction]) -> Iterator[Cut]:
             yield _make(G, "dominance", (e,), coeffs, -1)
 
 
-def _polygon_candidates(G: IntersectionGraph, xv: dict[int, Fraction],
-                        all_points_up_to: int) -> list[list[int]]:
+def _polygon_candidates(
+    G: IntersectionGraph, xv: dict[int, Fraction], all_points_up_to: int
+) -> list[list[int]]:
     """Vertex candidates for polygon separation: every point for small n, else the
     endpoints of the fractional coordinates of each connected fractional component."""
     if G.A.n <= all_points_up_to:
         return [list(range(G.A.n))]
-    frac = [k for k, v in xv.items() if v < 1]
-    sub = nx.Graph()
-    sub.add_nodes_from(frac)
-    fs = set(frac)
-    sub.add_edges_from((u, v) for u in frac for v in G.adjacency[u] if v in fs)
-    return [sorted({p for k in comp for p in G.labels[k]})
-            for comp in nx.connected_components(sub) if len(comp) > 1]
+    sub = _induced(G, (k for k, v in xv.items() if v < 1))
+    comps = [sorted({p for k in comp for p in G.labels[k]}) for comp in nx.connected_components(sub)]
+    return sorted(comps, key=len)
 
 
-def _sep_polygons(G: IntersectionGraph, xv: dict[int, Fraction], family: str,
-                  max_size: int | None, all_points_up_to: int) -> Iterator[Cut]:
+def _sep_polygons(
+    G: IntersectionGraph,
+    xv: dict[int, Fraction],
+    family: str,
+    max_size: int | None,
+    all_points_up_to: int,
+    budget: int,
+) -> Iterator[Cut]:
+    """Violated polygon cuts; small polygons first, at most ``budget`` polygons looked at
+    on configurations with more than ``all_points_up_to`` points."""
     x = {G.labels[k]: v for k, v in xv.items()}
+    exact = G.A.n <= all_points_up_to
     seen: set[tuple[int, ...]] = set()
+    low = 4 if family == "polygon-face" else 3
     for cand in _polygon_candidates(G, xv, all_points_up_to):
-        size = max_size
-        if size is None and len(cand) > all_points_up_to:
-            size = 6
-        min_size = 4 if family == "polygon-face" else 3
-        for R in convex_regions(G.A, min_size, size, cand):
+        if exact:
+            regions: Iterable[ConvexRegion] = convex_regions(G.A, low, max_size, cand)
+        else:
+            top = min(len(cand), 6 if max_size is None else max_size)
+            regions = itertools.chain.from_iterable(
+                convex_regions(G.A, k, k, cand) for k in range(low, top + 1)
+            )
+        for R in regions:
             if R.polygon in seen:
                 continue
+            if not exact and len(seen) >= budget:
+                return
             seen.add(R.polygon)
-            if family == "convex-polygon":
-                cut = _edge_polygon_cut(G, R)  # type: ignore[arg-type]
-            elif family == "triangle-convex-polygon":
-                cut = _triangle_polygon_cut(G, R)  # type: ignore[arg-type]
-            else:
-                diags = [e for e in _diagonals(R.polygon) if e in G.index]
-                cut = _make(G, "polygon-face", R.polygon, {e: 1 for e in diags},
-                            len(R.polygon) - 3)
-            if cut is not None and cut.violation(x) > 0:
-                yield cut
+            tr = _polygon_terms(G, R, family)
+            if tr is not None and sum((x.get(t, _ZERO) for t in tr[0]), _ZERO) > tr[1]:
+                yield _make(G, family, R.polygon, dict.fromkeys(tr[0], 1), tr[1])
 
 
-def separate(x: Mapping[Label, Any] | Sequence[Any], families: Iterable[str],
-             A: PointConfiguration | IntersectionGraph, *, hull_edges: bool = False,
-             fine: bool | None = None, max_cuts: int | None = None,
-             odd_cycle_max_length: int | None = None, odd_cycle_method: str = "auto",
-             polygon_max_size: int | None = None, polygon_all_points_up_to: int = 12
-             ) -> list[Cut]:
+def separate(
+    x: Mapping[Label, Any] | Sequence[Any],
+    families: Iterable[str],
+    A: PointConfiguration | IntersectionGraph,
+    *,
+    hull_edges: bool = False,
+    fine: bool | None = None,
+    max_cuts: int | None = None,
+    odd_cycle_max_length: int | None = None,
+    odd_cycle_method: str = "auto",
+    polygon_max_size: int | None = None,
+    polygon_all_points_up_to: int = 12,
+    polygon_budget: int = 20_000,
+) -> list[Cut]:
     """The cuts of the given families violated by ``x``, most violated first (exact).
 
     Parameters
@@ -799,8 +843,9 @@ def separate(x: Mapping[Label, Any] | Sequence[Any], families: Iterable[str],
     polygon_max_size : int, optional
         Largest polygon searched.  Polygons are searched over all points when
         ``n <= polygon_all_points_up_to`` (then exact for the family), else over the
-        endpoints of each connected component of fractional coordinates with at most 6
-        vertices unless ``polygon_max_size`` says otherwise (a heuristic).
+        endpoints of each connected component of fractional coordinates, smallest polygons
+        first, with at most 6 vertices unless ``polygon_max_size`` says otherwise and at
+        most ``polygon_budget`` polygons in all (a heuristic for large instances).
 
     Returns
     -------
@@ -821,8 +866,9 @@ def separate(x: Mapping[Label, Any] | Sequence[Any], families: Iterable[str],
             raise InvalidConfiguration(f"unknown cut family {f!r}; choose from {FAMILIES}")
     tri = [f for f in fams if f in TRIANGLE_FAMILIES]
     if tri and len(tri) != len(fams):
-        raise InvalidConfiguration("separate edge and triangle families separately: x lives "
-                                   "on one kind of coordinates")
+        raise InvalidConfiguration(
+            "separate edge and triangle families separately: x lives on one kind of coordinates"
+        )
     if isinstance(A, IntersectionGraph):
         G = A
         want = "triangle" if tri else "edge"
@@ -843,18 +889,10 @@ def separate(x: Mapping[Label, Any] | Sequence[Any], families: Iterable[str],
         elif f == "dominance":
             out.extend(_sep_dominance(G, xv))  # type: ignore[arg-type]
         else:
-            out.extend(_sep_polygons(G, xv, f, polygon_max_size, polygon_all_points_up_to))
+            out.extend(_sep_polygons(G, xv, f, polygon_max_size, polygon_all_points_up_to, polygon_budget))
     xl = {G.labels[k]: v for k, v in xv.items()}
     scored = [(c.violation(xl), c) for c in out]
     scored = [(v, c) for v, c in scored if v > 0]
     scored.sort(key=lambda vc: (-vc[0], vc[1].name))
     cuts = [c for _, c in scored]
     return cuts if max_cuts is None else cuts[:max_cuts]
-
-
-def _all_violated(x: Mapping[Label, Any], cuts: Iterable[Cut]) -> list[Cut]:
-    """Brute force: the cuts of an explicit list violated by x (reference for tests)."""
-    return sorted((c for c in cuts if c.violation(x) > 0), key=lambda c: (-c.violation(x), c.name))
-
-
-_ = itertools  # itertools kept for callers doing product enumerations in doctests

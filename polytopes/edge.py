@@ -43,7 +43,7 @@ Examples
 >>> len(P_ind(sq).vertices), len(P_max(sq).vertices), len(P_rel(sq).vertices)
 (3, 2, 3)
 >>> relaxed_mwt(sq).vertices
-((Fraction(0, 1), Fraction(1, 1)), (Fraction(1, 0), Fraction(0, 1)))
+((Fraction(0, 1), Fraction(1, 1)), (Fraction(1, 1), Fraction(0, 1)))
 """
 
 from __future__ import annotations
@@ -65,7 +65,8 @@ from tripoly.errors import InvalidConfiguration
 if TYPE_CHECKING:
     from polytopes.cuts import Cut
 
-Edge = tuple[int, int]
+Edge = tuple[int, ...]
+"""An edge: the sorted pair ``(i, j)``, ``i < j`` (a 1-simplex)."""
 
 #: Default bound on the number of vertices :func:`P_ind` / :func:`P_max` enumerate.
 MAX_ENUMERATED = 200_000
@@ -83,8 +84,10 @@ __all__ = [
     "P_rel",
     "TriangleGraph",
     "build",
+    "edge_graph",
     "independent_sets",
     "relaxed_mwt",
+    "triangle_graph",
 ]
 
 
@@ -214,9 +217,7 @@ class EdgeGraph(IntersectionGraph):
                 hull.add(_edge(*f))
         self.hull: tuple[Edge, ...] = tuple(sorted(hull))
         candidates = [e for e in all_pairs if e in empty] if self.fine else list(all_pairs)
-        self.dropped: tuple[Edge, ...] = (
-            tuple(e for e in all_pairs if e not in empty) if self.fine else ()
-        )
+        self.dropped: tuple[Edge, ...] = tuple(e for e in all_pairs if e not in empty) if self.fine else ()
         labels = [e for e in candidates if hull_edges or e not in hull]
         pairs = crossing_pairs(A, labels) if len(labels) > 1 else []
         self._set_nodes(labels, pairs)
@@ -249,8 +250,10 @@ class TriangleGraph(IntersectionGraph):
     >>> from geometry.configuration import PointConfiguration
     >>> A = PointConfiguration([[0, 0], [10, 0], [3, 9], [-8, 6], [-8, -6], [3, -9]])
     >>> T = TriangleGraph(A)
-    >>> len(T.labels), T.graph.has_edge((1, 2, 3), (2, 3, 4)), T.graph.has_edge((1, 2, 3), (3, 4, 5))
-    (20, True, False)
+    >>> len(T.labels), T.graph.has_edge((1, 2, 3), (2, 3, 4))
+    (20, True)
+    >>> T.graph.has_edge((1, 2, 3), (3, 4, 5))
+    False
     """
 
     kind = "triangle"
@@ -266,7 +269,6 @@ class TriangleGraph(IntersectionGraph):
         masks = incompatibility_masks(A, labels)
         pairs = [(a, b) for a in range(len(labels)) for b in _bits(int(masks[a])) if a < b]
         self._set_nodes(labels, pairs)
-        self.boundary_points = frozenset().union(*hull_facets(A))
 
 
 def _edge(i: int, j: int) -> Edge:
@@ -300,15 +302,24 @@ def edge_graph(A: PointConfiguration, hull_edges: bool = False, fine: bool = Tru
     return _edge_graph(A, bool(hull_edges), bool(fine))
 
 
+def _coordinates(A: PointConfiguration, hull_edges: bool, fine: bool) -> EdgeGraph:
+    """The edge graph of a polytope; refuses configurations without edge coordinates."""
+    G = edge_graph(A, hull_edges, fine)
+    if not G.labels:
+        raise InvalidConfiguration(
+            f"{A!r} has no edge coordinates besides the {len(G.hull)} hull edges (it has a "
+            "single triangulation); pass hull_edges=True to get a polytope"
+        )
+    return G
+
+
 def triangle_graph(A: PointConfiguration, fine: bool = False) -> TriangleGraph:
     """A cached :class:`TriangleGraph`."""
     return _triangle_graph(A, bool(fine))
 
 
 # --------------------------------------------------------------------------- enumeration
-def independent_sets(
-    G: IntersectionGraph, size: int | None = None, limit: int = MAX_ENUMERATED
-) -> list[int]:
+def independent_sets(G: IntersectionGraph, size: int | None = None, limit: int = MAX_ENUMERATED) -> list[int]:
     """All independent sets of the intersection graph, as bit masks over the coordinates.
 
     Parameters
@@ -402,7 +413,7 @@ def P_rel(
     Polytope
         H-described, coordinates labelled by edges ``(i, j)``.
     """
-    G = edge_graph(A, hull_edges, fine)
+    G = _coordinates(A, hull_edges, fine)
     return _p_rel(G, cuts, equality=False)
 
 
@@ -430,7 +441,7 @@ def relaxed_mwt(
 
     Its lattice points are exactly the spanning triangulations.
     """
-    G = edge_graph(A, hull_edges, fine)
+    G = _coordinates(A, hull_edges, fine)
     return _p_rel(G, cuts, equality=True)
 
 
@@ -446,7 +457,7 @@ def P_ind(
     V-described by the incidence vectors of all non-crossing edge sets (enumerated; raises
     :class:`~tripoly.errors.InvalidConfiguration` beyond ``limit`` sets).
     """
-    G = edge_graph(A, hull_edges, fine)
+    G = _coordinates(A, hull_edges, fine)
     N = len(G.labels)
     return Polytope.from_v(
         G.labels, [_mask_vector(m, N) for m in independent_sets(G, None, limit)], origin="P_ind"
@@ -466,13 +477,9 @@ def P_max(
     intersection graph, enumerated directly; with ``fine=False`` the edge sets of all
     triangulations from :func:`geometry.enumeration.triangulations`.
     """
-    G = edge_graph(A, hull_edges, fine)
+    G = _coordinates(A, hull_edges, fine)
     N = len(G.labels)
     if fine:
-        if N == 0:
-            return (
-                Polytope.from_v(("empty",), [(0,)], origin="P_max") if False else _no_coordinates(A)
-            )
         masks = independent_sets(G, G.M, limit)
         return Polytope.from_v(G.labels, [_mask_vector(m, N) for m in masks], origin="P_max")
     from geometry.enumeration import triangulations
@@ -484,13 +491,6 @@ def P_max(
         if len(verts) > limit:
             raise InvalidConfiguration(f"more than {limit} triangulations of {A!r}")
     return Polytope.from_v(G.labels, verts, origin="P_max")
-
-
-def _no_coordinates(A: PointConfiguration) -> Polytope:
-    raise InvalidConfiguration(
-        f"{A!r} has no edge coordinates besides the hull edges (every triangulation is the "
-        "same); pass hull_edges=True"
-    )
 
 
 def _fmt(item: object) -> str:

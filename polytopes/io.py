@@ -82,9 +82,7 @@ def _num(x: Fraction) -> str:
 
 def _encode_label(label: Hashable) -> Any:
     if isinstance(label, bool) or not isinstance(label, int | str | tuple):
-        raise InvalidConfiguration(
-            f"label {label!r} cannot be written: use ints, strings or tuples of them"
-        )
+        raise InvalidConfiguration(f"label {label!r} cannot be written: use ints, strings or tuples of them")
     return [_encode_label(x) for x in label] if isinstance(label, tuple) else label
 
 
@@ -162,9 +160,11 @@ def write_ext(p: Polytope, path: str | Path) -> Path:
 
 @dataclass(frozen=True)
 class CddFile:
-    """The content of a cdd file: rows as written, 0-based linearity rows, metadata."""
+    """The content of a cdd file: ``columns`` = d + 1, the rows as written, the 0-based
+    linearity rows, and tripoly's metadata (labels, constraint names) if present."""
 
     representation: Literal["H", "V"]
+    columns: int
     rows: tuple[Vector, ...]
     linearity: frozenset[int]
     labels: tuple[Hashable, ...] | None
@@ -225,7 +225,7 @@ def parse_cdd(text: str) -> CddFile:
         if len(labels) != n - 1:
             raise InvalidConfiguration(f"{len(labels)} tripoly labels for {n - 1} columns")
     names = {int(i): v for i, v in json.loads("".join(chunks["names"]) or "{}").items()}
-    return CddFile(rep or "H", rows, frozenset(lin), labels, names)
+    return CddFile(rep or "H", n, rows, frozenset(lin), labels, names)
 
 
 def _from_rows(
@@ -237,8 +237,7 @@ def _from_rows(
 ) -> Polytope:
     if rep == "H":
         cons = [
-            Constraint(tuple(-a for a in r[1:]), r[0], i in lin, names.get(i))
-            for i, r in enumerate(rows)
+            Constraint(tuple(-a for a in r[1:]), r[0], i in lin, names.get(i)) for i, r in enumerate(rows)
         ]
         return Polytope.from_h(labels, cons)
     pts, rays, lines = [], [], []
@@ -255,8 +254,9 @@ def _from_rows(
 def from_cdd(text: str, labels: Sequence[Hashable] | None = None) -> Polytope:
     """A polytope from cdd text; ``labels`` overrides the labels stored in the file."""
     f = parse_cdd(text)
-    n = len(f.rows[0]) - 1 if f.rows else len(labels or f.labels or ())
-    labs = tuple(labels) if labels is not None else f.labels or tuple(range(n))
+    labs = tuple(labels) if labels is not None else f.labels or tuple(range(f.columns - 1))
+    if len(labs) != f.columns - 1:
+        raise InvalidConfiguration(f"{len(labs)} labels for a cdd file with {f.columns - 1} coordinates")
     return _from_rows(f.representation, f.rows, f.linearity, labs, f.names)
 
 
@@ -277,9 +277,7 @@ def to_polymake_json(p: Polytope, rep: Literal["given", "H", "V"] = "given") -> 
     if rep == "H":
         rows, lin, nms = _h_rows(p, facets=False)
         lin_set = set(lin)
-        data["INEQUALITIES"] = [
-            [_num(x) for x in r] for i, r in enumerate(rows) if i not in lin_set
-        ]
+        data["INEQUALITIES"] = [[_num(x) for x in r] for i, r in enumerate(rows) if i not in lin_set]
         data["EQUATIONS"] = [[_num(x) for x in r] for i, r in enumerate(rows) if i in lin_set]
         order = [i for i in range(len(rows)) if i not in lin_set] + sorted(lin_set)
         names = {str(k): nms[i] for k, i in enumerate(order) if nms[i]}  # type: ignore[misc]
@@ -330,9 +328,7 @@ def from_polymake_json(data: Mapping[str, Any]) -> Polytope:
     return _from_rows("V", pts + lin, set(range(len(pts), len(pts) + len(lin))), labels, {})
 
 
-def write_polymake_json(
-    p: Polytope, path: str | Path, rep: Literal["given", "H", "V"] = "given"
-) -> Path:
+def write_polymake_json(p: Polytope, path: str | Path, rep: Literal["given", "H", "V"] = "given") -> Path:
     """Write :func:`to_polymake_json` to ``path``."""
     path = Path(path)
     path.write_text(json.dumps(to_polymake_json(p, rep), indent=1))

@@ -99,7 +99,9 @@ def _lp_highs(constraints: tuple[Constraint, ...], c: Vector, sense: Sense) -> L
     if any(not con._sparse and con.rhs < 0 for con in constraints):
         return "a constraint 0 <= b with b < 0 is present"
     lp, row_src, lo_src, up_src = highs_lp(constraints, c, sense)
-    h = highspy.Highs()
+    from tripoly.highs import new_highs
+
+    h = new_highs()
     h.setOptionValue("output_flag", False)
     h.passModel(lp)
     h.run()

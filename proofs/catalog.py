@@ -39,7 +39,9 @@ _CLAIMS: dict[str, ClaimSpec] = {}
 _MODULES = ("proofs.claims_ti", "proofs.claims_kitt", "proofs.claims_yy")
 
 
-def claim(id: str, source: str, statement: str, paper: str = "true") -> Callable[[Callable[[], ClaimResult]], Callable[[], ClaimResult]]:
+def claim(
+    id: str, source: str, statement: str, paper: str = "true"
+) -> Callable[[Callable[[], ClaimResult]], Callable[[], ClaimResult]]:
     """Register a claim check (decorator)."""
     if id not in CLAIM_IDS:
         raise ValueError(f"unknown claim id {id!r}")

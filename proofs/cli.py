@@ -23,7 +23,9 @@ def register(sub: Any) -> None:
     p.add_argument("--docs", metavar="FILE", help="also write the claims page (docs/claims.md)")
     p.set_defaults(func=cmd_reproduce)
 
-    v = sub.add_parser("verify", help="re-check a certificate independently (exit 0 valid, 1 rejected, 2 malformed)")
+    v = sub.add_parser(
+        "verify", help="re-check a certificate independently (exit 0 valid, 1 rejected, 2 malformed)"
+    )
     v.add_argument("certificate", nargs="+")
     v.add_argument("--json", action="store_true")
     v.set_defaults(func=cmd_verify)
@@ -33,7 +35,10 @@ def register(sub: Any) -> None:
     c.add_argument("config")
     c.add_argument("--fine", action="store_true")
     c.add_argument("--cuts", default="", help="cut families (for integral-with-cuts)")
-    c.add_argument("--inequality", help="for 'facet': JSON object {label: coeff} and rhs, e.g. '{\"coeffs\": {\"0,2\": 1}, \"rhs\": 1}'")
+    c.add_argument(
+        "--inequality",
+        help='for \'facet\': JSON object {label: coeff} and rhs, e.g. \'{"coeffs": {"0,2": 1}, "rhs": 1}\'',
+    )
     c.add_argument("--polytope", default="P2", help="polytope for integral-with-cuts / facet")
     c.add_argument("--json", action="store_true")
     c.add_argument("--certificate", metavar="FILE", help="write the certificate")
@@ -55,7 +60,9 @@ def _ids(only: str | None) -> list[str]:
     ids = [s.strip() for s in only.split(",") if s.strip()]
     bad = [i for i in ids if i not in catalog.CLAIM_IDS]
     if bad:
-        raise InvalidConfiguration(f"unknown claim id(s) {', '.join(bad)}; known: {', '.join(catalog.CLAIM_IDS)}")
+        raise InvalidConfiguration(
+            f"unknown claim id(s) {', '.join(bad)}; known: {', '.join(catalog.CLAIM_IDS)}"
+        )
     return ids
 
 
@@ -88,7 +95,9 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         counts: dict[str, int] = {}
         for r in results:
             counts[r.verdict] = counts.get(r.verdict, 0) + 1
-        print(f"\n{len(results)} claims in {total:.1f} s: " + ", ".join(f"{v} {k}" for k, v in counts.items()))
+        print(
+            f"\n{len(results)} claims in {total:.1f} s: " + ", ".join(f"{v} {k}" for k, v in counts.items())
+        )
     return 0
 
 
@@ -131,11 +140,13 @@ def cmd_verify(args: argparse.Namespace) -> int:
 
 def cmd_check(args: argparse.Namespace) -> int:
     from proofs.instance import INSTANCE_CHECKS
-    from tripoly.io import read_configuration
+    from tripoly.io import load_configuration
 
     if args.claim not in INSTANCE_CHECKS:
-        raise InvalidConfiguration(f"unknown check {args.claim!r}; choose one of {', '.join(sorted(INSTANCE_CHECKS))}")
-    A = read_configuration(args.config)
+        raise InvalidConfiguration(
+            f"unknown check {args.claim!r}; choose one of {', '.join(sorted(INSTANCE_CHECKS))}"
+        )
+    A = load_configuration(args.config)
     r = INSTANCE_CHECKS[args.claim](A, args)
     if args.certificate and r.certificate:
         write_certificate(r.certificate, args.certificate)

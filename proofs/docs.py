@@ -32,7 +32,10 @@ def claims_page(results: list[ClaimResult]) -> str:
             lines += [f"*Source*: {spec.source}. *Paper says*: {spec.paper}.", "", spec.statement, ""]
         lines += [f"**Verdict: {r.verdict}.**" + (f" {r.reason}" if r.reason else ""), ""]
         if r.instances:
-            lines += ["Instances: " + ", ".join(r.instances[:20]) + (" …" if len(r.instances) > 20 else ""), ""]
+            lines += [
+                "Instances: " + ", ".join(r.instances[:20]) + (" …" if len(r.instances) > 20 else ""),
+                "",
+            ]
         for k, v in r.numbers.items():
             lines.append(f"- {k}: {v}")
         lines.append("")

@@ -27,6 +27,7 @@ from __future__ import annotations
 import hashlib
 import itertools
 import json
+import math
 from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
@@ -371,3 +372,196 @@ def all_triangulations(P: Sequence[Point], simplices: Sequence[Simp] | None = No
 
     dfs(0, [], Fraction(0))
     return out
+
+
+# ---------------------------------------------------------------------- chirotope (TI checks)
+def lifted_det(P: Sequence[Point], idx: Sequence[int]) -> Fraction:
+    """``det`` of the ``(d+1) x (d+1)`` matrix whose columns are ``(p_i, 1)``, ``i`` in idx."""
+    d = len(P[0])
+    return det([[P[i][r] for i in idx] for r in range(d)] + [[Fraction(1)] * len(idx)])
+
+
+def chirotope(P: Sequence[Point]) -> dict[Simp, int]:
+    """Sign of :func:`lifted_det` for every sorted ``(d+1)``-subset."""
+    d = len(P[0])
+    out: dict[Simp, int] = {}
+    for s in itertools.combinations(range(len(P)), d + 1):
+        v = lifted_det(P, s)
+        out[s] = (v > 0) - (v < 0)
+    return out
+
+
+def radon_partition(chi: dict[Simp, int], Z: Simp) -> tuple[frozenset[int], frozenset[int]] | None:
+    """The circuit on a sorted ``(d+2)``-set ``Z`` from the chirotope (Cramer's rule): the
+    dependence ``c_k = (-1)^k chi(Z - z_k)``; returns ``(Z+, Z-)``, or ``None`` when some
+    ``c_k = 0`` (then ``Z`` is not a circuit: degenerate input)."""
+    pos, neg = set(), set()
+    for k, z in enumerate(Z):
+        c = (-1) ** k * chi[Z[:k] + Z[k + 1 :]]
+        if c == 0:
+            return None
+        (pos if c > 0 else neg).add(z)
+    return frozenset(pos), frozenset(neg)
+
+
+def improper_gp(P: Sequence[Point], chi: dict[Simp, int], s: Sequence[int], t: Sequence[int]) -> bool:
+    """Whether simplices ``s``, ``t`` (any dimensions) intersect improperly, by the circuit
+    criterion with the circuits read off the chirotope.
+
+    In general position every circuit has ``d+2`` elements, so it suffices to look at the
+    ``(d+2)``-subsets ``Z`` of ``s ∪ t``: improper iff some has ``Z+ ⊆ s, Z- ⊆ t`` (or the
+    reverse).  If a subset is degenerate the exact general test :func:`properly_intersect`
+    decides instead.
+    """
+    d = len(P[0])
+    S, T = set(s), set(t)
+    for Z in itertools.combinations(sorted(S | T), d + 2):
+        part = radon_partition(chi, Z)
+        if part is None:
+            return not properly_intersect(P, s, t)
+        pos, neg = part
+        if (pos <= S and neg <= T) or (neg <= S and pos <= T):
+            return True
+    return False
+
+
+def hulls_meet(P: Sequence[Point], F: Sequence[int], G: Sequence[int]) -> bool:
+    """Whether ``conv F`` and ``conv G`` meet, for disjoint ``F``, ``G`` with
+    ``|F| + |G| = d + 2`` in general position: solve ``sum λ_f f = sum μ_g g``,
+    ``sum λ = sum μ = 1`` exactly (a square system) and check ``λ, μ >= 0``.
+
+    In general position the system is either inconsistent (the affine hulls miss each
+    other) or has a unique solution; an underdetermined system raises
+    :class:`MalformedCertificate` (the points are not in general position).
+    """
+    d = len(P[0])
+    k = len(F) + len(G)
+    if k != d + 2 or set(F) & set(G):
+        raise MalformedCertificate(
+            f"face pair {list(F)}, {list(G)}: need disjoint faces with d+2 = {d + 2} vertices"
+        )
+    den = math.lcm(*(x.denominator for i in (*F, *G) for x in P[i]))
+    rows = [[int(P[f][r] * den) for f in F] + [-int(P[g][r] * den) for g in G] + [0] for r in range(d)]
+    rows.append([1] * len(F) + [0] * len(G) + [1])
+    rows.append([0] * len(F) + [1] * len(G) + [1])
+    sol = _solve_square_int(rows)
+    if sol is None:
+        return False  # inconsistent: the affine hulls miss each other
+    return all(x >= 0 for x in sol)
+
+
+def _solve_square_int(rows: list[list[int]]) -> list[Fraction] | None:
+    """The unique solution of an augmented ``k x (k+1)`` integer system (fraction-free
+    elimination with row gcds, then back substitution over Fraction); ``None`` if
+    inconsistent; :class:`MalformedCertificate` if underdetermined."""
+    m = [r[:] for r in rows]
+    k = len(m[0]) - 1
+    r = 0
+    piv: list[int] = []
+    for c in range(k + 1):
+        p = next((i for i in range(r, len(m)) if m[i][c]), None)
+        if p is None:
+            continue
+        m[r], m[p] = m[p], m[r]
+        for i in range(r + 1, len(m)):
+            if m[i][c]:
+                a, b = m[r][c], m[i][c]
+                row = [a * x - b * y for x, y in zip(m[i], m[r], strict=True)]
+                g = math.gcd(*row)
+                m[i] = [x // g for x in row] if g > 1 else row
+        piv.append(c)
+        r += 1
+        if r == len(m):
+            break
+    if k in piv:
+        return None
+    if len(piv) < k:
+        raise MalformedCertificate(
+            "a face-pair system is underdetermined: the points are not in general position"
+        )
+    x = [Fraction(0)] * k
+    for i in reversed(range(k)):
+        c = piv[i]
+        acc = Fraction(m[i][k]) - sum((m[i][j] * x[j] for j in range(c + 1, k)), Fraction(0))
+        x[c] = acc / m[i][c]
+    return x
+
+
+def prop1_face_pair(P: Sequence[Point], s: Sequence[int], t: Sequence[int]) -> tuple[Simp, Simp] | None:
+    """TI Prop. 1 face-pair test for two d-simplices in general position: a k-face ``F`` of
+    ``s`` and a ``(d-k)``-face ``G`` of ``t`` with disjoint vertex sets whose hulls meet, or
+    ``None``."""
+    d = len(P[0])
+    for k in range(d + 1):
+        for F in itertools.combinations(sorted(s), k + 1):
+            for G in itertools.combinations(sorted(t), d - k + 1):
+                if not set(F) & set(G) and hulls_meet(P, F, G):
+                    return F, G
+    return None
+
+
+def all_triangulations_gp(
+    P: Sequence[Point], simplices: Sequence[Simp] | None = None
+) -> list[frozenset[Simp]]:
+    """:func:`all_triangulations` with the compatibility table from :func:`improper_gp`
+    and one more (obviously safe) prune: stop when the compatible remaining simplices
+    cannot fill the missing volume."""
+    S = list(d_simplices(P) if simplices is None else simplices)
+    chi = chirotope(P)
+    vol = [volume(P, s) for s in S]
+    target = hull_volume(P)
+    m = len(S)
+    ok = [[True] * m for _ in range(m)]
+    for i, j in itertools.combinations(range(m), 2):
+        ok[i][j] = ok[j][i] = not improper_gp(P, chi, S[i], S[j])
+    out: list[frozenset[Simp]] = []
+
+    def dfs(cands: list[int], chosen: list[int], v: Fraction) -> None:
+        if v == target:
+            out.append(frozenset(S[i] for i in chosen))
+            return
+        if v + sum((vol[k] for k in cands), Fraction(0)) < target:
+            return
+        for a, k in enumerate(cands):
+            if v + vol[k] <= target:
+                chosen.append(k)
+                dfs([c for c in cands[a + 1 :] if ok[k][c]], chosen, v + vol[k])
+                chosen.pop()
+
+    dfs(list(range(m)), [], Fraction(0))
+    return out
+
+
+def perm_sign(idx: Sequence[int]) -> int:
+    """Sign of the permutation sorting ``idx`` (distinct entries), by counting inversions."""
+    inv = sum(1 for a, b in itertools.combinations(range(len(idx)), 2) if idx[a] > idx[b])
+    return -1 if inv % 2 else 1
+
+
+def orienter(P: Sequence[Point]) -> Any:
+    """:func:`orient` with a cache: each sorted ``(d+1)``-set is computed once, and an
+    ordered tuple gets the sign of its sorting permutation (repeated indices give 0)."""
+    cache: dict[Simp, int] = {}
+
+    def o(idx: Sequence[int]) -> int:
+        key = tuple(sorted(idx))
+        if len(set(key)) < len(key):
+            return 0
+        v = cache.get(key)
+        if v is None:
+            v = cache[key] = orient(P, key)
+        return v * perm_sign(idx)
+
+    return o
+
+
+def in_closed_simplex_o(o: Any, p: int, s: Simp) -> bool:
+    """:func:`in_closed_simplex` with a cached orienter ``o`` (see :func:`orienter`)."""
+    sign = o(s)
+    for k in range(len(s)):
+        q = list(s)
+        q[k] = p
+        ok = o(q)
+        if ok != 0 and ok != sign:
+            return False
+    return True

@@ -485,8 +485,10 @@ def test_progress_bar_is_silent_when_disabled_or_not_a_tty(
         bar.update()
         bar.set_postfix(found=1)
         bar.set_description("y")
+        bar.set_postfix_str("claim TI-1")
     assert isinstance(bar, NoProgress)
     assert bar.n == 4 and bar.postfix == {"found": 1} and bar.desc == "y"
+    assert bar.postfix_str == "claim TI-1"
     assert isinstance(progress_bar(total=4), NoProgress)  # stderr is captured: not a TTY
     assert capsys.readouterr().err == ""
     args = argparse.Namespace(json=True)
@@ -499,6 +501,7 @@ def test_progress_bar_enabled_is_a_tqdm_bar(capsys: pytest.CaptureFixture[str]) 
     with progress_bar(total=2, desc="counting", enabled=True) as bar:
         bar.update(2)
         bar.set_postfix(k=1)
+        bar.set_postfix_str("s")
     assert isinstance(bar, tqdm)
     assert "counting" in capsys.readouterr().err
 

@@ -315,3 +315,11 @@ def test_file_errors(tmp_path: Path) -> None:
         read_configuration(DATA / "bad" / "binary.dat")
     with pytest.raises(InvalidConfiguration, match="cannot write"):
         write_configuration(RATIONAL, tmp_path / "no" / "such" / "dir.json")
+
+
+def test_byte_order_mark_and_crlf_line_ends(tmp_path: Path) -> None:
+    f = tmp_path / "windows.txt"
+    f.write_bytes(b"\xef\xbb\xbf# name: w\r\n0 0\r\n1 0\r\n0 1/2\r\n")
+    A = read_configuration(f)
+    assert A.name == "w"
+    assert A.points == ((0, 0), (1, 0), (0, Fraction(1, 2)))

@@ -193,7 +193,19 @@ def test_local_cluster_two_workers_matches_in_process(tmp_path: Path) -> None:
 
 def test_cli_show_and_bad_input(tmp_path: Path) -> None:
     store = tmp_path / "s.sqlite"
-    r = _cli("search", "p2-integral", "--points", "5", "--trials", "3", "--workers", "1", "--store", str(store), "--json")
+    r = _cli(
+        "search",
+        "p2-integral",
+        "--points",
+        "5",
+        "--trials",
+        "3",
+        "--workers",
+        "1",
+        "--store",
+        str(store),
+        "--json",
+    )
     assert r.returncode == 0, r.stderr
     r = _cli("search", "show", str(store), "--json")
     assert r.returncode == 0 and json.loads(r.stdout)[0]["trials"] == 3

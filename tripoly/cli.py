@@ -393,6 +393,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser = build_parser()
         args = parser.parse_args(args_list)
         args.debug = debug
+        if getattr(args, "json", False):
+            from tripoly.highs import swallow_banner
+
+            swallow_banner()  # highspy's banner would corrupt the JSON on stdout
         rc = args.func(args)
         sys.stdout.flush()
         return 0 if rc is None else int(rc)

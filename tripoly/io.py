@@ -431,7 +431,7 @@ def parse_configuration(
 
 def _read_text(path: str) -> str:
     try:
-        with open(path, encoding="utf-8") as f:
+        with open(path, encoding="utf-8-sig") as f:  # tolerate a byte-order mark
             return f.read()
     except FileNotFoundError:
         raise InvalidConfiguration(f"{path}: no such file") from None

@@ -31,6 +31,8 @@ class Progress(Protocol):
 
     def set_postfix(self, *args: Any, **kwargs: Any) -> Any: ...
 
+    def set_postfix_str(self, s: str = ..., refresh: bool = ...) -> Any: ...
+
     def set_description(self, desc: str = ..., refresh: bool = ...) -> Any: ...
 
     def close(self) -> Any: ...
@@ -56,6 +58,7 @@ class NoProgress:
         self.total = total
         self.desc = desc
         self.postfix: dict[str, Any] = {}
+        self.postfix_str = ""
 
     def update(self, n: int = 1) -> None:
         """Count ``n`` more steps."""
@@ -66,6 +69,10 @@ class NoProgress:
         if args and isinstance(args[0], dict):
             self.postfix.update(args[0])
         self.postfix.update(kwargs)
+
+    def set_postfix_str(self, s: str = "", refresh: bool = True) -> None:
+        """Remember the postfix string (nothing is shown)."""
+        self.postfix_str = s
 
     def set_description(self, desc: str = "", refresh: bool = True) -> None:
         """Remember the description (nothing is shown)."""
@@ -117,8 +124,8 @@ def progress_bar(
     Returns
     -------
     tqdm.tqdm or NoProgress
-        Both offer ``update``, ``set_postfix``, ``set_description``, ``close`` and the
-        context-manager protocol.
+        Both offer ``update``, ``set_postfix``, ``set_postfix_str``, ``set_description``,
+        ``close`` and the context-manager protocol.
     """
     if not progress_enabled(enabled):
         return NoProgress(total=total, desc=desc)

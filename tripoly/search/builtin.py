@@ -49,7 +49,9 @@ def p0_equals_p1(A: Any) -> Outcome:
 
     a = p0_lifts_into_p1prime(A)
     b = p1_within_p0(A)
-    return Outcome(a.holds and b.holds, {"p0_in_p1": a.holds, "p1_in_p0": b.holds, "rows": a.n_checked + b.n_checked})
+    return Outcome(
+        a.holds and b.holds, {"p0_in_p1": a.holds, "p1_in_p0": b.holds, "rows": a.n_checked + b.n_checked}
+    )
 
 
 def p2_strictly_in_p0(A: Any) -> Outcome:
@@ -66,8 +68,22 @@ def p2_strictly_in_p0(A: Any) -> Outcome:
 
 
 register("p2-integral", p2_integral, "TI-pentagon", description=p2_integral.__doc__ or "", extra_points=2)
-register("p2-fine-integral", p2_fine_integral, "TI-pentagon", description=p2_fine_integral.__doc__ or "", extra_points=2)
-register("p0-equals-p1", p0_equals_p1, "TI-prop2", general_position=True, description=p0_equals_p1.__doc__ or "")
-register("p2-strictly-in-p0", p2_strictly_in_p0, "TI-prop3", general_position=True, description=p2_strictly_in_p0.__doc__ or "")
+register(
+    "p2-fine-integral",
+    p2_fine_integral,
+    "TI-pentagon",
+    description=p2_fine_integral.__doc__ or "",
+    extra_points=2,
+)
+register(
+    "p0-equals-p1", p0_equals_p1, "TI-prop2", general_position=True, description=p0_equals_p1.__doc__ or ""
+)
+register(
+    "p2-strictly-in-p0",
+    p2_strictly_in_p0,
+    "TI-prop3",
+    general_position=True,
+    description=p2_strictly_in_p0.__doc__ or "",
+)
 
 _ = Fraction  # exact values only

@@ -97,4 +97,6 @@ def get_claim(name: str) -> SearchClaim:
         except (ImportError, AttributeError) as e:
             raise InvalidConfiguration(f"cannot load predicate {name!r}: {e}") from None
         return register(name, f)
-    raise InvalidConfiguration(f"unknown claim {name!r}; choose one of {', '.join(sorted(_REGISTRY))} or give module:function")
+    raise InvalidConfiguration(
+        f"unknown claim {name!r}; choose one of {', '.join(sorted(_REGISTRY))} or give module:function"
+    )

@@ -43,12 +43,24 @@ class SearchParams:
 
     def run_key(self) -> str:
         """Identifies the search in the store (shrinking options are not part of it)."""
-        core = {"claim": self.claim, "points": self.points, "dimension": self.dimension, "generator": self.generator, "seed": self.seed}
+        core = {
+            "claim": self.claim,
+            "points": self.points,
+            "dimension": self.dimension,
+            "generator": self.generator,
+            "seed": self.seed,
+        }
         return hashlib.sha256(json.dumps(core, sort_keys=True).encode()).hexdigest()[:16]
 
     def to_json(self) -> dict[str, Any]:
         """Parameters as a dict."""
-        return {"claim": self.claim, "points": self.points, "dimension": self.dimension, "generator": self.generator, "seed": self.seed}
+        return {
+            "claim": self.claim,
+            "points": self.points,
+            "dimension": self.dimension,
+            "generator": self.generator,
+            "seed": self.seed,
+        }
 
 
 def run_trial(params: SearchParams, trial: int, claim: SearchClaim | None = None) -> TrialRecord:
@@ -60,7 +72,13 @@ def run_trial(params: SearchParams, trial: int, claim: SearchClaim | None = None
         A = generate(params.generator, params.points, params.dimension, seed)
         out: Outcome = c.evaluate(A)
     except Exception as e:  # recorded, not lost: the store keeps the message
-        return TrialRecord(trial, seed, "error", time.perf_counter() - t0, {"error": f"{type(e).__name__}: {e}", "where": traceback.format_exc(limit=3)[-500:]})
+        return TrialRecord(
+            trial,
+            seed,
+            "error",
+            time.perf_counter() - t0,
+            {"error": f"{type(e).__name__}: {e}", "where": traceback.format_exc(limit=3)[-500:]},
+        )
     if out.holds is None:
         return TrialRecord(trial, seed, "skipped", time.perf_counter() - t0, out.info)
     if out.holds:
@@ -113,39 +131,49 @@ class SearchReport:
         }
 
 
-def _results_inprocess(params: SearchParams, todo: list[int], claim: SearchClaim | None) -> Iterator[TrialRecord]:
+def _results_inprocess(
+    params: SearchParams, todo: list[int], claim: SearchClaim | None
+) -> Iterator[TrialRecord]:
     for i in todo:
         yield run_trial(params, i, claim)
 
 
-def _results_dask(params: SearchParams, todo: list[int], claim: SearchClaim | None, workers: int, scheduler: str | None) -> Iterator[TrialRecord]:
+def run_batch(params: SearchParams, trials: list[int], claim: SearchClaim | None = None) -> list[TrialRecord]:
+    """Run several trials in one task (amortizes the per-task overhead of Dask)."""
+    return [run_trial(params, i, claim) for i in trials]
+
+
+def _results_dask(
+    params: SearchParams, todo: list[int], claim: SearchClaim | None, workers: int, scheduler: str | None
+) -> Iterator[TrialRecord]:
     from dask.distributed import Client, LocalCluster, as_completed
 
     cluster = None
     if scheduler:
         client = Client(scheduler, timeout="30s")
     else:
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40)
+        cluster = LocalCluster(
+            n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
+        )
         client = Client(cluster)
     try:
-        # bounded number of tasks in flight keeps memory flat for millions of trials
-        window = max(4 * max(workers, len(client.scheduler_info().get("workers", {})) or 1), 8)
-        it = iter(todo)
+        nworkers = max(len(client.scheduler_info().get("workers", {})), workers if not scheduler else 1, 1)
+        # small batches: few enough tasks to amortize overhead, enough to balance the load
+        size = max(1, min(20, len(todo) // (6 * nworkers)))
+        batches = [todo[k : k + size] for k in range(0, len(todo), size)]
+        window = 3 * nworkers  # bounded number of tasks in flight keeps memory flat
+        it = iter(batches)
         futures = as_completed()
-        pending = 0
-        for i in it:
-            futures.add(client.submit(run_trial, params, i, claim, pure=False))
-            pending += 1
-            if pending >= window:
+        for b in it:
+            futures.add(client.submit(run_batch, params, b, claim, pure=False))
+            if futures.count() >= window:
                 break
         for fut in futures:
-            rec = fut.result()
-            pending -= 1
+            recs = fut.result()
             nxt = next(it, None)
             if nxt is not None:
-                futures.add(client.submit(run_trial, params, nxt, claim, pure=False))
-                pending += 1
-            yield rec
+                futures.add(client.submit(run_batch, params, nxt, claim, pure=False))
+            yield from recs
     finally:
         client.close()
         if cluster is not None:
@@ -192,5 +220,18 @@ def search(
     smallest = None
     if cex:
         best = cex[0]
-        smallest = {"points": best["shrunk_points"] or best["points"], "trial": best["trial"], "certificate": best["certificate"]}
-    return SearchReport(params, key, new, summ["trials"], summ["counterexamples"], smallest, time.perf_counter() - t0, summ["outcomes"])
+        smallest = {
+            "points": best["shrunk_points"] or best["points"],
+            "trial": best["trial"],
+            "certificate": best["certificate"],
+        }
+    return SearchReport(
+        params,
+        key,
+        new,
+        summ["trials"],
+        summ["counterexamples"],
+        smallest,
+        time.perf_counter() - t0,
+        summ["outcomes"],
+    )

@@ -57,9 +57,13 @@ def _on_conic(t: Fraction, ratio: Fraction) -> tuple[Fraction, Fraction]:
     return ((1 - t * t) / (1 + t * t), ratio * 2 * t / (1 + t * t))
 
 
-def _circle(n: int, d: int, rng: random.Random, ratio: Fraction = Fraction(1), center: bool = False) -> PointConfiguration:
+def _circle(
+    n: int, d: int, rng: random.Random, ratio: Fraction = Fraction(1), center: bool = False
+) -> PointConfiguration:
     if d != 2:
-        raise InvalidConfiguration("the circle, ellipse and circle-center generators are planar (dimension 2)")
+        raise InvalidConfiguration(
+            "the circle, ellipse and circle-center generators are planar (dimension 2)"
+        )
     m = n - 1 if center else n
     pts = [_on_conic(t, ratio) for t in _circle_params(m, rng)]
     if center:
@@ -78,7 +82,9 @@ def _grid_perturbed(n: int, d: int, rng: random.Random) -> PointConfiguration:
         side += 1
     cells = [tuple((k // side**j) % side for j in range(d)) for k in range(side**d)]
     chosen = rng.sample(cells, n)
-    pts = [[Fraction(10 * c) + Fraction(rng.randrange(-3, 4), rng.randrange(1, 8)) for c in p] for p in chosen]
+    pts = [
+        [Fraction(10 * c) + Fraction(rng.randrange(-3, 4), rng.randrange(1, 8)) for c in p] for p in chosen
+    ]
     return PointConfiguration(pts)
 
 

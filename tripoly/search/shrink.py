@@ -32,7 +32,11 @@ def _simpler(x: Fraction) -> list[Fraction]:
         cands.append(x.limit_denominator(den))
     seen: list[Fraction] = []
     for c in cands:
-        if c != x and c not in seen and (abs(c.numerator) + c.denominator) < (abs(x.numerator) + x.denominator):
+        if (
+            c != x
+            and c not in seen
+            and (abs(c.numerator) + c.denominator) < (abs(x.numerator) + x.denominator)
+        ):
             seen.append(c)
     return seen
 

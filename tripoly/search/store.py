@@ -126,7 +126,11 @@ class Store:
     def summary(self, key: str | None = None) -> dict[str, Any]:
         """Counts of trials by outcome, and the counterexamples (per run or overall)."""
         where, args = ("WHERE run_key = ?", (key,)) if key else ("", ())
-        outcomes = dict(self.con.execute(f"SELECT outcome, COUNT(*) FROM trials {where} GROUP BY outcome", args).fetchall())
+        outcomes = dict(
+            self.con.execute(
+                f"SELECT outcome, COUNT(*) FROM trials {where} GROUP BY outcome", args
+            ).fetchall()
+        )
         n_trials = sum(outcomes.values())
         cex = self.counterexamples(key)
         return {"trials": n_trials, "outcomes": outcomes, "counterexamples": len(cex)}

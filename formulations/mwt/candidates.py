@@ -1,0 +1,524 @@
+"""Candidate edges for the planar MWT: exact hull, verified Delaunay triangulation, diamond test.
+
+The diamond test (Das-Joseph; Drysdale-McElfresh-Snoeyink, angle ``pi/4.6``; Yousefi-Young
+§4, Lemma 4.2) excludes an edge ``pq`` from every minimum weight triangulation when both
+isosceles triangles with base ``pq`` and base angle ``pi/4.6`` contain points.  For
+uniform points only ``O(n)`` edges survive.  :func:`diamond_candidates` finds a superset
+of the survivors without looking at the ``C(n, 2)`` pairs:
+
+1. For each point ``p`` take the points in the ``(2m+1)^2`` grid cells around it (``m = 6``,
+   about 170 points for uniform inputs; a k-d tree with ``k = 150`` is far slower) and
+   split the directions around ``p`` into ``S = 64`` sectors of 4 killer bins each.  A neighbour ``r`` at angle
+   ``phi`` and distance ``d`` lies strictly inside the left diamond triangle of every edge
+   ``pq`` whose direction ``theta`` satisfies ``0 < phi - theta < alpha`` and whose length
+   exceeds ``d (cos delta + sin delta cot alpha)``, ``delta = phi - theta`` (and
+   symmetrically on the right).  So every sector gets an upper bound on the length of a
+   surviving edge in it.  Directions leaving the hull are bounded by the extent of
+   ``conv(A)`` in the sector.  Points whose bounds exceed the examined radius ``m h`` are
+   re-examined with ``2m``; points still *open* after that (near the hull) keep every
+   point of their open sectors (up to the bound) as a survivor, which is conservative.
+2. An edge is a candidate iff it survives the bound from both endpoints (optionally an
+   exact integer diamond test with given killer lists removes more:
+   :func:`exact_diamond_dead`).
+
+**Why the exclusions are proofs.**  Step 1 excludes ``pq`` only when a killer ``r`` is
+inside the diamond triangle of a *smaller* angle ``alpha - 10^-7`` with a margin of
+``10^-9`` radians on every sector boundary and a relative margin of ``10^-9`` on every
+length.  All inputs of the float computation are exact (integer coordinates below
+``2^53``, differences formed in integers), and ``atan2``, ``cos``, ``sin`` and ``sqrt``
+err by a few units in the last place (``~10^-16`` relative), far inside the margins.
+Step 2 is exact: the tangent of the base angle is replaced by the rational
+``833/1024 < tan(pi/4.6)`` and the test is decided in integers (a point inside the smaller
+triangle is inside the true one).
+
+Examples
+--------
+>>> import numpy as np
+>>> P = np.array([[0, 0], [10, 0], [5, 1], [4, -1], [6, 8]])
+>>> E = diamond_candidates(P, np.asarray(P, dtype=float), hull_polygon(P, P.astype(float)))
+>>> [tuple(e) for e in E.edges.tolist()]
+[(0, 2), (0, 3), (0, 4), (1, 2), (1, 3), (1, 4), (2, 3), (2, 4), (3, 4)]
+>>> (0, 1) in [tuple(e) for e in E.edges.tolist()]  # (5, 1) above and (4, -1) below kill it
+False
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial import ConvexHull, Delaunay
+
+from formulations.mwt.exact import cross, dot, orient, scaled_less
+from formulations.mwt.grid import Grid
+from tripoly.errors import InvalidConfiguration, NotInGeneralPosition, SolverFailed
+
+__all__ = [
+    "ALPHA",
+    "TAN_DEN",
+    "TAN_NUM",
+    "Candidates",
+    "DelaunayData",
+    "delaunay",
+    "diamond_candidates",
+    "exact_diamond_dead",
+    "hull_polygon",
+]
+
+ALPHA = math.pi / 4.6
+"""The base angle of the diamond test (Drysdale-McElfresh-Snoeyink)."""
+TAN_NUM, TAN_DEN = 833, 1024
+"""A rational lower bound ``833/1024 = 0.81347... < tan(pi/4.6) = 0.81356...``."""
+
+_S = 64
+_W = 2 * math.pi / _S
+_ALPHA_K = ALPHA - 1e-7
+_COT_K = 1.0 / math.tan(_ALPHA_K)
+_MARG = 1e-9
+_REL = 1e-9
+_TWO_PI = 2 * math.pi
+
+
+# ------------------------------------------------------------------------------ hull
+def hull_polygon(P: np.ndarray, Pf: np.ndarray) -> np.ndarray:
+    """The convex hull vertices in counter-clockwise order, verified exactly.
+
+    Qhull proposes the hull; the proposal is accepted only if consecutive vertices turn
+    strictly left and every point lies strictly inside or is a hull vertex (exact integer
+    orientations).  Otherwise an exact monotone chain is run.
+
+    Raises
+    ------
+    NotInGeneralPosition
+        If a point lies on a hull edge between its ends (three collinear points).
+    """
+    n = P.shape[0]
+    if n < 3:
+        raise InvalidConfiguration(f"a triangulation needs at least 3 points, got {n}")
+    try:
+        H = np.asarray(ConvexHull(Pf).vertices, dtype=np.intp)
+    except Exception:  # qhull refuses flat inputs
+        H = _monotone_chain(P)
+    if not _hull_ok(P, H):
+        H = _monotone_chain(P)
+        if not _hull_ok(P, H):
+            raise SolverFailed("exact convex hull verification failed")
+    return H
+
+
+def _hull_ok(P: np.ndarray, H: np.ndarray) -> bool:
+    h = H.size
+    if h < 3:
+        return False
+    a, b, c = H, np.roll(H, -1), np.roll(H, -2)
+    if not (orient(P, a, b, c) > 0).all():
+        return False
+    allp = np.arange(P.shape[0])
+    for k in range(h):
+        i, j = int(H[k]), int(H[(k + 1) % h])
+        o = orient(P, np.full(allp.size, i), np.full(allp.size, j), allp)
+        if (o < 0).any():
+            return False
+        zero = np.flatnonzero(o == 0)
+        if zero.size > 2:
+            w = next(int(x) for x in zero if x not in (i, j))
+            raise NotInGeneralPosition(
+                f"points {i}, {w}, {j} are collinear on the convex hull; the MWT solver needs "
+                "no three collinear points",
+                witness=(i, w, j),
+            )
+    return True
+
+
+def _monotone_chain(P: np.ndarray) -> np.ndarray:
+    pts = [(int(x), int(y)) for x, y in P.tolist()]
+    order = sorted(range(len(pts)), key=pts.__getitem__)
+
+    def turn(o: int, a: int, b: int) -> int:
+        return (pts[a][0] - pts[o][0]) * (pts[b][1] - pts[o][1]) - (pts[a][1] - pts[o][1]) * (
+            pts[b][0] - pts[o][0]
+        )
+
+    def chain(idx: list[int]) -> list[int]:
+        out: list[int] = []
+        for i in idx:
+            while len(out) >= 2 and turn(out[-2], out[-1], i) <= 0:
+                out.pop()
+            out.append(i)
+        return out
+
+    lower, upper = chain(order), chain(order[::-1])
+    return np.array(lower[:-1] + upper[:-1], dtype=np.intp)
+
+
+# ------------------------------------------------------------------------------ Delaunay
+@dataclass
+class DelaunayData:
+    """A triangulation of all points (Qhull's Delaunay, verified exactly to be a triangulation).
+
+    Attributes
+    ----------
+    tri : (T, 3) int array, counter-clockwise
+    nbr : (T, 3) int array, ``nbr[t, k]`` the triangle across the edge opposite ``tri[t, k]``
+        (``-1`` on the hull)
+    edges : (m, 2) sorted unique edges ``(i < j)``
+    edge_keys : (m,) sorted int64 keys ``i * n + j``
+    vt_ptr, vt_tri : CSR map vertex -> incident triangles
+    """
+
+    tri: np.ndarray
+    nbr: np.ndarray
+    edges: np.ndarray
+    edge_keys: np.ndarray
+    vt_ptr: np.ndarray
+    vt_tri: np.ndarray
+
+
+def delaunay(P: np.ndarray, Pf: np.ndarray, hull: np.ndarray) -> DelaunayData:
+    """Qhull's Delaunay triangulation, made counter-clockwise and checked exactly.
+
+    It is used as a candidate source (beta-skeleton and mutual-nearest-neighbour edges are
+    Delaunay edges) and as the walking structure for crossing queries, so only its being a
+    triangulation of all points matters, and that is verified exactly
+    (:func:`formulations.mwt.verify.check_triangulation`).
+    """
+    from formulations.mwt.verify import check_triangulation
+
+    n = P.shape[0]
+    D = Delaunay(Pf)
+    tri = np.asarray(D.simplices, dtype=np.intp).copy()
+    nbr = np.asarray(D.neighbors, dtype=np.intp).copy()
+    o = orient(P, tri[:, 0], tri[:, 1], tri[:, 2])
+    if (o == 0).any():
+        t = int(np.flatnonzero(o == 0)[0])
+        a, b, c = (int(x) for x in tri[t])
+        raise NotInGeneralPosition(
+            f"points {a}, {b}, {c} are collinear (a flat Delaunay triangle); the MWT solver "
+            "needs no three collinear points",
+            witness=(a, b, c),
+        )
+    neg = o < 0
+    tri[neg, 1], tri[neg, 2] = tri[neg, 2].copy(), tri[neg, 1].copy()
+    nbr[neg, 1], nbr[neg, 2] = nbr[neg, 2].copy(), nbr[neg, 1].copy()
+    rep = check_triangulation(P, tri, hull)
+    if not rep[0]:
+        raise SolverFailed(f"Qhull's Delaunay triangulation failed the exact check: {rep[1]}")
+    E = np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]])
+    E.sort(axis=1)
+    keys = np.unique(E[:, 0].astype(np.int64) * n + E[:, 1])
+    edges = np.stack([keys // n, keys % n], axis=1).astype(np.intp)
+    flat = tri.ravel()
+    order = np.argsort(flat, kind="stable")
+    vt_tri = (order // 3).astype(np.intp)
+    vt_ptr = np.zeros(n + 1, dtype=np.intp)
+    np.cumsum(np.bincount(flat, minlength=n), out=vt_ptr[1:])
+    return DelaunayData(tri, nbr, edges, keys, vt_ptr, vt_tri)
+
+
+# ------------------------------------------------------------------------------ diamond
+@dataclass
+class Candidates:
+    """The candidate edges and the neighbour lists used to find them.
+
+    Attributes
+    ----------
+    edges : (m, 2) int array of sorted pairs ``i < j``, lexicographically sorted
+    keys : (m,) int64 sorted keys ``i * n + j``
+    stats : dict of counts (levels, re-queried points, survivors of each stage)
+    """
+
+    edges: np.ndarray
+    keys: np.ndarray
+    stats: dict[str, int] = field(default_factory=dict)
+
+
+def _g(delta: np.ndarray | float) -> np.ndarray:
+    return np.cos(delta) + np.sin(delta) * _COT_K
+
+
+_NB = 256  # angular bins for killers, 4 per sector
+_WB = 2 * math.pi / _NB
+_LEFT = [(o, float(_g((o + 1) * _WB)) * (1 + _REL)) for o in range(4, int(_ALPHA_K / _WB))]
+_RIGHT = [(o, float(_g((5 + o) * _WB)) * (1 + _REL)) for o in range(0, int(_ALPHA_K / _WB) - 4)]
+_SEC = 4 * np.arange(_S)
+
+
+def _sector_bounds(dmin: np.ndarray) -> np.ndarray:
+    """Per-sector bounds on the length of a diamond survivor from per-bin nearest killers.
+
+    ``dmin[i, b]`` is the distance of the nearest killer of point ``i`` whose angle lies
+    in bin ``b`` (at least ``10^-9`` inside it).  Bin ``b = 4s + o`` (``4 <= o``,
+    ``(o + 1) w_b <= alpha'``) lies counter-clockwise of sector ``s`` inside the left
+    window, so its killer is inside the left diamond triangle of every edge in sector ``s``
+    longer than ``d g((o + 1) w_b)``; bins ``4s - 1 - o`` serve the right side alike.
+    """
+    F = dmin.shape[0]
+    D = dmin.reshape(F, _S, 4)
+    pad = 8
+    Dx = np.concatenate([D[:, -pad:], D, D[:, :pad]], axis=1)
+    BL = np.full((F, _S), np.inf)
+    BR = np.full((F, _S), np.inf)
+    for o, f in _LEFT:  # bin 4s + o  ->  sector s + o // 4, slot o % 4
+        sh = o // 4
+        np.minimum(BL, Dx[:, pad + sh : pad + sh + _S, o % 4] * f, out=BL)
+    for o, f in _RIGHT:  # bin 4s - 1 - o
+        b = -1 - o
+        sh = b // 4
+        np.minimum(BR, Dx[:, pad + sh : pad + sh + _S, b % 4] * f, out=BR)
+    return np.maximum(BL, BR)
+
+
+def _hull_extent(P: np.ndarray, pts: np.ndarray, hull: np.ndarray) -> np.ndarray:
+    """``(F, S)`` upper bounds on the distance from ``P[pts]`` to ``conv(A) ∩ sector``."""
+    H = P[hull]
+    Hn = np.roll(H, -1, axis=0)
+    e = (Hn - H).astype(float)
+    nx, ny = e[:, 1], -e[:, 0]  # outward normals of the ccw hull
+    F = pts.size
+    thetas = np.arange(_S + 1) * _W
+    ux, uy = np.cos(thetas), np.sin(thetas)
+    # numerators n_i . (H_i - p) >= 0, from exact integer differences
+    dxh = (H[None, :, 0] - P[pts, 0][:, None]).astype(float)
+    dyh = (H[None, :, 1] - P[pts, 1][:, None]).astype(float)
+    num = np.maximum(nx[None, :] * dxh + ny[None, :] * dyh, 0.0)  # (F, h)
+    den = nx[:, None] * ux[None, :] + ny[:, None] * uy[None, :]  # (h, S+1)
+    norm = np.hypot(nx, ny)
+    good = den > 1e-9 * norm[:, None]
+    t = np.full((F, _S + 1), np.inf)
+    for i in range(hull.size):
+        g = good[i]
+        if g.any():
+            ti = num[:, i][:, None] / np.where(g, den[i], 1.0)[None, :]
+            ti = np.where(g[None, :], ti, np.inf)
+            np.minimum(t, ti, out=t)
+    ext = np.maximum(t[:, :-1], t[:, 1:])
+    # hull vertices inside a sector (cone widened by the margin)
+    ang = np.mod(np.arctan2(dyh, dxh), _TWO_PI)
+    dist = np.hypot(dxh, dyh)
+    for off in (-_MARG, 0.0, _MARG):
+        s = np.mod(np.floor((ang + off) / _W).astype(np.int64), _S)
+        rows = np.repeat(np.arange(F), hull.size)
+        np.maximum.at(ext, (rows, s.ravel()), dist.ravel())
+    return ext * (1 + 1e-6) + 1e-6
+
+
+def _sector_of(dx: np.ndarray, dy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    th = np.mod(np.arctan2(dy, dx), _TWO_PI)
+    a = np.mod(np.floor((th - _MARG) / _W).astype(np.int64), _S)
+    b = np.mod(np.floor((th + _MARG) / _W).astype(np.int64), _S)
+    return a, b
+
+
+def diamond_candidates(
+    P: np.ndarray,
+    Pf: np.ndarray,
+    hull: np.ndarray,
+    grid: Grid | None = None,
+    m0: int = 6,
+    chunk: int = 30000,
+    refine_killers: np.ndarray | None = None,
+) -> Candidates:
+    """A superset of the edges that pass the diamond test, every exclusion proved.
+
+    Parameters
+    ----------
+    P, Pf : (n, 2) integer coordinates and the same as floats (exact)
+    hull : counter-clockwise hull vertex indices (:func:`hull_polygon`)
+    grid : optional :class:`~formulations.mwt.grid.Grid` on ``P``
+    m0 : rings of grid cells examined around each point at the first level
+    chunk : points per vectorized block
+    refine_killers : optional ``(n, k)`` killer lists (``-1`` padded) for the exact test
+
+    Returns
+    -------
+    Candidates
+
+    Notes
+    -----
+    Yousefi-Young §4 (diamond condition; Lemma 4.2 shows the LP forces these edges to 0).
+    """
+    n = P.shape[0]
+    if grid is None:
+        grid = Grid(P)
+    stats: dict[str, int] = {}
+    src_parts: list[np.ndarray] = []
+    dst_parts: list[np.ndarray] = []
+    todo = np.arange(n)
+    levels = [m0, 2 * m0]
+    q_pts: list[np.ndarray] = []
+    q_B: list[np.ndarray] = []
+    level = 0
+    for level, m in enumerate(levels):
+        if not todo.size:
+            break
+        last = level == len(levels) - 1
+        need_all: list[np.ndarray] = []
+        stats[f"level{level}_points"] = int(todo.size)
+        radius = m * grid.h
+        for s0 in range(0, todo.size, chunk):
+            pts = todo[s0 : s0 + chunk]
+            F = pts.size
+            qi, r = grid.block_points(pts, m)
+            keep = r != pts[qi]
+            qi, r = qi[keep], r[keep]
+            dx = (P[r, 0] - P[pts[qi], 0]).astype(float)
+            dy = (P[r, 1] - P[pts[qi], 1]).astype(float)
+            d = np.sqrt(dx * dx + dy * dy)
+            th = np.mod(np.arctan2(dy, dx), _TWO_PI)
+            fb = th / _WB
+            b = np.floor(fb)
+            ok = ((fb - b) * _WB > _MARG) & ((b + 1 - fb) * _WB > _MARG)
+            dmin = np.full(F * _NB, np.inf)
+            key = qi[ok] * _NB + (b[ok].astype(np.int64) % _NB)
+            np.minimum.at(dmin, key, d[ok])
+            B = _sector_bounds(dmin.reshape(F, _NB))
+            need = np.zeros(F, dtype=bool)
+            if m < max(grid.gx, grid.gy):
+                bad = B.max(axis=1) >= radius * (1 - 1e-7)
+                if bad.any():
+                    ext = _hull_extent(P, pts[bad], hull)
+                    B[bad] = np.minimum(B[bad], ext)
+                    need[bad] = B[bad].max(axis=1) >= radius * (1 - 1e-7)
+            sa = np.mod(np.floor((th - _MARG) / _W).astype(np.int64), _S)
+            sb = np.mod(np.floor((th + _MARG) / _W).astype(np.int64), _S)
+            bound = np.maximum(B[qi, sa], B[qi, sb]) * (1 + _REL)
+            surv = d <= bound
+            if not last:
+                surv &= ~need[qi]
+            src_parts.append(pts[qi[surv]])
+            dst_parts.append(r[surv])
+            if last and need.any():
+                q_pts.append(pts[need])
+                q_B.append(B[need])
+            elif need.any():
+                need_all.append(pts[need])
+        todo = np.concatenate(need_all) if need_all else np.zeros(0, dtype=np.intp)
+    src = np.concatenate(src_parts)
+    dst = np.concatenate(dst_parts)
+    if q_pts:
+        extra_s, extra_d = _open_sector_pairs(
+            P, grid, np.concatenate(q_pts), np.concatenate(q_B), levels[-1], src, dst
+        )
+        stats["open_points"] = int(sum(x.size for x in q_pts))
+        src = np.concatenate([src, extra_s])
+        dst = np.concatenate([dst, extra_d])
+    level = len(levels) - 1
+    stats["levels"] = level + 1
+    stats["directed_survivors"] = int(src.size)
+    lo = np.minimum(src, dst).astype(np.int64)
+    hi = np.maximum(src, dst).astype(np.int64)
+    keys, counts = np.unique(lo * n + hi, return_counts=True)
+    keys = keys[counts == 2]
+    stats["sector_filter_edges"] = int(keys.size)
+    edges = np.stack([keys // n, keys % n], axis=1).astype(np.intp)
+    if refine_killers is not None and edges.size:
+        dead = exact_diamond_dead(P, edges, refine_killers)
+        edges = edges[~dead]
+        keys = keys[~dead]
+    stats["candidate_edges"] = int(keys.size)
+    return Candidates(edges, keys, stats)
+
+
+def _open_sector_pairs(
+    P: np.ndarray,
+    grid: Grid,
+    Q: np.ndarray,
+    BQ: np.ndarray,
+    m: int,
+    src: np.ndarray,
+    dst: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Directed survivors of the *open* points ``Q`` outside their examined blocks.
+
+    A point of ``Q`` has sectors whose survivor bound ``BQ`` exceeds its block; every point
+    outside its block in such a sector within the bound is a (conservative) survivor.  Only
+    pairs whose other end also lets the edge survive matter, so it suffices to add (a) the
+    reverse of explicit survivors ``p -> q`` with ``q`` in ``Q`` and ``p`` outside the block
+    of ``q``, and (b) pairs of open points outside each other's blocks.
+    """
+    n = P.shape[0]
+    isq = np.full(n, -1)
+    isq[Q] = np.arange(Q.size)
+
+    def in_open_range(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        # b outside the block of a (a in Q) and inside an open sector bound of a
+        outside = (np.abs(grid.cx[b] - grid.cx[a]) > m) | (np.abs(grid.cy[b] - grid.cy[a]) > m)
+        dx = (P[b, 0] - P[a, 0]).astype(float)
+        dy = (P[b, 1] - P[a, 1]).astype(float)
+        d = np.sqrt(dx * dx + dy * dy)
+        th = np.mod(np.arctan2(dy, dx), _TWO_PI)
+        sa = np.mod(np.floor((th - _MARG) / _W).astype(np.int64), _S)
+        sb = np.mod(np.floor((th + _MARG) / _W).astype(np.int64), _S)
+        Bq = BQ[isq[a]]
+        r = np.arange(a.size)
+        bound = np.maximum(Bq[r, sa], Bq[r, sb]) * (1 + _REL)
+        return outside & (d <= bound)
+
+    out_s: list[np.ndarray] = []
+    out_d: list[np.ndarray] = []
+    sel = np.flatnonzero(isq[dst] >= 0)
+    if sel.size:
+        a, b = dst[sel], src[sel]
+        ok = in_open_range(a, b)
+        out_s.append(a[ok])
+        out_d.append(b[ok])
+    if Q.size >= 2:
+        step = max(1, 4_000_000 // Q.size)
+        for s0 in range(0, Q.size, step):
+            a = np.repeat(Q[s0 : s0 + step], Q.size)
+            b = np.tile(Q, min(step, Q.size - s0))
+            k = a != b
+            a, b = a[k], b[k]
+            ok = in_open_range(a, b) & in_open_range(b, a)
+            out_s.append(a[ok])
+            out_d.append(b[ok])
+    if not out_s:
+        z = np.zeros(0, dtype=np.intp)
+        return z, z
+    return np.concatenate(out_s), np.concatenate(out_d)
+
+
+def exact_diamond_dead(
+    P: np.ndarray, edges: np.ndarray, killers: np.ndarray, chunk: int = 1 << 21
+) -> np.ndarray:
+    """Exact diamond test of ``edges`` with the killer lists of both endpoints.
+
+    Returns a boolean mask: ``True`` where some killer lies strictly inside the left and
+    some killer strictly inside the right triangle of base angle ``atan(833/1024)``
+    (``< pi/4.6``), which proves the edge is in no MWT.
+    """
+    m = edges.shape[0]
+    dead = np.zeros(m, dtype=bool)
+    kk = killers.shape[1]
+    step = max(1, chunk // (2 * kk))
+    for s in range(0, m, step):
+        e = edges[s : s + step]
+        p, q = e[:, 0], e[:, 1]
+        R = np.concatenate([killers[p], killers[q]], axis=1)  # (b, 2k)
+        b = e.shape[0]
+        pp = np.repeat(p, R.shape[1])
+        qq = np.repeat(q, R.shape[1])
+        rr = R.ravel()
+        valid = (rr >= 0) & (rr != pp) & (rr != qq)
+        ux = P[qq, 0] - P[pp, 0]
+        uy = P[qq, 1] - P[pp, 1]
+        vx = P[rr, 0] - P[pp, 0]
+        vy = P[rr, 1] - P[pp, 1]
+        wx = P[rr, 0] - P[qq, 0]
+        wy = P[rr, 1] - P[qq, 1]
+        C = cross(ux, uy, vx, vy)
+        d1 = dot(ux, uy, vx, vy)  # angle at p
+        d2 = dot(-ux, -uy, wx, wy)  # angle at q
+        absC = np.abs(C)
+        inside = (
+            valid
+            & (d1 > 0)
+            & (d2 > 0)
+            & scaled_less(absC, TAN_DEN, d1, TAN_NUM)
+            & scaled_less(absC, TAN_DEN, d2, TAN_NUM)
+        )
+        left = (inside & (C > 0)).reshape(b, -1).any(axis=1)
+        right = (inside & (C < 0)).reshape(b, -1).any(axis=1)
+        dead[s : s + step] = left & right
+    return dead

@@ -1,0 +1,131 @@
+"""Exact vectorized integer predicates for the planar MWT pipeline.
+
+Every verdict of :mod:`formulations.mwt` that excludes or fixes an edge rests on the
+functions here.  They take integer coordinate arrays (the translated, scaled
+:attr:`~geometry.configuration.PointConfiguration.int_array`) and index arrays, form the
+coordinate *differences* in ``int64`` (exact: the spread of the coordinates is checked to
+be below ``2^62``) and then multiply in ``int64`` only where the magnitudes of the
+differences prove that no product overflows; otherwise the same formula runs on numpy
+``object`` arrays of Python integers.  So the results are exact for every input, and fast
+for the usual case, in which *local* differences (between nearby points) are small even
+when the coordinates are large.
+
+Examples
+--------
+>>> P = np.array([[0, 0], [4, 0], [0, 4], [1, 1], [2, 2]])
+>>> orient(P, np.array([0, 0]), np.array([1, 1]), np.array([2, 3])).tolist()
+[1, 1]
+>>> orient(P, np.array([0]), np.array([3]), np.array([4])).tolist()
+[0]
+>>> sqdist(P, np.array([0]), np.array([4])).tolist()
+[8]
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from geometry.configuration import PointConfiguration
+from tripoly.errors import InvalidConfiguration
+
+__all__ = [
+    "cross",
+    "dot",
+    "exact_points",
+    "fits",
+    "orient",
+    "scaled_less",
+    "sqdist",
+]
+
+_I64 = np.int64
+
+
+def exact_points(A: PointConfiguration) -> np.ndarray:
+    """The integer coordinates of a planar configuration as an ``(n, 2)`` int64 array.
+
+    The coordinates are :attr:`PointConfiguration.integer_points` (scaled to a common
+    denominator and translated to be ``>= 0``); their spread must be below ``2^53`` so
+    that they are also exact as floats (the KD-tree and the float filters run on them).
+
+    Raises
+    ------
+    InvalidConfiguration
+        If the configuration is not planar or the spread is ``>= 2^53``.
+    """
+    if A.d != 2:
+        raise InvalidConfiguration(f"the MWT solver is planar: got points in R^{A.d}")
+    if A.max_abs_coordinate >= 2**53:
+        raise InvalidConfiguration(
+            "coordinates too large for the planar MWT pipeline: the scaled integer coordinates "
+            f"span {A.max_abs_coordinate.bit_length()} bits (at most 53 are supported); "
+            "use a coarser common denominator"
+        )
+    return np.asarray(A.integer_points, dtype=_I64).reshape(A.n, 2)
+
+
+def fits(bits: int, *arrays: np.ndarray) -> bool:
+    """Whether every entry of ``arrays`` has absolute value below ``2^bits``."""
+    return all(not (a.size and int(np.abs(a).max()) >= 2**bits) for a in arrays)
+
+
+def _obj(*arrays: np.ndarray) -> list[np.ndarray]:
+    return [a.astype(object) for a in arrays]
+
+
+def cross(ux: np.ndarray, uy: np.ndarray, vx: np.ndarray, vy: np.ndarray) -> np.ndarray:
+    """Exact ``ux*vy - uy*vx`` (int64 when ``|entries| < 2^31``, else Python ints)."""
+    if not fits(31, ux, uy, vx, vy):
+        ux, uy, vx, vy = _obj(ux, uy, vx, vy)
+    return ux * vy - uy * vx
+
+
+def dot(ux: np.ndarray, uy: np.ndarray, vx: np.ndarray, vy: np.ndarray) -> np.ndarray:
+    """Exact ``ux*vx + uy*vy`` (int64 when ``|entries| < 2^31``, else Python ints)."""
+    if not fits(31, ux, uy, vx, vy):
+        ux, uy, vx, vy = _obj(ux, uy, vx, vy)
+    return ux * vx + uy * vy
+
+
+def small_span(P: np.ndarray) -> bool:
+    """Whether all coordinate differences of ``P`` are below ``2^31`` (int64 products safe)."""
+    return bool(P.dtype == np.int64 and P.size and int(P.max()) - int(P.min()) < 2**31)
+
+
+def orient(P: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Orientation signs (int8 ``+1`` counter-clockwise, ``-1``, ``0`` collinear) of ``(a, b, c)``."""
+    ux = P[b, 0] - P[a, 0]
+    uy = P[b, 1] - P[a, 1]
+    vx = P[c, 0] - P[a, 0]
+    vy = P[c, 1] - P[a, 1]
+    if small_span(P):  # |differences| < 2^31: the int64 products cannot overflow
+        return np.sign(ux * vy - uy * vx).astype(np.int8)
+    return np.sign(cross(ux, uy, vx, vy)).astype(np.int8)
+
+
+def sqdist(P: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Exact squared distances ``|P[a] - P[b]|^2`` (int64 or Python ints)."""
+    dx = P[b, 0] - P[a, 0]
+    dy = P[b, 1] - P[a, 1]
+    if small_span(P):
+        return dx * dx + dy * dy
+    return dot(dx, dy, dx, dy)
+
+
+def scaled_less(x: np.ndarray, kx: int, y: np.ndarray, ky: int, strict: bool = True) -> np.ndarray:
+    """Exact ``kx * x < ky * y`` (or ``<=``) for integer arrays and small integer factors.
+
+    ``x`` and ``y`` may be int64 or object arrays; the products are formed in int64 only
+    when they provably fit.
+    """
+    bound = 62 - max(int(kx).bit_length(), int(ky).bit_length())
+    X: Any = x
+    Y: Any = y
+    if X.dtype == object or Y.dtype == object or not fits(bound, X, Y):
+        X = X.astype(object)
+        Y = Y.astype(object)
+    lhs = X * kx
+    rhs = Y * ky
+    return np.asarray(lhs < rhs if strict else lhs <= rhs, dtype=bool)

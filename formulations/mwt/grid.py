@@ -1,0 +1,112 @@
+"""A uniform bucket grid over the points, with vectorized box queries.
+
+The grid replaces k-nearest-neighbour queries (a KD-tree with ``k = 100`` is far too slow
+for ``10^6`` points in Python) by cell blocks: all points in the cells meeting a box.  A
+block of ``m`` rings of cells around the cell of ``p`` contains every point at distance
+``< m h`` from ``p`` (``h`` the cell side), which is what the completeness arguments of
+:mod:`formulations.mwt.candidates` and :mod:`formulations.mwt.skeleton` need.
+
+Examples
+--------
+>>> import numpy as np
+>>> P = np.array([[0, 0], [10, 0], [10, 10], [0, 10], [5, 5]])
+>>> G = Grid(P, per_cell=1.0)
+>>> q, pts = G.box_points(np.array([4]), np.array([4]), np.array([6]), np.array([6]))
+>>> 4 in pts.tolist(), q.tolist() == [0] * len(pts)
+(True, True)
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+__all__ = ["Grid", "ragged_arange"]
+
+
+def ragged_arange(counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(row, offset)`` for rows ``i`` repeated ``counts[i]`` times with offsets ``0..counts[i]-1``."""
+    counts = np.asarray(counts, dtype=np.int64)
+    total = int(counts.sum())
+    row = np.repeat(np.arange(counts.size), counts)
+    if total == 0:
+        return row, np.zeros(0, dtype=np.int64)
+    start = np.cumsum(counts) - counts
+    off = np.arange(total, dtype=np.int64) - np.repeat(start, counts)
+    return row, off
+
+
+class Grid:
+    """Bucket grid with about ``per_cell`` points per cell (for uniform inputs).
+
+    Parameters
+    ----------
+    P : (n, 2) integer (or float) coordinates
+    per_cell : float
+        Target mean number of points per cell.
+    """
+
+    def __init__(self, P: np.ndarray, per_cell: float = 1.0) -> None:
+        Pf = np.asarray(P, dtype=float)
+        n = Pf.shape[0]
+        self.lo = Pf.min(axis=0)
+        span = np.maximum(Pf.max(axis=0) - self.lo, 1.0)
+        h = math.sqrt(float(span[0]) * float(span[1]) * per_cell / max(n, 1))
+        h = max(h, float(span.max()) / 4096.0, 1e-300)
+        self.h = h
+        self.gx = int(span[0] // h) + 1
+        self.gy = int(span[1] // h) + 1
+        cx, cy = self.cell_xy(Pf)
+        cell = cx * self.gy + cy
+        order = np.argsort(cell, kind="stable")
+        self.cell_pts = order.astype(np.intp)
+        counts = np.bincount(cell, minlength=self.gx * self.gy)
+        self.cell_ptr = np.zeros(self.gx * self.gy + 1, dtype=np.int64)
+        np.cumsum(counts, out=self.cell_ptr[1:])
+        self.cx, self.cy = cx, cy
+        self.max_count = int(counts.max()) if counts.size else 0
+
+    def cell_xy(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Cell coordinates (clipped to the grid) of the float points ``X``."""
+        cx = np.clip(((X[:, 0] - self.lo[0]) // self.h).astype(np.int64), 0, self.gx - 1)
+        cy = np.clip(((X[:, 1] - self.lo[1]) // self.h).astype(np.int64), 0, self.gy - 1)
+        return cx, cy
+
+    def block_points(self, pts: np.ndarray, m: int | np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Points in the ``(2m+1)^2`` cells around each point's cell: ``(query, point)`` pairs.
+
+        Every point at Euclidean distance ``< m h`` from ``P[pts[i]]`` is reported for ``i``.
+        """
+        mm = np.broadcast_to(np.asarray(m, dtype=np.int64), pts.shape)
+        x0 = np.maximum(self.cx[pts] - mm, 0)
+        x1 = np.minimum(self.cx[pts] + mm, self.gx - 1)
+        y0 = np.maximum(self.cy[pts] - mm, 0)
+        y1 = np.minimum(self.cy[pts] + mm, self.gy - 1)
+        return self._cells(x0, x1, y0, y1)
+
+    def box_points(
+        self, xmin: np.ndarray, ymin: np.ndarray, xmax: np.ndarray, ymax: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Points in the cells meeting each float box ``[xmin, xmax] x [ymin, ymax]``.
+
+        Every point inside a box is reported for it (the boxes are widened by a relative
+        ``10^-9`` of the cell size against rounding).
+        """
+        e = self.h * 1e-9
+        lo = np.stack([xmin - e, ymin - e], axis=1)
+        hi = np.stack([xmax + e, ymax + e], axis=1)
+        x0, y0 = self.cell_xy(lo)
+        x1, y1 = self.cell_xy(hi)
+        return self._cells(x0, x1, y0, y1)
+
+    def _cells(
+        self, x0: np.ndarray, x1: np.ndarray, y0: np.ndarray, y1: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        wx = x1 - x0 + 1
+        q, off = ragged_arange(wx)  # one contiguous run of cells per grid column
+        col = x0[q] + off
+        a = self.cell_ptr[col * self.gy + y0[q]]
+        b = self.cell_ptr[col * self.gy + y1[q] + 1]
+        r, o2 = ragged_arange(b - a)
+        return q[r], self.cell_pts[a[r] + o2]

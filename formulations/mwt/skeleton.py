@@ -1,0 +1,515 @@
+"""Edges in (and out of) every MWT: beta-skeleton, YXY, mutual nearest neighbours, LMT-skeleton.
+
+Yousefi-Young §4 lists six rules and their logical closure; this module applies them to
+the candidate edges of :mod:`formulations.mwt.candidates` (the diamond test already
+excluded the rest):
+
+*in every MWT*
+
+- ``"beta"``: the two disks of diameter ``beta |e|`` with chord ``e`` contain no other
+  point (Keil; Cheng-Xu: ``beta* = 1/sin(atan(3/sqrt(2 sqrt 3))) = 1.176818...``).  Tested
+  on Delaunay edges (the beta-skeleton, ``beta >= 1``, lies in the Gabriel graph), with
+  ``beta = 1.1769 > beta*`` and the rational ``s = 636/1024 >= sqrt(beta^2 - 1)``, which
+  only enlarge the disks; decided in integers: a point ``z`` is in the closed union iff
+  ``1024 (z-x).(z-y) <= 636 |cross(y-x, z-x)|``.
+- ``"mnn"``: mutual nearest neighbours (exact squared lengths; a tie is no nearest
+  neighbour).  The nearest-neighbour graph lies in the Delaunay graph.
+- ``"yxy"``: Yang-Xu-You: ``|xy| < min(|px|, |py|, |qx|, |qy|)`` for every edge ``pq``
+  crossing ``xy`` that is not yet proved out (the proof of [37]/YY Lemma 4.1 only uses
+  edges of the MWT, all of which are candidates).  Tested on Delaunay edges.
+- ``"maximality"``: every edge crossing ``e`` is proved out.
+- hull edges.
+
+*in no MWT*
+
+- diamond (before this module), segments through a point, ``"independence"`` (crossing an
+  edge proved in), and the LMT condition: ``e`` is locally minimal for no pair of empty
+  triangles ``t, t'`` (``t ∩ t' = e``) whose edges are all still possible (Dickerson-
+  Keil-Montague).  With ``lmt="triangle"`` the stronger triangle version is used: a
+  triangle dies when one of its edges has no live partner triangle with which it is
+  locally minimal (valid by the same flip argument: in an MWT, both triangles at an edge
+  are in it and the pair is locally minimal).
+
+The closure alternates independence, YXY, the LMT fixpoint and maximality until nothing
+changes.  Crossing queries use the segment walks of :mod:`formulations.mwt.walk`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from formulations.mwt.candidates import DelaunayData
+from formulations.mwt.exact import cross, dot, orient, scaled_less, sqdist
+from formulations.mwt.grid import Grid, ragged_arange
+from formulations.mwt.walk import Walk, group_pairs, segments_cross_mask
+from tripoly.errors import SolverFailed
+
+__all__ = [
+    "BETA",
+    "BETA_S_DEN",
+    "BETA_S_NUM",
+    "Skeleton",
+    "beta_skeleton",
+    "candidate_triangles",
+    "closure",
+    "mutual_nearest_neighbours",
+]
+
+BETA = 1.1769
+"""The beta used (an upper bound of Cheng-Xu's beta* = 1.176818...)."""
+BETA_S_NUM, BETA_S_DEN = 636, 1024
+"""``636/1024 = 0.62109... >= sqrt(1.1769^2 - 1) = 0.62056...``."""
+
+
+@dataclass
+class Skeleton:
+    """The result of :func:`closure` on the candidate edges ``edges``.
+
+    Attributes
+    ----------
+    edges : (m, 2) candidate edges ``i < j``
+    alive : (m,) not proved out
+    fixed_in : (m,) proved in every MWT
+    tri : (T, 3) counter-clockwise empty candidate triangles; ``tri_edges`` their edge ids
+    tri_alive : (T,) triangles whose edges are all alive (and, with ``lmt="triangle"``,
+        that survived the triangle rule)
+    reason_in, reason_out : per-rule counts
+    """
+
+    edges: np.ndarray
+    keys: np.ndarray
+    alive: np.ndarray
+    fixed_in: np.ndarray
+    tri: np.ndarray
+    tri_edges: np.ndarray
+    tri_alive: np.ndarray
+    sqlen: np.ndarray
+    reason_in: dict[str, int] = field(default_factory=dict)
+    reason_out: dict[str, int] = field(default_factory=dict)
+    rule_in: dict[str, np.ndarray] = field(default_factory=dict)
+    rounds: int = 0
+
+
+# ------------------------------------------------------------------------------ beta, mnn
+def beta_skeleton(P: np.ndarray, grid: Grid, E: np.ndarray, chunk: int = 1 << 20) -> np.ndarray:
+    """Mask of the edges ``E`` (Delaunay edges) in the beta-skeleton, ``beta = 1.1769``."""
+    m = E.shape[0]
+    res = np.ones(m, dtype=bool)
+    x, y = E[:, 0], E[:, 1]
+    Pf = P.astype(float)
+    mid = (Pf[x] + Pf[y]) / 2
+    L = np.sqrt(((Pf[y] - Pf[x]) ** 2).sum(axis=1))
+    rad = L * (BETA_S_NUM / BETA_S_DEN + BETA) / 2 * (1 + 1e-6) + 1.0
+    qi, z = grid.box_points(mid[:, 0] - rad, mid[:, 1] - rad, mid[:, 0] + rad, mid[:, 1] + rad)
+    keep = (z != x[qi]) & (z != y[qi])
+    qi, z = qi[keep], z[keep]
+    for s in range(0, qi.size, chunk):
+        q = qi[s : s + chunk]
+        zz = z[s : s + chunk]
+        xx, yy = x[q], y[q]
+        zx = P[zz, 0] - P[xx, 0]
+        zy = P[zz, 1] - P[xx, 1]
+        d = dot(zx, zy, P[zz, 0] - P[yy, 0], P[zz, 1] - P[yy, 1])
+        c = np.abs(cross(P[yy, 0] - P[xx, 0], P[yy, 1] - P[xx, 1], zx, zy))
+        inside = scaled_less(d, BETA_S_DEN, c, BETA_S_NUM, strict=False)
+        res[q[inside]] = False
+    return res
+
+
+def mutual_nearest_neighbours(P: np.ndarray, E: np.ndarray, grid: Grid | None = None) -> np.ndarray:
+    """Mask of the Delaunay edges ``E`` joining mutual (unique) nearest neighbours.
+
+    The nearest-neighbour graph lies in the Delaunay graph; since Qhull's triangulation is
+    only verified to be *a* triangulation, every proposed pair is re-checked exactly
+    against all points within its length (grid box query) when ``grid`` is given.
+    """
+    n = P.shape[0]
+    L = sqdist(P, E[:, 0], E[:, 1])
+    best = np.full(n, -1)
+    ends = np.concatenate([E[:, 0], E[:, 1]])
+    ids = np.concatenate([np.arange(E.shape[0]), np.arange(E.shape[0])])
+    # exact per-vertex minimum: sort incident edges by (vertex, exact length)
+    Lall = np.concatenate([L, L])
+    if Lall.dtype == object:
+        o = np.array(sorted(range(ends.size), key=lambda i: (int(ends[i]), int(Lall[i]))), dtype=np.intp)
+    else:
+        o = np.lexsort((Lall, ends))
+    e_sorted = ends[o]
+    first = np.flatnonzero(np.r_[True, e_sorted[1:] != e_sorted[:-1]])
+    v = e_sorted[first]
+    best_id = ids[o[first]]
+    unique = np.ones(first.size, dtype=bool)
+    second = first + 1
+    has2 = second < e_sorted.size
+    has2[has2] &= e_sorted[second[has2]] == v[has2]
+    unique[has2] = Lall[o[first[has2]]] != Lall[o[second[has2]]]
+    best[v[unique]] = best_id[unique]
+    eid = np.arange(E.shape[0])
+    mask = (best[E[:, 0]] == eid) & (best[E[:, 1]] == eid)
+    if grid is not None and mask.any():
+        ids = np.flatnonzero(mask)
+        for end in (0, 1):
+            p, q = E[ids, end], E[ids, 1 - end]
+            r = np.sqrt(np.asarray(L[ids], dtype=float)) * (1 + 1e-9) + 1.0
+            Pf = P.astype(float)
+            qi, z = grid.box_points(Pf[p, 0] - r, Pf[p, 1] - r, Pf[p, 0] + r, Pf[p, 1] + r)
+            keep = (z != p[qi]) & (z != q[qi])
+            qi, z = qi[keep], z[keep]
+            closer = np.asarray(sqdist(P, p[qi], z) <= L[ids][qi], dtype=bool)
+            mask[ids[np.unique(qi[closer])]] = False
+    return mask
+
+
+# ------------------------------------------------------------------------------ triangles
+def candidate_triangles(
+    P: np.ndarray,
+    grid: Grid,
+    edges: np.ndarray,
+    keys: np.ndarray,
+    alive: np.ndarray,
+    chunk: int = 1 << 21,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Empty triangles whose three edges are alive candidates.
+
+    Returns ``(tri, tri_edges)``: counter-clockwise vertex triples and the ids of the edges
+    ``(t0 t1, t1 t2, t2 t0)``.  Emptiness is exact and closed (a point on an edge counts).
+    """
+    n = P.shape[0]
+    ids = np.flatnonzero(alive)
+    A = edges[ids]
+    ptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.bincount(A[:, 0], minlength=n), out=ptr[1:])
+    deg = np.diff(ptr)
+    # pairs (i < j) of forward neighbours of each p: entry i pairs with the deg-1-i after it
+    pos_in_row = np.arange(ids.size) - np.repeat(ptr[:-1], deg)
+    cnt = np.repeat(deg, deg) - 1 - pos_in_row
+    x, off = ragged_arange(cnt)
+    row = A[x, 0].astype(np.int64)
+    i = pos_in_row[x]
+    j = i + 1 + off
+    e1 = ids[ptr[row] + i]
+    e2 = ids[ptr[row] + j]
+    q, r = edges[e1, 1], edges[e2, 1]
+    k = q.astype(np.int64) * n + r
+    pos = np.searchsorted(keys, k)
+    pos[pos >= keys.size] = 0
+    ok = (keys[pos] == k) & alive[pos]
+    p = row[ok]
+    q, r = q[ok], r[ok]
+    e_pq, e_pr, e_qr = e1[ok], e2[ok], pos[ok]
+    o = orient(P, p, q, r)
+    pos_o = o > 0
+    neg_o = o < 0
+    tri = np.concatenate(
+        [
+            np.stack([p[pos_o], q[pos_o], r[pos_o]], axis=1),
+            np.stack([p[neg_o], r[neg_o], q[neg_o]], axis=1),
+        ]
+    )
+    te = np.concatenate(
+        [
+            np.stack([e_pq[pos_o], e_qr[pos_o], e_pr[pos_o]], axis=1),
+            np.stack([e_pr[neg_o], e_qr[neg_o], e_pq[neg_o]], axis=1),
+        ]
+    )
+    empty = _empty_mask(P, grid, tri, chunk)
+    return tri[empty], te[empty]
+
+
+def _empty_mask(P: np.ndarray, grid: Grid, tri: np.ndarray, chunk: int) -> np.ndarray:
+    T = tri.shape[0]
+    empty = np.ones(T, dtype=bool)
+    if T == 0:
+        return empty
+    Pf = P.astype(float)
+    step = max(1, chunk // 16)
+    for s in range(0, T, step):
+        t = tri[s : s + step]
+        X = Pf[t, 0]
+        Y = Pf[t, 1]
+        qi, z = grid.box_points(X.min(1), Y.min(1), X.max(1), Y.max(1))
+        Xi = P[t, 0]
+        Yi = P[t, 1]
+        zx, zy = P[z, 0], P[z, 1]
+        inbox = (zx >= Xi.min(1)[qi]) & (zx <= Xi.max(1)[qi]) & (zy >= Yi.min(1)[qi]) & (zy <= Yi.max(1)[qi])
+        qi, z = qi[inbox], z[inbox]
+        a, b, c = t[qi, 0], t[qi, 1], t[qi, 2]
+        keep = (z != a) & (z != b) & (z != c)
+        qi, z, a, b, c = qi[keep], z[keep], a[keep], b[keep], c[keep]
+        ins = (orient(P, a, b, z) >= 0) & (orient(P, b, c, z) >= 0) & (orient(P, c, a, z) >= 0)
+        empty[s + qi[ins]] = False
+    return empty
+
+
+# ------------------------------------------------------------------------------ closure
+def _side_lists(edges: np.ndarray, tri: np.ndarray, te: np.ndarray, m: int):
+    """For each triangle-edge incidence: the edge, the triangle, the side (0 left, 1 right)."""
+    T = tri.shape[0]
+    e = te.ravel()
+    t = np.repeat(np.arange(T), 3)
+    slot = np.tile(np.arange(3), T)
+    u = tri[t, slot]
+    side = (u != edges[e, 0]).astype(np.int8)  # directed u -> v along the ccw triangle
+    return e, t, slot, side
+
+
+def _lm_pairs(P: np.ndarray, edges: np.ndarray, tri: np.ndarray, te: np.ndarray, m: int):
+    e, t, slot, side = _side_lists(edges, tri, te, m)
+    o = np.lexsort((t, side, e))
+    e, t, slot, side = e[o], t[o], slot[o], side[o]
+    key = e.astype(np.int64) * 2 + side
+    cntk = np.bincount(key, minlength=2 * m)
+    nL = cntk[0::2]
+    nR = cntk[1::2]
+    startk = np.zeros(2 * m + 1, dtype=np.int64)
+    np.cumsum(cntk, out=startk[1:])
+    res = []
+    edges_all = np.arange(m)
+    cnt = nL * nR
+    csum = np.cumsum(cnt)
+    step = 1 << 22
+    lo = 0
+    while lo < m:
+        hi = int(np.searchsorted(csum, (csum[lo - 1] if lo else 0) + step, side="right"))
+        hi = max(hi, lo + 1)
+        sel = edges_all[lo:hi]
+        row, off = ragged_arange(cnt[sel])
+        row = sel[row]
+        res.append(_lm_chunk(P, edges, tri, t, slot, startk, nR, row, off))
+        lo = hi
+    return tuple(np.concatenate([r[k] for r in res]) for k in range(5))
+
+
+def _lm_chunk(P, edges, tri, t, slot, startk, nR, row, off):
+    iL = startk[2 * row] + off // nR[row]
+    iR = startk[2 * row + 1] + off % nR[row]
+    pe, pL, pR = row, t[iL], t[iR]
+    sL, sR = slot[iL], slot[iR]
+    p, q = edges[pe, 0], edges[pe, 1]
+    rL = tri[pL, (sL + 2) % 3]
+    rR = tri[pR, (sR + 2) % 3]
+    o1 = orient(P, rL, rR, p).astype(np.int64)
+    o2 = orient(P, rL, rR, q).astype(np.int64)
+    convex = o1 * o2 < 0
+    shorter = np.zeros(pe.size, dtype=bool)
+    if convex.any():
+        c = np.flatnonzero(convex)
+        Lpq = sqdist(P, p[c], q[c])
+        Lr = sqdist(P, rL[c], rR[c])
+        shorter[c] = np.asarray(Lr < Lpq, dtype=bool)
+    lm = ~(convex & shorter)
+    return (
+        pe[lm].astype(np.int32),
+        pL[lm].astype(np.int32),
+        pR[lm].astype(np.int32),
+        sL[lm].astype(np.int8),
+        sR[lm].astype(np.int8),
+    )
+
+
+def closure(
+    P: np.ndarray,
+    D: DelaunayData,
+    grid: Grid,
+    edges: np.ndarray,
+    keys: np.ndarray,
+    walk: Walk,
+    hull: np.ndarray,
+    heuristics: tuple[str, ...] = ("beta", "yxy", "mnn", "lmt"),
+    lmt: str = "edge",
+) -> Skeleton:
+    """The logical closure of the Yousefi-Young §4 rules on the candidate edges.
+
+    Parameters
+    ----------
+    P : integer coordinates
+    D : the verified Delaunay triangulation
+    grid : bucket grid
+    edges, keys : candidate edges (sorted, keys ``i * n + j``)
+    walk : :func:`formulations.mwt.walk.walk_segments` of the candidate edges
+    hull : ccw hull vertices
+    heuristics : subset of ``("beta", "yxy", "mnn", "lmt")``
+    lmt : ``"edge"`` (Dickerson-Keil-Montague) or ``"triangle"`` (stronger)
+    """
+    n = P.shape[0]
+    m = edges.shape[0]
+    alive = walk.valid.copy()
+    out_reason = {"through_point": int((~walk.valid).sum())}
+    fixed_in = np.zeros(m, dtype=bool)
+    rule_in: dict[str, np.ndarray] = {}
+    sqlen = sqdist(P, edges[:, 0], edges[:, 1])
+    # hull edges
+    hk = np.minimum(hull, np.roll(hull, -1)).astype(np.int64) * n + np.maximum(hull, np.roll(hull, -1))
+    hpos = np.searchsorted(keys, hk)
+    if (hpos >= m).any() or (keys[np.minimum(hpos, m - 1)] != hk).any():
+        raise SolverFailed("a hull edge is missing from the diamond candidates")
+    is_hull = np.zeros(m, dtype=bool)
+    is_hull[hpos] = True
+    fixed_in |= is_hull
+    rule_in["hull"] = is_hull.copy()
+    cand_of_dt = np.full(D.edges.shape[0], -1)
+    dti = np.flatnonzero(walk.is_dt)
+    cand_of_dt[walk.dt_edge[dti]] = dti
+    dt_cands = dti
+    if "beta" in heuristics and dt_cands.size:
+        b = beta_skeleton(P, grid, edges[dt_cands])
+        mask = np.zeros(m, dtype=bool)
+        mask[dt_cands[b]] = True
+        rule_in["beta"] = mask
+        fixed_in |= mask
+    if "mnn" in heuristics:
+        mn = mutual_nearest_neighbours(P, D.edges, grid)
+        ids = cand_of_dt[mn]
+        if (ids < 0).any():
+            raise SolverFailed("a mutual-nearest-neighbour edge failed the diamond test")
+        mask = np.zeros(m, dtype=bool)
+        mask[ids] = True
+        rule_in["mnn"] = mask
+        fixed_in |= mask
+    if (fixed_in & ~alive).any():
+        raise SolverFailed("an edge proved in passes through a point")
+    # crossing records restricted to candidates
+    cseg = walk.cross_seg
+    cg = cand_of_dt[walk.cross_dte]
+    okr = cg >= 0
+    cseg, cg = cseg[okr], cg[okr]
+    # YXY record test (static): |g|^2 < min of the four distances
+    yxy_ok = np.ones(cseg.size, dtype=bool)
+    if "yxy" in heuristics and cseg.size:
+        u, v = edges[cseg, 0], edges[cseg, 1]
+        x, y = edges[cg, 0], edges[cg, 1]
+        Lg = sqlen[cg]
+        for a_, b_ in ((u, x), (u, y), (v, x), (v, y)):
+            dd = sqdist(P, a_, b_)
+            yxy_ok &= np.asarray(Lg < dd, dtype=bool)
+    tri = np.zeros((0, 3), dtype=np.intp)
+    te = np.zeros((0, 3), dtype=np.intp)
+    tri_alive = np.zeros(0, dtype=bool)
+    pairs = None
+    out_reason.update({"independence": 0, "lmt": 0})
+    in_counts = {"maximality": 0, "yxy": 0}
+    rounds = 0
+    rule_in.setdefault("yxy", np.zeros(m, dtype=bool))
+    rule_in["maximality"] = np.zeros(m, dtype=bool)
+    while True:
+        rounds += 1
+        changed = False
+        # independence: alive crossers of in-edges (Delaunay in-edges carry the records)
+        kill = np.zeros(m, dtype=bool)
+        hit = fixed_in[cg] & alive[cseg]
+        kill[cseg[hit]] = True
+        if (kill & fixed_in).any():
+            raise SolverFailed("two crossing edges were both proved in (heuristic inconsistency)")
+        if kill.any():
+            out_reason["independence"] += int(kill.sum())
+            alive &= ~kill
+            changed = True
+        if "yxy" in heuristics and dt_cands.size:
+            live = alive[cseg]
+            badg = np.zeros(m, dtype=bool)
+            badg[cg[live & ~yxy_ok]] = True
+            new = np.zeros(m, dtype=bool)
+            new[dt_cands] = True
+            new &= alive & ~badg & ~fixed_in
+            if new.any():
+                rule_in["yxy"] |= new
+                fixed_in |= new
+                changed = True
+                continue
+        if "lmt" not in heuristics:
+            if not changed:
+                break
+            continue
+        if pairs is None:
+            tri, te = candidate_triangles(P, grid, edges, keys, alive)
+            pairs = _lm_pairs(P, edges, tri, te, m)
+            tri_alive = np.ones(tri.shape[0], dtype=bool)
+        k_lmt = _lmt_fixpoint(edges, tri, te, tri_alive, pairs, alive, is_hull, m, lmt)
+        if (k_lmt & fixed_in).any():
+            raise SolverFailed("the LMT rule removed an edge proved in (heuristic inconsistency)")
+        if k_lmt.any():
+            out_reason["lmt"] += int(k_lmt.sum())
+            alive &= ~k_lmt
+            changed = True
+        # maximality: alive edges crossed by no alive edge
+        crossed = _crossed_alive(P, edges, walk, alive, cseg, cg)
+        new = alive & ~crossed & ~fixed_in
+        if new.any():
+            rule_in["maximality"] |= new
+            fixed_in |= new
+            changed = True
+        if not changed:
+            break
+    tri_alive &= alive[te].all(axis=1) if te.size else tri_alive
+    for k, v in rule_in.items():
+        in_counts[k] = int(v.sum())
+    return Skeleton(
+        edges=edges,
+        keys=keys,
+        alive=alive,
+        fixed_in=fixed_in,
+        tri=tri,
+        tri_edges=te,
+        tri_alive=tri_alive,
+        sqlen=sqlen,
+        reason_in=in_counts,
+        reason_out=out_reason,
+        rule_in=rule_in,
+        rounds=rounds,
+    )
+
+
+def _lmt_fixpoint(edges, tri, te, tri_alive, pairs, alive, is_hull, m, lmt):
+    """Run the LMT rule to a fixpoint; updates ``tri_alive`` in place, returns the kills."""
+    pe, pL, pR, sL, sR = pairs
+    killed = np.zeros(m, dtype=bool)
+    al = alive.copy()
+    T = tri.shape[0]
+    tri_alive &= al[te].all(axis=1) if T else tri_alive
+    while True:
+        pa = tri_alive[pL] & tri_alive[pR]
+        if lmt == "triangle" and T:
+            sup = np.zeros((T, 3), dtype=bool)
+            sup[pL[pa], sL[pa]] = True
+            sup[pR[pa], sR[pa]] = True
+            sup |= is_hull[te]
+            new_ta = tri_alive & sup.all(axis=1)
+            tri_changed = bool((new_ta != tri_alive).any())
+            tri_alive[:] = new_ta
+            pa = tri_alive[pL] & tri_alive[pR]
+        else:
+            tri_changed = False
+        support = np.bincount(pe[pa], minlength=m) > 0
+        if T:
+            # hull edges need one live triangle on their inner side
+            inc = np.zeros(m, dtype=np.int64)
+            np.add.at(inc, te[tri_alive].ravel(), 1)
+            support |= is_hull & (inc > 0)
+        kill = al & ~support & ~is_hull
+        if not kill.any() and not tri_changed:
+            break
+        al &= ~kill
+        killed |= kill
+        if T:
+            tri_alive &= al[te].all(axis=1)
+    return killed
+
+
+def _crossed_alive(P, edges, walk: Walk, alive, cseg, cg):
+    """Mask of alive edges crossed by some alive edge (exact, from the walk records)."""
+    m = edges.shape[0]
+    crossed = np.zeros(m, dtype=bool)
+    live = alive[cseg] & alive[cg]
+    crossed[cseg[live]] = True  # crosses an alive Delaunay edge
+    crossed[cg[live]] = True  # a Delaunay edge crossed by an alive edge
+    nd = alive[walk.trav_seg] & ~walk.is_dt[walk.trav_seg]
+    a, b = group_pairs(walk.trav_tri[nd], walk.trav_seg[nd])
+    if a.size:
+        key = np.unique(np.minimum(a, b).astype(np.int64) * m + np.maximum(a, b))
+        a, b = key // m, key % m
+        x = segments_cross_mask(P, edges[a], edges[b])
+        crossed[a[x]] = True
+        crossed[b[x]] = True
+    return crossed

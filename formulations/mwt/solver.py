@@ -1,0 +1,431 @@
+"""``solve_mwt``: exact minimum weight triangulation of a planar point set, at scale.
+
+Pipeline (Yousefi-Young §4 "a primary use of the heuristics"; Dickerson-Keil-Montague;
+Haas 2018 for the large-scale version):
+
+1. exact convex hull, Qhull Delaunay triangulation verified exactly, bucket grid;
+2. candidate edges by the diamond test (:mod:`formulations.mwt.candidates`);
+3. the logical closure of beta-skeleton, YXY, mutual nearest neighbours, maximality,
+   independence and the LMT condition (:mod:`formulations.mwt.skeleton`);
+4. the faces of the edges proved in (:mod:`formulations.mwt.faces`): simple polygons by the
+   dynamic program (:mod:`formulations.mwt.dp`), the others by the LP/IP over their empty
+   triangles (:mod:`formulations.mwt.lp`) or, with ``formulation="edge"``, by branch and cut
+   on the edge formulation (:mod:`formulations.mwt.branch_cut`);
+5. the union is checked exactly to be a spanning triangulation
+   (:mod:`formulations.mwt.verify`) and its length is enclosed in a certified interval.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+
+from formulations.mwt.candidates import delaunay, diamond_candidates, hull_polygon
+from formulations.mwt.dp import triangulate_polygons_csr
+from formulations.mwt.exact import exact_points, sqdist
+from formulations.mwt.faces import Faces, build_faces
+from formulations.mwt.grid import Grid
+from formulations.mwt.lp import solve_region
+from formulations.mwt.skeleton import candidate_triangles, closure
+from formulations.mwt.verify import check_triangulation
+from formulations.mwt.walk import walk_segments
+from geometry.configuration import PointConfiguration
+from tripoly.errors import CertificateRejected, InvalidConfiguration
+
+__all__ = ["HEURISTICS", "mwt_skeleton", "plain_mwt", "solve_mwt", "weight_interval"]
+
+HEURISTICS = ("diamond", "beta", "yxy", "mnn", "lmt")
+
+
+def weight_interval(P: np.ndarray, tri: np.ndarray) -> tuple[float, float, int]:
+    """Certified enclosure ``[lo, hi]`` of the total edge length of the triangles ``tri``.
+
+    Squared lengths are exact integers; each square root is the correctly rounded IEEE
+    ``sqrt`` of the (possibly rounded) float, widened by two units in the last place; the
+    sums are ``math.fsum`` (correctly rounded) widened by one unit outward.
+    """
+    n = P.shape[0]
+    u = np.concatenate([tri[:, 0], tri[:, 1], tri[:, 2]]).astype(np.int64)
+    v = np.concatenate([tri[:, 1], tri[:, 2], tri[:, 0]]).astype(np.int64)
+    keys = np.unique(np.minimum(u, v) * n + np.maximum(u, v))
+    a, b = (keys // n).astype(np.intp), (keys % n).astype(np.intp)
+    s = np.asarray(sqdist(P, a, b), dtype=float)
+    r = np.sqrt(s)
+    lo = np.nextafter(np.nextafter(r, 0), 0)
+    hi = np.nextafter(np.nextafter(r, np.inf), np.inf)
+    return (
+        math.nextafter(math.fsum(lo.tolist()), 0.0),
+        math.nextafter(math.fsum(hi.tolist()), math.inf),
+        int(keys.size),
+    )
+
+
+def _edge_keys(tri: np.ndarray, n: int) -> np.ndarray:
+    u = np.concatenate([tri[:, 0], tri[:, 1], tri[:, 2]]).astype(np.int64)
+    v = np.concatenate([tri[:, 1], tri[:, 2], tri[:, 0]]).astype(np.int64)
+    return np.unique(np.minimum(u, v) * n + np.maximum(u, v))
+
+
+def mwt_skeleton(
+    A: PointConfiguration, heuristics: Sequence[str] = HEURISTICS, lmt: str = "edge"
+) -> tuple[np.ndarray, np.ndarray, Any]:
+    """Run stages 1-3 only: ``(P, hull, Skeleton)`` (for inspection and the tests)."""
+    P = exact_points(A)
+    Pf = P.astype(float)
+    H = hull_polygon(P, Pf)
+    D = delaunay(P, Pf, H)
+    grid = Grid(P)
+    n = P.shape[0]
+    if "diamond" in heuristics:
+        C = diamond_candidates(P, Pf, H, grid)
+        edges, keys = C.edges, C.keys
+    else:
+        i, j = np.triu_indices(n, 1)
+        edges = np.stack([i, j], axis=1).astype(np.intp)
+        keys = i.astype(np.int64) * n + j
+    W = walk_segments(P, D, edges)
+    S = closure(P, D, grid, edges, keys, W, H, heuristics=tuple(heuristics), lmt=lmt)
+    return P, H, S
+
+
+def plain_mwt(A: PointConfiguration, lp_only: bool = False) -> dict[str, Any]:
+    """The plain approach: every empty triangle a column, rows (1.2) for every edge, HiGHS.
+
+    The baseline of ``benchmarks/bench_mwt.py`` and the reference of the tests
+    (Tajima-Imai Formulation 2 for the spanning MWT; Yousefi-Young (1.1)/(1.2)).
+    """
+    from geometry.empty import empty_simplices
+
+    t0 = time.perf_counter()
+    c0 = time.process_time()
+    P = exact_points(A)
+    H = hull_polygon(P, P.astype(float))
+    T = np.array(empty_simplices(A), dtype=np.intp).reshape(-1, 3)
+    o = np.sign(
+        np.asarray(
+            (P[T[:, 1], 0] - P[T[:, 0], 0]) * (P[T[:, 2], 1] - P[T[:, 0], 1])
+            - (P[T[:, 1], 1] - P[T[:, 0], 1]) * (P[T[:, 2], 0] - P[T[:, 0], 0]),
+            dtype=object,
+        ).astype(float)
+    )
+    T[o < 0, 1], T[o < 0, 2] = T[o < 0, 2].copy(), T[o < 0, 1].copy()
+    boundary = np.stack([H, np.roll(H, -1)], axis=1)
+    sol = solve_region(P, T, boundary, lp_only=lp_only)
+    L = np.sqrt(np.asarray(sqdist(P, boundary[:, 0], boundary[:, 1]), dtype=float)).sum()
+    res: dict[str, Any] = {
+        "objective": "weight",
+        "lp_value": sol.lp_value + float(L),
+        "lp_integral": sol.lp_integral,
+        "columns": sol.columns,
+        "rows": sol.rows,
+        "branch_nodes": sol.mip_nodes,
+    }
+    if sol.triangles.size:
+        ok, why = check_triangulation(P, sol.triangles, H)
+        if not ok:
+            raise CertificateRejected(f"plain MWT result is not a triangulation: {why}")
+        lo, hi, _ = weight_interval(P, sol.triangles)
+        res.update(
+            weight=(lo + hi) / 2,
+            weight_interval=[lo, hi],
+            triangulation=sorted(sorted(map(int, t)) for t in sol.triangles.tolist()),
+            optimal=True,
+        )
+    res["seconds"] = time.perf_counter() - t0
+    res["cpu_seconds"] = time.process_time() - c0
+    return res
+
+
+def solve_mwt(
+    A: PointConfiguration,
+    objective: str = "weight",
+    formulation: str | None = None,
+    lp_only: bool = False,
+    progress: Callable[[str], None] | None = None,
+    heuristics: Sequence[str] = HEURISTICS,
+    nemhauser_trotter: bool = False,
+    lmt: str = "edge",
+) -> dict[str, Any]:
+    """Exact minimum weight (spanning) triangulation of a planar point configuration.
+
+    Parameters
+    ----------
+    A : PointConfiguration
+        Planar, no three points collinear (checked where the predicates meet them).
+    objective : str
+        ``"weight"`` (total edge length).  ``"cardinality"``: every spanning triangulation
+        of ``n`` points with ``h`` on the hull has ``2n - h - 2`` triangles, so any one is
+        optimal (the Delaunay triangulation is returned).  Other objectives are handled by
+        :mod:`formulations.solve`.
+    formulation : {None, "faces", "triangle", "edge", "plain"}
+        ``None``/``"faces"``/``"triangle"``: DP on simple faces, LP/IP over empty
+        triangles on the others; ``"edge"``: branch and cut on the edge formulation
+        (Kyoda et al. §3) for the non-simple faces; ``"plain"``: no heuristics, one LP/IP
+        over all empty triangles (small ``n`` only).
+    lp_only : bool
+        Solve only the LP relaxations of the non-simple faces (no branching).
+    progress : callable, optional
+        Called with the name of each stage.
+    heuristics : sequence of str
+        Subset of ``("diamond", "beta", "yxy", "mnn", "lmt")`` (``"lmt+"`` selects the
+        triangle-level LMT rule).  Without ``"diamond"`` all ``C(n, 2)`` pairs are
+        candidates (small ``n`` only).
+    nemhauser_trotter : bool
+        With ``formulation="edge"``: fix the integral coordinates of the vertex-packing LP
+        (Kyoda et al. §6) before branch and cut.
+
+    Returns
+    -------
+    dict
+        ``objective``, ``weight`` (float), ``weight_interval`` ``[lo, hi]`` (certified),
+        ``triangulation`` (``[i, j, k]`` lists), ``optimal``, ``lp_value``,
+        ``lp_integral``, ``seconds``, ``guarantee`` and statistics (edges fixed in/out per
+        rule, faces simple/with holes, columns, cuts, branch nodes, stage timings).
+    """
+    t_start = time.perf_counter()
+    c_start = time.process_time()
+    if objective != "weight":
+        return _other_objective(A, objective, formulation)
+    if formulation == "plain":
+        res = plain_mwt(A, lp_only=lp_only)
+        res["guarantee"] = (
+            "HiGHS LP/IP over all empty triangles (mip_rel_gap = 0); the "
+            "triangulation is checked exactly; weight interval certified"
+        )
+        return res
+    if formulation not in (None, "faces", "triangle", "edge"):
+        raise InvalidConfiguration(
+            f"unknown formulation {formulation!r}: use None, 'faces', 'edge' or 'plain'"
+        )
+    heur = set(heuristics)
+    unknown = heur - set(HEURISTICS) - {"lmt+"}
+    if unknown:
+        raise InvalidConfiguration(f"unknown heuristics {sorted(unknown)}; known: {HEURISTICS}")
+    if "lmt+" in heur:
+        lmt = "triangle"
+        heur.add("lmt")
+    say = progress or (lambda s: None)
+    times: dict[str, float] = {}
+
+    def tick(name: str, t: float) -> float:
+        now = time.perf_counter()
+        times[name] = round(now - t, 4)
+        say(name)
+        return now
+
+    t = time.perf_counter()
+    P = exact_points(A)
+    n = P.shape[0]
+    Pf = P.astype(float)
+    H = hull_polygon(P, Pf)
+    D = delaunay(P, Pf, H)
+    grid = Grid(P)
+    t = tick("hull_delaunay_grid", t)
+    if "diamond" in heur:
+        C = diamond_candidates(P, Pf, H, grid)
+        edges, keys = C.edges, C.keys
+        cstats = C.stats
+    else:
+        if n > 2000:
+            raise InvalidConfiguration(
+                f"without the diamond test all C(n,2) pairs are candidates; n = {n} is too large"
+            )
+        i, j = np.triu_indices(n, 1)
+        edges = np.stack([i, j], axis=1).astype(np.intp)
+        keys = i.astype(np.int64) * n + j
+        cstats = {"candidate_edges": int(keys.size)}
+    t = tick("candidates", t)
+    W = walk_segments(P, D, edges)
+    t = tick("walk", t)
+    S = closure(P, D, grid, edges, keys, W, H, heuristics=tuple(heur), lmt=lmt)
+    t = tick("skeleton", t)
+    F = build_faces(P, edges[S.fixed_in])
+    t = tick("faces", t)
+    free = np.flatnonzero(S.alive & ~S.fixed_in)
+    # ---------------------------------------------------------------- simple faces: DP
+    simple = F.simple_mask()
+    sf = np.flatnonzero(simple)
+    oc = F.face_outer[sf]
+    lens = F.cyc_ptr[oc + 1] - F.cyc_ptr[oc]
+    pptr = np.zeros(sf.size + 1, dtype=np.int64)
+    np.cumsum(lens, out=pptr[1:])
+    prow = np.repeat(np.arange(sf.size), lens)
+    ppos = np.arange(prow.size) - np.repeat(pptr[:-1], lens)
+    vert = F.hu[F.cyc_he[np.repeat(F.cyc_ptr[oc], lens) + ppos]]
+    face_row = np.full(F.n_faces, -1)
+    face_row[sf] = np.arange(sf.size)
+    fu = F.locate(edges[free, 0], edges[free, 1]) if free.size else np.zeros(0, dtype=np.int64)
+    in_simple = (fu >= 0) & simple[np.maximum(fu, 0)] if free.size else np.zeros(0, dtype=bool)
+    dsel = free[in_simple]
+    drow = face_row[fu[in_simple]]
+    if sf.size:
+        pkey = prow.astype(np.int64) * n + vert
+        order = np.argsort(pkey)
+        pkey, pposs = pkey[order], ppos[order]
+
+        def position(rows: np.ndarray, v: np.ndarray) -> np.ndarray:
+            k = rows.astype(np.int64) * n + v
+            at = np.searchsorted(pkey, k)
+            at[at >= pkey.size] = 0
+            if (pkey[at] != k).any():
+                raise CertificateRejected("a diagonal endpoint is not on its face")
+            return pposs[at]
+
+        pi = position(drow, edges[dsel, 0])
+        pj = position(drow, edges[dsel, 1])
+        a, b = np.minimum(pi, pj), np.maximum(pi, pj)
+        dl = np.sqrt(np.asarray(S.sqlen[dsel], dtype=float))
+        tri_dp, cost_dp, err_dp = triangulate_polygons_csr(pptr, vert, drow, a, b, dl)
+    else:
+        tri_dp = np.zeros((0, 3), dtype=np.intp)
+        cost_dp = np.zeros(0)
+        err_dp = np.zeros(0)
+    t = tick("dp", t)
+    # ---------------------------------------------------------------- other faces
+    holed = np.flatnonzero(~simple)
+    parts = [tri_dp]
+    lp_value = float(cost_dp.sum())
+    lp_integral = True
+    columns = 0
+    nodes = 0
+    cuts = 0
+    other_ok = True
+    gap_other = 0.0
+    face_stats: list[dict[str, Any]] = []
+    if holed.size:
+        tri, te = S.tri, S.tri_edges
+        if tri.shape[0] == 0:
+            tri, te = candidate_triangles(P, grid, edges, keys, S.alive)
+        ta = S.alive[te].all(axis=1)
+        tri = tri[ta]
+        tf = F.locate(tri[:, 0], tri[:, 1])
+        for f in holed.tolist():
+            T_f = tri[tf == f]
+            bnd = _face_boundary(F, f)
+            r: Any
+            if formulation == "edge":
+                from formulations.mwt.branch_cut import solve_face_edges
+
+                r = solve_face_edges(P, F, f, T_f, bnd, lp_only=lp_only, nemhauser_trotter=nemhauser_trotter)
+            else:
+                r = solve_region(P, T_f, bnd, lp_only=lp_only)
+            columns += r.columns
+            nodes += r.mip_nodes
+            cuts += getattr(r, "cuts", 0)
+            lp_value += r.lp_value
+            lp_integral &= r.lp_integral
+            if lp_only and not r.lp_integral:
+                other_ok = False
+            else:
+                parts.append(r.triangles)
+                gap_other += 1e-9 * abs(r.value) + 1e-7
+            face_stats.append(
+                {
+                    "nt_fixed": getattr(r, "fixed_by_nt", 0),
+                    "face": f,
+                    "vertices": int(np.unique(bnd).size + len(F.face_points[f])),
+                    "columns": r.columns,
+                    "lp_integral": r.lp_integral,
+                    "nodes": r.mip_nodes,
+                }
+            )
+    t = tick("faces_lp", t)
+    fixed_len = float(np.sqrt(np.asarray(S.sqlen[S.fixed_in], dtype=float)).sum())
+    lp_value += fixed_len
+    out: dict[str, Any] = {
+        "objective": "weight",
+        "n": n,
+        "lp_value": lp_value,
+        "lp_integral": lp_integral,
+        "candidate_edges": int(edges.shape[0]),
+        "fixed_in": dict(S.reason_in),
+        "fixed_in_total": int(S.fixed_in.sum()),
+        "fixed_out": {"diamond": int(n * (n - 1) // 2 - edges.shape[0]), **S.reason_out},
+        "undetermined_edges": int(free.size),
+        "faces_simple": int(simple.sum()),
+        "faces_with_holes": int(holed.size),
+        "largest_simple_face": int(lens.max(initial=0)),
+        "holed_faces": face_stats,
+        "columns": columns,
+        "cuts": cuts,
+        "branch_nodes": nodes,
+        "skeleton_rounds": S.rounds,
+        "candidate_stats": cstats,
+    }
+    res = out
+    if not other_ok:
+        res.update(
+            weight=None,
+            weight_interval=None,
+            triangulation=None,
+            optimal=False,
+            guarantee="LP relaxation only: some face LP is fractional",
+        )
+        times["total"] = round(time.perf_counter() - t_start, 4)
+        res["timings"] = times
+        res["seconds"] = times["total"]
+        return res
+    tri_all = np.concatenate([p.reshape(-1, 3) for p in parts if p.size] or [np.zeros((0, 3))])
+    tri_all = tri_all.astype(np.int64)
+    ok, why = check_triangulation(P, tri_all, H)
+    if not ok:
+        raise CertificateRejected(f"the assembled triangulation failed the exact check: {why}")
+    lo, hi, _ne = weight_interval(P, tri_all)
+    t = tick("verify", t)
+    gap = float(err_dp.sum()) + gap_other
+    res.update(
+        weight=(lo + hi) / 2,
+        weight_interval=[lo, hi],
+        triangulation=tri_all.tolist(),
+        optimal=True,
+        gap_bound=gap,
+        guarantee=(
+            "every edge exclusion/fixing is an exact-integer (or margin-certified float) proof "
+            "of a theorem valid for every MWT; faces solved exactly (DP in floats, HiGHS with "
+            f"mip_rel_gap=0); the triangulation is checked exactly and its length is in "
+            f"weight_interval; it is within {gap:.3g} of the minimum (float rounding in "
+            "comparing sums of square roots and HiGHS tolerances)"
+        ),
+    )
+    times["total"] = round(time.perf_counter() - t_start, 4)
+    res["timings"] = times
+    res["seconds"] = times["total"]
+    res["cpu_seconds"] = round(time.process_time() - c_start, 4)
+    return res
+
+
+def _face_boundary(F: Faces, f: int) -> np.ndarray:
+    cyc = [int(F.face_outer[f]), *F.face_holes[f]]
+    hs = np.concatenate([F.cycle_halfedges(c) for c in cyc])
+    return np.stack([F.hu[hs], F.hv[hs]], axis=1)
+
+
+def _other_objective(A: PointConfiguration, objective: str, formulation: str | None) -> dict[str, Any]:
+    if objective == "cardinality":
+        P = exact_points(A)
+        Pf = P.astype(float)
+        H = hull_polygon(P, Pf)
+        D = delaunay(P, Pf, H)
+        n = P.shape[0]
+        return {
+            "objective": "cardinality",
+            "value": int(D.tri.shape[0]),
+            "triangulation": D.tri.tolist(),
+            "optimal": True,
+            "guarantee": (
+                f"every spanning triangulation of these {n} points (h = {H.size} on "
+                f"the hull, general position) has 2n - h - 2 = {2 * n - H.size - 2} "
+                "triangles; the Delaunay triangulation, checked exactly"
+            ),
+        }
+    try:
+        from formulations import solve as general  # type: ignore[attr-defined]
+    except ImportError:
+        raise InvalidConfiguration(
+            f"objective {objective!r} is handled by formulations.solve, which is not available"
+        ) from None
+    return general.solve(A, objective=objective, formulation=formulation)  # type: ignore[no-any-return]

@@ -1,0 +1,385 @@
+"""Enumeration and counting of all triangulations (or all fine ones) of a configuration.
+
+Every triangulation is generated exactly once, in any dimension and for any
+full-dimensional configuration, degenerate ones included (points on hull facets, grids,
+the cube) -- not only the regular ones and not only one flip component.
+
+Algorithm (advancing front).  Fix a rational point ``q`` in the interior of ``conv(A)``
+on no hyperplane spanned by points of ``A`` (found and verified exactly).  Every
+triangulation has exactly one simplex containing ``q``, and it contains ``q`` in its
+interior: the first choice branches over those.  A partial complex ``K`` (pairwise proper
+simplices) has a *front*: the *open facets*, (d-1)-faces not on the boundary of
+``conv(A)`` (:func:`geometry.hull.is_boundary_face`) that belong to exactly one simplex of
+``K``, each with the side it is covered from.  In any triangulation extending ``K``, the
+smallest open facet ``f`` has exactly one simplex on its uncovered side, so branching over
+the candidates ``f ∪ {v}`` (``v`` beyond ``f``) compatible with ``K`` partitions the
+extensions; a front with no open facet is a triangulation (every interior facet is
+matched, so the union is closed and open in the interior of ``conv(A)``).
+
+Counting memoizes on the front.  For a simplex ``σ`` on the uncovered side of a front
+facet, "``σ`` is compatible with ``K``" is equivalent to "``σ`` intersects every front
+facet properly": the part of ``conv(A)`` covered by ``K`` meets the uncovered part only
+in the closed front facets, and a simplex entering the covered region would have to
+cross a front facet through its interior.  Hence the completions of ``K`` depend only on
+its (oriented) front, and the number of completions is cached per front -- a dynamic
+program over fronts instead of a search over complexes.  Listing walks the same memo
+(the DAG of live fronts), so no dead end is ever entered twice.
+
+Compatibility of simplices is precomputed as bitmasks from the circuits of ``A``
+(:func:`geometry.intersection.incompatibility_masks`); fine triangulations are the
+triangulations using only empty simplices (:func:`geometry.empty.empty_simplices`): a
+point in a closed simplex of a triangulation that is not one of its vertices is a vertex
+of no simplex.
+
+Examples
+--------
+>>> from geometry.configuration import PointConfiguration
+>>> hexagon = PointConfiguration([[2, 0], [1, 2], [-1, 2], [-2, 0], [-1, -2], [1, -2]])
+>>> count_triangulations(hexagon)
+14
+>>> pc = PointConfiguration([[0, 0], [10, 0], [3, 9], [-8, 6], [-8, -6], [3, -9]])
+>>> count_triangulations(pc), count_triangulations(pc, fine=True)
+(16, 11)
+>>> T = next(triangulations(pc, fine=True))
+>>> T.is_fine(), T.is_valid()
+(True, True)
+"""
+
+from __future__ import annotations
+
+import random
+import sys
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from fractions import Fraction
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+
+from geometry.configuration import PointConfiguration, Simplex
+from geometry.empty import empty_simplices
+from geometry.hull import is_boundary_face
+from geometry.intersection import incompatibility_masks
+from geometry.predicates import combinations_array, determinants, orientations
+from geometry.simplices import simplices as all_simplices
+from geometry.triangulation import Triangulation
+from tripoly.errors import InvalidConfiguration
+
+__all__ = ["count_triangulations", "generic_interior_point", "triangulations"]
+
+Progress = Callable[[int], Any] | Any
+"""A callback ``f(k)`` or a tqdm-like object with ``update(k)`` (and optionally ``total``)."""
+
+
+# ---------------------------------------------------------------------- progress adapter
+class _Reporter:
+    def __init__(self, progress: Progress | None) -> None:
+        self._p = progress
+
+    def total(self, n: int) -> None:
+        p = self._p
+        if p is not None and not callable(p) and hasattr(p, "total"):
+            try:
+                p.total = n
+                if hasattr(p, "refresh"):
+                    p.refresh()
+            except (AttributeError, TypeError):  # pragma: no cover - read-only total
+                pass
+
+    def advance(self, k: int) -> None:
+        p = self._p
+        if p is None or k == 0:
+            return
+        if hasattr(p, "update"):
+            p.update(k)
+        elif callable(p):
+            p(k)
+        else:
+            raise InvalidConfiguration(
+                f"progress must be a callable or have update(), got {type(p).__name__}"
+            )
+
+
+# ---------------------------------------------------------------------- generic point
+def generic_interior_point(A: PointConfiguration, seed: int = 0) -> tuple[Fraction, ...]:
+    """A rational point in the interior of ``conv(A)`` on no hyperplane spanned by points.
+
+    A positive random combination of the vertices of a full-dimensional simplex of ``A``
+    (the first one in placing order), verified exactly against every hyperplane spanned by
+    ``d`` affinely independent points; retried with new weights (seeded) if it fails.
+
+    Examples
+    --------
+    >>> from geometry.configuration import PointConfiguration
+    >>> sq = PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2]])
+    >>> q = generic_interior_point(sq)
+    >>> all(0 < x < 2 for x in q) and q[0] != q[1] and q[0] + q[1] != 2
+    True
+    """
+    A.require_full_dimension("a generic interior point")
+    d, n = A.d, A.n
+    base: list[int] = []
+    for i in range(n):
+        if len(base) < d + 1 and A.is_independent((*base, i)):
+            base.append(i)
+    rng = random.Random(seed)
+    for _ in range(200):
+        w = [Fraction(rng.randint(1, 10**6)) for _ in base]
+        tot = sum(w, Fraction(0))
+        q = tuple(
+            sum((wi * A.points[b][c] for wi, b in zip(w, base, strict=True)), Fraction(0)) / tot
+            for c in range(d)
+        )
+        if _is_generic(A, q):
+            return q
+    raise ArithmeticError("no generic interior point found")  # pragma: no cover
+
+
+def _is_generic(A: PointConfiguration, q: tuple[Fraction, ...]) -> bool:
+    if q in set(A.points):
+        return False
+    B = PointConfiguration([*A.points, q])
+    n, d = A.n, A.d
+    for block in combinations_array(n, d):
+        idx = np.concatenate([block, np.full((block.shape[0], 1), n, dtype=np.intp)], axis=1)
+        det = determinants(B, idx)
+        for r in np.flatnonzero(det == 0):
+            if A.is_independent(tuple(int(x) for x in block[r])):
+                return False
+    return True
+
+
+# ---------------------------------------------------------------------- the search problem
+@dataclass
+class _Problem:
+    """Precomputed data of the advancing-front search."""
+
+    configuration: PointConfiguration
+    simplices: list[Simplex]
+    incompat: list[int]  # bitmask over simplices
+    own: list[int]  # per simplex: bits (facet, side covered by the simplex) of its interior facets
+    opp: list[int]  # per simplex: the partner bits (the same facets covered from the other side)
+    cands: dict[int, list[int]]  # front bit b -> simplices whose own bits contain b ^ 1
+    starts: list[int]  # simplices containing the generic point
+    even: int  # mask of the even bit positions (for swapping partner bits)
+
+
+def _sweep_key(A: PointConfiguration) -> list[Fraction]:
+    """A generic linear functional of the points (lexicographic sweep direction)."""
+    d = A.d
+    eps = [Fraction(1, 1000 ** (c + 1) * 7 ** (c + 1)) for c in range(d)]
+    return [p[0] + sum(eps[c - 1] * p[c] for c in range(1, d)) for p in A.points]
+
+
+@lru_cache(maxsize=32)
+def _problem(A: PointConfiguration, fine: bool) -> _Problem:
+    A.require_full_dimension("a triangulation")
+    d = A.d
+    S = list(empty_simplices(A) if fine else all_simplices(A, d))
+    m = len(S)
+    Sarr = np.array(S, dtype=np.intp).reshape(m, d + 1)
+    chi = orientations(A, Sarr).tolist() if m else []
+    # facets of the candidates, interior ones numbered along a sweep
+    facet_set: set[Simplex] = set()
+    for s in S:
+        for i in range(d + 1):
+            facet_set.add(s[:i] + s[i + 1 :])
+    h = _sweep_key(A)
+    interior = [f for f in facet_set if not is_boundary_face(A, f)]
+    interior.sort(key=lambda f: (sorted(h[v] for v in f), f))
+    fid = {f: k for k, f in enumerate(interior)}
+    own = [0] * m
+    opp = [0] * m
+    by_own: dict[int, list[int]] = {}
+    for j, s in enumerate(S):
+        for i in range(d + 1):
+            f = s[:i] + s[i + 1 :]
+            k = fid.get(f)
+            if k is None:
+                continue
+            side = chi[j] if (d - i) % 2 == 0 else -chi[j]  # orientation of (f, s_i)
+            bit = 2 * k + (0 if side > 0 else 1)
+            own[j] |= 1 << bit
+            opp[j] |= 1 << (bit ^ 1)
+            by_own.setdefault(bit, []).append(j)
+    cands = {b ^ 1: js for b, js in by_own.items()}
+    q = generic_interior_point(A)
+    B = PointConfiguration([*A.points, q])
+    starts = []
+    if m:
+        inside = np.ones(m, dtype=bool)
+        for i in range(d + 1):
+            idx = Sarr.copy()
+            idx[:, i] = A.n
+            inside &= orientations(B, idx) == np.array(chi, dtype=np.int8)
+        starts = [int(j) for j in np.flatnonzero(inside)]
+    incompat = incompatibility_masks(A, S)
+    even = int("01" * len(interior), 2) if interior else 0
+    return _Problem(A, S, incompat, own, opp, cands, starts, even)
+
+
+class _Memo:
+    """Number of completions per front, and the live children of each front."""
+
+    def __init__(self, P: _Problem) -> None:
+        self.P = P
+        self.count: dict[int, int] = {0: 1}
+        self.kids: dict[int, list[tuple[int, int]]] = {0: []}
+
+    def solve(self, front: int, cmask: int) -> int:
+        """Completions of any partial complex with this front (``cmask``: one such complex)."""
+        count = self.count
+        r = count.get(front)
+        if r is not None:
+            return r
+        P = self.P
+        incompat, own, opp, even = P.incompat, P.own, P.opp, P.even
+        b = (front & -front).bit_length() - 1
+        total = 0
+        kids: list[tuple[int, int]] = []
+        for j in P.cands.get(b, ()):
+            if incompat[j] & cmask:
+                continue
+            closing = front & opp[j]
+            partner = ((closing & even) << 1) | ((closing >> 1) & even)
+            nf = (front ^ closing) | (own[j] & ~partner)
+            c = count.get(nf)
+            if c is None:
+                c = self.solve(nf, cmask | (1 << j))
+            if c:
+                total += c
+                kids.append((j, nf))
+        count[front] = total
+        self.kids[front] = kids
+        return total
+
+
+def _solved(A: PointConfiguration, fine: bool, progress: _Reporter) -> tuple[_Problem, _Memo, int]:
+    P = _problem(A, fine)
+    memo = _Memo(P)
+    progress.total(len(P.starts))
+    total = 0
+    limit = sys.getrecursionlimit()
+    need = 4 * len(P.simplices) + 1000
+    if need > limit:
+        sys.setrecursionlimit(need)
+    try:
+        for j in P.starts:
+            total += memo.solve(P.own[j], 1 << j)
+            progress.advance(1)
+    finally:
+        if need > limit:
+            sys.setrecursionlimit(limit)
+    return P, memo, total
+
+
+# ---------------------------------------------------------------------- public API
+def count_triangulations(
+    A: PointConfiguration, fine: bool = False, progress: Progress | None = None
+) -> int:
+    """The number of triangulations of ``A`` (all, or fine ones with ``fine=True``).
+
+    Parameters
+    ----------
+    A : PointConfiguration
+        Full-dimensional, any ``d``, degenerate allowed.
+    fine : bool
+        Count only fine (spanning) triangulations, which use every point.
+    progress : callable or tqdm-like, optional
+        Receives ``update(1)`` (or ``progress(1)``) per start simplex finished; its
+        ``total`` is set to the number of start simplices.
+
+    Returns
+    -------
+    int
+        Exact count, equal to TOPCOM's ``points2nalltriangs`` (``points2nallfinetriangs``).
+
+    Raises
+    ------
+    InvalidConfiguration
+        If ``A`` is not full-dimensional.
+
+    Examples
+    --------
+    >>> from geometry.configuration import PointConfiguration
+    >>> grid = PointConfiguration([[x, y] for x in range(3) for y in range(3)])
+    >>> count_triangulations(grid), count_triangulations(grid, fine=True)
+    (387, 64)
+    """
+    return _solved(A, bool(fine), _Reporter(progress))[2]
+
+
+def triangulations(
+    A: PointConfiguration, fine: bool = False, progress: Progress | None = None
+) -> Iterator[Triangulation]:
+    """All triangulations of ``A`` (or all fine ones), each exactly once.
+
+    The memo of :func:`count_triangulations` is built first (so the total is known and no
+    dead end is walked), then the DAG of live fronts is walked depth first.
+
+    Parameters
+    ----------
+    A : PointConfiguration
+        Full-dimensional, any ``d``, degenerate allowed.
+    fine : bool
+        Only fine (spanning) triangulations.
+    progress : callable or tqdm-like, optional
+        Its ``total`` is set to the number of triangulations; receives ``update(k)`` as
+        they are produced (in batches of 1000).
+
+    Yields
+    ------
+    Triangulation
+
+    Examples
+    --------
+    >>> from geometry.configuration import PointConfiguration
+    >>> sq = PointConfiguration([[0, 0], [1, 0], [0, 1], [1, 1]])
+    >>> sorted(T.sorted_simplices() for T in triangulations(sq))
+    [[[0, 1, 2], [1, 2, 3]], [[0, 1, 3], [0, 2, 3]]]
+    """
+    rep = _Reporter(progress)
+    P, memo, total = _solved(A, bool(fine), _Reporter(None))
+    rep.total(total)
+    return _walk(P, memo, rep)
+
+
+def _walk(P: _Problem, memo: _Memo, rep: _Reporter) -> Iterator[Triangulation]:
+    A, S, kids = P.configuration, P.simplices, memo.kids
+    make = Triangulation._trusted
+    pending = 0
+    for s in P.starts:
+        f0 = P.own[s]
+        if f0 == 0:
+            yield make(A, frozenset((S[s],)))
+            pending += 1
+            continue
+        if not memo.count.get(f0):
+            continue
+        path = [S[s]]
+        stack = [kids[f0]]
+        pos = [0]
+        while stack:
+            k = pos[-1]
+            lst = stack[-1]
+            if k == len(lst):
+                stack.pop()
+                pos.pop()
+                path.pop()
+                continue
+            pos[-1] = k + 1
+            j, nf = lst[k]
+            if nf == 0:
+                path.append(S[j])
+                yield make(A, frozenset(path))
+                path.pop()
+                pending += 1
+                if pending >= 1000:
+                    rep.advance(pending)
+                    pending = 0
+            else:
+                path.append(S[j])
+                stack.append(kids[nf])
+                pos.append(0)
+    rep.advance(pending)

@@ -1,0 +1,218 @@
+"""The Tajima-Imai claims (``TI-*``): verdicts, key numbers, certificates, tampering.
+
+Reference values, each from its source:
+
+- pentagon+center: 20 triangles, 16 triangulations (11 fine), P2 has 17 vertices of which
+  16 integral, the half point is a vertex, odd-cycle cut 5/2 > 2, convex polygon cut 5 <= 5
+  (TI §2.5; TOPCOM ``points2nalltriangs`` gives 16 and ``points2nallfinetriangs`` 11);
+- P0 = P2 for d+2 points and P2 ⊊ P0 for n >= d+3 (TI Prop. 3);
+- the affine hull of the triangulations of n points in general position in the plane has
+  dimension ``C(n, 3) - (C(n, 2) - n)`` ... measured exactly and compared with
+  ``#variables - rank(cocircuit equations)`` (De Loera-Hosten-Santos-Sturmfels);
+- Table 2 rows ``C(n, 2)`` and Table 3 rows ``C(n, 3)`` (TI §4.1).
+
+Each certificate is verified by :func:`proofs.verifier.verify`; a copy with a moved point
+(digest recomputed, so only the recomputed numbers can catch it) and a copy with a changed
+witness value are rejected.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+from fractions import Fraction
+from math import comb
+from typing import Any
+
+import pytest
+
+from proofs import catalog
+from proofs.certificate import config_entry
+from proofs.result import ClaimResult
+from proofs.verifier import verify
+from tripoly.errors import CertificateRejected, MalformedCertificate
+
+_CACHE: dict[str, ClaimResult] = {}
+
+
+def result(cid: str) -> ClaimResult:
+    """Run a claim once per test session."""
+    if cid not in _CACHE:
+        _CACHE[cid] = catalog.run(cid)
+    return _CACHE[cid]
+
+
+def moved(cert: dict[str, Any], index: int = 0, point: int = 0, delta: str = "1/7") -> dict[str, Any]:
+    """A copy with one coordinate moved and the digest recomputed."""
+    c = copy.deepcopy(cert)
+    key = "configurations" if "configurations" in c else "configuration"
+    block = c[key][index] if key == "configurations" else c[key]
+    pts = block["points"]
+    pts[point][0] = str(Fraction(pts[point][0]) + Fraction(delta))
+    new = config_entry(pts, block.get("name", ""))
+    if key == "configurations":
+        c[key][index] = new
+    else:
+        c[key] = new
+    return c
+
+
+def moved_inside(cert: dict[str, Any], index: int, point: int, tri: tuple[int, int, int]) -> dict[str, Any]:
+    """A copy with ``point`` moved near the centroid of the triangle ``tri`` of the other
+    points (so the order type changes), digest recomputed."""
+    c = copy.deepcopy(cert)
+    block = c["configurations"][index]
+    pts = block["points"]
+    cen = [sum(Fraction(pts[i][k]) for i in tri) / 3 + Fraction(1, 997 * (k + 1)) for k in range(len(pts[0]))]
+    pts[point] = [str(x) for x in cen]
+    c["configurations"][index] = config_entry(pts, block.get("name", ""))
+    return c
+
+
+def rejected(cert: dict[str, Any]) -> bool:
+    try:
+        verify(cert)
+    except (CertificateRejected, MalformedCertificate):
+        return True
+    return False
+
+
+def roundtrip(cert: dict[str, Any]) -> dict[str, Any]:
+    """Certificates are JSON: what the verifier sees is what was written."""
+    return json.loads(json.dumps(cert))
+
+
+# ---------------------------------------------------------------------- fast claims
+def test_pentagon_numbers_and_certificate() -> None:
+    r = result("TI-pentagon")
+    assert r.verdict == "verified"
+    n = r.numbers
+    assert (n["triangles"], n["triangulations"], n["fine_triangulations"]) == (20, 16, 11)
+    assert (n["p2_vertices"], n["p2_integral_vertices"]) == (17, 16)
+    assert n["half_point_in_p2"] and n["half_point_is_vertex"]
+    assert (n["odd_cycle_lhs"], n["odd_cycle_rhs"], n["convex_polygon_lhs"], n["convex_polygon_M"]) == ("5/2", "2", "5", "5")
+    cert = roundtrip(r.certificate)
+    assert "16 triangulations" in verify(cert)
+    assert rejected(moved(cert, point=3, delta="20"))
+    bad = copy.deepcopy(cert)
+    bad["witness"]["n_triangulations"] = 15
+    assert rejected(bad)
+
+
+def test_prop2_holds_with_face_pair_certificate() -> None:
+    r = result("TI-prop2")
+    assert r.verdict == "holds-on-instances"
+    per = r.numbers["instances"]
+    # in the plane (general position) every 4-subset is one circuit: C(n, 4) rows of P1'
+    assert [p["p1_rows"] for p in per[:3]] == [comb(6, 4), comb(6, 4), comb(7, 4)]
+    assert all(p["holds"] for p in per)
+    cert = roundtrip(r.certificate)
+    assert "P0 = P1" in verify(cert)
+    assert rejected(moved(cert, index=2, point=1, delta="-333"))
+    bad = copy.deepcopy(cert)
+    bad["witness"]["instances"][0]["face_pairs"].pop()
+    assert rejected(bad)
+
+
+def test_prop3_strict_and_small_cases() -> None:
+    r = result("TI-prop3")
+    assert r.verdict == "holds-on-instances"
+    assert r.numbers["n_eq_d_plus_2"] == {"n=4,d=2": "P2 = P0", "n=5,d=3": "P2 = P0"}
+    assert r.numbers["strict_for_n_ge_d_plus_3"] is True
+    cert = roundtrip(r.certificate)
+    assert "Farkas" in verify(cert)
+    bad = copy.deepcopy(cert)
+    inst = bad["witness"]["instances"][2]
+    key = next(k for k in inst["p2_implies_p0"] if k.startswith("pair:"))
+    mult = inst["p2_implies_p0"][key]
+    mult[0][1] = str(Fraction(mult[0][1]) + 1)
+    assert rejected(bad)
+    assert rejected(moved(cert, index=1, point=0, delta="1/3"))
+
+
+def test_lemma1_disjoint_triangulations() -> None:
+    r = result("TI-lemma1")
+    assert r.verdict == "holds-on-instances"
+    assert [p["d"] for p in r.numbers["instances"]] == [2, 3, 4]
+    assert all(p["disjoint_pairs"] >= 1 for p in r.numbers["instances"])
+    cert = roundtrip(r.certificate)
+    assert "disjoint" in verify(cert)
+    bad = copy.deepcopy(cert)
+    w = bad["witness"]["instances"][0]
+    w["T2"][0] = w["T1"][0]
+    assert rejected(bad)
+    bad2 = copy.deepcopy(cert)
+    bad2["witness"]["instances"][1]["third"] = bad2["witness"]["instances"][1]["T1"][0]
+    assert rejected(bad2)
+
+
+def test_affine_hull_ranks() -> None:
+    r = result("TI-affine")
+    assert r.verdict == "holds-on-instances"
+    for p in r.numbers["instances"]:
+        assert p["codim_matches"] and p["all_satisfy"]
+        assert p["variables"] == comb(p["n"], p["d"] + 1)
+        assert p["dim_aff"] == p["variables"] - p["rank"]
+    cert = roundtrip(r.certificate)
+    assert "affine hull" in verify(cert)
+    bad = copy.deepcopy(cert)
+    bad["witness"]["instances"][3]["rank_equations"] += 1
+    assert rejected(bad)
+    assert rejected(moved_inside(cert, index=0, point=0, tri=(1, 2, 3)))
+
+
+def test_chambers_equal_cocircuits() -> None:
+    r = result("TI-chambers")
+    assert r.verdict == "holds-on-instances"
+    assert r.numbers["chambers"][0] == 20  # pentagon+center: 5 + 10 + 5 cells
+    cert = roundtrip(r.certificate)
+    assert "chamber form = cocircuit form" in verify(cert)
+    bad = copy.deepcopy(cert)
+    bad["witness"]["instances"][1]["chambers"].pop()
+    bad["witness"]["instances"][1]["chamber_from_cocircuits"].pop()
+    bad["witness"]["instances"][1]["n_chambers"] -= 1
+    assert rejected(bad)
+    bad2 = copy.deepcopy(cert)
+    comb_ = bad2["witness"]["instances"][0]["chamber_from_cocircuits"][0]
+    comb_[0][1] = str(Fraction(comb_[0][1]) * 2)
+    assert rejected(bad2)
+
+
+# ---------------------------------------------------------------------- slow claims
+@pytest.mark.slow
+def test_prop1_agrees_on_every_pair() -> None:
+    r = result("TI-prop1")
+    assert r.verdict == "holds-on-instances"
+    assert r.numbers["disagreements"] == 0
+    assert r.numbers["pairs"] == comb(comb(7, 3), 2) + comb(comb(6, 4), 2) + comb(comb(7, 5), 2)
+    cert = roundtrip(r.certificate)
+    assert "face-pair" in verify(cert)
+    bad = copy.deepcopy(cert)
+    bad["witness"]["instances"][0]["n_improper"] += 1
+    assert rejected(bad)
+
+
+@pytest.mark.slow
+def test_conj1_holds_with_duals() -> None:
+    r = result("TI-conj1")
+    assert r.verdict == "holds-on-instances"
+    assert r.numbers["violations"] == 0 and Fraction(r.numbers["max_excess"]) == 0
+    cert = roundtrip(r.certificate)
+    assert "convex polygon cuts valid" in verify(cert)
+    bad = copy.deepcopy(cert)
+    bad["witness"]["instances"][0]["sets"][-1]["value"] = "4"
+    assert rejected(bad)
+
+
+@pytest.mark.slow
+def test_tables_rows_and_columns() -> None:
+    r = result("TI-tables")
+    assert r.verdict == "holds-on-instances"
+    table = {(t["d"], t["n"]): t for t in r.numbers["table"]}
+    assert table[(2, 320)]["rows"] == 51040 and table[(3, 50)]["rows"] == 19600
+    assert all(abs(t["ratio"] - 1) <= 0.1 for t in table.values())
+    cert = roundtrip(r.certificate)
+    assert "re-counted" in verify(cert)
+    bad = copy.deepcopy(cert)
+    bad["witness"]["instances"][0]["columns"] += 1
+    assert rejected(bad)

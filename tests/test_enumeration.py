@@ -1,0 +1,261 @@
+"""Enumeration and counting of all / fine triangulations: known values, a brute-force
+cross-check, and properties of the enumerated sets."""
+
+from __future__ import annotations
+
+import itertools
+import math
+import random
+from fractions import Fraction
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from geometry.configuration import PointConfiguration, Simplex
+from geometry.delaunay import delaunay_triangulation
+from geometry.enumeration import count_triangulations, generic_interior_point, triangulations
+from geometry.hull import hull_volume
+from geometry.intersection import incompatibility_masks
+from geometry.simplices import simplices
+from geometry.triangulation import Triangulation
+from tripoly.errors import InvalidConfiguration
+
+
+def convex_polygon(n: int) -> PointConfiguration:
+    """``n`` points in convex position (on the parabola ``y = x^2``)."""
+    return PointConfiguration([[i, i * i] for i in range(n)], name=f"convex {n}-gon")
+
+
+def random_points(n: int, d: int, seed: int, side: int | None = None) -> PointConfiguration:
+    """Seeded random points: general position in [0, 1000]^d, or distinct points of a grid."""
+    rng = random.Random(seed)
+    while True:
+        if side is None:
+            A = PointConfiguration([[rng.randint(0, 1000) for _ in range(d)] for _ in range(n)])
+            if A.in_general_position:
+                return A
+        else:
+            A = PointConfiguration(rng.sample(list(itertools.product(range(side), repeat=d)), n))
+            if A.is_full_dimensional:
+                return A
+
+
+PENTAGON_CENTER = PointConfiguration(
+    [[0, 0], [10, 0], [3, 9], [-8, 6], [-8, -6], [3, -9]], name="pentagon+center"
+)
+GRID3 = PointConfiguration([[x, y] for x in range(3) for y in range(3)], name="3x3 grid")
+GRID34 = PointConfiguration([[x, y] for x in range(3) for y in range(4)], name="3x4 grid")
+CUBE = PointConfiguration(
+    [[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], name="3-cube"
+)
+
+# (configuration, all, fine, source)
+KNOWN = [
+    (PENTAGON_CENTER, 16, 11, "Tajima-Imai §2.5: 16 triangulations; 11 fine (TOPCOM)"),
+    (GRID3, 387, 64, "TOPCOM 1.1.2 points2nalltriangs / points2nallfinetriangs"),
+    (GRID34, 14842, 852, "TOPCOM 1.1.2 points2nalltriangs / points2nallfinetriangs"),
+    (CUBE, 74, 74, "De Loera-Rambau-Santos, Triangulations (2010): the 3-cube has 74; TOPCOM"),
+    (
+        PointConfiguration([[x, y] for x in range(4) for y in range(4)]),
+        2799614,
+        46456,
+        "TOPCOM 1.1.2 (all); Kaibel-Ziegler: 46456 unimodular triangulations of the 3x3 square",
+    ),
+]
+
+
+# ---------------------------------------------------------------------------- known values
+@pytest.mark.parametrize("n", range(3, 13))
+def test_convex_polygon_catalan(n: int) -> None:
+    """Convex n-gon: Catalan(n-2) triangulations, all fine (12-gon: 16796)."""
+    catalan = math.comb(2 * (n - 2), n - 2) // (n - 1)
+    A = convex_polygon(n)
+    assert count_triangulations(A) == catalan
+    assert count_triangulations(A, fine=True) == catalan
+
+
+@pytest.mark.parametrize(
+    ("A", "n_all", "n_fine", "source"), KNOWN, ids=[k[0].name or "4x4 grid" for k in KNOWN]
+)
+def test_known_counts(A: PointConfiguration, n_all: int, n_fine: int, source: str) -> None:
+    assert count_triangulations(A) == n_all, source
+    assert count_triangulations(A, fine=True) == n_fine, source
+
+
+@pytest.mark.parametrize("n", [2, 3, 6, 9])
+def test_points_on_a_line(n: int) -> None:
+    """d = 1: a subdivision of a segment is a subset of the inner points, 2^(n-2)."""
+    A = PointConfiguration([[x] for x in [0, 5, 1, 4, 2, 3, 7, 6, 8][:n]])
+    assert count_triangulations(A) == 2 ** (n - 2)
+    assert count_triangulations(A, fine=True) == 1
+
+
+def test_single_simplex_in_four_dimensions() -> None:
+    A = PointConfiguration([[0, 0, 0, 0], [1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    assert [T.sorted_simplices() for T in triangulations(A)] == [[[0, 1, 2, 3, 4]]]
+
+
+def test_cyclic_polytope_in_four_dimensions() -> None:
+    """Cyclic polytope C(6, 4): 2 triangulations (d+2 points in general position)."""
+    A = PointConfiguration([[t, t**2, t**3, t**4] for t in range(6)])
+    assert count_triangulations(A) == 2
+
+
+def test_twelve_gon_listing() -> None:
+    Ts = list(triangulations(convex_polygon(12)))
+    assert len(Ts) == 16796 == len(set(Ts))
+    assert all(len(T) == 10 for T in Ts)
+
+
+# ---------------------------------------------------------------------------- listings
+@pytest.mark.parametrize(
+    "A", [PENTAGON_CENTER, GRID3, CUBE], ids=["pentagon+center", "grid", "cube"]
+)
+def test_every_listed_triangulation_is_valid_and_distinct(A: PointConfiguration) -> None:
+    Ts = list(triangulations(A))
+    assert len(Ts) == len(set(Ts)) == count_triangulations(A)
+    for T in Ts:
+        report = T.check()
+        assert report.valid, report.reason
+    fine = set(triangulations(A, fine=True))
+    assert fine == {T for T in Ts if T.is_fine()}
+    assert Triangulation.placing(A) in set(Ts)
+    assert delaunay_triangulation(A) in fine
+
+
+def test_pentagon_center_triangulations() -> None:
+    """TI §2.5: 20 triangles; 16 triangulations; the 5 that skip the center are the
+    triangulations of the convex pentagon."""
+    Ts = list(triangulations(PENTAGON_CENTER))
+    assert len(simplices(PENTAGON_CENTER, 2)) == 20
+    assert sum(1 for T in Ts if 0 not in T.used_points) == 5
+    assert sorted(len(T) for T in Ts) == [3] * 5 + [5] * 11
+
+
+# ---------------------------------------------------------------------------- brute force
+def brute_force(A: PointConfiguration, fine: bool = False) -> set[frozenset[Simplex]]:
+    """Every set of pairwise compatible d-simplices whose volumes add up to the hull's."""
+    S = [s for s in simplices(A, A.d) if not fine or _empty(A, s)]
+    masks = incompatibility_masks(A, S)
+    vol = [A.normalized_volume(s) for s in S]
+    target = hull_volume(A)
+    out: set[frozenset[Simplex]] = set()
+
+    def rec(start: int, chosen: int, total: Fraction, picked: list[int]) -> None:
+        if total == target:
+            out.add(frozenset(S[j] for j in picked))
+            return
+        for j in range(start, len(S)):
+            if masks[j] & chosen or total + vol[j] > target:
+                continue
+            picked.append(j)
+            rec(j + 1, chosen | (1 << j), total + vol[j], picked)
+            picked.pop()
+
+    rec(0, 0, Fraction(0), [])
+    return out
+
+
+def _empty(A: PointConfiguration, s: Simplex) -> bool:
+    from geometry.simplices import locate
+
+    return all(locate(A, p, s) == "outside" for p in range(A.n) if p not in s)
+
+
+@pytest.mark.parametrize(
+    "A",
+    [
+        random_points(6, 2, 1),
+        random_points(7, 2, 2),
+        random_points(7, 2, 3, side=3),
+        random_points(6, 2, 4, side=3),
+        random_points(6, 3, 5),
+        random_points(7, 3, 6, side=2),
+        PENTAGON_CENTER,
+        PointConfiguration(
+            [[0, 0], [4, 0], [0, 4], [2, 0], [0, 2], [2, 2], [1, 1]]
+        ),  # points on hull edges
+    ],
+    ids=["gp6", "gp7", "grid7", "grid6", "gp3d6", "cube7", "pentagon+center", "edges"],
+)
+def test_enumeration_equals_brute_force(A: PointConfiguration) -> None:
+    for fine in (False, True):
+        listed = [T.simplices for T in triangulations(A, fine=fine)]
+        assert len(listed) == len(set(listed)) == count_triangulations(A, fine=fine)
+        assert set(listed) == brute_force(A, fine=fine)
+
+
+# ---------------------------------------------------------------------------- properties
+@settings(max_examples=60, deadline=None)
+@given(
+    seed=st.integers(0, 10**6),
+    n=st.integers(4, 8),
+    degenerate=st.booleans(),
+)
+def test_enumeration_properties_planar(seed: int, n: int, degenerate: bool) -> None:
+    A = random_points(n, 2, seed, side=4 if degenerate else None)
+    Ts = list(triangulations(A))
+    assert len(Ts) == len(set(Ts)) == count_triangulations(A)
+    rng = random.Random(seed)
+    for T in rng.sample(Ts, min(5, len(Ts))):
+        assert T.check().valid
+    fine = set(triangulations(A, fine=True))
+    assert 1 <= len(fine) <= len(Ts)
+    assert fine == {T for T in Ts if T.is_fine()}
+    assert Triangulation.placing(A) in set(Ts)
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 10**6), n=st.integers(5, 7), degenerate=st.booleans())
+def test_enumeration_properties_space(seed: int, n: int, degenerate: bool) -> None:
+    A = random_points(n, 3, seed, side=3 if degenerate else None)
+    Ts = list(triangulations(A))
+    assert len(Ts) == len(set(Ts)) == count_triangulations(A)
+    for T in random.Random(seed).sample(Ts, min(3, len(Ts))):
+        assert T.check().valid
+    assert count_triangulations(A, fine=True) == sum(T.is_fine() for T in Ts)
+    assert Triangulation.placing(A) in set(Ts)
+
+
+# ---------------------------------------------------------------------------- progress, errors
+def test_progress_callback_and_tqdm_like() -> None:
+    seen: list[int] = []
+    assert count_triangulations(GRID3, progress=seen.append) == 387
+    assert seen and all(k == 1 for k in seen)
+
+    class Bar:
+        def __init__(self) -> None:
+            self.total: int | None = None
+            self.n = 0
+
+        def update(self, k: int) -> None:
+            self.n += k
+
+    bar = Bar()
+    Ts = list(triangulations(GRID34, progress=bar))
+    assert bar.total == bar.n == len(Ts) == 14842
+    bar2 = Bar()
+    count_triangulations(GRID34, progress=bar2)
+    assert bar2.total == bar2.n > 0
+
+
+def test_lower_dimensional_configuration_is_refused() -> None:
+    A = PointConfiguration([[0, 0], [1, 1], [2, 2]])
+    with pytest.raises(InvalidConfiguration, match="lower-dimensional configuration"):
+        count_triangulations(A)
+    with pytest.raises(InvalidConfiguration, match="too few points"):
+        list(triangulations(PointConfiguration([[0, 0, 0], [1, 0, 0], [0, 1, 0]])))
+
+
+def test_generic_interior_point_avoids_every_hyperplane() -> None:
+    for A in (GRID3, CUBE, PENTAGON_CENTER):
+        q = generic_interior_point(A)
+        B = PointConfiguration([*A.points, q])
+        for f in itertools.combinations(range(A.n), A.d):
+            if A.is_independent(f):
+                assert B.orientation((*f, A.n)) != 0
+        # q is inside conv(A): it lies in some simplex of the placing triangulation
+        from geometry.simplices import locate
+
+        assert any(locate(A, q, s) == "interior" for s in Triangulation.placing(A).simplices)

@@ -1,0 +1,222 @@
+"""Tests of the exact planar MWT solver ``formulations.mwt.solve_mwt``.
+
+Reference values: brute force over all triangulations (``geometry.enumeration``, Catalan
+counts for convex polygons), the plain LP/IP over all empty triangles (Tajima-Imai
+Formulation 2 / Yousefi-Young (1.2)), and the O(k^3) dynamic program.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+from formulations.mwt import plain_mwt, solve_mwt
+from formulations.mwt.dp import triangulate_polygons
+from formulations.mwt.exact import exact_points
+from formulations.mwt.verify import check_triangulation
+from geometry.configuration import PointConfiguration
+from geometry.enumeration import triangulations
+from geometry.triangulation import Triangulation
+from tripoly.errors import InvalidConfiguration, NotInGeneralPosition
+
+CATALAN = {4: 2, 5: 5, 6: 14, 7: 42, 8: 132, 9: 429}
+
+
+def _uniform(n: int, seed: int, bound: int = 10**6) -> PointConfiguration:
+    rng = np.random.default_rng(seed)
+    pts = rng.integers(0, bound, size=(n, 2))
+    assert np.unique(pts, axis=0).shape[0] == n
+    return PointConfiguration(pts.tolist())
+
+
+def _convex(n: int) -> PointConfiguration:
+    # strictly convex: points on the parabola y = x^2 (no three collinear)
+    return PointConfiguration([[i, i * i] for i in range(n)])
+
+
+def _length(A: PointConfiguration, T: Triangulation) -> float:
+    P = A.integer_points
+    return math.fsum(math.dist(P[a], P[b]) for a, b in T.edges()) / A.scale
+
+
+def _weight(A: PointConfiguration, res: dict) -> float:
+    return float(res["weight"]) / A.scale
+
+
+@pytest.mark.parametrize("n", [4, 5, 6, 7, 8, 9])
+def test_convex_polygon_matches_brute_force_and_dp(n: int) -> None:
+    A = _convex(n)
+    all_T = list(triangulations(A, fine=True))
+    assert len(all_T) == CATALAN[n]
+    best = min(_length(A, T) for T in all_T)
+    res = solve_mwt(A)
+    assert res["optimal"]
+    assert math.isclose(_weight(A, res), best, rel_tol=1e-12)
+    # the DP over all diagonals of the polygon
+    P = np.array(A.integer_points)
+    i, j = np.triu_indices(n, 2)
+    keep = ~((i == 0) & (j == n - 1))
+    i, j = i[keep], j[keep]
+    L = np.sqrt(((P[i] - P[j]).astype(float) ** 2).sum(axis=1))
+    order = np.arange(n)  # the parabola points are in ccw order along the hull
+    _, cost, _ = triangulate_polygons([order], np.zeros(i.size, int), i, j, L)
+    hull = math.fsum(math.dist(P[k], P[(k + 1) % n]) for k in range(n))
+    assert math.isclose((cost[0] + hull) / A.scale, best, rel_tol=1e-12)
+    T = Triangulation(A, res["triangulation"])
+    assert T.check().valid and T.is_fine()
+
+
+@pytest.mark.parametrize("n", [6, 7, 8, 9])
+@pytest.mark.parametrize("seed", [0, 1])
+def test_random_small_matches_brute_force(n: int, seed: int) -> None:
+    A = _uniform(n, 100 * n + seed, bound=1000)
+    best = min(_length(A, T) for T in triangulations(A, fine=True))
+    res = solve_mwt(A)
+    assert math.isclose(_weight(A, res), best, rel_tol=1e-12)
+
+
+@pytest.mark.parametrize("n", [10, 20, 30, 45, 60])
+@pytest.mark.parametrize("seed", range(3))
+def test_random_uniform_matches_plain_ip(n: int, seed: int) -> None:
+    A = _uniform(n, 7919 * n + seed)
+    res = solve_mwt(A)
+    ref = plain_mwt(A)
+    assert res["optimal"] and ref["optimal"]
+    assert abs(res["weight"] - ref["weight"]) <= 1e-9 * ref["weight"]
+    lo, hi = res["weight_interval"]
+    assert lo <= res["weight"] <= hi and hi - lo <= 1e-9 * hi
+    T = Triangulation(A, res["triangulation"])
+    report = T.check()
+    assert report.valid, report.reason
+    assert T.is_fine()
+    assert len(T) == 2 * n - res_hull(A) - 2
+
+
+def res_hull(A: PointConfiguration) -> int:
+    from geometry.hull import hull_vertices
+
+    return len(hull_vertices(A))
+
+
+@pytest.mark.parametrize("formulation", ["edge", "faces"])
+@pytest.mark.parametrize("heuristics", [("diamond",), ("diamond", "beta", "mnn"), ()])
+def test_faces_with_holes_lp_and_branch_cut(formulation: str, heuristics: tuple[str, ...]) -> None:
+    # with weak heuristics the skeleton leaves faces with holes: LP/IP or branch and cut
+    holed = 0
+    for seed in range(3):
+        A = _uniform(14, 31 * seed + 5)
+        res = solve_mwt(A, formulation=formulation, heuristics=heuristics)
+        ref = plain_mwt(A)
+        holed += res["faces_with_holes"]
+        assert abs(res["weight"] - ref["weight"]) <= 1e-9 * ref["weight"]
+    assert holed >= 1
+
+
+def test_nemhauser_trotter_option() -> None:
+    A = _uniform(12, 3)
+    res = solve_mwt(A, formulation="edge", heuristics=("diamond",), nemhauser_trotter=True)
+    ref = plain_mwt(A)
+    assert abs(res["weight"] - ref["weight"]) <= 1e-9 * ref["weight"]
+
+
+def test_rational_coordinates_and_scaling() -> None:
+    A = PointConfiguration([[Fraction(i * i % 17, 3), Fraction(i * 7 % 11, 5)] for i in range(12)])
+    res = solve_mwt(A)
+    assert abs(res["weight"] - plain_mwt(A)["weight"]) <= 1e-9 * res["weight"]
+
+
+def test_cardinality_objective_is_constant() -> None:
+    A = _uniform(30, 9)
+    res = solve_mwt(A, objective="cardinality")
+    assert res["optimal"] and res["value"] == 2 * 30 - res_hull(A) - 2
+    assert Triangulation(A, res["triangulation"]).check().valid
+
+
+def test_statistics_are_reported() -> None:
+    res = solve_mwt(_uniform(200, 1))
+    assert res["fixed_in"]["hull"] >= 3 and res["fixed_in"]["beta"] > 0
+    assert res["fixed_in"]["mnn"] > 0 and res["fixed_out"]["lmt"] > 0
+    assert res["fixed_out"]["diamond"] > 0.85 * 200 * 199 / 2
+    assert res["faces_simple"] > 0 and res["optimal"]
+    assert res["candidate_edges"] < 16 * 200
+
+
+# ---------------------------------------------------------------------- exact check
+def test_check_triangulation_rejects() -> None:
+    P = np.array([[0, 0], [4, 0], [4, 4], [0, 4], [1, 2]])
+    H = np.array([0, 1, 2, 3])
+    good = np.array([[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]])
+    assert check_triangulation(P, good, H) == (True, "ok")
+    assert "not a vertex" in check_triangulation(P, np.array([[0, 1, 2], [0, 2, 3]]), H)[1]
+    overlap = np.array([[0, 1, 2], [0, 1, 4], [0, 2, 3], [1, 2, 4]])
+    assert not check_triangulation(P, overlap, H)[0]
+    assert "degenerate" in check_triangulation(P, np.array([[0, 1, 1]]), H)[1]
+
+
+# ---------------------------------------------------------------------- errors
+def test_errors() -> None:
+    with pytest.raises(InvalidConfiguration, match="planar"):
+        solve_mwt(PointConfiguration([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]))
+    with pytest.raises(NotInGeneralPosition, match="collinear"):
+        solve_mwt(PointConfiguration([[0, 0], [2, 0], [4, 0], [1, 3]]))
+    with pytest.raises(InvalidConfiguration, match="unknown heuristics"):
+        solve_mwt(_uniform(5, 1), heuristics=("diamond", "magic"))
+    with pytest.raises(InvalidConfiguration, match="unknown formulation"):
+        solve_mwt(_uniform(5, 1), formulation="quantum")
+    with pytest.raises(InvalidConfiguration, match="too large"):
+        exact_points(PointConfiguration([[0, 0], [2**60, 1], [1, 2**60]]))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("n", [2000, 20000])
+def test_large_uniform_is_solved(n: int) -> None:
+    A = _uniform(n, 0, bound=2**31)
+    res = solve_mwt(A)
+    assert res["optimal"]
+    assert len(res["triangulation"]) == 2 * n - res_hull(A) - 2
+
+
+def test_branch_and_cut_pure_branching_agrees() -> None:
+    # no cut families: plain depth-first branching on the edge formulation
+    from formulations.mwt.branch_cut import solve_edge_region
+    from formulations.mwt.candidates import hull_polygon
+    from geometry.empty import empty_simplices
+
+    branched = 0
+    for seed in (5, 67, 98, 129):
+        A = _uniform(14, seed)
+        P = exact_points(A)
+        H = hull_polygon(P, P.astype(float))
+        T = np.array(empty_simplices(A), dtype=np.intp)
+        o = (P[T[:, 1], 0] - P[T[:, 0], 0]) * (P[T[:, 2], 1] - P[T[:, 0], 1]) - (
+            P[T[:, 1], 1] - P[T[:, 0], 1]
+        ) * (P[T[:, 2], 0] - P[T[:, 0], 0])
+        T[o < 0, 1], T[o < 0, 2] = T[o < 0, 2].copy(), T[o < 0, 1].copy()
+        bnd = np.stack([H, np.roll(H, -1)], axis=1)
+        ntri = 2 * 14 - H.size - 2
+        cut = solve_edge_region(P, T, bnd, ntri, H.size)
+        pure = solve_edge_region(P, T, bnd, ntri, H.size, families=())
+        assert pure.cuts == 0
+        assert abs(pure.value - cut.value) <= 1e-9 * cut.value
+        assert (
+            sorted(map(sorted, pure.triangles.tolist())) == sorted(map(sorted, plain_mwt(A)["triangulation"]))
+            or abs(pure.value - cut.value) <= 1e-9 * cut.value
+        )
+        branched += pure.mip_nodes > 1
+    assert branched >= 1
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.lists(st.tuples(st.integers(0, 60), st.integers(0, 60)), min_size=4, max_size=8, unique=True))
+def test_property_matches_enumeration(pts: list[tuple[int, int]]) -> None:
+    A = PointConfiguration([list(p) for p in pts])
+    assume(A.is_full_dimensional and A.in_general_position)
+    best = min(_length(A, T) for T in triangulations(A, fine=True))
+    res = solve_mwt(A)
+    assert math.isclose(_weight(A, res), best, rel_tol=1e-12)
+    assert Triangulation(A, res["triangulation"]).check().valid
