@@ -213,3 +213,35 @@ def test_cli_show_and_bad_input(tmp_path: Path) -> None:
     assert r.returncode == 2 and "unknown claim" in r.stderr and "Traceback" not in r.stderr
     r = _cli("search", "p2-integral", "--generator", "nope", "--store", str(store))
     assert r.returncode == 2 and "unknown generator" in r.stderr
+
+
+def test_builtin_claims_on_known_instances() -> None:
+    from geometry.named import pentagon_center
+    from tripoly.search.claims import claims, get_claim
+
+    names = set(claims())
+    assert {"p2-integral", "p2-fine-integral", "p0-equals-p1", "p2-strictly-in-p0", "conjecture-1",
+            "lp-integral-mwt", "heuristics-imply-lp-integral", "edge-cuts-integral"} <= names  # fmt: skip
+    A = pentagon_center()
+    # TI §2.5: P2 of pentagon+center has the half-integral vertex; fine P2 too (12 vertices, 11 integral)
+    assert get_claim("p2-integral").evaluate(A).holds is False
+    assert get_claim("p2-fine-integral").evaluate(A).holds is False
+    assert get_claim("p0-equals-p1").evaluate(A).holds is True
+    assert get_claim("p2-strictly-in-p0").evaluate(A).holds is True
+    out = get_claim("conjecture-1").evaluate(A)
+    assert out.holds is True and out.info["max_excess"] == "0"
+    H = PointConfiguration([[t, t * t] for t in range(7)])  # a convex heptagon, small integers
+    assert get_claim("lp-integral-mwt").evaluate(H).holds is True  # YY §1: polygons are integral
+    # KITT §3.1: the convex heptagon has fractional vertices with all cuts, but its MWT LP
+    # optimum is integral (the polygon case)
+    assert get_claim("edge-cuts-integral").evaluate(H).holds is True
+
+
+def test_gap_of_13gon_center_matches_yousefi_young() -> None:
+    from geometry.named import polygon_center
+    from tripoly.search.gap import gap_of, gap_search
+
+    ratio, lp, mwt = gap_of(polygon_center(13))
+    assert 1.0015 < ratio < 1.0025 and lp < mwt  # YY §1 (Kirsanov): just above 1, ~1.0019
+    res = gap_search(k=5, steps=3, seed=0, store=None, progress=False)
+    assert res["ratio"] >= 1.0 and res["n"] == 6

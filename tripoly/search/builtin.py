@@ -67,6 +67,84 @@ def p2_strictly_in_p0(A: Any) -> Outcome:
     return Outcome(inside and not back.contained, {"p2_in_p0": inside, "p0_in_p2": back.contained})
 
 
+def conjecture_1(A: Any) -> Outcome:
+    """TI Conj. 1: every convex polygon cut (TI Def. 1, every V with A ∩ conv(V) = V) is
+    valid for P2, over all triangles and over empty triangles (exact LPs over P2)."""
+    from polytopes.builders import P2
+    from polytopes.cuts import triangle_convex_polygon_cuts
+    from polytopes.edge import triangle_graph
+    from proofs.certificate import config_from, make_certificate, q
+
+    worst = None
+    n_cuts = 0
+    for fine in (False, True):
+        P = P2(A, fine=fine)
+        G = triangle_graph(A, fine=fine)
+        for cut in triangle_convex_polygon_cuts(G):
+            n_cuts += 1
+            obj = dict(cut.terms)
+            r = P.optimize(obj, sense="max")
+            if r.status != "optimal" or r.value is None:
+                continue
+            excess = r.value - cut.rhs
+            if worst is None or excess > worst:
+                worst = excess
+            if excess > 0:
+                assert r.vertex is not None
+                cert = make_certificate(
+                    "search:conjecture-1",
+                    "refuted",
+                    config_from(A),
+                    {"fine": fine, "V": sorted({i for lab, _ in cut.terms for i in lab}), "rhs": q(cut.rhs),
+                     "point": _sparse(P.labels, r.vertex)},
+                )  # fmt: skip
+                return Outcome(False, {"cuts": n_cuts, "excess": str(excess), "fine": fine}, cert)
+    return Outcome(True, {"cuts": n_cuts, "max_excess": str(worst) if worst is not None else None})
+
+
+def _yy_lp(A: Any) -> Any:
+    from formulations.solve import solve
+
+    return solve(A, formulation=2, objective="weight", fine=True, lp_only=True)
+
+
+def lp_integral_mwt(A: Any) -> Outcome:
+    """The Dantzig-Hoffman-Hu LP (empty triangles, cocircuit rows, MWT cost) has an integral
+    optimum (HiGHS, then the vertex checked exactly)."""
+    r = _yy_lp(A)
+    return Outcome(bool(r.lp_integral), {"lp_value": r.lp_value, "guarantee": r.guarantee})
+
+
+def heuristics_imply_lp_integral(A: Any) -> Outcome:
+    """YY Prop. 4.1: if the skeleton heuristics leave only empty (simple, point-free) faces,
+    the LP optimum is integral.  Out of scope (skipped) when the heuristics do not solve A."""
+    from formulations.mwt.solver import solve_mwt
+
+    h = solve_mwt(A)
+    st = h.get("statistics", h)
+    faces_with_holes = st.get("faces_with_holes", st.get("faces_nonsimple", None))
+    if faces_with_holes is None or faces_with_holes > 0:
+        return Outcome(None, {"skipped": "heuristics leave non-simple faces"})
+    r = _yy_lp(A)
+    return Outcome(bool(r.lp_integral), {"lp_value": r.lp_value})
+
+
+def edge_cuts_integral(A: Any) -> Outcome:
+    """KITT §3: the relaxed MWT LP over P_rel ∩ {sum x = M} with clique, odd-cycle and convex
+    polygon cuts (separated to exhaustion) has an integral optimum."""
+    from formulations.mwt.solver import solve_mwt
+
+    # no heuristics: the whole convex hull is one region, solved by the cutting-plane loop
+    # of the edge formulation (clique, odd-cycle, convex polygon cuts) without branching
+    r = solve_mwt(A, formulation="edge", lp_only=True, heuristics=())
+    return Outcome(bool(r["lp_integral"]), {"lp_value": r["lp_value"], "cuts": r.get("cuts")})
+
+
+register("conjecture-1", conjecture_1, "TI-conj1", description=conjecture_1.__doc__ or "", extra_points=2)
+register("lp-integral-mwt", lp_integral_mwt, "YY-polygon", general_position=True, description=lp_integral_mwt.__doc__ or "")
+register("heuristics-imply-lp-integral", heuristics_imply_lp_integral, "YY-prop41", general_position=True,
+         description=heuristics_imply_lp_integral.__doc__ or "")  # fmt: skip
+register("edge-cuts-integral", edge_cuts_integral, "KITT-ellipse", general_position=True, description=edge_cuts_integral.__doc__ or "")
 register("p2-integral", p2_integral, "TI-pentagon", description=p2_integral.__doc__ or "", extra_points=2)
 register(
     "p2-fine-integral",

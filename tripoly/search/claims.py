@@ -48,7 +48,10 @@ class SearchClaim:
             return Outcome(None, {"skipped": "lower-dimensional"})
         if self.general_position and not A.in_general_position:
             return Outcome(None, {"skipped": "not in general position"})
-        r = self.fn(A)
+        try:
+            r = self.fn(A)
+        except InvalidConfiguration as e:  # the configuration is outside what the claim's code handles
+            return Outcome(None, {"skipped": str(e)})
         if isinstance(r, Outcome):
             return r
         return Outcome(bool(r))
