@@ -4,7 +4,7 @@ Reference values: a triangulation of ``k`` points with ``b`` on the hull has ``3
 edges (Euler); a tetrahedralization with ``T`` tetrahedra satisfies ``V - E + F - T = 1``;
 the convex ``n``-gon's diagonals cross in ``C(n, 4)`` pairs; pentagon+center's half point
 has ten coordinates ``1/2`` (TI §2.5), its odd-cycle cut reads ``5/2 > 2`` and its convex
-polygon cut ``5 = 5``; TI Tables 2/3 have ``C(n, d)`` rows.
+polygon cut ``5 = 5``; TI Table 2 has ``C(n, 2)`` rows.
 """
 
 from __future__ import annotations
@@ -30,8 +30,6 @@ from polytopes.edge import edge_graph, triangle_graph
 from tripoly import plotting
 from tripoly.errors import InvalidConfiguration
 from tripoly.plotting import (
-    TI_TABLE2,
-    TI_TABLE3,
     artist,
     artists,
     plot_configuration,
@@ -318,23 +316,43 @@ def test_experiment_chart(tmp_path):
     assert [t.get_text() for t in ax.get_xticklabels()] == ["n = 10", "n = 20"]
 
 
-def test_paper_tables_have_binomial_rows():
-    assert [r["rows"] for r in TI_TABLE2] == [math.comb(int(r["n"]), 2) for r in TI_TABLE2]
-    assert [r["rows"] for r in TI_TABLE3] == [math.comb(int(r["n"]), 3) for r in TI_TABLE3]
-    assert [int(r["n"]) for r in TI_TABLE2] == [10, 20, 30, 40, 80, 160, 240, 320]
+def test_experiment_chart_takes_figures_data():
+    """The shape of formulations.experiments.figures_data: {"instances": [{"n": ..., "D": ...}]}."""
+    inst = [{"n": n, "seed": s, "D": {"max_aspect_ratio": 10.0 * n + s}, "AR": {"max_aspect_ratio": 2.0}}
+            for n in (10, 12) for s in range(3)]  # fmt: skip
+    ax = plot_experiment({"instances": inst, "summary": {}}, "max_aspect_ratio", logy=True).axes[0]
+    assert list(artist(ax, "mean:D").get_ydata()) == [101.0, 121.0]
+    assert len(artist(ax, "experiment:AR").get_offsets()) == 6
+    assert ax.get_yscale() == "log"
+    assert list(artist(plot_experiment(inst, "max_aspect_ratio").axes[0], "mean:AR").get_ydata()) == [
+        2.0,
+        2.0,
+    ]
+    with pytest.raises(InvalidConfiguration, match="point count 'n'"):
+        plot_experiment([{"D": 1}], "cardinality")
+
+
+# TI §4.1 Tables 2/3 (paper values, a few columns): n -> (rows, columns)
+PAPER = [
+    {"n": 10, "rows": 45, "columns": 71},
+    {"n": 20, "rows": 190, "columns": 482},
+    {"n": 40, "rows": 780, "columns": 2328},
+]
 
 
 def test_table_against_paper(tmp_path):
-    ours = [{"n": 10, "rows": 45, "columns": 70}, {"n": 20, "rows": 190, "columns": 470}]
-    fig = plot_table(ours, "n", ["rows", "columns"], paper=TI_TABLE2, title="Table 2")
+    ours = [{"n": 10, "rows": 45, "columns": 70, "columns_paper": 71}, {"n": 20, "rows": 190, "columns": 470}]
+    fig = plot_table(ours, "n", ["rows", "columns"], paper=PAPER, title="Table 2")
     png(fig, tmp_path)
     ax = fig.axes[0]
     assert list(artist(ax, "tripoly:columns").get_ydata()) == [70.0, 470.0]
-    assert list(artist(ax, "paper:columns").get_xdata()) == [r["n"] for r in TI_TABLE2]
-    assert list(artist(ax, "paper:rows").get_ydata()) == [r["rows"] for r in TI_TABLE2]
+    assert list(artist(ax, "paper:columns").get_xdata()) == [10.0, 20.0, 40.0]
+    assert list(artist(ax, "paper:rows").get_ydata()) == [math.comb(r["n"], 2) for r in PAPER]
     assert ax.get_yscale() == "log"
     old = plot_table(ours, "n", ["rows"], paper={"rows": [45, 190]}, logy=False).axes[0]
     assert list(artist(old, "paper:rows").get_ydata()) == [45.0, 190.0]
+    suffix = plot_table(ours, "n", ["columns"], paper="_paper").axes[0]
+    assert list(artist(suffix, "paper:columns").get_data()[1]) == [71.0]
     with pytest.raises(InvalidConfiguration, match="no column 'seconds'"):
         plot_table(ours, "n", ["seconds"])
 

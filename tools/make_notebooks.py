@@ -35,8 +35,7 @@ TIMEOUT = 600
 SETUP = """\
 %matplotlib inline
 import matplotlib
-matplotlib.rcParams["figure.dpi"] = 70  # small PNGs in the saved notebook
-from IPython.display import display"""
+matplotlib.rcParams["figure.dpi"] = 70  # small PNGs in the saved notebook"""
 
 
 def md(text: str) -> tuple[str, str]:
@@ -206,8 +205,8 @@ for A in configs:
 """),
     md("""
 A point of $P_0$ outside $P_2$ for a convex pentagon: it satisfies every intersection row
-and the volume row, but not the cocircuit equation of the edge drawn in green (the triangles
-on one side of it sum to 3/2, on the other side to 0).
+and the volume row, but not the cocircuit equation of the hull edge drawn in green: the
+triangles on it sum to 3/2 instead of 1.
 """),
     code("""
 A = pentagon
@@ -384,25 +383,53 @@ NB04 = [
 # The ellipse of KITT Fig. 4
 
 Kyoda et al. §3.1: eight points on an ellipse of axis ratio 3/4 for which the minimum weight
-LP over $P_{rel} \\cap \\{\\sum x = M\\}$, with clique, odd-cycle and convex polygon cuts,
-has a fractional optimum: $x_{14} = x_{58} = 2/3$ and $1/3$ on the other nonzero
-diagonals.  The figure is missing from the text; the instance below is found by search
-(rational points on the ellipse) in `proofs.claims_kitt`.
+LP over $P_{rel} \\cap \\{\\sum x = M\\}$ with clique, odd-cycle and convex polygon cuts
+has a fractional optimum -- in the paper $x_{14} = x_{58} = 2/3$ and $1/3$ on the other
+nonzero diagonals.  The figure is missing from the text, so the instance is found again by a
+search over rational points of the ellipse (`proofs.claims_kitt.ellipse_search`); the stored
+instance is certified by the claim check KITT-ellipse: the LP optimum is re-solved exactly
+(duals as exact combinations of the square-root edge lengths) and compared with the weights
+of all 132 triangulations.
 """),
     code(SETUP),
     code("""
+import math
+from fractions import Fraction
+from geometry.named import ellipse_points
 from proofs import claims_kitt
+from proofs.verifier import verify
 from tripoly.plotting import plot_configuration, plot_fractional
 
-found = claims_kitt.ellipse_instance()
-A, x = found.configuration, found.optimum
-print(A.name, [tuple(map(str, p)) for p in A.points])
-print("optimum:", {f"{i}{j}": str(v) for (i, j), v in sorted(x.items()) if v})
-plot_configuration(A, hull=True)
+ratio = claims_kitt.ELLIPSE_RATIO
+A = ellipse_points(list(claims_kitt.ELLIPSE_T), ratio, name="ellipse:8:KITT-fig4")
+print("t =", [str(t) for t in claims_kitt.ELLIPSE_T], " (point = ((1-t²)/(1+t²), 3/4·2t/(1+t²)))")
+print("points:", [tuple(map(str, p)) for p in A.points])
+fig = plot_configuration(A, hull=True)
+ax = fig.axes[0]
+th = [2 * math.pi * k / 200 for k in range(201)]
+ax.plot([math.cos(a) for a in th], [float(ratio) * math.sin(a) for a in th], color="0.8", lw=0.8, zorder=0)
+fig
 """),
+    md("## The certified fractional optimum"),
     code("""
-assert any(v.denominator != 1 for v in x.values())
-plot_fractional(A, x, title="fractional minimum weight optimum (KITT Fig. 4)")
+result = claims_kitt.ellipse()
+print(result.verdict, "--", verify(result.certificate))
+n = result.numbers
+print(f"LP optimum {n['lp_value']:.9f} < lightest triangulation {n['min_triangulation_weight']:.9f} "
+      f"(of {n['triangulations']})")
+x = {tuple(e): Fraction(v) for e, v in result.certificate["witness"]["lp"]["x"]}
+print("nonzero diagonals:", {f"{i}{j}": str(v) for (i, j), v in sorted(x.items())})
+assert result.verdict == "verified" and set(x.values()) == {Fraction(1, 3), Fraction(2, 3)}
+fig = plot_fractional(A, x, hull=True, title="KITT Fig. 4: the fractional minimum weight optimum")
+ax = fig.axes[0]
+ax.plot([math.cos(a) for a in th], [float(ratio) * math.sin(a) for a in th], color="0.8", lw=0.8, zorder=0)
+fig
+"""),
+    md("""
+As in the paper, two diagonals carry 2/3 and the others 1/3 (here $x_{02} = x_{35} = 2/3$
+in tripoly's 0-based numbering); the hull edges, not coordinates of the LP, are 1.  No cut
+of the three families is violated, and the LP value lies strictly below the weight of every
+triangulation, so the cuts cannot close the gap on this instance.
 """),
 ]
 
@@ -413,43 +440,76 @@ NB05 = [
 Tables 2 and 3 of Tajima-Imai: the size of Formulation 2 for the spanning MWT of uniform
 random points ($\\binom{n}{d}$ rows, one column per empty d-simplex) and the solve times;
 Figs. 5-7: in $R^3$, the Delaunay triangulation against the minimum weight, minimum
-cardinality and min-max aspect ratio triangulations.  $n$ is kept small here so that the
-notebook stays fast; `formulations.experiments` runs the full sizes.
+cardinality and min-max aspect ratio triangulations.  Everything comes from
+`formulations.experiments`; $n$ is kept small so that the notebook stays fast (the paper goes
+to $n = 320$ in 2D and $n = 50$ in 3D, and uses 10 sets of 10, 20 and 30 points for the
+figures).
 """),
     code(SETUP),
-    code("""
-from formulations import experiments
-from tripoly.plotting import TI_TABLE2, TI_TABLE3, plot_experiment, plot_table
+    md("""
+## Tables 2 and 3: size and time
 
-table2 = experiments.table_rows(d=2, sizes=(10, 20, 30, 40, 80), seed=0)
-table3 = experiments.table_rows(d=3, sizes=(10, 20), seed=0)
-for r in table2 + table3:
-    print(r)
+One random set per size (`experiments.table_rows`): Formulation 2 over the empty simplices,
+solved by HiGHS with a certified bound.  "IP" is the time to the integer optimum (the LP
+relaxation, plus branch and bound when it is fractional); "others" is the rest (empty
+simplices, model, costs, certificate, exact check).  The paper's times are from an IBM
+RS/6000 990 in 1998.
 """),
     code("""
 from matplotlib.figure import Figure
-fig = Figure(figsize=(10, 3.6), layout="constrained")
-plot_table(table2, "n", ["rows", "columns"], paper=TI_TABLE2, ax=fig.add_subplot(1, 2, 1),
-           title="Table 2 (2D): size of Formulation 2")
-plot_table(table3, "n", ["rows", "columns"], paper=TI_TABLE3, ax=fig.add_subplot(1, 2, 2),
-           title="Table 3 (3D)")
-fig
+from formulations import experiments
+from tripoly.plotting import plot_experiment, plot_table
+
+rows = experiments.table_rows(ns2=(10, 20, 30, 40, 80), ns3=(10, 20), seed=0)
+table2 = [r for r in rows if r["d"] == 2]
+table3 = [r for r in rows if r["d"] == 3]
+assert all(r["rows"] == r["rows_paper"] for r in rows)  # C(n, d) rows, as in the paper
+print(" d    n   rows  columns (paper)  LP integral  guarantee        IP s  others s")
+for r in rows:
+    print(f"{r['d']:2} {r['n']:4} {r['rows']:6} {r['columns']:8} ({r['columns_paper']:6})"
+          f"  {str(r['lp_integral']):>11}  {r['guarantee']:15} {r['ip_seconds']:5.2f} {r['other_seconds']:8.2f}")
 """),
     code("""
-fig = Figure(figsize=(10, 3.6), layout="constrained")
-plot_table(table2, "n", ["ip_seconds", "other_seconds"], paper=TI_TABLE2, ax=fig.add_subplot(1, 2, 1),
-           title="Table 2: seconds (paper: IBM RS/6000, 1998)")
-plot_table(table3, "n", ["ip_seconds", "other_seconds"], paper=TI_TABLE3, ax=fig.add_subplot(1, 2, 2),
-           title="Table 3: seconds")
+def paper(table):  # the whole paper table, n -> (rows, columns, IP s, others s)
+    return [{"n": n, "rows": r, "columns": c, "ip_seconds": ip, "other_seconds": o}
+            for n, (r, c, ip, o) in table.items()]
+
+fig = Figure(figsize=(10, 7), layout="constrained")
+for k, (table, ref, what) in enumerate([(table2, experiments.TABLE2, "Table 2 (2D)"),
+                                        (table3, experiments.TABLE3, "Table 3 (3D)")]):
+    plot_table(table, "n", ["rows", "columns"], paper=paper(ref), ax=fig.add_subplot(2, 2, k + 1),
+               title=f"{what}: size of Formulation 2")
+    plot_table(table, "n", ["ip_seconds", "other_seconds"], paper=paper(ref),
+               ax=fig.add_subplot(2, 2, k + 3), title=f"{what}: seconds")
 fig
 """),
-    md("## Figs. 5-7: Delaunay against the optimal triangulations in $R^3$"),
+    md("""
+## Figs. 5-7: Delaunay against the optimal triangulations in $R^3$
+
+D = Delaunay, W = minimum weight (total triangle area), C = minimum cardinality, AR = minimum
+maximum aspect ratio (`experiments.figures_data`), for three random sets of 8 to 14 points in
+the unit cube.
+"""),
     code("""
-data = experiments.figures_experiment(sizes=(10, 12), sets=3, seed=0)
-fig = Figure(figsize=(12, 3.6), layout="constrained")
+data = experiments.figures_data(sizes=(8, 10, 12, 14), seeds=range(3))
+fig = Figure(figsize=(12, 3.8), layout="constrained")
 for k, q in enumerate(["cardinality", "weight", "max_aspect_ratio"]):
-    plot_experiment(data, q, ax=fig.add_subplot(1, 3, k + 1), title=f"Fig. {5 + k}: {q.replace('_', ' ')}")
+    ar = q == "max_aspect_ratio"  # slivers: log scale, medians
+    plot_experiment(data, q, ax=fig.add_subplot(1, 3, k + 1), logy=ar, center="median" if ar else "mean",
+                    title=f"Fig. {5 + k}: {q.replace('_', ' ')}")
 fig
+"""),
+    code("""
+print("  n  sets  D more tetrahedra than C  D heavier than W  D worse aspect ratio than AR")
+for n, s in data["summary"].items():
+    print(f"{n:>3} {s['instances']:5} {s['D_more_tetrahedra_than_C']:25} {s['D_heavier_than_W']:17} "
+          f"{s['D_worse_aspect_ratio_than_AR']:29}")
+"""),
+    md("""
+As in the paper: the Delaunay triangulation tends to have more tetrahedra than the minimum
+cardinality one and is far from minimum weight; its maximum aspect ratio is often larger
+than the optimum (a flat tetrahedron on the hull can force a huge ratio on every
+triangulation, hence the log scale and the medians in Fig. 7).
 """),
 ]
 
@@ -467,13 +527,12 @@ above 1 (Kirsanov).
     code(SETUP),
     code("""
 import math
-import numpy as np
+from fractions import Fraction
 from geometry import PointConfiguration
-from geometry.empty import empty_simplices
 from geometry.named import random_uniform
-from formulations.model import cocircuit_model, solve_lp
 from formulations.mwt import mwt_skeleton, solve_mwt
 from formulations.objectives import linear_cost
+from proofs.claims_yy import triangle_lp
 from tripoly.plotting import plot_edge_sets, plot_fractional, plot_triangulation
 
 A = random_uniform(40, 2, seed=5)
@@ -492,47 +551,50 @@ plot_edge_sets(A, {"in every MWT": fixed, "undecided": undecided}, labels=False,
     md("""
 ## The LP forces the same edges
 
-LP (1.1) in its cocircuit form (Formulation 2 over the empty triangles, minimum weight),
-solved by HiGHS.  The weight of an edge is the sum of $x$ over the triangles on one side of it.
-(These are HiGHS floats; the exact certificates are those of claims YY-forced and
-YY-prop41.)
+LP (1.2) over all empty triangles with the Yousefi-Young costs, solved by HiGHS and then
+certified exactly (`proofs.claims_yy.triangle_lp`: the optimal basis re-solved in rationals,
+the duals as exact combinations of the square-root lengths).  The weight of an edge is the sum
+of $x$ over the triangles on one side of it -- exact rationals.
 """),
     code("""
-T = list(empty_simplices(A))
-lp = solve_lp(cocircuit_model(A, T), linear_cost(A, T, "weight").values)
-x = dict(zip(T, lp.x))
-edge_weight = {}
-for t, v in x.items():
-    for e in [(t[0], t[1]), (t[0], t[2]), (t[1], t[2])]:
-        side = A.orientation((*e, next(i for i in t if i not in e)))
-        edge_weight[(e, side)] = edge_weight.get((e, side), 0.0) + v
-weight = {e: max(edge_weight.get((e, 1), 0.0), edge_weight.get((e, -1), 0.0)) for e in E}
-print(f"{len(T)} empty triangles; LP status {lp.status}, value {lp.value:.6f}")
-print(f"fixed edges:  min LP weight {min(weight[e] for e in fixed):.9f}")
-print(f"proved out:   max LP weight {max(weight[e] for e in out):.9f}")
-assert min(weight[e] for e in fixed) > 1 - 1e-7 and max(weight[e] for e in out) < 1e-7
+def edge_weights(A, tris, x):
+    side = {}
+    for t, v in zip(tris, x):
+        for a, b, c in ((t[0], t[1], t[2]), (t[0], t[2], t[1]), (t[1], t[2], t[0])):
+            key = ((a, b), A.orientation((a, b, c)))
+            side[key] = side.get(key, 0) + v
+    return lambda e: max(side.get((e, 1), 0), side.get((e, -1), 0))
+
+T = triangle_lp(A)
+x = [T.lp.x.get(j, Fraction(0)) for j in range(len(T.tris))]
+w = edge_weights(A, T.tris, x)
+print(f"{len(T.tris)} empty triangles; optimum certified: {T.lp.optimal}, integral: {T.integral}")
+print("LP weight of the fixed edges:", sorted({str(w(e)) for e in fixed}),
+      "  of the edges proved out:", sorted({str(w(e)) for e in out}))
+assert T.lp.optimal and all(w(e) == 1 for e in fixed) and all(w(e) == 0 for e in out)
 r = solve_mwt(A)
-print(f"MWT: weight {r['weight']:.6f}, optimal {r['optimal']}, LP integral {r['lp_integral']}")
-plot_triangulation(A, r["triangulation"], labels=False, title="the MWT (contains every fixed edge)")
+assert set(fixed) <= {tuple(sorted(p)) for t in r["triangulation"] for p in ((t[0], t[1]), (t[0], t[2]), (t[1], t[2]))}
+assert sorted(tuple(sorted(t)) for t in r["triangulation"]) == sorted(T.support)  # Prop. 4.1
+print(f"MWT by the heuristics + dynamic programming: {len(r['triangulation'])} triangles, the LP's support")
+plot_triangulation(A, r["triangulation"], labels=False, title="the MWT = the LP optimum")
 """),
     md("## The 13-gon with its center: the LP optimum is below the MWT"),
     code("""
 pts = [(0.0, 0.0)] + [(math.cos(2 * math.pi * k / 13), math.sin(2 * math.pi * k / 13)) for k in range(13)]
 B = PointConfiguration.from_floats(pts, denominator=10**6, name="13-gon + center")
-TB = list(empty_simplices(B))
-cost = linear_cost(B, TB, "weight")  # exact: total edge length as a sum of square roots
-lpB = solve_lp(cocircuit_model(B, TB), cost.values)
-ip = solve_mwt(B, formulation="plain")
-mwt = cost.total([TB.index(tuple(t)) for t in ip["triangulation"]])
-print(f"LP optimum {lpB.value:.9f}   MWT weight {float(mwt):.9f}   ratio {float(mwt) / lpB.value:.6f}")
-assert lpB.value < float(mwt) < 1.01 * lpB.value
-xB = {t: v for t, v in zip(TB, lpB.x) if v > 1e-9}
-fractional = {t: v for t, v in xB.items() if v < 1 - 1e-9}
-print(len(fractional), "fractional triangles in the LP optimum")
+TB = triangle_lp(B)
+ip = solve_mwt(B, formulation="plain")  # HiGHS branch and bound over the same columns
+mwt_tris = sorted(tuple(sorted(t)) for t in ip["triangulation"])
+mwt = linear_cost(B, TB.tris, "weight").total([TB.tris.index(t) for t in mwt_tris])  # exact
+print(f"LP optimum {float(TB.lp.value):.9f}  (certified: {TB.lp.optimal}, values {sorted({str(v) for v in TB.lp.x.values()})})")
+print(f"MWT weight {float(mwt):.9f}  (exact weight of HiGHS' branch-and-bound optimum)")
+print(f"integrality gap {float(mwt) / float(TB.lp.value):.6f}")
+assert TB.lp.optimal and (TB.lp.value - mwt).sign() < 0
 from matplotlib.figure import Figure
 fig = Figure(figsize=(8, 4), layout="constrained")
-plot_triangulation(B, ip["triangulation"], ax=fig.add_subplot(1, 2, 1), title="MWT")
-plot_fractional(B, xB, ax=fig.add_subplot(1, 2, 2), value_labels=False, title="LP optimum")
+plot_triangulation(B, mwt_tris, ax=fig.add_subplot(1, 2, 1), title="MWT")
+plot_fractional(B, {TB.tris[j]: v for j, v in TB.lp.x.items()}, ax=fig.add_subplot(1, 2, 2),
+                title="LP optimum: 1/2 on 26 triangles")
 fig
 """),
 ]
@@ -550,6 +612,7 @@ search can be stopped and resumed.  Here: 40 trials of 6 uniform random points, 
     code(SETUP),
     code("""
 import tempfile
+from fractions import Fraction
 from pathlib import Path
 from geometry.configuration import PointConfiguration
 from polytopes.builders import P2
@@ -594,7 +657,7 @@ polytope is rebuilt to see it among $P_2$'s vertices.
     code("""
 cert = best["certificate"]
 print(verify(cert))
-x = {tuple(t): __import__("fractions").Fraction(v) for t, v in cert["witness"]["vertex"]}
+x = {tuple(t): Fraction(v) for t, v in cert["witness"]["vertex"]}
 P = P2(shrunk)
 assert tuple(x.get(t, 0) for t in P.labels) in P.fractional_vertices
 print(f"P2 of the shrunk configuration: {len(P.vertices)} vertices, {len(P.fractional_vertices)} fractional")
@@ -615,6 +678,7 @@ NOTEBOOKS: dict[str, list[tuple[str, str]]] = {
 
 REQUIRES: dict[str, tuple[str, ...]] = {
     "04_ellipse": ("proofs.claims_kitt",),
+    "06_yousefi_young": ("proofs.claims_yy",),
     "05_mwt_experiments": ("formulations.experiments",),
 }
 """Modules written by other engineers that a notebook waits on (its test skips until then)."""
@@ -676,16 +740,35 @@ def execute(nb: nbformat.NotebookNode, cwd: str | Path, timeout: int = TIMEOUT) 
     return nb
 
 
+def shrink_png(data: str, colors: int = 128) -> str:
+    """A base64 PNG re-encoded with a ``colors``-entry palette (about a third of the bytes;
+    the figures are flat colours, so nothing visible is lost)."""
+    import base64
+    import io
+
+    from PIL import Image
+
+    img = Image.open(io.BytesIO(base64.b64decode(data))).convert("RGB")
+    out = io.BytesIO()
+    img.quantize(colors).save(out, format="PNG", optimize=True)
+    small = base64.b64encode(out.getvalue()).decode("ascii")
+    return small if len(small) < len(data) else data
+
+
 def clean(nb: nbformat.NotebookNode) -> nbformat.NotebookNode:
-    """Strip execution timestamps and kernel noise (stderr warnings) for small diffs."""
+    """Strip execution timestamps and kernel noise (stderr warnings), shrink the PNGs."""
     for k in ("widgets", "papermill"):
         nb.metadata.pop(k, None)
     for cell in nb.cells:
         cell.metadata.pop("execution", None)
-        if cell.cell_type == "code":
-            cell.outputs = [
-                o for o in cell.outputs if not (o.output_type == "stream" and o.get("name") == "stderr")
-            ]
+        if cell.cell_type != "code":
+            continue
+        cell.outputs = [
+            o for o in cell.outputs if not (o.output_type == "stream" and o.get("name") == "stderr")
+        ]
+        for o in cell.outputs:
+            if "image/png" in o.get("data", {}):
+                o["data"]["image/png"] = shrink_png(o["data"]["image/png"])
     return nb
 
 
