@@ -22,11 +22,11 @@ test-slow: $(STAMP)
 	$(BIN)/pytest -m slow $(PYTEST_ARGS)
 
 lint: $(STAMP)
-	$(BIN)/ruff check geometry polytopes formulations proofs tripoly tests benchmarks
+	$(BIN)/ruff check geometry polytopes formulations proofs tripoly tests benchmarks tools
 	$(BIN)/mypy
 
 format: $(STAMP)
-	$(BIN)/ruff format geometry polytopes formulations proofs tripoly tests benchmarks
+	$(BIN)/ruff format geometry polytopes formulations proofs tripoly tests benchmarks tools
 
 # System packages: cddlib + GMP headers (pycddlib's exact GMP module is compiled against
 # them), cddlib's own tools and TOPCOM (cross-checks), lrslib (second vertex backend).

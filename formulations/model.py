@@ -39,10 +39,7 @@ Examples
 
 from __future__ import annotations
 
-import contextlib
 import math
-import os
-import threading
 import time
 from collections.abc import Hashable, Iterator, Sequence
 from dataclasses import dataclass, field
@@ -101,7 +98,18 @@ class ExactMatrix:
 
     def float_csc(self) -> scipy.sparse.csc_matrix:
         """The true matrix in floats (solver boundary), column-wise."""
-        vals = np.array([a / self.row_den[i] for i in range(self.n_rows) for a in self.num[self.indptr[i] : self.indptr[i + 1]]], dtype=np.float64) if any(d != 1 for d in self.row_den) else np.array(self.num, dtype=np.float64)
+        vals = (
+            np.array(
+                [
+                    a / self.row_den[i]
+                    for i in range(self.n_rows)
+                    for a in self.num[self.indptr[i] : self.indptr[i + 1]]
+                ],
+                dtype=np.float64,
+            )
+            if any(d != 1 for d in self.row_den)
+            else np.array(self.num, dtype=np.float64)
+        )
         csr = scipy.sparse.csr_matrix((vals, self.indices, self.indptr), shape=(self.n_rows, self.n_cols))
         return csr.tocsc()
 
@@ -123,13 +131,14 @@ class LPModel:
         The columns that carry a cost (Formulation 1 has lower-dimensional simplices too).
     """
 
-    labels: tuple[Hashable, ...]
+    labels: tuple[Simplex, ...]
     exact: ExactMatrix
     col_lower: list[int]
     col_upper: list[int | None]
     row_names: list[str]
     name: str = ""
     _csc: scipy.sparse.csc_matrix | None = field(default=None, repr=False)
+    _row_scale: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def n_rows(self) -> int:
@@ -147,17 +156,48 @@ class LPModel:
         return len(self.exact.num)
 
     @property
+    def row_scale(self) -> np.ndarray:
+        """Powers of two ``s_i``: HiGHS sees row ``i`` divided by ``s_i`` (largest entry in
+        ``[1, 2)``), so that e.g. the volume row of Formulations 0/1 is not badly scaled.
+        Duals of the scaled rows are divided by ``s_i`` to get duals of the true rows
+        (:meth:`true_row_duals`)."""
+        if self._row_scale is None:
+            E = self.exact
+            sc = np.ones(E.n_rows)
+            for i in range(E.n_rows):
+                seg = E.num[int(E.indptr[i]) : int(E.indptr[i + 1])]
+                if seg:
+                    big = max(abs(a) for a in seg) / E.row_den[i]
+                    if big > 16 or big < 1 / 16:
+                        sc[i] = 2.0 ** math.floor(math.log2(big))
+            self._row_scale = sc
+        return self._row_scale
+
+    def true_row_duals(self, y: np.ndarray) -> np.ndarray:
+        """Duals (or a Farkas ray) of the rows HiGHS saw, as multipliers of the true rows."""
+        return np.asarray(y, dtype=np.float64) / self.row_scale
+
+    @property
     def csc(self) -> scipy.sparse.csc_matrix:
-        """The float matrix (cached)."""
+        """The float matrix, rows divided by :attr:`row_scale` (cached)."""
         if self._csc is None:
-            self._csc = self.exact.float_csc()
+            csr = self.exact.float_csc().tocsr()
+            sc = self.row_scale
+            if np.any(sc != 1):
+                csr = scipy.sparse.diags(1.0 / sc) @ csr
+            self._csc = csr.tocsc()
         return self._csc
 
     def row_bounds_float(self) -> tuple[np.ndarray, np.ndarray]:
-        """Float row bounds with ``+-inf``."""
+        """Float row bounds with ``+-inf`` (of the rows HiGHS sees: divided by :attr:`row_scale`)."""
         E = self.exact
-        lo = np.array([-INF if v is None else v / E.row_den[i] for i, v in enumerate(E.lo)], dtype=np.float64)
-        hi = np.array([INF if v is None else v / E.row_den[i] for i, v in enumerate(E.hi)], dtype=np.float64)
+        sc = self.row_scale
+        lo = np.array(
+            [-INF if v is None else v / E.row_den[i] / sc[i] for i, v in enumerate(E.lo)], dtype=np.float64
+        )
+        hi = np.array(
+            [INF if v is None else v / E.row_den[i] / sc[i] for i, v in enumerate(E.hi)], dtype=np.float64
+        )
         return lo, hi
 
     def col_bounds_float(self) -> tuple[np.ndarray, np.ndarray]:
@@ -174,9 +214,14 @@ class LPModel:
     def sizes(self) -> dict[str, int]:
         """``{"variables", "equations", "inequalities", "nonzeros"}``."""
         eq = self.equations()
-        return {"variables": self.n_cols, "equations": eq, "inequalities": self.n_rows - eq, "nonzeros": self.nnz}
+        return {
+            "variables": self.n_cols,
+            "equations": eq,
+            "inequalities": self.n_rows - eq,
+            "nonzeros": self.nnz,
+        }
 
-    def column_index(self) -> dict[Hashable, int]:
+    def column_index(self) -> dict[Simplex, int]:
         """``{label: column}``."""
         return {lab: j for j, lab in enumerate(self.labels)}
 
@@ -187,7 +232,8 @@ class LPModel:
         E = self.exact
         for i in range(E.n_rows):
             v = sum(a for j, a in E.row(i) if j in ones)
-            if (E.lo[i] is not None and v < E.lo[i]) or (E.hi[i] is not None and v > E.hi[i]):
+            lo, hi = E.lo[i], E.hi[i]
+            if (lo is not None and v < lo) or (hi is not None and v > hi):
                 bad.append(self.row_names[i])
         for j in ones:
             u = self.col_upper[j]
@@ -210,7 +256,15 @@ class LPModel:
                     indices.append(k)
                     num.append(a)
             indptr.append(len(indices))
-        X = ExactMatrix(len(keep), np.array(indptr, dtype=np.int64), np.array(indices, dtype=np.int64), num, list(E.row_den), list(E.lo), list(E.hi))
+        X = ExactMatrix(
+            len(keep),
+            np.array(indptr, dtype=np.int64),
+            np.array(indices, dtype=np.int64),
+            num,
+            list(E.row_den),
+            list(E.lo),
+            list(E.hi),
+        )
         return LPModel(
             tuple(self.labels[j] for j in keep),
             X,
@@ -263,11 +317,21 @@ def from_system(system: Any, upper_one: bool = True) -> LPModel:
         lw = system.lower[j]
         up = system.upper[j]
         if lw is None or Fraction(lw).denominator != 1 or (up is not None and Fraction(up).denominator != 1):
-            raise InvalidConfiguration(f"column {system.labels[j]}: tripoly's models need integer bounds, got [{lw}, {up}]")
+            raise InvalidConfiguration(
+                f"column {system.labels[j]}: tripoly's models need integer bounds, got [{lw}, {up}]"
+            )
         col_lower.append(int(lw))
         col_upper.append(int(up) if up is not None else (1 if upper_one else None))
-    E = ExactMatrix(system.n_variables, np.array(indptr, dtype=np.int64), np.array(indices, dtype=np.int64), num, row_den, lo, hi)
-    return LPModel(tuple(system.labels), E, col_lower, col_upper, names, system.name)
+    E = ExactMatrix(
+        system.n_variables,
+        np.array(indptr, dtype=np.int64),
+        np.array(indices, dtype=np.int64),
+        num,
+        row_den,
+        lo,
+        hi,
+    )
+    return LPModel(tuple(system.labels), E, col_lower, col_upper, names, system.name)  # labels: simplices
 
 
 def cocircuit_model(A: PointConfiguration, simps: Sequence[Simplex], name: str = "") -> LPModel:
@@ -297,7 +361,9 @@ def cocircuit_model(A: PointConfiguration, simps: Sequence[Simplex], name: str =
         sgn = np.sign(np.asarray(determinants(A, S.astype(np.intp)))).astype(np.int64)
         if np.any(sgn == 0):
             bad = tuple(int(v) for v in S[int(np.flatnonzero(sgn == 0)[0])])
-            raise InvalidConfiguration(f"the column {bad} is not a d-simplex (its points are affinely dependent)")
+            raise InvalidConfiguration(
+                f"the column {bad} is not a d-simplex (its points are affinely dependent)"
+            )
     else:
         sgn = np.zeros(0, dtype=np.int64)
     # keys of the facets: mixed radix in base n, lexicographic like the tuples
@@ -305,7 +371,7 @@ def cocircuit_model(A: PointConfiguration, simps: Sequence[Simplex], name: str =
     signs = []
     for v in range(d + 1):
         f = np.delete(S, v, axis=1)
-        key = np.zeros(m, dtype=object if n ** d >= 2**62 else np.int64)
+        key = np.zeros(m, dtype=object if n**d >= 2**62 else np.int64)
         for c in range(d):
             key = key * n + f[:, c]
         keys.append(key)
@@ -351,41 +417,22 @@ def cocircuit_model(A: PointConfiguration, simps: Sequence[Simplex], name: str =
     names = [f"cocircuit {dec(int(uk[r]))}" for r in kept_rows]
     lo: list[int | None] = [1 if is_boundary[r] else 0 for r in kept_rows]
     E = ExactMatrix(m, indptr, indices.astype(np.int64), num, [1] * len(kept_rows), lo, list(lo))
-    return LPModel(tuple(tuple(int(v) for v in s) for s in S), E, [0] * m, [1] * m, names, name or "Formulation 2 (cocircuit form)")
+    return LPModel(
+        tuple(tuple(int(v) for v in s) for s in S),
+        E,
+        [0] * m,
+        [1] * m,
+        names,
+        name or "Formulation 2 (cocircuit form)",
+    )
 
 
 # ---------------------------------------------------------------------------- HiGHS
-_HIGHS_LOCK = threading.Lock()
-
-
-@contextlib.contextmanager
-def _quiet_stdout() -> Iterator[None]:
-    """Silence HiGHS' banner, printed by the C++ constructor on file descriptor 1."""
-    with _HIGHS_LOCK:
-        try:
-            fd = os.dup(1)
-        except OSError:  # no stdout at all
-            yield
-            return
-        try:
-            with open(os.devnull, "w") as null:
-                os.dup2(null.fileno(), 1)
-                try:
-                    yield
-                finally:
-                    os.dup2(fd, 1)
-        finally:
-            os.close(fd)
-
-
 def new_highs() -> Any:
-    """A silent ``highspy.Highs`` object."""
-    import highspy
+    """A silent ``highspy.Highs`` object (banner swallowed, ``output_flag`` off)."""
+    from tripoly.highs import new_highs as _new
 
-    with _quiet_stdout():
-        h = highspy.Highs()
-    h.setOptionValue("output_flag", False)
-    return h
+    return _new()
 
 
 @dataclass(frozen=True)
@@ -407,6 +454,9 @@ class SolverOptions:
     output : bool
         HiGHS' log on stdout.
     random_seed : int
+    tolerance : float or None
+        Primal and dual feasibility tolerances (HiGHS default 1e-7); tripoly retries with
+        1e-10 when an exact basis check finds a reduced cost of the wrong sign.
     """
 
     time_limit: float | None = None
@@ -417,6 +467,7 @@ class SolverOptions:
     presolve: bool = True
     output: bool = False
     random_seed: int = 0
+    tolerance: float | None = None
 
     def apply(self, h: Any) -> None:
         """Set the options on a ``highspy.Highs`` object."""
@@ -430,9 +481,17 @@ class SolverOptions:
         h.setOptionValue("mip_rel_gap", float(self.mip_rel_gap))
         h.setOptionValue("presolve", "on" if self.presolve else "off")
         h.setOptionValue("random_seed", int(self.random_seed))
+        if self.tolerance is not None:
+            h.setOptionValue("primal_feasibility_tolerance", float(self.tolerance))
+            h.setOptionValue("dual_feasibility_tolerance", float(self.tolerance))
 
 
-def highs_model(model: LPModel, cost: Sequence[float] | np.ndarray, integer: bool = False, options: SolverOptions | None = None) -> Any:
+def highs_model(
+    model: LPModel,
+    cost: Sequence[float] | np.ndarray,
+    integer: bool = False,
+    options: SolverOptions | None = None,
+) -> Any:
     """A ``highspy.Highs`` object holding ``model`` with float costs (``integer``: 0/1 MIP)."""
     import highspy
 
@@ -477,7 +536,9 @@ def _names(model: LPModel) -> tuple[list[str], list[str]]:
     return [lab(x) for x in model.labels], rows
 
 
-def write_model(model: LPModel, path: str | Path, cost: Sequence[float] | np.ndarray | None = None, integer: bool = True) -> Path:
+def write_model(
+    model: LPModel, path: str | Path, cost: Sequence[float] | np.ndarray | None = None, integer: bool = True
+) -> Path:
     """Write the model as ``.lp`` or ``.mps`` (HiGHS ``writeModel``; format from the suffix).
 
     Column names are ``x_i_j_k`` for the simplex ``(i, j, k)``; rows ``r<i>_<name>``.
@@ -583,11 +644,65 @@ def run(h: Any, mip: bool = False) -> LPSolution:
     return collect(h, dt, mip=mip)
 
 
-def solve_lp(model: LPModel, cost: Sequence[float] | np.ndarray, options: SolverOptions | None = None) -> LPSolution:
-    """Solve the LP relaxation with HiGHS."""
-    return run(highs_model(model, cost, integer=False, options=options))
+def solve_lp(
+    model: LPModel, cost: Sequence[float] | np.ndarray, options: SolverOptions | None = None
+) -> LPSolution:
+    """Solve the LP relaxation with HiGHS; row duals are those of the true rows."""
+    sol = run(highs_model(model, cost, integer=False, options=options))
+    sol.row_dual = model.true_row_duals(sol.row_dual)
+    return sol
 
 
-def solve_mip(model: LPModel, cost: Sequence[float] | np.ndarray, options: SolverOptions | None = None) -> LPSolution:
+def solve_mip(
+    model: LPModel, cost: Sequence[float] | np.ndarray, options: SolverOptions | None = None
+) -> LPSolution:
     """Solve the 0/1 program with HiGHS (``mip_rel_gap`` from the options, default 0)."""
-    return run(highs_model(model, cost, integer=True, options=options), mip=True)
+    sol = run(highs_model(model, cost, integer=True, options=options), mip=True)
+    if sol.row_dual.size == model.n_rows:
+        sol.row_dual = model.true_row_duals(sol.row_dual)
+    return sol
+
+
+# ---------------------------------------------------------------------------- edge formulation
+def edge_model(A: PointConfiguration) -> tuple[LPModel, int]:
+    """The edge formulation of Kyoda et al. (KITT §2) for spanning triangulations.
+
+    Columns: the segments with no point of A in them (:func:`geometry.empty.empty_simplices`
+    with ``k = 1``), hull edges included -- the coordinates of
+    :class:`polytopes.edge.EdgeGraph` with ``hull_edges=True``.  Rows: ``x_e + x_f <= 1``
+    for every crossing pair (:func:`geometry.intersection.crossing_pairs`) and
+    ``sum x = M`` with ``M = 3n - 3 - b`` (``b`` points on the hull boundary).  Returns the
+    model and ``M``.
+
+    Examples
+    --------
+    >>> from geometry.configuration import PointConfiguration
+    >>> m, M = edge_model(PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2]]))
+    >>> m.labels, M, m.row_names
+    (((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)), 5, ['cross (0, 2) (1, 3)', 'cardinality M'])
+    """
+    from geometry.empty import empty_simplices
+    from geometry.hull import hull_facets
+    from geometry.intersection import crossing_pairs
+
+    if A.d != 2:
+        raise InvalidConfiguration(f"the edge formulation is planar; the configuration lies in R^{A.d}")
+    A.require_full_dimension("the edge formulation")
+    edges = tuple(empty_simplices(A, 1))
+    pairs = np.asarray(crossing_pairs(A, edges, as_array=True), dtype=np.int64).reshape(-1, 2)
+    pairs = pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))] if len(pairs) else pairs
+    b = len(frozenset().union(*hull_facets(A)))
+    M = 3 * A.n - 3 - b
+    k = len(pairs)
+    m = len(edges)
+    indptr = np.concatenate([np.arange(0, 2 * k + 1, 2, dtype=np.int64), [2 * k + m]])
+    indices = np.concatenate([pairs.reshape(-1), np.arange(m, dtype=np.int64)])
+    num = [1] * (2 * k + m)
+    names = [f"cross {edges[int(a)]} {edges[int(c)]}" for a, c in pairs] + ["cardinality M"]
+    lo: list[int | None] = [None for _ in range(k)]
+    hi: list[int | None] = [1 for _ in range(k)]
+    lo.append(M)
+    hi.append(M)
+    E = ExactMatrix(m, indptr, indices, num, [1] * (k + 1), lo, hi)
+    upper: list[int | None] = [1] * m
+    return LPModel(edges, E, [0] * m, upper, names, "edge formulation (KITT)"), M

@@ -284,9 +284,13 @@ def exact_sort(values: Sequence[SqrtSum], bits: int = 64) -> tuple[list[int], li
     final: list[int] = []
     level = [0] * m
     lev = -1
+
+    def cmp(a: int, b: int) -> int:
+        return values[a].compare(values[b])
+
     for cl in clusters:
         if len(cl) > 1:
-            cl.sort(key=cmp_to_key(lambda a, b: values[a].compare(values[b])))
+            cl.sort(key=cmp_to_key(cmp))
         prev: int | None = None
         for j in cl:
             if prev is None or values[j].compare(values[prev]) != 0:
@@ -345,7 +349,7 @@ def squared_circumradius(A: PointConfiguration, simplex: Sequence[int]) -> Fract
         raise InvalidConfiguration(f"the simplex {tuple(simplex)} is degenerate (no circumsphere)")
     c = []
     for col in range(d):
-        Mc = [row[:col] + [h[i]] + row[col + 1 :] for i, row in enumerate(M)]
+        Mc = [[*row[:col], h[i], *row[col + 1 :]] for i, row in enumerate(M)]
         c.append(det_int(Mc))
     return Fraction(sum(x * x for x in c), D * D * A.scale**2)
 
@@ -398,7 +402,7 @@ def angle_badness(A: PointConfiguration, simplex: Sequence[int], kind: AngleKind
       (Van Oosterom-Strackee): a sum of square roots.
 
     A larger badness means a smaller minimum angle, so maximizing the minimum angle (TI §3)
-    is minimizing the maximum badness.  See :func:`badness_to_degrees`.
+    is minimizing the maximum badness.  See :func:`badness_to_angle`.
     """
     P = A.integer_points
     s = tuple(simplex)
@@ -417,29 +421,34 @@ def angle_badness(A: PointConfiguration, simplex: Sequence[int], kind: AngleKind
     if d != 3:
         raise InvalidConfiguration(f"{kind} angles are for tetrahedra; got the {d}-simplex {s}")
     if kind == "dihedral":
-        best = None
+        worst: Fraction | None = None
         for i in range(4):
             for j in range(i + 1, 4):
                 k, l = (x for x in range(4) if x not in (i, j))
-                a, b, c, e = P[s[i]], P[s[j]], P[s[k]], P[s[l]]
-                ab = [x - y for x, y in zip(b, a, strict=True)]
-                n1 = _cross(ab, [x - y for x, y in zip(c, a, strict=True)])
-                n2 = _cross(ab, [x - y for x, y in zip(e, a, strict=True)])
+                pa, pb, pc, pe = P[s[i]], P[s[j]], P[s[k]], P[s[l]]
+                ab = [x - y for x, y in zip(pb, pa, strict=True)]
+                n1 = _cross(ab, [x - y for x, y in zip(pc, pa, strict=True)])
+                n2 = _cross(ab, [x - y for x, y in zip(pe, pa, strict=True)])
                 q = _signed_cos2(n1, n2)
-                best = q if best is None or q > best else best
-        return SqrtSum.rational(best if best is not None else 0)
+                worst = q if worst is None or q > worst else worst
+        return SqrtSum.rational(worst if worst is not None else 0)
     if kind == "solid":
         bad: SqrtSum | None = None
         for i in range(4):
-            a = P[s[i]]
-            u, v, w = ([x - y for x, y in zip(P[s[j]], a, strict=True)] for j in range(4) if j != i)
-            det = abs(det_int([u, v, w]))
-            nu, nv, nw = (sum(x * x for x in z) for z in (u, v, w))
-            uv = sum(x * y for x, y in zip(u, v, strict=True))
-            uw = sum(x * y for x, y in zip(u, w, strict=True))
-            vw = sum(x * y for x, y in zip(v, w, strict=True))
+            apex = P[s[i]]
+            e1, e2, e3 = ([x - y for x, y in zip(P[s[j]], apex, strict=True)] for j in range(4) if j != i)
+            det = abs(det_int([e1, e2, e3]))
+            nu, nv, nw = (sum(x * x for x in z) for z in (e1, e2, e3))
+            uv = sum(x * y for x, y in zip(e1, e2, strict=True))
+            uw = sum(x * y for x, y in zip(e1, e3, strict=True))
+            vw = sum(x * y for x, y in zip(e2, e3, strict=True))
             cot = SqrtSum(
-                [(nu * nv * nw, Fraction(1, det)), (nw, Fraction(uv, det)), (nv, Fraction(uw, det)), (nu, Fraction(vw, det))]
+                [
+                    (nu * nv * nw, Fraction(1, det)),
+                    (nw, Fraction(uv, det)),
+                    (nv, Fraction(uw, det)),
+                    (nu, Fraction(vw, det)),
+                ]
             )
             if bad is None or cot > bad:
                 bad = cot
@@ -448,17 +457,21 @@ def angle_badness(A: PointConfiguration, simplex: Sequence[int], kind: AngleKind
     raise InvalidConfiguration(f"unknown angle kind {kind!r}; use 'plane', 'dihedral' or 'solid'")
 
 
-def badness_to_degrees(badness: float, kind: AngleKind) -> float:
-    """The minimum angle in degrees from :func:`angle_badness` (float, for display)."""
+def badness_to_angle(badness: float, kind: AngleKind) -> float:
+    """The minimum angle from :func:`angle_badness` (float, for display).
+
+    Degrees for plane and dihedral angles; steradians for solid angles
+    (``Omega = 2 atan2(1, cot(Omega/2))``).
+
+    Examples
+    --------
+    >>> round(badness_to_angle(0.25, "plane"), 9)
+    60.0
+    """
     if kind == "solid":
-        return math.degrees(2 * math.atan2(1.0, badness))  # steradians shown as degrees of 2*atan
+        return 2 * math.atan2(1.0, badness)
     c = math.copysign(math.sqrt(abs(badness)), badness)
     return math.degrees(math.acos(max(-1.0, min(1.0, c))))
-
-
-def solid_angle_steradians(badness: float) -> float:
-    """The solid angle ``Omega = 2 atan(1 / cot(Omega/2))`` in steradians."""
-    return 2 * math.atan2(1.0, badness)
 
 
 # ---------------------------------------------------------------------------- linear costs
@@ -535,7 +548,10 @@ class LinearCost:
             for c in t.values():
                 den = math.lcm(den, c.denominator)
         s_lo = [_sqrt_floor_scaled(r, bits) for r in self.radicands]
-        s_hi = [s + (0 if s * s * r.denominator == r.numerator << (2 * bits) else 1) for s, r in zip(s_lo, self.radicands, strict=True)]
+        s_hi = [
+            s + (0 if s * s * r.denominator == r.numerator << (2 * bits) else 1)
+            for s, r in zip(s_lo, self.radicands, strict=True)
+        ]
         lo: list[int] = []
         hi: list[int] = []
         for t in self.terms:
@@ -557,7 +573,12 @@ class LinearCost:
     def restricted(self, columns: Sequence[int]) -> LinearCost:
         """The cost on a subset of columns (in that order)."""
         return LinearCost(
-            self.name, self.sense, self.values[list(columns)], self.radicands, [self.terms[j] for j in columns], self.note
+            self.name,
+            self.sense,
+            self.values[list(columns)],
+            self.radicands,
+            [self.terms[j] for j in columns],
+            self.note,
         )
 
 
@@ -593,7 +614,9 @@ def _weight_cost(A: PointConfiguration, simps: Sequence[Simplex]) -> LinearCost:
     )
 
 
-def _rational_cost(name: str, sense: Literal["min", "max"], vals: Sequence[Fraction], note: str) -> LinearCost:
+def _rational_cost(
+    name: str, sense: Literal["min", "max"], vals: Sequence[Fraction], note: str
+) -> LinearCost:
     return LinearCost(
         name,
         sense,
@@ -635,7 +658,9 @@ def linear_cost(
         for s, v in objective.items():
             key = tuple(sorted(int(i) for i in s))
             if key not in col:
-                raise InvalidConfiguration(f"the cost names {tuple(s)}, which is not a variable (d-simplex) of the model")
+                raise InvalidConfiguration(
+                    f"the cost names {tuple(s)}, which is not a variable (d-simplex) of the model"
+                )
             if isinstance(v, float):
                 if not math.isfinite(v):
                     raise InvalidConfiguration(f"the cost of {key} is not finite: {v!r}")
@@ -651,66 +676,13 @@ def linear_cost(
     if objective == "cardinality":
         return _rational_cost("cardinality", "min", [Fraction(1)] * len(simps), "number of simplices")
     if objective == "max-cardinality":
-        return _rational_cost("max-cardinality", "max", [Fraction(-1)] * len(simps), "number of simplices, maximized")
+        return _rational_cost(
+            "max-cardinality", "max", [Fraction(-1)] * len(simps), "number of simplices, maximized"
+        )
     if objective in BOTTLENECK_OBJECTIVES:
-        raise InvalidConfiguration(f"{objective!r} is a bottleneck objective, not a linear cost; see formulations.bottleneck")
-    raise InvalidConfiguration(f"unknown objective {objective!r}; use one of {', '.join(OBJECTIVES)} or a {{simplex: cost}} mapping")
-
-
-# ---------------------------------------------------------------------------- bottleneck keys
-@dataclass
-class BottleneckKeys:
-    """Exact per-simplex keys of a bottleneck objective: minimize the maximum key.
-
-    Attributes
-    ----------
-    name : str
-    level : list of int
-        Dense exact rank of each column's key (equal keys, equal level).
-    exact : list of SqrtSum
-        The keys.
-    display : list of float
-        What the user sees per column (aspect ratio, or minimum angle in degrees).
-    """
-
-    name: str
-    level: list[int]
-    exact: list[SqrtSum]
-    display: list[float]
-    note: str = ""
-
-    @property
-    def n_levels(self) -> int:
-        """Number of distinct key values."""
-        return max(self.level) + 1 if self.level else 0
-
-
-def bottleneck_keys(
-    A: PointConfiguration, simps: Sequence[Simplex], objective: str, angle: AngleKind | None = None
-) -> BottleneckKeys:
-    """The exact keys of ``"max-aspect-ratio"`` or ``"min-angle"`` on the columns.
-
-    ``angle`` (for ``"min-angle"``): ``"plane"`` (default in the plane), ``"dihedral"``
-    (default in ``R^3``) or ``"solid"``.
-
-    Examples
-    --------
-    >>> sq = PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]])
-    >>> k = bottleneck_keys(sq, [(0, 1, 4), (0, 1, 2)], "min-angle")
-    >>> [round(x, 6) for x in k.display], k.level
-    [45.0, 45.0], [0, 0]
-    """
-    if objective == "max-aspect-ratio":
-        exact = [aspect_ratio(A, s) for s in simps]
-        display = [float(v) for v in exact]
-        note = "circumradius / inradius (d for the regular simplex)"
-    elif objective == "min-angle":
-        if angle is None:
-            angle = "plane" if A.d == 2 else "dihedral"
-        exact = [angle_badness(A, s, angle) for s in simps]
-        display = [badness_to_degrees(float(v), angle) for v in exact]
-        note = f"minimum {angle} angle (degrees; solid angles as 2*atan(tan(Omega/2)) in degrees)"
-    else:
-        raise InvalidConfiguration(f"{objective!r} is not a bottleneck objective; use one of {', '.join(BOTTLENECK_OBJECTIVES)}")
-    _, level = exact_sort(exact)
-    return BottleneckKeys(objective, level, exact, display, note)
+        raise InvalidConfiguration(
+            f"{objective!r} is a bottleneck objective, not a linear cost; see formulations.bottleneck"
+        )
+    raise InvalidConfiguration(
+        f"unknown objective {objective!r}; use one of {', '.join(OBJECTIVES)} or a {{simplex: cost}} mapping"
+    )

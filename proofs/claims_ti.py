@@ -2,9 +2,11 @@
 
 Every check settles its claim with :mod:`geometry`, :mod:`formulations` and
 :mod:`polytopes` and returns a :class:`~proofs.result.ClaimResult` whose certificate the
-functions of :mod:`proofs.verify_ti` re-check through :mod:`proofs.exact` alone.  The
-instances are seeded, so every run checks the same configurations.  The computational
-claims of TI §4 are :func:`integral_weights`, :func:`tables` and :func:`figures`.
+functions of :mod:`proofs.verify_ti` (and :mod:`proofs.verify_ti_experiments` for TI §4)
+re-check through :mod:`proofs.exact` alone.  The instances are seeded, so every run checks
+the same configurations.  The computational claims of TI §4 (tables, integral weights,
+figures) are in :mod:`proofs.claims_ti_experiments`; the per-instance witness builders
+shared with ``tripoly check`` are in :mod:`proofs.instance`.
 
 References
 ----------
@@ -27,7 +29,7 @@ from polytopes.polytope import exact_rank, exact_rref
 from proofs.catalog import claim
 from proofs.certificate import config_from, make_certificate, q, vector_to
 from proofs.instance import _row_key, conj1_witness, prop2_witness, prop3_witness
-from proofs.result import ClaimResult
+from proofs.result import ClaimResult, Verdict
 
 BOUND = 1000
 """Coordinate range of the random instances (small integers keep the verifier fast)."""
@@ -38,7 +40,7 @@ def rnd(n: int, d: int, seed: int = 1) -> PointConfiguration:
     return random_uniform(n, d, seed=seed, bound=BOUND)
 
 
-def _holds(flags: Sequence[bool]) -> str:
+def _holds(flags: Sequence[bool]) -> Verdict:
     return "holds-on-instances" if all(flags) else "refuted"
 
 
@@ -46,7 +48,11 @@ def _holds(flags: Sequence[bool]) -> str:
 PROP1_INSTANCES = ((7, 2), (6, 3), (7, 4))
 
 
-@claim("TI-prop1", "TI §2.2.1 Prop. 1", "d-simplices intersect improperly iff a k-face and a (d-k)-face intersect")
+@claim(
+    "TI-prop1",
+    "TI §2.2.1 Prop. 1",
+    "d-simplices intersect improperly iff a k-face and a (d-k)-face intersect",
+)
 def prop1() -> ClaimResult:
     """Circuit criterion (:func:`geometry.intersection.intersect_properly`) against the
     face-pair test (:func:`geometry.intersection.prop1_improper`) on every pair."""
@@ -68,7 +74,11 @@ def prop1() -> ClaimResult:
         witnesses.append({"n_dsimplices": len(S), "n_pairs": pairs, "n_improper": improper})
         per.append({"n": n, "d": d, "pairs": pairs, "improper": improper, "disagreements": disagree})
     verdict = _holds(agree)
-    numbers: dict[str, Any] = {"pairs": sum(p["pairs"] for p in per), "disagreements": sum(p["disagreements"] for p in per), "instances": per}
+    numbers: dict[str, Any] = {
+        "pairs": sum(p["pairs"] for p in per),
+        "disagreements": sum(p["disagreements"] for p in per),
+        "instances": per,
+    }
     cert = make_certificate("TI-prop1", verdict, configs, {"instances": witnesses}, numbers)
     return ClaimResult("TI-prop1", "", verdict, numbers, [c["name"] for c in configs], cert)
 
@@ -85,7 +95,11 @@ def prop2() -> ClaimResult:
         ws.append(w)
         per.append(nums)
     verdict = _holds([p["holds"] for p in per])
-    numbers: dict[str, Any] = {"p0_rows": sum(p["p0_rows"] for p in per), "p1_rows": sum(p["p1_rows"] for p in per), "instances": per}
+    numbers: dict[str, Any] = {
+        "p0_rows": sum(p["p0_rows"] for p in per),
+        "p1_rows": sum(p["p1_rows"] for p in per),
+        "instances": per,
+    }
     cert = make_certificate("TI-prop2", verdict, configs, {"instances": ws}, numbers)
     return ClaimResult("TI-prop2", "", verdict, numbers, [A.name for A in insts], cert)
 
@@ -108,15 +122,27 @@ def prop3() -> ClaimResult:
         names.append(A.name)
         ok.append(nums["p2_in_p0"] and (not nums["p0_in_p2"] if n >= d + 3 else True))
     verdict = _holds(ok)
-    small = {f"n={p['n']},d={p['d']}": ("P2 = P0" if p["p0_in_p2"] else "P2 != P0") for p in per if p["n"] == p["d"] + 2}
-    numbers: dict[str, Any] = {"n_eq_d_plus_2": small, "strict_for_n_ge_d_plus_3": all(not p["p0_in_p2"] for p in per if p["n"] >= p["d"] + 3), "instances": per}
+    small = {
+        f"n={p['n']},d={p['d']}": ("P2 = P0" if p["p0_in_p2"] else "P2 != P0")
+        for p in per
+        if p["n"] == p["d"] + 2
+    }
+    numbers: dict[str, Any] = {
+        "n_eq_d_plus_2": small,
+        "strict_for_n_ge_d_plus_3": all(not p["p0_in_p2"] for p in per if p["n"] >= p["d"] + 3),
+        "instances": per,
+    }
     cert = make_certificate("TI-prop3", verdict, configs, {"instances": ws}, numbers)
     reason = "n = d+2: " + ", ".join(f"{k}: {v}" for k, v in small.items())
     return ClaimResult("TI-prop3", "", verdict, numbers, names, cert, reason=reason)
 
 
 # ---------------------------------------------------------------------- TI-lemma1
-@claim("TI-lemma1", "TI §2.4.1 Lemma 1", "d+3 points: two triangulations sharing no d-simplex, and a third simplex")
+@claim(
+    "TI-lemma1",
+    "TI §2.4.1 Lemma 1",
+    "d+3 points: two triangulations sharing no d-simplex, and a third simplex",
+)
 def lemma1() -> ClaimResult:
     """All triangulations by :func:`geometry.enumeration.triangulations`; the first
     disjoint pair and the first d-simplex in neither."""
@@ -133,22 +159,52 @@ def lemma1() -> ClaimResult:
         configs.append(config_from(A))
         entry: dict[str, Any] = {"n_triangulations": len(Ts)}
         if pair and third:
-            entry.update({"T1": sorted(map(list, pair[0])), "T2": sorted(map(list, pair[1])), "third": list(third)})
+            entry.update(
+                {"T1": sorted(map(list, pair[0])), "T2": sorted(map(list, pair[1])), "third": list(third)}
+            )
         ws.append(entry)
         n_pairs = sum(1 for a, b in itertools.combinations(Ts, 2) if not a & b)
-        per.append({"d": d, "n": d + 3, "triangulations": len(Ts), "disjoint_pairs": n_pairs, "sizes": [len(pair[0]), len(pair[1])] if pair else None})
+        per.append(
+            {
+                "d": d,
+                "n": d + 3,
+                "triangulations": len(Ts),
+                "disjoint_pairs": n_pairs,
+                "sizes": [len(pair[0]), len(pair[1])] if pair else None,
+            }
+        )
     verdict = _holds(ok)
     numbers: dict[str, Any] = {"instances": per}
-    cert = make_certificate("TI-lemma1", verdict, configs, {"instances": ws}, numbers) if verdict != "refuted" else {}
+    cert = (
+        make_certificate("TI-lemma1", verdict, configs, {"instances": ws}, numbers)
+        if verdict != "refuted"
+        else {}
+    )
     return ClaimResult("TI-lemma1", "", verdict, numbers, [c["name"] for c in configs], cert)
 
 
 # ---------------------------------------------------------------------- TI-pentagon
-HALF_SUPPORT = ((1, 2, 3), (2, 3, 4), (3, 4, 5), (1, 4, 5), (1, 2, 5), (0, 1, 3), (0, 2, 4), (0, 3, 5), (0, 1, 4), (0, 2, 5))
+HALF_SUPPORT = (
+    (1, 2, 3),
+    (2, 3, 4),
+    (3, 4, 5),
+    (1, 4, 5),
+    (1, 2, 5),
+    (0, 1, 3),
+    (0, 2, 4),
+    (0, 3, 5),
+    (0, 1, 4),
+    (0, 2, 5),
+)
 ODD_CYCLE = ((1, 2, 3), (2, 3, 4), (3, 4, 5), (1, 4, 5), (1, 2, 5))
 
 
-@claim("TI-pentagon", "TI §2.5", "pentagon+center: 20 triangles, 16 triangulations; the half point is in P2; odd-cycle cut cuts it off, convex polygon cut does not", paper="as stated")
+@claim(
+    "TI-pentagon",
+    "TI §2.5",
+    "pentagon+center: 20 triangles, 16 triangulations; the half point is in P2; odd-cycle cut cuts it off, convex polygon cut does not",
+    paper="as stated",
+)
 def pentagon() -> ClaimResult:
     """P2's vertices by cddlib, the cuts from :mod:`polytopes.cuts` on the triangle graph."""
     from geometry.enumeration import count_triangulations
@@ -171,8 +227,13 @@ def pentagon() -> ClaimResult:
     cp_lhs = sum(half.values(), Fraction(0))
     M = full.constraint.rhs if full else None
     ok = (
-        len(S) == 20 and nt == 16 and in_p2 and cyc is not None and odd_lhs > cyc.constraint.rhs
-        and M is not None and cp_lhs <= M
+        len(S) == 20
+        and nt == 16
+        and in_p2
+        and cyc is not None
+        and odd_lhs > cyc.constraint.rhs
+        and M is not None
+        and cp_lhs <= M
     )
     numbers: dict[str, Any] = {
         "triangles": len(S),
@@ -193,10 +254,13 @@ def pentagon() -> ClaimResult:
         "n_fine_triangulations": nf,
         "half_point": vector_to(half),  # type: ignore[arg-type]
         "is_vertex": is_vertex,
-        "odd_cycle_cut": {"support": [list(s) for s in (cyc.support if cyc else ODD_CYCLE)], "rhs": q(cyc.constraint.rhs) if cyc else "2"},
+        "odd_cycle_cut": {
+            "support": [list(s) for s in (cyc.support if cyc else ODD_CYCLE)],
+            "rhs": q(cyc.constraint.rhs) if cyc else "2",
+        },
         "convex_polygon_cut": {"V": list(range(A.n)), "rhs": int(M) if M is not None else 5},
     }
-    verdict = "verified" if ok else "refuted"
+    verdict: Verdict = "verified" if ok else "refuted"
     cert = make_certificate("TI-pentagon", verdict, config_from(A), witness, numbers)
     return ClaimResult("TI-pentagon", "", verdict, numbers, [A.name], cert)
 
@@ -215,7 +279,12 @@ def conj1_instances() -> list[PointConfiguration]:
     return out
 
 
-@claim("TI-conj1", "TI §2.5 Conj. 1", "every convex polygon cut is valid for P2 (all triangles and empty triangles)", paper="conjecture")
+@claim(
+    "TI-conj1",
+    "TI §2.5 Conj. 1",
+    "every convex polygon cut is valid for P2 (all triangles and empty triangles)",
+    paper="conjecture",
+)
 def conj1() -> ClaimResult:
     """Exact LP maxima of every convex polygon cut over P2 and fine P2
     (:func:`proofs.instance.conj1_witness`)."""
@@ -228,7 +297,7 @@ def conj1() -> ClaimResult:
             per.append({"name": A.name, **nums})
     violated = [p for p in per if p["violated"]]
     excess = max(Fraction(p["max_excess"]) for p in per if p["max_excess"] is not None)
-    verdict = "refuted" if violated else "holds-on-instances"
+    verdict: Verdict = "refuted" if violated else "holds-on-instances"
     numbers: dict[str, Any] = {
         "configurations": len(per) // 2,
         "cuts_checked": sum(p["sets"] for p in per),
@@ -237,7 +306,9 @@ def conj1() -> ClaimResult:
         "instances": per,
     }
     cert = make_certificate("TI-conj1", verdict, configs, {"instances": ws}, numbers)
-    return ClaimResult("TI-conj1", "", verdict, numbers, sorted({p["name"] for p in per}), cert, paper="conjecture")
+    return ClaimResult(
+        "TI-conj1", "", verdict, numbers, sorted({p["name"] for p in per}), cert, paper="conjecture"
+    )
 
 
 # ---------------------------------------------------------------------- TI-affine
@@ -267,12 +338,25 @@ def affine_instance(A: PointConfiguration) -> tuple[dict[str, Any], dict[str, An
         "dim_aff": dim,
         "basis": [T.sorted_simplices() for T in basis],
     }
-    numbers = {"n": A.n, "d": A.d, "variables": len(S), "triangulations": len(Ts), "rank": rank, "dim_aff": dim,
-               "codim_matches": len(S) - rank == dim, "all_satisfy": satisfied}
+    numbers = {
+        "n": A.n,
+        "d": A.d,
+        "variables": len(S),
+        "triangulations": len(Ts),
+        "rank": rank,
+        "dim_aff": dim,
+        "codim_matches": len(S) - rank == dim,
+        "all_satisfy": satisfied,
+    }
     return witness, numbers
 
 
-@claim("TI-affine", "TI §2.3.1", "the cocircuit equations define the affine hull of the triangulations", paper="true (De Loera et al.)")
+@claim(
+    "TI-affine",
+    "TI §2.3.1",
+    "the cocircuit equations define the affine hull of the triangulations",
+    paper="true (De Loera et al.)",
+)
 def affine() -> ClaimResult:
     """Exact ranks with python-flint; triangulations by :mod:`geometry.enumeration`."""
     configs, ws, per = [], [], []
@@ -289,7 +373,9 @@ def affine() -> ClaimResult:
 
 
 # ---------------------------------------------------------------------- TI-chambers
-def _chamber_representatives(A: PointConfiguration, labels: Sequence[Simplex]) -> dict[frozenset[Simplex], tuple[Fraction, Fraction]]:
+def _chamber_representatives(
+    A: PointConfiguration, labels: Sequence[Simplex]
+) -> dict[frozenset[Simplex], tuple[Fraction, Fraction]]:
     """One interior point (original coordinates) per distinct chamber row, from
     :func:`formulations.chambers.chamber_points`."""
     from formulations.chambers import chamber_points
@@ -306,7 +392,8 @@ def _chamber_representatives(A: PointConfiguration, labels: Sequence[Simplex]) -
     reps: dict[frozenset[Simplex], tuple[Fraction, Fraction]] = {}
     for px, py in chamber_points(A):
         inside = frozenset(
-            t for t, edges in tris
+            t
+            for t, edges in tris
             if all((v[0] - u[0]) * (py - u[1]) - (v[1] - u[1]) * (px - u[0]) > 0 for u, v in edges)
         )
         reps.setdefault(inside, ((px + mins[0]) / L, (py + mins[1]) / L))
@@ -350,19 +437,31 @@ def chambers_instance(A: PointConfiguration) -> tuple[dict[str, Any], dict[str, 
         assert key is not None
         co_keys.append(key[0])
         co_rows.append([key[1] * r.coeffs.get(j, Fraction(0)) for j in range(N)] + [key[1] * r.rhs])
-    ch_sets = [frozenset(labels[j] for j in r.coeffs) for r in C.rows]
-    ch_rows = [[Fraction(1) if labels[j] in s else Fraction(0) for j in range(N)] + [Fraction(1)] for s in ch_sets]
+    ch_sets: list[frozenset[Simplex]] = [frozenset(labels[j] for j in r.coeffs) for r in C.rows]  # type: ignore[misc]
+    ch_rows = [
+        [Fraction(1) if labels[j] in s else Fraction(0) for j in range(N)] + [Fraction(1)] for s in ch_sets
+    ]
     forward = _combinations(co_rows, ch_rows)
     backward = _combinations(ch_rows, co_rows)
     equal = all(y is not None for y in forward) and all(z is not None for z in backward)
     witness = {
         "n_chambers": len(ch_sets),
         "chambers": [[q(c) for c in reps[s]] for s in ch_sets],
-        "chamber_from_cocircuits": [[[k, q(v)] for k, v in zip(co_keys, y, strict=True) if v] if y else None for y in forward],
-        "cocircuit_from_chambers": {k: ([[i, q(v)] for i, v in enumerate(z) if v] if z else None) for k, z in zip(co_keys, backward, strict=True)},
+        "chamber_from_cocircuits": [
+            [[k, q(v)] for k, v in zip(co_keys, y, strict=True) if v] if y else None for y in forward
+        ],
+        "cocircuit_from_chambers": {
+            k: ([[i, q(v)] for i, v in enumerate(z) if v] if z else None)
+            for k, z in zip(co_keys, backward, strict=True)
+        },
     }
-    numbers = {"n": A.n, "chambers": len(ch_sets), "cocircuit_rows": len(co_rows),
-               "rank": exact_rank([r[:N] for r in co_rows]), "equal": equal and len(reps) == len(ch_sets)}
+    numbers = {
+        "n": A.n,
+        "chambers": len(ch_sets),
+        "cocircuit_rows": len(co_rows),
+        "rank": exact_rank([r[:N] for r in co_rows]),
+        "equal": equal and len(reps) == len(ch_sets),
+    }
     return witness, numbers
 
 
@@ -383,63 +482,5 @@ def chambers() -> ClaimResult:
     return ClaimResult("TI-chambers", "", verdict, numbers, [A.name for A in insts], cert)
 
 
-# ---------------------------------------------------------------------- TI §4 (experiments)
-TABLE2 = {10: (45, 71), 20: (190, 482), 30: (435, 1220), 40: (780, 2328), 80: (3160, 11209),
-          160: (12720, 47837), 240: (28680, 109998), 320: (51040, 197883)}
-"""TI Table 2 (2D): n -> (rows, columns) of Formulation 2 for the spanning MWT."""
-TABLE3 = {10: (120, 194), 20: (1140, 3771), 30: (4060, 19638), 40: (9880, 57735), 50: (19600, 139982)}
-"""TI Table 3 (3D)."""
-TABLE_SEEDS = (1, 2, 3)
-TABLE_TOLERANCE = Fraction(1, 10)
-"""Mean column count within 10% of the paper's counts as "close"."""
-
-
-def _experiments() -> Any:
-    """:mod:`formulations.experiments` when it is installed, else None."""
-    try:
-        import formulations.experiments as ex
-    except ModuleNotFoundError as e:
-        if e.name not in ("formulations.experiments", "formulations.solve"):
-            raise
-        return None
-    return ex
-
-
-@claim("TI-tables", "TI §4.1 Tables 2, 3", "Formulation 2 (spanning MWT) has C(n,d) rows and one column per empty d-simplex; counts close to Tables 2, 3", paper="tables")
-def tables() -> ClaimResult:
-    """Rows of the spanning Formulation 2 (:func:`formulations.model.cocircuit_model`) and
-    empty d-simplices (:func:`geometry.empty.empty_simplices`) of uniform random points,
-    three seeds per size, side by side with the paper."""
-    from math import comb
-
-    from formulations.model import cocircuit_model
-    from geometry.empty import empty_simplices
-
-    rows_out, configs, ws, ok = [], [], [], []
-    for d, table in ((2, TABLE2), (3, TABLE3)):
-        for n, (p_rows, p_cols) in table.items():
-            cols, nrows = [], None
-            for seed in TABLE_SEEDS:
-                A = random_uniform(n, d, seed=seed)
-                E = empty_simplices(A)
-                cols.append(len(E))
-                if nrows is None:
-                    nrows = cocircuit_model(A, E).n_rows
-                configs.append(config_from(A))
-                ws.append({"n": n, "d": d, "rows": comb(n, d), "columns": len(E)})
-            mean = Fraction(sum(cols), len(cols))
-            ratio = mean / p_cols
-            close = abs(ratio - 1) <= TABLE_TOLERANCE
-            ok.append(nrows == comb(n, d) == p_rows and close)
-            rows_out.append({"d": d, "n": n, "rows": nrows, "paper_rows": p_rows, "columns": cols,
-                             "mean_columns": float(round(mean, 1)), "paper_columns": p_cols, "ratio": float(round(ratio, 3))})
-    numbers: dict[str, Any] = {"max_deviation": max(abs(r["ratio"] - 1) for r in rows_out), "table": rows_out}
-    reason = ""
-    ex = _experiments()
-    if ex is not None and hasattr(ex, "table_times"):
-        numbers["times"] = ex.table_times()
-    else:
-        reason = "CPU-time rows of Tables 2-3 not measured: formulations.experiments (the MWT solver runs) is not available"
-    verdict = _holds(ok)
-    cert = make_certificate("TI-tables", verdict, configs, {"instances": ws}, {k: v for k, v in numbers.items() if k != "times"})
-    return ClaimResult("TI-tables", "", verdict, numbers, [c["name"] for c in configs], cert, reason=reason)
+# the computational claims of TI §4 register themselves on import
+from proofs import claims_ti_experiments  # noqa: E402, F401

@@ -395,7 +395,8 @@ def radon_partition(chi: dict[Simp, int], Z: Simp) -> tuple[frozenset[int], froz
     """The circuit on a sorted ``(d+2)``-set ``Z`` from the chirotope (Cramer's rule): the
     dependence ``c_k = (-1)^k chi(Z - z_k)``; returns ``(Z+, Z-)``, or ``None`` when some
     ``c_k = 0`` (then ``Z`` is not a circuit: degenerate input)."""
-    pos, neg = set(), set()
+    pos: set[int] = set()
+    neg: set[int] = set()
     for k, z in enumerate(Z):
         c = (-1) ** k * chi[Z[:k] + Z[k + 1 :]]
         if c == 0:
@@ -565,3 +566,197 @@ def in_closed_simplex_o(o: Any, p: int, s: Simp) -> bool:
         if ok != 0 and ok != sign:
             return False
     return True
+
+
+# ---------------------------------------------------------------------- plane: segments, hulls, lengths
+# (appended for the KITT/YY verifiers; Fractions and the standard library only)
+def orient2(P: Sequence[Point], i: int, j: int, k: int) -> int:
+    """Orientation of the planar triple ``(i, j, k)``: ``+1`` counter-clockwise, ``-1``
+    clockwise, ``0`` collinear (the 2x2 determinant of the difference vectors)."""
+    (ax, ay), (bx, by), (cx, cy) = P[i], P[j], P[k]
+    v = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+    return (v > 0) - (v < 0)
+
+
+def segments_cross(P: Sequence[Point], e: Sequence[int], f: Sequence[int]) -> bool:
+    """Whether the segments ``e`` and ``f`` of a planar configuration *cross*: they
+    intersect improperly (not in a common endpoint or not at all).
+
+    With four distinct endpoints and no three of them collinear this is the classical
+    test (each segment's endpoints strictly on both sides of the other's line); every
+    degenerate case goes to the circuit criterion :func:`properly_intersect`.
+
+    >>> P = points_from_strings([["0", "0"], ["2", "0"], ["2", "2"], ["0", "2"]])
+    >>> segments_cross(P, (0, 2), (1, 3)), segments_cross(P, (0, 1), (2, 3))
+    (True, False)
+    """
+    a, b = e
+    c, d = f
+    if len({a, b, c, d}) == 4:
+        o = (orient2(P, a, b, c), orient2(P, a, b, d), orient2(P, c, d, a), orient2(P, c, d, b))
+        if 0 not in o:
+            return o[0] != o[1] and o[2] != o[3]
+    return not properly_intersect(P, tuple(e), tuple(f))
+
+
+def plane_hull(P: Sequence[Point]) -> list[int]:
+    """Indices of the vertices of conv(P), counter-clockwise, from the lowest-leftmost
+    (Andrew's monotone chain; points on a hull side in its interior are not vertices)."""
+    order = sorted(range(len(P)), key=lambda i: (P[i][0], P[i][1]))
+
+    def chain(idx: list[int]) -> list[int]:
+        out: list[int] = []
+        for i in idx:
+            while len(out) >= 2 and orient2(P, out[-2], out[-1], i) <= 0:
+                out.pop()
+            out.append(i)
+        return out
+
+    lower, upper = chain(order), chain(order[::-1])
+    hull = lower[:-1] + upper[:-1]
+    return hull if len(hull) >= 3 else []
+
+
+def sq_dist(P: Sequence[Point], i: int, j: int) -> Fraction:
+    """The squared Euclidean distance of points ``i`` and ``j`` (exact)."""
+    return sum(((a - b) ** 2 for a, b in zip(P[i], P[j], strict=True)), Fraction(0))
+
+
+def is_rational_square(x: Fraction) -> bool:
+    """Whether ``x >= 0`` is the square of a rational."""
+    if x < 0:
+        return False
+    p, q = x.numerator, x.denominator
+    return math.isqrt(p) ** 2 == p and math.isqrt(q) ** 2 == q
+
+
+def sqrt_interval(r: Fraction, bits: int = 64) -> tuple[Fraction, Fraction]:
+    """Rationals ``lo <= sqrt(r) <= hi`` with ``hi - lo <= 2^-bits`` (integer square roots
+    of ``r`` scaled by ``4^bits``); ``lo == hi`` when the scaled value is a perfect square."""
+    if r < 0:
+        raise ValueError(f"negative radicand {r}")
+    scaled = (r.numerator << (2 * bits)) // r.denominator
+    s = math.isqrt(scaled)
+    exact = s * s == scaled and scaled * r.denominator == r.numerator << (2 * bits)
+    return Fraction(s, 1 << bits), Fraction(s if exact else s + 1, 1 << bits)
+
+
+def sqrt_sum_interval(terms: Sequence[tuple[Fraction, Fraction]], bits: int = 64) -> tuple[Fraction, Fraction]:
+    """An interval containing ``sum c * sqrt(r)`` over the ``(r, c)`` pairs."""
+    lo = hi = Fraction(0)
+    for r, c in terms:
+        a, b = sqrt_interval(r, bits)
+        lo += c * (a if c > 0 else b)
+        hi += c * (b if c > 0 else a)
+    return lo, hi
+
+
+def sqrt_sum_reduced(terms: Sequence[tuple[Fraction, Fraction]]) -> list[tuple[Fraction, Fraction]]:
+    """The same number ``sum c * sqrt(r)`` over pairwise inequivalent radicands.
+
+    ``sqrt(r) = sqrt(N) / q`` with ``N = p * q`` for ``r = p/q``; ``sqrt(N) / sqrt(M)`` is
+    rational iff ``N * M`` is a perfect square, and then ``sqrt(N) = (sqrt(N M) / M) sqrt(M)``.
+    Square roots of integers with distinct square-free parts are linearly independent over
+    Q, so the result is empty (all coefficients 0) iff the number is 0.
+    """
+    classes: list[list[Any]] = []  # [M, coefficient of sqrt(M)]
+    for r, c in terms:
+        if c == 0 or r == 0:
+            continue
+        N = r.numerator * r.denominator
+        a = Fraction(c) / r.denominator
+        for cl in classes:
+            s = math.isqrt(N * cl[0])
+            if s * s == N * cl[0]:
+                cl[1] += a * Fraction(s, cl[0])
+                break
+        else:
+            classes.append([N, a])
+    return [(Fraction(M), c) for M, c in classes if c != 0]
+
+
+def sqrt_sum_sign(terms: Sequence[tuple[Fraction, Fraction]]) -> int:
+    """The exact sign of ``sum c * sqrt(r)`` (``r >= 0`` rational, ``c`` rational).
+
+    Intervals at 64 and 128 bits decide almost every case; otherwise the sum is reduced
+    (:func:`sqrt_sum_reduced`): it is 0 iff nothing is left, and a nonzero sum is decided
+    by doubling the precision until its interval excludes 0 (this terminates).
+
+    >>> two = Fraction(2)
+    >>> sqrt_sum_sign([(two, Fraction(1)), (Fraction(8), Fraction(1)), (Fraction(18), Fraction(-1))])
+    0
+    >>> sqrt_sum_sign([(two, Fraction(1)), (Fraction(3), Fraction(1)), (Fraction(10), Fraction(-1))])
+    -1
+    """
+    terms = [(Fraction(r), Fraction(c)) for r, c in terms if c != 0 and r != 0]
+    for bits in (64, 128):
+        lo, hi = sqrt_sum_interval(terms, bits)
+        if lo > 0:
+            return 1
+        if hi < 0:
+            return -1
+    red = sqrt_sum_reduced(terms)
+    if not red:
+        return 0
+    bits = 256
+    while True:
+        lo, hi = sqrt_sum_interval(red, bits)
+        if lo > 0:
+            return 1
+        if hi < 0:
+            return -1
+        bits *= 2
+
+
+class LazyChirotope(dict[Simp, int]):
+    """:func:`chirotope` computed on demand: ``chi[s]`` for a sorted ``(d+1)``-tuple is the
+    sign of :func:`lifted_det`, cached (for large configurations where only a few of the
+    ``C(n, d+1)`` values are needed)."""
+
+    def __init__(self, P: Sequence[Point]) -> None:
+        super().__init__()
+        self.P = P
+
+    def __missing__(self, key: Simp) -> int:
+        v = lifted_det(self.P, key)
+        s = (v > 0) - (v < 0)
+        self[key] = s
+        return s
+
+
+def rank_mod_p(rows: Sequence[Sequence[int]], p: int = (1 << 61) - 1) -> int:
+    """Rank of an integer matrix modulo the prime ``p`` (Gaussian elimination in GF(p)).
+    It never exceeds the rank over Q, so ``rank_mod_p == #columns`` proves full column rank."""
+    m = [[int(v) % p for v in r] for r in rows]
+    rank = 0
+    ncols = len(m[0]) if m else 0
+    for c in range(ncols):
+        piv = next((i for i in range(rank, len(m)) if m[i][c]), None)
+        if piv is None:
+            continue
+        m[rank], m[piv] = m[piv], m[rank]
+        inv = pow(m[rank][c], p - 2, p)
+        m[rank] = [v * inv % p for v in m[rank]]
+        for i in range(len(m)):
+            if i != rank and m[i][c]:
+                f = m[i][c]
+                m[i] = [(a - f * b) % p for a, b in zip(m[i], m[rank], strict=True)]
+        rank += 1
+    return rank
+
+
+def sqrt_bounds(r: Fraction, bits: int) -> tuple[Fraction, Fraction]:
+    """Rational ``lo <= sqrt(r) <= hi`` with ``hi - lo <= 2^-bits / den(r)`` (``math.isqrt``)."""
+    a, b = r.numerator, r.denominator
+    s = math.isqrt(a * b << (2 * bits))
+    exact = s * s == a * b << (2 * bits)
+    return Fraction(s, b << bits), Fraction(s + (0 if exact else 1), b << bits)
+
+
+def squared_volume(P: Sequence[Point], face: Sequence[int]) -> Fraction:
+    """Squared Euclidean k-volume of the k-simplex ``face``: ``det(V V^T) / (k!)^2``."""
+    k = len(face) - 1
+    base = P[face[0]]
+    V = [[a - b for a, b in zip(P[i], base, strict=True)] for i in face[1:]]
+    G = [[sum((x * y for x, y in zip(u, v, strict=True)), Fraction(0)) for v in V] for u in V]
+    return det(G) / math.factorial(k) ** 2

@@ -54,7 +54,7 @@ from formulations.system import LinearSystem, Row
 from geometry.configuration import PointConfiguration, Simplex
 from polytopes.polytope import LPResult, Polytope, exact_rref
 from proofs.certificate import config_from, make_certificate, q, vector_to
-from proofs.result import ClaimResult
+from proofs.result import ClaimResult, Verdict
 from tripoly.errors import InvalidConfiguration, SolverFailed
 
 Multipliers = list[list[Any]]
@@ -187,7 +187,9 @@ def prop2_witness(A: PointConfiguration) -> tuple[dict[str, Any], dict[str, Any]
     return witness, numbers
 
 
-def _face_pair(s: Simplex, t: Simplex, d: int, rows1: set[frozenset[Simplex]]) -> tuple[Simplex, Simplex] | None:
+def _face_pair(
+    s: Simplex, t: Simplex, d: int, rows1: set[frozenset[Simplex]]
+) -> tuple[Simplex, Simplex] | None:
     for k in range(d + 1):
         for F in combinations(s, k + 1):
             for G in combinations(t, d - k + 1):
@@ -286,7 +288,9 @@ def conj1_witness(A: PointConfiguration, fine: bool) -> tuple[dict[str, Any], di
     from polytopes.cuts import convex_regions
 
     if A.d != 2:
-        raise InvalidConfiguration(f"convex polygon cuts are planar (TI §2.5); the configuration is in R^{A.d}")
+        raise InvalidConfiguration(
+            f"convex polygon cuts are planar (TI §2.5); the configuration is in R^{A.d}"
+        )
     F2 = formulation2(A, fine)
     P2p = F2.to_polytope()
     labels = F2.labels
@@ -337,7 +341,7 @@ def check_p0_equals_p1(A: PointConfiguration, args: argparse.Namespace | None = 
     if bad:
         return bad
     w, nums = prop2_witness(A)
-    verdict = "verified" if nums["holds"] else "refuted"
+    verdict: Verdict = "verified" if nums["holds"] else "refuted"
     cert = make_certificate("TI-prop2", verdict, [config_from(A)], {"instances": [w]}, nums)
     return ClaimResult("TI-prop2", "TI §2.4.1 Prop. 2", verdict, nums, [A.name], cert)
 
@@ -350,7 +354,7 @@ def check_p2_in_p0(A: PointConfiguration, args: argparse.Namespace | None = None
     w, nums = prop3_witness(A)
     strict_expected = A.n >= A.d + 3
     ok = nums["p2_in_p0"] and (not nums["p0_in_p2"] if strict_expected else True)
-    verdict = "verified" if ok else "refuted"
+    verdict: Verdict = "verified" if ok else "refuted"
     cert = make_certificate("TI-prop3", verdict, [config_from(A)], {"instances": [w]}, nums)
     reason = "" if strict_expected else f"n = d+2: P0 {'=' if nums['p0_in_p2'] else '!='} P2"
     return ClaimResult("TI-prop3", "TI §2.4.1 Prop. 3", verdict, nums, [A.name], cert, reason=reason)
@@ -360,7 +364,7 @@ def check_convex_polygon_cut(A: PointConfiguration, args: argparse.Namespace | N
     """``tripoly check convex-polygon-cut``: TI Conj. 1 on ``A`` (``--fine``: empty triangles)."""
     fine = bool(getattr(args, "fine", False))
     w, nums = conj1_witness(A, fine)
-    verdict = "refuted" if nums["violated"] else "verified"
+    verdict: Verdict = "refuted" if nums["violated"] else "verified"
     cert = make_certificate("TI-conj1", verdict, [config_from(A)], {"instances": [w]}, nums)
     return ClaimResult("TI-conj1", "TI §2.5 Conj. 1", verdict, nums, [A.name], cert, paper="conjecture")
 
@@ -392,11 +396,12 @@ CERTIFIED_BASES = ("P_rel", "relaxed_mwt", "P2", "P0")
 MAX_LISTED_VERTICES = 5000
 
 
-def _polytope_with_cuts(A: PointConfiguration, name: str, cuts: Sequence[str], fine: bool) -> tuple[Polytope, list[Any], str]:
+def _polytope_with_cuts(
+    A: PointConfiguration, name: str, cuts: Sequence[str], fine: bool
+) -> tuple[Polytope, list[Any], str]:
     """The polytope ``name`` of ``A`` cut by every cut of the families; ``(P, cuts, kind)``."""
-    from polytopes import builders
-    from polytopes import cuts as C
-    from polytopes import edge
+    from polytopes import builders, edge
+    from polytopes import cuts as cutlib
 
     if name in EDGE_POLYTOPES:
         G: Any = edge.edge_graph(A, fine=True)
@@ -404,27 +409,39 @@ def _polytope_with_cuts(A: PointConfiguration, name: str, cuts: Sequence[str], f
         kind = "edge"
     elif name in builders.NAMES:
         if A.d != 2 and cuts:
-            raise InvalidConfiguration("the cut families live on planar triangles; the configuration is not planar")
+            raise InvalidConfiguration(
+                "the cut families live on planar triangles; the configuration is not planar"
+            )
         G = edge.triangle_graph(A, fine=fine) if A.d == 2 else None
         fams = [f if f.startswith("triangle-") else f"triangle-{f}" for f in cuts]
         kind = "triangle"
     else:
-        raise InvalidConfiguration(f"unknown polytope {name!r}; choose from {', '.join((*EDGE_POLYTOPES, *builders.NAMES))}")
-    bad = [f for f in fams if f not in C.FAMILIES]
+        raise InvalidConfiguration(
+            f"unknown polytope {name!r}; choose from {', '.join((*EDGE_POLYTOPES, *builders.NAMES))}"
+        )
+    bad = [f for f in fams if f not in cutlib.FAMILIES]
     if bad:
-        raise InvalidConfiguration(f"unknown cut famil{'ies' if len(bad) > 1 else 'y'} {', '.join(bad)}; choose from {', '.join(C.EDGE_FAMILIES)}")
-    made = [c for f in fams for c in C.generate(f, G)]
+        raise InvalidConfiguration(
+            f"unknown cut famil{'ies' if len(bad) > 1 else 'y'} {', '.join(bad)}; choose from {', '.join(cutlib.EDGE_FAMILIES)}"
+        )
+    made = [c for f in fams for c in cutlib.generate(f, G)]
     base = edge.build(name, A) if kind == "edge" else builders.build(name, A, fine=fine)
     P = base.intersect([c.constraint for c in made], origin=f"{name}+cuts") if made else base
     return P, made, kind
 
 
 def _cut_json(c: Any) -> dict[str, Any]:
-    return {"family": c.family, "support": [list(s) if isinstance(s, tuple) else s for s in c.support],
-            "coeffs": [[list(lab), q(a)] for lab, a in c.terms], "rhs": q(c.constraint.rhs)}
+    return {
+        "family": c.family,
+        "support": [list(s) if isinstance(s, tuple) else s for s in c.support],
+        "coeffs": [[list(lab), q(a)] for lab, a in c.terms],
+        "rhs": q(c.constraint.rhs),
+    }
 
 
-def integral_with_cuts(A: PointConfiguration, name: str, cuts: Sequence[str], fine: bool = False) -> ClaimResult:
+def integral_with_cuts(
+    A: PointConfiguration, name: str, cuts: Sequence[str], fine: bool = False
+) -> ClaimResult:
     """Whether the polytope ``name`` of ``A`` with all cuts of the families ``cuts`` is
     integral (exact vertex enumeration by cddlib).
 
@@ -439,27 +456,46 @@ def integral_with_cuts(A: PointConfiguration, name: str, cuts: Sequence[str], fi
     P, made, kind = _polytope_with_cuts(A, name, cuts, fine)
     r = P.is_integral()
     nv = len(r.fractional_vertices) + len(r.integral_vertices)
-    numbers: dict[str, Any] = {"polytope": name, "cuts": {f: sum(1 for c in made if c.family == f) for f in sorted({c.family for c in made})},
-                               "vertices": nv, "fractional_vertices": len(r.fractional_vertices), "integral": r.integral}
-    verdict = "verified" if r.integral else "refuted"
-    witness: dict[str, Any] = {"polytope": name, "kind": kind, "fine": fine, "labels": [list(lab) for lab in P.labels],  # type: ignore[arg-type]
-                               "cuts": [_cut_json(c) for c in made], "n_vertices": nv}
+    numbers: dict[str, Any] = {
+        "polytope": name,
+        "cuts": {f: sum(1 for c in made if c.family == f) for f in sorted({c.family for c in made})},
+        "vertices": nv,
+        "fractional_vertices": len(r.fractional_vertices),
+        "integral": r.integral,
+    }
+    verdict: Verdict = "verified" if r.integral else "refuted"
+    witness: dict[str, Any] = {
+        "polytope": name,
+        "kind": kind,
+        "fine": fine,
+        "labels": [list(lab) for lab in P.labels],  # type: ignore[call-overload]
+        "cuts": [_cut_json(c) for c in made],
+        "n_vertices": nv,
+    }
     if r.fractional_vertices:
         v = min(r.fractional_vertices, key=lambda u: sum(x.denominator for x in u))
         witness["fractional_vertex"] = _sparse(P.labels, v)
         numbers["example"] = {str(lab): q(x) for lab, x in zip(P.labels, v, strict=True) if x}
     elif nv <= MAX_LISTED_VERTICES:
         witness["vertices"] = [_sparse(P.labels, v) for v in r.integral_vertices]
-    reason = "" if name in CERTIFIED_BASES else f"the verifier does not rebuild the rows of {name}: no certificate"
-    cert = make_certificate("check:integral-with-cuts", verdict, config_from(A), witness, numbers) if not reason else {}
-    return ClaimResult("check:integral-with-cuts", "TI §2.5 / KITT §3.1", verdict, numbers, [A.name], cert, reason=reason)
+    reason = (
+        "" if name in CERTIFIED_BASES else f"the verifier does not rebuild the rows of {name}: no certificate"
+    )
+    cert = (
+        make_certificate("check:integral-with-cuts", verdict, config_from(A), witness, numbers)
+        if not reason
+        else {}
+    )
+    return ClaimResult(
+        "check:integral-with-cuts", "TI §2.5 / KITT §3.1", verdict, numbers, [A.name], cert, reason=reason
+    )
 
 
 def _label(text: str) -> Simplex:
     try:
         return tuple(sorted(int(v) for v in str(text).replace("(", "").replace(")", "").split(",")))
     except ValueError:
-        raise InvalidConfiguration(f"bad coordinate label {text!r}: use point indices like \"0,2\"") from None
+        raise InvalidConfiguration(f'bad coordinate label {text!r}: use point indices like "0,2"') from None
 
 
 def facet_check(A: PointConfiguration, name: str, spec: Any, fine: bool = False) -> ClaimResult:
@@ -473,26 +509,44 @@ def facet_check(A: PointConfiguration, name: str, spec: Any, fine: bool = False)
     """
     from polytopes import Constraint
 
-    if not isinstance(spec, dict) or "coeffs" not in spec or "rhs" not in spec or not isinstance(spec["coeffs"], dict):
+    if (
+        not isinstance(spec, dict)
+        or "coeffs" not in spec
+        or "rhs" not in spec
+        or not isinstance(spec["coeffs"], dict)
+    ):
         raise InvalidConfiguration('the inequality must be {"coeffs": {"i,j": a, ...}, "rhs": b}')
     P, _, _ = _polytope_with_cuts(A, name, (), fine)
     coeffs = {_label(k): Fraction(str(v)) for k, v in spec["coeffs"].items()}
     unknown = [k for k in coeffs if k not in set(P.labels)]
     if unknown:
-        raise InvalidConfiguration(f"{', '.join(map(str, unknown))} {'is' if len(unknown) == 1 else 'are'} not coordinates of {name}")
+        raise InvalidConfiguration(
+            f"{', '.join(map(str, unknown))} {'is' if len(unknown) == 1 else 'are'} not coordinates of {name}"
+        )
     rhs = Fraction(str(spec["rhs"]))
     face = P.face(Constraint.from_dict(P.labels, coeffs, rhs))  # type: ignore[arg-type]
-    numbers: dict[str, Any] = {"polytope": name, "valid": face.valid, "max": q(face.max_value) if face.max_value is not None else None,
-                               "face_dimension": face.dimension, "polytope_dimension": P.dimension, "facet": face.is_facet}
-    verdict = "verified" if face.valid and face.is_facet else "refuted"
+    numbers: dict[str, Any] = {
+        "polytope": name,
+        "valid": face.valid,
+        "max": q(face.max_value) if face.max_value is not None else None,
+        "face_dimension": face.dimension,
+        "polytope_dimension": P.dimension,
+        "facet": face.is_facet,
+    }
+    verdict: Verdict = "verified" if face.valid and face.is_facet else "refuted"
     cert: dict[str, Any] = {}
     reason = ""
     if name == "P_ind":
         labels = list(P.labels)
-        witness: dict[str, Any] = {"coeffs": [[list(k), q(v)] for k, v in sorted(coeffs.items())], "rhs": q(rhs),
-                                   "n_coordinates": len(labels), "valid": face.valid, "facet": face.is_facet}
+        witness: dict[str, Any] = {
+            "coeffs": [[list(k), q(v)] for k, v in sorted(coeffs.items())],
+            "rhs": q(rhs),
+            "n_coordinates": len(labels),
+            "valid": face.valid,
+            "facet": face.is_facet,
+        }
         if not face.valid:
-            witness["violated_by"] = [list(labels[j]) for j, x in enumerate(face.violated_by[0]) if x]  # type: ignore[arg-type]
+            witness["violated_by"] = [list(labels[j]) for j, x in enumerate(face.violated_by[0]) if x]  # type: ignore[call-overload]
         else:
             witness["face_dimension"] = face.dimension
             tight = face.vertices
@@ -501,7 +555,7 @@ def facet_check(A: PointConfiguration, name: str, spec: Any, fine: bool = False)
                 diffs = [[x - y for x, y in zip(v, base, strict=True)] for v in tight[1:]]
                 _, piv = exact_rref([list(c) for c in zip(*diffs, strict=True)]) if diffs else ([], [])
                 tight = (base, *(tight[k + 1] for k in piv))
-            witness["tight_sets"] = [[list(labels[j]) for j, x in enumerate(v) if x] for v in tight]  # type: ignore[arg-type]
+            witness["tight_sets"] = [[list(labels[j]) for j, x in enumerate(v) if x] for v in tight]  # type: ignore[call-overload]
         cert = make_certificate("check:facet", verdict, config_from(A), witness, numbers)
     else:
         reason = f"certificates are made for P_ind only; {name}'s face was computed by cddlib"

@@ -9,7 +9,7 @@ import itertools
 from fractions import Fraction
 from typing import Any
 
-from proofs import exact as X
+from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of, simplex_key, vector_from
 from proofs.verifier import require, verifies
 from tripoly.errors import MalformedCertificate
@@ -24,7 +24,10 @@ def check_odd_cycle_cut(P: list[X.Point], support: list[X.Simp], rhs: Fraction) 
     require(len(set(support)) == k, "odd-cycle cut support repeats a simplex")
     require(rhs == Fraction(k - 1, 2), f"odd-cycle cut of length {k} must have rhs {(k - 1) // 2}, got {rhs}")
     for a, b in zip(support, support[1:] + support[:1], strict=True):
-        require(not X.properly_intersect(P, a, b), f"{list(a)} and {list(b)} do not intersect improperly: not a cycle of the intersection graph")
+        require(
+            not X.properly_intersect(P, a, b),
+            f"{list(a)} and {list(b)} do not intersect improperly: not a cycle of the intersection graph",
+        )
 
 
 def convex_polygon_cut_rhs(P: list[X.Point], V: list[int]) -> int:
@@ -56,12 +59,21 @@ def verify_pentagon(cert: dict[str, Any]) -> str:
     P = points_of(cert["configuration"])
     w = cert["witness"]
     S = X.d_simplices(P)
-    require(len(S) == w["n_triangles"], f"the configuration has {len(S)} triangles, the certificate says {w['n_triangles']}")
+    require(
+        len(S) == w["n_triangles"],
+        f"the configuration has {len(S)} triangles, the certificate says {w['n_triangles']}",
+    )
     T = X.all_triangulations(P, S)
-    require(len(T) == w["n_triangulations"], f"{len(T)} triangulations, the certificate says {w['n_triangulations']}")
+    require(
+        len(T) == w["n_triangulations"],
+        f"{len(T)} triangulations, the certificate says {w['n_triangulations']}",
+    )
     E = [s for s in S if X.is_empty(P, s)]
     TF = X.all_triangulations(P, E)
-    require(len(TF) == w["n_fine_triangulations"], f"{len(TF)} fine triangulations, the certificate says {w['n_fine_triangulations']}")
+    require(
+        len(TF) == w["n_fine_triangulations"],
+        f"{len(TF)} fine triangulations, the certificate says {w['n_fine_triangulations']}",
+    )
     x = vector_from(w["half_point"], "half_point")
     rows = X.p2_rows(P, S)
     bad = [r for r in rows if not X.satisfied(r, x)]
@@ -77,7 +89,7 @@ def verify_pentagon(cert: dict[str, Any]) -> str:
     cp = w["convex_polygon_cut"]
     V = sorted(int(i) for i in cp["V"])
     M = convex_polygon_cut_rhs(P, V)
-    require(M == int(cp["rhs"]), f"convex polygon cut rhs should be {M}")
+    require(int(cp["rhs"]) == M, f"convex polygon cut rhs should be {M}")
     lhs2 = sum((v for s, v in x.items() if set(s) <= set(V)), Fraction(0))
     require(lhs2 <= M, f"the convex polygon cut is violated: {lhs2} > {M}")
     return (
@@ -109,7 +121,9 @@ def instances(cert: dict[str, Any]) -> list[tuple[list[X.Point], dict[str, Any]]
         confs = [cert["configuration"]]
     ws = cert["witness"].get("instances") if isinstance(cert.get("witness"), dict) else None
     if not isinstance(confs, list) or not isinstance(ws, list) or len(confs) != len(ws) or not ws:
-        raise MalformedCertificate("the certificate needs one witness per configuration ('witness.instances')")
+        raise MalformedCertificate(
+            "the certificate needs one witness per configuration ('witness.instances')"
+        )
     return [(points_of(c), w) for c, w in zip(confs, ws, strict=True)]
 
 
@@ -176,7 +190,10 @@ def check_le(rows: Rows, c: dict[X.Simp, Fraction], bound: Fraction, mult: Any, 
             combo[s] = combo.get(s, Fraction(0)) + y * a
         rhs += y * b
     for s in set(c) | set(combo):
-        require(combo.get(s, Fraction(0)) >= c.get(s, Fraction(0)), f"{where}: the combination is below the objective at {list(s)}")
+        require(
+            combo.get(s, Fraction(0)) >= c.get(s, Fraction(0)),
+            f"{where}: the combination is below the objective at {list(s)}",
+        )
     require(rhs <= bound, f"{where}: the multipliers prove only {rhs}, not {bound}")
 
 
@@ -213,16 +230,25 @@ def verify_prop1(cert: dict[str, Any]) -> str:
         _require_gp(P, i)
         S = X.d_simplices(P)
         chi = X.chirotope(P)
-        require(len(S) == w["n_dsimplices"], f"instance {i}: {len(S)} d-simplices, the certificate says {w['n_dsimplices']}")
+        require(
+            len(S) == w["n_dsimplices"],
+            f"instance {i}: {len(S)} d-simplices, the certificate says {w['n_dsimplices']}",
+        )
         improper = 0
         pairs = 0
         for s, t in itertools.combinations(S, 2):
             pairs += 1
             a = X.improper_gp(P, chi, s, t)
             b = X.prop1_face_pair(P, s, t) is not None
-            require(a == b, f"instance {i}: {list(s)}, {list(t)}: circuit criterion says {'improper' if a else 'proper'}, face pairs say {'improper' if b else 'proper'}")
+            require(
+                a == b,
+                f"instance {i}: {list(s)}, {list(t)}: circuit criterion says {'improper' if a else 'proper'}, face pairs say {'improper' if b else 'proper'}",
+            )
             improper += a
-        require(pairs == w["n_pairs"] and improper == w["n_improper"], f"instance {i}: {improper} improper of {pairs} pairs, the certificate says {w['n_improper']} of {w['n_pairs']}")
+        require(
+            pairs == w["n_pairs"] and improper == w["n_improper"],
+            f"instance {i}: {improper} improper of {pairs} pairs, the certificate says {w['n_improper']} of {w['n_pairs']}",
+        )
         out.append(f"d={len(P[0])}: {improper}/{pairs}")
     return "Prop. 1 face-pair test = circuit criterion on every pair (" + "; ".join(out) + ")"
 
@@ -241,9 +267,15 @@ def verify_prop2(cert: dict[str, Any]) -> str:
         d, n = len(P[0]), len(P)
         S = X.d_simplices(P)
         chi = X.chirotope(P)
-        require(len(S) == w["n_dsimplices"], f"instance {i}: {len(S)} d-simplices, the certificate says {w['n_dsimplices']}")
+        require(
+            len(S) == w["n_dsimplices"],
+            f"instance {i}: {len(S)} d-simplices, the certificate says {w['n_dsimplices']}",
+        )
         pairs0 = improper_pairs(P, S, chi)
-        require(len(pairs0) == w["n_p0_rows"], f"instance {i}: Formulation 0 has {len(pairs0)} intersection rows, the certificate says {w['n_p0_rows']}")
+        require(
+            len(pairs0) == w["n_p0_rows"],
+            f"instance {i}: Formulation 0 has {len(pairs0)} intersection rows, the certificate says {w['n_p0_rows']}",
+        )
         rows1: set[frozenset[X.Simp]] = set()
         for k in range(d // 2 + 1):
             for a in itertools.combinations(range(n), k + 1):
@@ -251,20 +283,35 @@ def verify_prop2(cert: dict[str, Any]) -> str:
                     if (k == d - k and a >= b) or not X.improper_gp(P, chi, a, b):
                         continue
                     rows1.add(frozenset((a, b)))
-        require(len(rows1) == w["n_p1_rows"], f"instance {i}: Formulation 1 has {len(rows1)} intersection rows, the certificate says {w['n_p1_rows']}")
+        require(
+            len(rows1) == w["n_p1_rows"],
+            f"instance {i}: Formulation 1 has {len(rows1)} intersection rows, the certificate says {w['n_p1_rows']}",
+        )
         # P0 ⊆ P1: the max-lift satisfies every intersection row of Formulation 1
         for row in rows1:
             a, b = tuple(row)
             for s in (s for s in S if set(a) <= set(s)):
                 for t in (t for t in S if set(b) <= set(t)):
-                    require(s != t and (min(s, t), max(s, t)) in pairs0, f"instance {i}: max-lift fails for the Formulation 1 row {list(a)}, {list(b)}: {list(s)}, {list(t)} is no row of Formulation 0")
+                    require(
+                        s != t and (min(s, t), max(s, t)) in pairs0,
+                        f"instance {i}: max-lift fails for the Formulation 1 row {list(a)}, {list(b)}: {list(s)}, {list(t)} is no row of Formulation 0",
+                    )
         # P1 ⊆ P0: a Formulation 1 face pair inside each Formulation 0 row
         seen: set[tuple[X.Simp, X.Simp]] = set()
         for fp in w["face_pairs"]:
             s, t, F, G = (simplex_key(v, "face_pairs") for v in fp)
-            require((s, t) in pairs0, f"instance {i}: {list(s)}, {list(t)} is not an intersection row of Formulation 0")
-            require(set(F) <= set(s) and set(G) <= set(t) and len(F) + len(G) == d + 2, f"instance {i}: {list(F)}, {list(G)} is not a face pair of {list(s)}, {list(t)} with dimensions summing to {d}")
-            require(frozenset((F, G)) in rows1, f"instance {i}: faces {list(F)}, {list(G)} do not intersect improperly")
+            require(
+                (s, t) in pairs0,
+                f"instance {i}: {list(s)}, {list(t)} is not an intersection row of Formulation 0",
+            )
+            require(
+                set(F) <= set(s) and set(G) <= set(t) and len(F) + len(G) == d + 2,
+                f"instance {i}: {list(F)}, {list(G)} is not a face pair of {list(s)}, {list(t)} with dimensions summing to {d}",
+            )
+            require(
+                frozenset((F, G)) in rows1,
+                f"instance {i}: faces {list(F)}, {list(G)} do not intersect improperly",
+            )
             seen.add((s, t))
         require(seen == pairs0, f"instance {i}: {len(pairs0 - seen)} rows of Formulation 0 lack a face pair")
         out.append(f"n={n}, d={d}: {len(pairs0)} P0 rows, {len(rows1)} P1' rows")
@@ -283,9 +330,15 @@ def verify_prop3(cert: dict[str, Any]) -> str:
         _require_gp(P, i)
         d, n = len(P[0]), len(P)
         S = X.d_simplices(P)
-        require(len(S) == w["n_dsimplices"], f"instance {i}: {len(S)} d-simplices, the certificate says {w['n_dsimplices']}")
+        require(
+            len(S) == w["n_dsimplices"],
+            f"instance {i}: {len(S)} d-simplices, the certificate says {w['n_dsimplices']}",
+        )
         pairs = improper_pairs(P, S, X.chirotope(P))
-        require(len(pairs) == w["n_p0_pairs"], f"instance {i}: {len(pairs)} improper pairs, the certificate says {w['n_p0_pairs']}")
+        require(
+            len(pairs) == w["n_p0_pairs"],
+            f"instance {i}: {len(pairs)} improper pairs, the certificate says {w['n_p0_pairs']}",
+        )
         r2, r0 = p2_keyed(P, S), p0_keyed(P, S, pairs)
         der = w["p2_implies_p0"]
         for key, (coeffs, sense, b) in r0.items():
@@ -299,7 +352,9 @@ def verify_prop3(cert: dict[str, Any]) -> str:
             bad = _in_polytope(r0, x, S)
             require(bad is None, f"instance {i}: the point outside P2 violates {bad} of Formulation 0")
             key = w["outside"]["violates"]
-            require(key in r2 and not X.satisfied(r2[key], x), f"instance {i}: the point satisfies {key!r} of P2")
+            require(
+                key in r2 and not X.satisfied(r2[key], x), f"instance {i}: the point satisfies {key!r} of P2"
+            )
             out.append(f"n={n}, d={d}: P2 ⊊ P0 ({key} violated)")
         else:
             require(n < d + 3, f"instance {i}: n = {n} >= d+3 needs a point of P0 outside P2")
@@ -327,10 +382,16 @@ def verify_lemma1(cert: dict[str, Any]) -> str:
             require(ok, f"instance {i}: {name} is not a triangulation: {why}")
         require(not T1 & T2, f"instance {i}: T1 and T2 share {sorted(T1 & T2)}")
         u = simplex_key(w["third"], "third")
-        require(len(u) == d + 1 and all(0 <= v < n for v in u) and X.orient(P, u) != 0, f"instance {i}: {list(u)} is not a d-simplex")
+        require(
+            len(u) == d + 1 and all(0 <= v < n for v in u) and X.orient(P, u) != 0,
+            f"instance {i}: {list(u)} is not a d-simplex",
+        )
         require(u not in T1 | T2, f"instance {i}: {list(u)} belongs to T1 or T2")
         nt = len(X.all_triangulations_gp(P))
-        require(nt == w["n_triangulations"], f"instance {i}: {nt} triangulations, the certificate says {w['n_triangulations']}")
+        require(
+            nt == w["n_triangulations"],
+            f"instance {i}: {nt} triangulations, the certificate says {w['n_triangulations']}",
+        )
         out.append(f"d={d}: {len(T1)}+{len(T2)} simplices, {nt} triangulations")
     return "two disjoint triangulations and a third simplex on every instance: " + "; ".join(out)
 
@@ -356,6 +417,7 @@ def polygon_M(o: Any, V: list[int]) -> int:
     """TI Def. 1's ``M = 2|V| - 2 - b`` for a planar ``V``, ``b`` = points of V on the
     boundary of conv(V): those ``i`` with some ``j`` such that V lies on one closed side
     of the line ``ij``."""
+
     def on_boundary(i: int) -> bool:
         for j in V:
             if j == i:
@@ -381,28 +443,40 @@ def verify_conj1(cert: dict[str, Any]) -> str:
         S = X.d_simplices(P)
         if w["fine"]:
             S = [s for s in S if X.is_empty(P, s)]
-        require(len(S) == w["n_variables"], f"instance {i}: {len(S)} variables, the certificate says {w['n_variables']}")
+        require(
+            len(S) == w["n_variables"],
+            f"instance {i}: {len(S)} variables, the certificate says {w['n_variables']}",
+        )
         rows = p2_keyed(P, S)
         o = X.orienter(P)
         want = admissible_sets(P, o)
         got = {frozenset(int(v) for v in e["V"]) for e in w["sets"]}
-        require(got == want and len(w["sets"]) == len(want), f"instance {i}: {len(want)} admissible sets V, the certificate lists {len(w['sets'])} (missing {sorted(map(sorted, want - got))[:3]})")
+        require(
+            got == want and len(w["sets"]) == len(want),
+            f"instance {i}: {len(want)} admissible sets V, the certificate lists {len(w['sets'])} (missing {sorted(map(sorted, want - got))[:3]})",
+        )
         for e in w["sets"]:
             V = sorted(int(v) for v in e["V"])
             M = polygon_M(o, V)
-            require(M == int(e["M"]), f"instance {i}, V={V}: M = {M}, the certificate says {e['M']}")
+            require(int(e["M"]) == M, f"instance {i}, V={V}: M = {M}, the certificate says {e['M']}")
             c = {s: Fraction(1) for s in S if set(s) <= set(V)}
             value = X.parse_rational(e["value"], "value")
             x = vector_from(e["x"], "x")
             if c:
                 bad = _in_polytope(rows, x, S)
                 require(bad is None, f"instance {i}, V={V}: the optimal point violates {bad}")
-                require(sum((x.get(s, Fraction(0)) for s in c), Fraction(0)) == value, f"instance {i}, V={V}: the point does not attain {value}")
+                require(
+                    sum((x.get(s, Fraction(0)) for s in c), Fraction(0)) == value,
+                    f"instance {i}, V={V}: the point does not attain {value}",
+                )
                 check_le(rows, c, value, e["y"], f"instance {i}, V={V}")
             else:
                 require(value == 0, f"instance {i}, V={V}: no variable lies in V, the value is 0")
             if cert["verdict"] != "refuted":
-                require(value <= M, f"instance {i}, V={V}: max {value} > M = {M}: the conjecture fails here (certificate says it holds)")
+                require(
+                    value <= M,
+                    f"instance {i}, V={V}: max {value} > M = {M}: the conjecture fails here (certificate says it holds)",
+                )
             worst = value - M if worst is None or value - M > worst else worst
             total += 1
     if cert["verdict"] == "refuted":
@@ -423,22 +497,37 @@ def verify_affine(cert: dict[str, Any]) -> str:
     for i, (P, w) in enumerate(instances(cert)):
         _require_gp(P, i)
         S = X.d_simplices(P)
-        require(len(S) == w["n_dsimplices"], f"instance {i}: {len(S)} d-simplices, the certificate says {w['n_dsimplices']}")
+        require(
+            len(S) == w["n_dsimplices"],
+            f"instance {i}: {len(S)} d-simplices, the certificate says {w['n_dsimplices']}",
+        )
         rows = p2_keyed(P, S)
         mat = [[r[0].get(s, Fraction(0)) for s in S] for r in rows.values()]
         rk = X.rank(mat)
-        require(rk == w["rank_equations"], f"instance {i}: the cocircuit equations have rank {rk}, the certificate says {w['rank_equations']}")
+        require(
+            rk == w["rank_equations"],
+            f"instance {i}: the cocircuit equations have rank {rk}, the certificate says {w['rank_equations']}",
+        )
         Ts = X.all_triangulations_gp(P, S)
-        require(len(Ts) == w["n_triangulations"], f"instance {i}: {len(Ts)} triangulations, the certificate says {w['n_triangulations']}")
+        require(
+            len(Ts) == w["n_triangulations"],
+            f"instance {i}: {len(Ts)} triangulations, the certificate says {w['n_triangulations']}",
+        )
         for T in Ts:
             x = {s: Fraction(1) for s in T}
-            require(all(X.satisfied(r, x) for r in rows.values()), f"instance {i}: triangulation {sorted(T)} violates a cocircuit equation")
+            require(
+                all(X.satisfied(r, x) for r in rows.values()),
+                f"instance {i}: triangulation {sorted(T)} violates a cocircuit equation",
+            )
         basis = [frozenset(simplex_key(s, "basis") for s in B) for B in w["basis"]]
         require(all(B in set(Ts) for B in basis), f"instance {i}: a basis element is not a triangulation")
         v0 = basis[0]
         diffs = [[Fraction(int(s in B) - int(s in v0)) for s in S] for B in basis[1:]]
         dim = X.rank(diffs) if diffs else 0
-        require(dim == len(basis) - 1 == len(S) - rk == w["dim_aff"], f"instance {i}: affine basis of dimension {dim}, equations leave {len(S) - rk}, the certificate says {w['dim_aff']}")
+        require(
+            dim == len(basis) - 1 == len(S) - rk == w["dim_aff"],
+            f"instance {i}: affine basis of dimension {dim}, equations leave {len(S) - rk}, the certificate says {w['dim_aff']}",
+        )
         out.append(f"n={len(P)}, d={len(P[0])}: {len(Ts)} triangulations, dim {dim} = {len(S)} - {rk}")
     return "cocircuit equations = affine hull of the triangulations: " + "; ".join(out)
 
@@ -493,17 +582,39 @@ def verify_chambers(cert: dict[str, Any]) -> str:
             p = tuple(X.parse_rational(v, f"chamber {k}") for v in pt)
             for a, b in segs:
                 A_, B_ = P[a], P[b]
-                between = min(A_[0], B_[0]) <= p[0] <= max(A_[0], B_[0]) and min(A_[1], B_[1]) <= p[1] <= max(A_[1], B_[1])
-                require(not (_orient_pt(A_, B_, p) == 0 and between), f"instance {i}: chamber point {k} lies on the segment {a}{b}")
-            inside = {t for t in S if len({_orient_pt(P[t[0]], P[t[1]], p), _orient_pt(P[t[1]], P[t[2]], p), _orient_pt(P[t[2]], P[t[0]], p)}) == 1}
+                between = min(A_[0], B_[0]) <= p[0] <= max(A_[0], B_[0]) and min(A_[1], B_[1]) <= p[1] <= max(
+                    A_[1], B_[1]
+                )
+                require(
+                    not (_orient_pt(A_, B_, p) == 0 and between),
+                    f"instance {i}: chamber point {k} lies on the segment {a}{b}",
+                )
+            inside = {
+                t
+                for t in S
+                if len(
+                    {
+                        _orient_pt(P[t[0]], P[t[1]], p),
+                        _orient_pt(P[t[1]], P[t[2]], p),
+                        _orient_pt(P[t[2]], P[t[0]], p),
+                    }
+                )
+                == 1
+            }
             require(bool(inside), f"instance {i}: chamber point {k} is outside conv(A)")
             ch_rows.append(({t: Fraction(1) for t in inside}, "==", Fraction(1)))
         distinct = {frozenset(r[0]) for r in ch_rows}
         F = chamber_count(P)
-        require(len(distinct) == len(ch_rows) == F == w["n_chambers"], f"instance {i}: {len(distinct)} distinct chamber rows, the arrangement has {F} chambers, the certificate says {w['n_chambers']}")
+        require(
+            len(distinct) == len(ch_rows) == F == w["n_chambers"],
+            f"instance {i}: {len(distinct)} distinct chamber rows, the arrangement has {F} chambers, the certificate says {w['n_chambers']}",
+        )
         for k, mult in enumerate(w["chamber_from_cocircuits"]):
             _combination_equals(co, mult, ch_rows[k], f"instance {i}, chamber {k}")
-        require(set(w["cocircuit_from_chambers"]) == set(co), f"instance {i}: the cocircuit rows are {len(co)}, the certificate gives {len(w['cocircuit_from_chambers'])}")
+        require(
+            set(w["cocircuit_from_chambers"]) == set(co),
+            f"instance {i}: the cocircuit rows are {len(co)}, the certificate gives {len(w['cocircuit_from_chambers'])}",
+        )
         chk = {str(k): r for k, r in enumerate(ch_rows)}
         for key, mult in w["cocircuit_from_chambers"].items():
             m2 = [[str(e[0]), e[1]] for e in mult] if isinstance(mult, list) else mult
@@ -528,228 +639,12 @@ def _combination_equals(rows: Rows, mult: Any, target: X.Row, where: str) -> Non
         rhs += y * rows[key][2]
     want = target[0]
     for s in set(combo) | set(want):
-        require(combo.get(s, Fraction(0)) == want.get(s, Fraction(0)), f"{where}: the combination differs at {list(s)}")
+        require(
+            combo.get(s, Fraction(0)) == want.get(s, Fraction(0)),
+            f"{where}: the combination differs at {list(s)}",
+        )
     require(rhs == target[2], f"{where}: the combination has right-hand side {rhs}, not {target[2]}")
 
 
-# ====================================================================== TI-tables
-TABLES_RECOUNT = {2: 30, 3: 20}
-"""The verifier re-counts empty simplices for n up to these sizes (pure Python)."""
-
-
-def _empty_count(P: list[X.Point]) -> int:
-    o = X.orienter(P)
-    S = [s for s in itertools.combinations(range(len(P)), len(P[0]) + 1) if o(s) != 0]
-    return sum(1 for s in S if not any(X.in_closed_simplex_o(o, p, s) for p in range(len(P)) if p not in s))
-
-
-@verifies("TI-tables")
-def verify_tables(cert: dict[str, Any]) -> str:
-    """Per instance: ``n``, ``d``, ``rows`` (= C(n, d)), ``columns`` (empty d-simplices).
-    The columns are re-counted (and general position checked) for the small instances
-    (:data:`TABLES_RECOUNT`, first instance of each size); larger ones are only checked for
-    their size and row count -- counting their empty simplices needs the vectorized code
-    the verifier does not use."""
-    from math import comb
-
-    checked, sizes = [], set()
-    for i, (P, w) in enumerate(instances(cert)):
-        n, d = len(P), len(P[0])
-        require(n == w["n"] and d == w["d"], f"instance {i}: {n} points in R^{d}, the certificate says {w['n']} in R^{w['d']}")
-        require(w["rows"] == comb(n, d), f"instance {i}: Formulation 2 has C({n},{d}) = {comb(n, d)} rows in general position, the certificate says {w['rows']}")
-        if n <= TABLES_RECOUNT.get(d, 0) and (n, d) not in sizes:
-            sizes.add((n, d))
-            _require_gp(P, i)
-            c = _empty_count(P)
-            require(c == w["columns"], f"instance {i}: {c} empty d-simplices, the certificate says {w['columns']}")
-            checked.append(f"{d}D n={n}: {c}")
-    return f"rows = C(n, d) on all {len(instances(cert))} instances; columns re-counted for " + ", ".join(checked)
-
-
-# ====================================================================== tripoly check: cuts and facets
-def edge_coordinates(P: list[X.Point], o: Any) -> list[X.Simp]:
-    """Spanning edge coordinates of KITT (plane): segments with no other point on them,
-    minus the hull edges (those with all points on one closed side)."""
-    n = len(P)
-    out = []
-    for e in itertools.combinations(range(n), 2):
-        if any(_on_segment(P, k, e) for k in range(n) if k not in e):
-            continue
-        if len({o((*e, k)) for k in range(n) if k not in e} - {0}) <= 1:
-            continue
-        out.append(e)
-    return out
-
-
-def _on_segment(P: list[X.Point], k: int, e: X.Simp) -> bool:
-    (a, b), p = (P[e[0]], P[e[1]]), P[k]
-    return _orient_pt(a, b, p) == 0 and all(min(a[c], b[c]) <= p[c] <= max(a[c], b[c]) for c in range(2))
-
-
-def _boundary_points(o: Any, V: list[int]) -> set[int]:
-    return {i for i in V if any(len({o((i, j, k)) for k in V if k not in (i, j)} - {0}) <= 1 for j in V if j != i)}
-
-
-def _region(P: list[X.Point], o: Any, polygon: list[int]) -> list[int]:
-    """V = A ∩ conv(polygon) after checking the polygon is in strictly convex position."""
-    for v in polygon:
-        rest = [u for u in polygon if u != v]
-        require(not any(X.in_closed_simplex_o(o, v, t) for t in itertools.combinations(rest, 3) if o(t) != 0), f"polygon {polygon} is not in strictly convex position")
-    tris = [t for t in itertools.combinations(polygon, 3) if o(t) != 0]
-    return sorted(p for p in range(len(P)) if p in polygon or any(X.in_closed_simplex_o(o, p, t) for t in tris))
-
-
-def _cut_terms(P: list[X.Point], o: Any, fam: str, sup: list[X.Simp] | list[int], labels: list[X.Simp], crossing: Any) -> tuple[dict[X.Simp, Fraction], Fraction]:
-    """The coefficients and right-hand side a cut of family ``fam`` with this support must
-    have (KITT §3.1, §5; TI §2.5)."""
-    one = Fraction(1)
-    if fam in ("clique", "triangle-clique"):
-        S = [tuple(s) for s in sup]  # type: ignore[arg-type]
-        require(all(crossing(a, b) for a, b in itertools.combinations(S, 2)), f"clique cut {S}: two members do not intersect")
-        return dict.fromkeys(S, one), one  # type: ignore[arg-type]
-    if fam in ("odd-cycle", "triangle-odd-cycle"):
-        S = [tuple(s) for s in sup]  # type: ignore[arg-type]
-        check_odd_cycle_cut(P, S, Fraction(len(S) - 1, 2))  # type: ignore[arg-type]
-        return dict.fromkeys(S, one), Fraction(len(S) - 1, 2)  # type: ignore[arg-type]
-    if fam == "dominance":
-        (e,) = (tuple(s) for s in sup)  # type: ignore[arg-type]
-        terms = {f: -one for f in labels if f != e and crossing(e, f)}
-        terms[e] = -one  # type: ignore[index]
-        return terms, -one
-    polygon = [int(v) for v in sup]  # type: ignore[arg-type]
-    if fam == "polygon-face":
-        _region(P, o, polygon)
-        k = len(polygon)
-        diag = {tuple(sorted((polygon[a], polygon[b]))) for a in range(k) for b in range(a + 2, k) if not (a == 0 and b == k - 1)}
-        return {e: one for e in labels if e in diag}, Fraction(k - 3)
-    V = _region(P, o, polygon)
-    if fam == "convex-polygon":
-        b = len(_boundary_points(o, V))
-        inner = {e for e in labels if set(e) <= set(V) and len({o((*e, k)) for k in V if k not in e} - {0}) > 1}
-        return dict.fromkeys(inner, one), Fraction(3 * len(V) - 3 - 2 * b)
-    if fam == "triangle-convex-polygon":
-        return {t: one for t in labels if set(t) <= set(V)}, Fraction(polygon_M(o, V))
-    raise MalformedCertificate(f"unknown cut family {fam!r}")
-
-
-def _base_system(P: list[X.Point], w: dict[str, Any]) -> tuple[list[X.Simp], Rows, Any]:
-    """Coordinates, keyed rows (``x >= 0`` implicit) and the crossing test of the base polytope."""
-    name = w["polytope"]
-    o = X.orienter(P)
-    chi = X.chirotope(P)
-    one = Fraction(1)
-    if name in ("P_rel", "relaxed_mwt"):
-        labels = edge_coordinates(P, o)
-        cross = lambda a, b: X.improper_gp(P, chi, a, b)  # noqa: E731
-        rows: Rows = {"up:" + _sstr(e): ({e: one}, "<=", one) for e in labels}
-        for e, f in itertools.combinations(labels, 2):
-            if cross(e, f):
-                rows[f"cross:{_sstr(e)}|{_sstr(f)}"] = ({e: one, f: one}, "<=", one)
-        if name == "relaxed_mwt":
-            n, b = len(P), len(_boundary_points(o, list(range(len(P)))))
-            hull = sum(1 for e in itertools.combinations(range(n), 2) if not any(_on_segment(P, k, e) for k in range(n) if k not in e)
-                       and len({o((*e, k)) for k in range(n) if k not in e} - {0}) <= 1)
-            rows["card"] = (dict.fromkeys(labels, one), "==", Fraction(3 * n - 3 - b - hull))
-        return labels, rows, cross
-    S = X.d_simplices(P)
-    if w.get("fine"):
-        S = [s for s in S if X.is_empty(P, s)]
-    cross = lambda a, b: X.improper_gp(P, chi, a, b)  # noqa: E731
-    if name == "P2":
-        return S, p2_keyed(P, S), cross
-    if name == "P0":
-        return S, p0_keyed(P, S, improper_pairs(P, S, chi)), cross
-    raise MalformedCertificate(f"the verifier does not rebuild the polytope {name!r}")
-
-
-@verifies("check:integral-with-cuts")
-def verify_integral_with_cuts(cert: dict[str, Any]) -> str:
-    """Witness: ``polytope``, ``fine``, ``labels``, ``cuts`` [{family, support, coeffs,
-    rhs}], ``n_vertices``, and ``fractional_vertex`` or ``vertices``.  Rebuilds the base
-    rows, re-derives every cut from its family's rule, and checks the point(s) exactly."""
-    P = points_of(cert["configuration"])
-    w = cert["witness"]
-    labels, rows, cross = _base_system(P, w)
-    require([list(s) for s in labels] == w["labels"], f"the coordinates of {w['polytope']} are {len(labels)} simplices, the certificate lists {len(w['labels'])}")
-    o = X.orienter(P)
-    for k, c in enumerate(w["cuts"]):
-        sup = [s if isinstance(s, int) else tuple(s) for s in c["support"]]
-        terms, rhs = _cut_terms(P, o, c["family"], sup, labels, cross)  # type: ignore[arg-type]
-        given = vector_from(c["coeffs"], f"cut {k}")
-        require(given == {s: v for s, v in terms.items() if v} and X.parse_rational(c["rhs"], "rhs") == rhs, f"cut {k} ({c['family']} {c['support']}) is not the family's inequality")
-        rows[f"cut:{k}"] = (given, "<=", rhs)
-    full = [*rows.values(), *(({s: Fraction(1)}, ">=", Fraction(0)) for s in labels)]
-    if "fractional_vertex" in w:
-        x = vector_from(w["fractional_vertex"], "fractional_vertex")
-        require(cert["verdict"] == "refuted", "a fractional vertex refutes integrality")
-        require(any(v.denominator != 1 for v in x.values()), "the vertex is integral")
-        require(X.is_vertex(full, x, labels), "the fractional point is not a vertex of the polytope with the cuts")
-        return f"{w['polytope']} with {len(w['cuts'])} valid cuts has the fractional vertex " + ", ".join(f"x{list(s)}={v}" for s, v in sorted(x.items()))
-    V = [vector_from(v, "vertex") for v in w.get("vertices", [])]
-    require(len(V) == w["n_vertices"], "the certificate does not list every vertex")
-    for x in V:
-        require(all(v.denominator == 1 for v in x.values()) and X.is_vertex(full, x, labels), f"{sorted(x)} is not an integral vertex")
-    return f"{w['polytope']} with {len(w['cuts'])} valid cuts: the {len(V)} listed vertices are integral vertices (that they are all the vertices is cddlib's enumeration, not re-checked)"
-
-
-def _max_independent(labels: list[X.Simp], c: dict[X.Simp, Fraction], cross: Any, target: Fraction | None = None) -> tuple[Fraction, list[frozenset[X.Simp]]]:
-    """Max of ``c.x`` over the non-crossing edge sets by branch and bound; with ``target``
-    also every set attaining it."""
-    order = sorted(labels, key=lambda e: -abs(c.get(e, Fraction(0))))
-    pos = [max(c.get(e, Fraction(0)), Fraction(0)) for e in order]
-    rest = [sum(pos[k:], Fraction(0)) for k in range(len(order) + 1)]
-    best = [Fraction(0)]
-    found: list[frozenset[X.Simp]] = []
-
-    def dfs(k: int, chosen: list[X.Simp], v: Fraction) -> None:
-        if v + rest[k] < (best[0] if target is None else target):
-            return
-        if k == len(order):
-            best[0] = max(best[0], v)
-            if target is not None and v == target:
-                found.append(frozenset(chosen))
-            return
-        e = order[k]
-        if all(not cross(e, f) for f in chosen):
-            chosen.append(e)
-            dfs(k + 1, chosen, v + c.get(e, Fraction(0)))
-            chosen.pop()
-        dfs(k + 1, chosen, v)
-
-    dfs(0, [], Fraction(0))
-    return best[0], found
-
-
-@verifies("check:facet")
-def verify_facet(cert: dict[str, Any]) -> str:
-    """Witness (P_ind): ``coeffs``, ``rhs``, ``n_coordinates``, ``valid``, ``facet``, and
-    ``violated_by`` or ``tight_sets`` (+ ``face_dimension``).  Validity by the verifier's own
-    maximum over all non-crossing edge sets; P_ind is full-dimensional (it holds 0 and every
-    unit vector), so a facet needs ``#coordinates`` affinely independent tight sets."""
-    P = points_of(cert["configuration"])
-    w = cert["witness"]
-    labels, _, cross = _base_system(P, {"polytope": "P_rel"})
-    require(len(labels) == w["n_coordinates"], f"P_ind has {len(labels)} coordinates, the certificate says {w['n_coordinates']}")
-    c = vector_from(w["coeffs"], "coeffs")
-    b = X.parse_rational(w["rhs"], "rhs")
-    require(set(c) <= set(labels), "the inequality uses a non-coordinate")
-    best, _ = _max_independent(labels, c, cross)
-    require((best <= b) == bool(w["valid"]), f"max over the independent sets is {best}, so the inequality is {'valid' if best <= b else 'invalid'}")
-    if not w["valid"]:
-        S = [simplex_key(e, "violated_by") for e in w["violated_by"]]
-        require(all(not cross(e, f) for e, f in itertools.combinations(S, 2)) and sum((c.get(e, Fraction(0)) for e in S), Fraction(0)) > b, "violated_by is not a violating non-crossing set")
-        return f"not valid for P_ind: max {best} > {b}"
-    sets = [frozenset(simplex_key(e, "tight_sets") for e in T) for T in w["tight_sets"]]
-    for T in sets:
-        require(all(not cross(e, f) for e, f in itertools.combinations(sorted(T), 2)), "a tight set has crossing edges")
-        require(sum((c.get(e, Fraction(0)) for e in T), Fraction(0)) == b, "a listed set is not tight")
-    if w["facet"]:
-        diffs = [[Fraction(int(e in T) - int(e in sets[0])) for e in labels] for T in sets[1:]]
-        r = X.rank(diffs) if diffs else 0
-        require(r == len(labels) - 1, f"the tight sets span a face of dimension {r}, a facet needs {len(labels) - 1}")
-        return f"facet of P_ind: valid (max {best}) with {len(sets)} affinely independent tight sets"
-    _, tight = _max_independent(labels, c, cross, target=b)
-    diffs = [[Fraction(int(e in T) - int(e in tight[0])) for e in labels] for T in tight[1:]] if tight else []
-    r = X.rank(diffs) if tight else -1
-    require(r == w["face_dimension"] and r < len(labels) - 1, f"the tight sets span dimension {r}, the certificate says {w['face_dimension']}")
-    return f"valid for P_ind but not a facet: face of dimension {r} < {len(labels) - 1}"
+# the other TI verifiers register themselves on import (kept in their own modules)
+from proofs import verify_checks, verify_ti_experiments  # noqa: E402, F401

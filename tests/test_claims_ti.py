@@ -6,9 +6,9 @@ Reference values, each from its source:
   16 integral, the half point is a vertex, odd-cycle cut 5/2 > 2, convex polygon cut 5 <= 5
   (TI §2.5; TOPCOM ``points2nalltriangs`` gives 16 and ``points2nallfinetriangs`` 11);
 - P0 = P2 for d+2 points and P2 ⊊ P0 for n >= d+3 (TI Prop. 3);
-- the affine hull of the triangulations of n points in general position in the plane has
-  dimension ``C(n, 3) - (C(n, 2) - n)`` ... measured exactly and compared with
-  ``#variables - rank(cocircuit equations)`` (De Loera-Hosten-Santos-Sturmfels);
+- the affine hull of the triangulations of n points in general position in R^d has
+  dimension ``#variables - rank(cocircuit equations) = C(n-1, d+1)`` (De Loera-Hosten-Santos-
+  Sturmfels: the dimension of the universal polytope);
 - Table 2 rows ``C(n, 2)`` and Table 3 rows ``C(n, 3)`` (TI §4.1).
 
 Each certificate is verified by :func:`proofs.verifier.verify`; a copy with a moved point
@@ -57,15 +57,23 @@ def moved(cert: dict[str, Any], index: int = 0, point: int = 0, delta: str = "1/
     return c
 
 
-def moved_inside(cert: dict[str, Any], index: int, point: int, tri: tuple[int, int, int]) -> dict[str, Any]:
-    """A copy with ``point`` moved near the centroid of the triangle ``tri`` of the other
-    points (so the order type changes), digest recomputed."""
+def moved_inside(cert: dict[str, Any], index: int, point: int, tri: tuple[int, ...]) -> dict[str, Any]:
+    """A copy with ``point`` moved near the centroid of the simplex ``tri`` of other points
+    (so the order type changes), digest recomputed."""
     c = copy.deepcopy(cert)
-    block = c["configurations"][index]
+    single = "configuration" in c
+    block = c["configuration"] if single else c["configurations"][index]
     pts = block["points"]
-    cen = [sum(Fraction(pts[i][k]) for i in tri) / 3 + Fraction(1, 997 * (k + 1)) for k in range(len(pts[0]))]
+    cen = [
+        sum(Fraction(pts[i][k]) for i in tri) / len(tri) + Fraction(1, 997 * (k + 1))
+        for k in range(len(pts[0]))
+    ]
     pts[point] = [str(x) for x in cen]
-    c["configurations"][index] = config_entry(pts, block.get("name", ""))
+    new = config_entry(pts, block.get("name", ""))
+    if single:
+        c["configuration"] = new
+    else:
+        c["configurations"][index] = new
     return c
 
 
@@ -90,7 +98,12 @@ def test_pentagon_numbers_and_certificate() -> None:
     assert (n["triangles"], n["triangulations"], n["fine_triangulations"]) == (20, 16, 11)
     assert (n["p2_vertices"], n["p2_integral_vertices"]) == (17, 16)
     assert n["half_point_in_p2"] and n["half_point_is_vertex"]
-    assert (n["odd_cycle_lhs"], n["odd_cycle_rhs"], n["convex_polygon_lhs"], n["convex_polygon_M"]) == ("5/2", "2", "5", "5")
+    assert (n["odd_cycle_lhs"], n["odd_cycle_rhs"], n["convex_polygon_lhs"], n["convex_polygon_M"]) == (
+        "5/2",
+        "2",
+        "5",
+        "5",
+    )
     cert = roundtrip(r.certificate)
     assert "16 triangulations" in verify(cert)
     assert rejected(moved(cert, point=3, delta="20"))
@@ -152,7 +165,7 @@ def test_affine_hull_ranks() -> None:
     for p in r.numbers["instances"]:
         assert p["codim_matches"] and p["all_satisfy"]
         assert p["variables"] == comb(p["n"], p["d"] + 1)
-        assert p["dim_aff"] == p["variables"] - p["rank"]
+        assert p["dim_aff"] == p["variables"] - p["rank"] == comb(p["n"] - 1, p["d"] + 1)
     cert = roundtrip(r.certificate)
     assert "affine hull" in verify(cert)
     bad = copy.deepcopy(cert)
@@ -176,6 +189,26 @@ def test_chambers_equal_cocircuits() -> None:
     comb_ = bad2["witness"]["instances"][0]["chamber_from_cocircuits"][0]
     comb_[0][1] = str(Fraction(comb_[0][1]) * 2)
     assert rejected(bad2)
+
+
+@pytest.mark.parametrize(
+    ("cid", "index", "tri"),
+    [
+        ("TI-pentagon", 0, (1, 2, 3)),
+        ("TI-prop2", 0, (1, 2, 3)),
+        ("TI-prop2", 3, (1, 2, 3, 4)),
+        ("TI-prop3", 2, (1, 2, 3)),
+        ("TI-lemma1", 0, (1, 2, 3)),
+        ("TI-lemma1", 2, (1, 2, 3, 4, 5)),
+        ("TI-affine", 4, (1, 2, 3, 4)),
+        ("TI-chambers", 4, (1, 2, 3)),
+    ],
+)
+def test_moved_point_is_rejected(cid: str, index: int, tri: tuple[int, ...]) -> None:
+    """Point 0 moved inside a simplex of other points, digest recomputed: only the numbers
+    and constraints the verifier recomputes can catch it."""
+    cert = roundtrip(result(cid).certificate)
+    assert rejected(moved_inside(cert, index, 0, tri))
 
 
 # ---------------------------------------------------------------------- slow claims
@@ -215,4 +248,51 @@ def test_tables_rows_and_columns() -> None:
     assert "re-counted" in verify(cert)
     bad = copy.deepcopy(cert)
     bad["witness"]["instances"][0]["columns"] += 1
+    assert rejected(bad)
+
+
+@pytest.mark.slow
+def test_integral_weights_refuted_by_unique_fractional_optimum() -> None:
+    """The catalog's weight LPs are integral, but the 11-point unit-cube instance (seed 19)
+    has a unique fractional min-weight LP optimum; the cardinality LP minimum is 43/2."""
+    r = result("TI-integral-weights")
+    assert r.verdict == "refuted"
+    assert r.numbers["weight_lps_integral"] == r.numbers["weight_lps"] == 6
+    assert r.numbers["fractional_weight_lp"] == "unit cube n=11 seed=19"
+    assert r.numbers["cardinality_lp_min"] == "43/2"  # below every triangulation (integer counts)
+    cert = roundtrip(r.certificate)
+    summary = verify(cert)
+    assert "unique fractional optimum" in summary and "43/2" in summary
+    bad = copy.deepcopy(cert)
+    bad["witness"]["instances"][-2]["value"] = "22"  # the cardinality instance
+    assert rejected(bad)
+    bad2 = copy.deepcopy(cert)
+    bad2["witness"]["instances"][0]["triangulation"].pop()
+    assert rejected(bad2)
+    bad3 = copy.deepcopy(cert)
+    y = bad3["witness"]["instances"][-1]["y"]
+    entry = next(iter(y.values()))[0]
+    entry[1] = str(Fraction(entry[1]) * 2)
+    assert rejected(bad3)
+    bad4 = copy.deepcopy(cert)  # dropping the counterexample leaves a "refuted" without a witness
+    bad4["witness"]["instances"].pop()
+    bad4["configurations"].pop()
+    assert rejected(bad4)
+
+
+@pytest.mark.slow
+def test_figures_delaunay_against_optima() -> None:
+    r = result("TI-figures")
+    assert r.verdict == "holds-on-instances"
+    n = r.numbers
+    assert n["sets"] == 13 and n["D_more_than_C"] == 13 and n["D_weight_above_W"] == 13
+    m = n["means"][10]
+    assert m["count:D"] > max(m["count:W"], m["count:C"], m["count:AR"])
+    assert m["max_aspect_ratio:D"] >= m["max_aspect_ratio:AR"]
+    cert = roundtrip(r.certificate)
+    assert "D is Delaunay" in verify(cert)
+    bad = copy.deepcopy(cert)
+    w = bad["witness"]["instances"][0]
+    w["triangulations"]["D"] = w["triangulations"]["W"]
+    w["counts"]["D"] = w["counts"]["W"]
     assert rejected(bad)

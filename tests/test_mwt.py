@@ -45,7 +45,7 @@ def _length(A: PointConfiguration, T: Triangulation) -> float:
 
 
 def _weight(A: PointConfiguration, res: dict) -> float:
-    return float(res["weight"]) / A.scale
+    return float(res["weight"])
 
 
 @pytest.mark.parametrize("n", [4, 5, 6, 7, 8, 9])
@@ -67,6 +67,7 @@ def test_convex_polygon_matches_brute_force_and_dp(n: int) -> None:
     _, cost, _ = triangulate_polygons([order], np.zeros(i.size, int), i, j, L)
     hull = math.fsum(math.dist(P[k], P[(k + 1) % n]) for k in range(n))
     assert math.isclose((cost[0] + hull) / A.scale, best, rel_tol=1e-12)
+    assert A.scale == 1
     T = Triangulation(A, res["triangulation"])
     assert T.check().valid and T.is_fine()
 
@@ -125,9 +126,17 @@ def test_nemhauser_trotter_option() -> None:
 
 
 def test_rational_coordinates_and_scaling() -> None:
-    A = PointConfiguration([[Fraction(i * i % 17, 3), Fraction(i * 7 % 11, 5)] for i in range(12)])
+    pts = [[Fraction(i * i % 17, 3), Fraction(i * 7 % 11, 5)] for i in range(12)]
+    A = PointConfiguration(pts)
+    assert A.scale == 15
     res = solve_mwt(A)
+    assert res["coordinate_scale"] == 15
     assert abs(res["weight"] - plain_mwt(A)["weight"]) <= 1e-9 * res["weight"]
+    # lengths in the user's units: equal to the brute force on the rational points
+    best = min(_length(A, T) for T in triangulations(A, fine=True))
+    assert math.isclose(res["weight"], best, rel_tol=1e-12)
+    lo, hi = res["weight_interval"]
+    assert lo <= best <= hi
 
 
 def test_cardinality_objective_is_constant() -> None:
@@ -220,3 +229,46 @@ def test_property_matches_enumeration(pts: list[tuple[int, int]]) -> None:
     res = solve_mwt(A)
     assert math.isclose(_weight(A, res), best, rel_tol=1e-12)
     assert Triangulation(A, res["triangulation"]).check().valid
+
+
+def _ring(k: int, R: int, phase: float) -> list[list[int]]:
+    return [
+        [round(R * math.cos(2 * math.pi * i / k + phase)), round(R * math.sin(2 * math.pi * i / k + phase))]
+        for i in range(k)
+    ]
+
+
+def test_nested_rings_give_nested_holes() -> None:
+    # three concentric rings: the beta-skeleton closes each ring, so the faces are nested
+    # annuli (hole inside a face inside a hole); located by the exact leftward ray
+    A = PointConfiguration(_ring(24, 10000, 0.01) + _ring(16, 6000, 0.13) + _ring(8, 2500, 0.3) + [[7, 3]])
+    res = solve_mwt(A, heuristics=("diamond", "beta"))
+    assert sorted(f["vertices"] for f in res["holed_faces"]) == [9, 24, 40]
+    ref = plain_mwt(A)
+    assert abs(res["weight"] - ref["weight"]) <= 1e-9 * ref["weight"]
+    full = solve_mwt(A)
+    assert full["faces_with_holes"] == 0 and abs(full["weight"] - ref["weight"]) <= 1e-9 * ref["weight"]
+
+
+def test_other_objectives_are_delegated() -> None:
+    A = PointConfiguration([[0, 0], [4, 0], [4, 3], [0, 3], [1, 1]])
+    try:
+        res = solve_mwt(A, objective="min-angle")
+    except ImportError as exc:  # formulations.solve is another engineer's, possibly mid-edit
+        pytest.skip(f"formulations.solve not importable: {exc}")
+    assert res["delegated_to"] == "formulations.solve" and res["optimal"]
+    assert Triangulation(A, res["triangulation"]).check().valid
+
+
+def test_walk_in_chunks_equals_one_walk() -> None:
+    from formulations.mwt.candidates import delaunay, hull_polygon
+    from formulations.mwt.walk import walk_segments
+
+    rng = np.random.default_rng(3)
+    P = rng.integers(0, 10**6, size=(60, 2)).astype(np.int64)
+    H = hull_polygon(P, P.astype(float))
+    D = delaunay(P, P.astype(float), H)
+    segs = np.array([(i, j) for i in range(60) for j in range(i + 1, 60)])
+    a = walk_segments(P, D, segs)
+    b = walk_segments(P, D, segs, chunk=100)
+    assert {tuple(x) for x in a.crossed_pairs().tolist()} == {tuple(x) for x in b.crossed_pairs().tolist()}

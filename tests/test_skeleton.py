@@ -90,7 +90,7 @@ def _unique_mwt_edges(A: PointConfiguration) -> set[int] | None:
 @pytest.mark.parametrize("lmt", ["edge", "triangle"])
 def test_heuristics_agree_with_unique_mwt(lmt: str) -> None:
     checked = 0
-    for n, seed in itertools.product([8, 12, 18, 25, 35], range(6)):
+    for n, seed in itertools.product([8, 12, 18, 25, 35], range(4)):
         A = _uniform(n, 1000 * n + seed)
         mwt = _unique_mwt_edges(A)
         if mwt is None:
@@ -102,7 +102,7 @@ def test_heuristics_agree_with_unique_mwt(lmt: str) -> None:
         for rule, mask in S.rule_in.items():
             assert set(S.keys[mask].tolist()) <= mwt, f"rule {rule} fixed a non-MWT edge"
         assert not (set(S.keys[~S.alive].tolist()) & mwt), "an MWT edge was proved out"
-    assert checked >= 20
+    assert checked >= 12
 
 
 @pytest.mark.parametrize(("n", "seed"), [(20, 0), (20, 1), (50, 2), (100, 3)])

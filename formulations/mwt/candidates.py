@@ -345,7 +345,7 @@ def diamond_candidates(
     src_parts: list[np.ndarray] = []
     dst_parts: list[np.ndarray] = []
     todo = np.arange(n)
-    levels = [m0, 2 * m0]
+    levels = [m0, (3 * m0) // 2, 3 * m0]
     q_pts: list[np.ndarray] = []
     q_B: list[np.ndarray] = []
     level = 0

@@ -185,37 +185,52 @@ def candidate_triangles(
     # pairs (i < j) of forward neighbours of each p: entry i pairs with the deg-1-i after it
     pos_in_row = np.arange(ids.size) - np.repeat(ptr[:-1], deg)
     cnt = np.repeat(deg, deg) - 1 - pos_in_row
-    x, off = ragged_arange(cnt)
-    row = A[x, 0].astype(np.int64)
-    i = pos_in_row[x]
-    j = i + 1 + off
-    e1 = ids[ptr[row] + i]
-    e2 = ids[ptr[row] + j]
-    q, r = edges[e1, 1], edges[e2, 1]
-    k = q.astype(np.int64) * n + r
-    pos = np.searchsorted(keys, k)
-    pos[pos >= keys.size] = 0
-    ok = (keys[pos] == k) & alive[pos]
-    p = row[ok]
-    q, r = q[ok], r[ok]
-    e_pq, e_pr, e_qr = e1[ok], e2[ok], pos[ok]
-    o = orient(P, p, q, r)
-    pos_o = o > 0
-    neg_o = o < 0
-    tri = np.concatenate(
-        [
-            np.stack([p[pos_o], q[pos_o], r[pos_o]], axis=1),
-            np.stack([p[neg_o], r[neg_o], q[neg_o]], axis=1),
-        ]
-    )
-    te = np.concatenate(
-        [
-            np.stack([e_pq[pos_o], e_qr[pos_o], e_pr[pos_o]], axis=1),
-            np.stack([e_pr[neg_o], e_qr[neg_o], e_pq[neg_o]], axis=1),
-        ]
-    )
-    empty = _empty_mask(P, grid, tri, chunk)
-    return tri[empty], te[empty]
+    csum = np.cumsum(cnt)
+    out_t: list[np.ndarray] = []
+    out_e: list[np.ndarray] = []
+    lo = 0
+    step = 1 << 22
+    while lo < cnt.size:
+        base = int(csum[lo - 1]) if lo else 0
+        hi = max(int(np.searchsorted(csum, base + step, side="right")), lo + 1)
+        xs, off = ragged_arange(cnt[lo:hi])
+        x = xs + lo
+        lo = hi
+        row = A[x, 0].astype(np.int64)
+        i = pos_in_row[x]
+        j = i + 1 + off
+        e1 = ids[ptr[row] + i]
+        e2 = ids[ptr[row] + j]
+        q, r = edges[e1, 1], edges[e2, 1]
+        k = q.astype(np.int64) * n + r
+        pos = np.searchsorted(keys, k)
+        pos[pos >= keys.size] = 0
+        ok = (keys[pos] == k) & alive[pos]
+        p = row[ok]
+        q, r = q[ok], r[ok]
+        e_pq, e_pr, e_qr = e1[ok], e2[ok], pos[ok]
+        o = orient(P, p, q, r)
+        pos_o = o > 0
+        neg_o = o < 0
+        tri = np.concatenate(
+            [
+                np.stack([p[pos_o], q[pos_o], r[pos_o]], axis=1),
+                np.stack([p[neg_o], r[neg_o], q[neg_o]], axis=1),
+            ]
+        )
+        te = np.concatenate(
+            [
+                np.stack([e_pq[pos_o], e_qr[pos_o], e_pr[pos_o]], axis=1),
+                np.stack([e_pr[neg_o], e_qr[neg_o], e_pq[neg_o]], axis=1),
+            ]
+        )
+        empty = _empty_mask(P, grid, tri, chunk)
+        out_t.append(tri[empty].astype(np.int32))
+        out_e.append(te[empty].astype(np.int32))
+    if not out_t:
+        z = np.zeros((0, 3), dtype=np.intp)
+        return z, z.copy()
+    return np.concatenate(out_t), np.concatenate(out_e)
 
 
 def _empty_mask(P: np.ndarray, grid: Grid, tri: np.ndarray, chunk: int) -> np.ndarray:
@@ -247,28 +262,37 @@ def _empty_mask(P: np.ndarray, grid: Grid, tri: np.ndarray, chunk: int) -> np.nd
 def _side_lists(edges: np.ndarray, tri: np.ndarray, te: np.ndarray, m: int):
     """For each triangle-edge incidence: the edge, the triangle, the side (0 left, 1 right)."""
     T = tri.shape[0]
-    e = te.ravel()
-    t = np.repeat(np.arange(T), 3)
-    slot = np.tile(np.arange(3), T)
-    u = tri[t, slot]
+    e = te.ravel().astype(np.int32)
+    t = np.repeat(np.arange(T, dtype=np.int32), 3)
+    slot = np.tile(np.arange(3, dtype=np.int8), T)
+    u = tri.ravel()
     side = (u != edges[e, 0]).astype(np.int8)  # directed u -> v along the ccw triangle
     return e, t, slot, side
 
 
 def _lm_pairs(P: np.ndarray, edges: np.ndarray, tri: np.ndarray, te: np.ndarray, m: int):
     e, t, slot, side = _side_lists(edges, tri, te, m)
-    o = np.lexsort((t, side, e))
-    e, t, slot, side = e[o], t[o], slot[o], side[o]
     key = e.astype(np.int64) * 2 + side
+    o = np.argsort(key, kind="stable")
+    del e
+    key = key[o]
+    t, slot = t[o], slot[o]
+    del o
     cntk = np.bincount(key, minlength=2 * m)
     nL = cntk[0::2]
     nR = cntk[1::2]
     startk = np.zeros(2 * m + 1, dtype=np.int64)
     np.cumsum(cntk, out=startk[1:])
-    res = []
     edges_all = np.arange(m)
     cnt = nL * nR
     csum = np.cumsum(cnt)
+    total = int(csum[-1]) if m else 0
+    out_e = np.empty(total, dtype=np.int32)
+    out_l = np.empty(total, dtype=np.int32)
+    out_r = np.empty(total, dtype=np.int32)
+    out_sl = np.empty(total, dtype=np.int8)
+    out_sr = np.empty(total, dtype=np.int8)
+    fill = 0
     step = 1 << 22
     lo = 0
     while lo < m:
@@ -277,9 +301,13 @@ def _lm_pairs(P: np.ndarray, edges: np.ndarray, tri: np.ndarray, te: np.ndarray,
         sel = edges_all[lo:hi]
         row, off = ragged_arange(cnt[sel])
         row = sel[row]
-        res.append(_lm_chunk(P, edges, tri, t, slot, startk, nR, row, off))
+        a, b, c, d, f = _lm_chunk(P, edges, tri, t, slot, startk, nR, row, off)
+        k = a.size
+        out_e[fill : fill + k], out_l[fill : fill + k], out_r[fill : fill + k] = a, b, c
+        out_sl[fill : fill + k], out_sr[fill : fill + k] = d, f
+        fill += k
         lo = hi
-    return tuple(np.concatenate([r[k] for r in res]) for k in range(5))
+    return out_e[:fill], out_l[:fill], out_r[:fill], out_sl[:fill], out_sr[:fill]
 
 
 def _lm_chunk(P, edges, tri, t, slot, startk, nR, row, off):

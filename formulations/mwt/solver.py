@@ -13,6 +13,23 @@ Haas 2018 for the large-scale version):
    on the edge formulation (:mod:`formulations.mwt.branch_cut`);
 5. the union is checked exactly to be a spanning triangulation
    (:mod:`formulations.mwt.verify`) and its length is enclosed in a certified interval.
+
+What "optimal" means.  Every exclusion and fixing of an edge is an exact integer proof (or
+a float computation with margins far above its rounding error, see
+:mod:`formulations.mwt.candidates`) of a theorem that holds for every MWT, so the set of
+MWTs is the set of optimal triangulations of the faces with the remaining edges.  Faces are
+solved exactly up to floating point in the comparison of sums of square roots (the DP) and
+HiGHS's tolerances (the IP, ``mip_rel_gap = 0``); ``gap_bound`` bounds the resulting
+difference to the true minimum.  General position (no three collinear points) is assumed
+by the heuristics' theorems; collinear triples met by the predicates (hull, Delaunay,
+segments through points) are detected, others far apart are not checked.
+
+Examples
+--------
+>>> from geometry.configuration import PointConfiguration
+>>> r = solve_mwt(PointConfiguration([[0, 0], [4, 0], [4, 3], [0, 3], [1, 1]]))
+>>> r["optimal"], sorted(map(sorted, r["triangulation"]))
+(True, [[0, 1, 4], [0, 3, 4], [1, 2, 4], [2, 3, 4]])
 """
 
 from __future__ import annotations
@@ -62,6 +79,20 @@ def weight_interval(P: np.ndarray, tri: np.ndarray) -> tuple[float, float, int]:
         math.nextafter(math.fsum(hi.tolist()), math.inf),
         int(keys.size),
     )
+
+
+def _unscale(res: dict[str, Any], scale: int) -> dict[str, Any]:
+    """Lengths in the user's units: the integer coordinates are ``scale`` times them."""
+    res["coordinate_scale"] = scale
+    if scale == 1:
+        return res
+    for key in ("weight", "lp_value", "gap_bound"):
+        if res.get(key) is not None:
+            res[key] = res[key] / scale
+    if res.get("weight_interval") is not None:
+        lo, hi = res["weight_interval"]
+        res["weight_interval"] = [math.nextafter(lo / scale, 0.0), math.nextafter(hi / scale, math.inf)]
+    return res
 
 
 def _edge_keys(tri: np.ndarray, n: int) -> np.ndarray:
@@ -137,7 +168,7 @@ def plain_mwt(A: PointConfiguration, lp_only: bool = False) -> dict[str, Any]:
         )
     res["seconds"] = time.perf_counter() - t0
     res["cpu_seconds"] = time.process_time() - c0
-    return res
+    return _unscale(res, A.scale)
 
 
 def solve_mwt(
@@ -181,7 +212,9 @@ def solve_mwt(
     Returns
     -------
     dict
-        ``objective``, ``weight`` (float), ``weight_interval`` ``[lo, hi]`` (certified),
+        ``objective``, ``weight`` (float, in the units of ``A``), ``weight_interval``
+        ``[lo, hi]`` (certified; lengths are computed in the scaled integer coordinates and
+        divided by ``coordinate_scale``),
         ``triangulation`` (``[i, j, k]`` lists), ``optimal``, ``lp_value``,
         ``lp_integral``, ``seconds``, ``guarantee`` and statistics (edges fixed in/out per
         rule, faces simple/with holes, columns, cuts, branch nodes, stage timings).
@@ -368,7 +401,7 @@ def solve_mwt(
         times["total"] = round(time.perf_counter() - t_start, 4)
         res["timings"] = times
         res["seconds"] = times["total"]
-        return res
+        return _unscale(res, A.scale)
     tri_all = np.concatenate([p.reshape(-1, 3) for p in parts if p.size] or [np.zeros((0, 3))])
     tri_all = tri_all.astype(np.int64)
     ok, why = check_triangulation(P, tri_all, H)
@@ -395,7 +428,7 @@ def solve_mwt(
     res["timings"] = times
     res["seconds"] = times["total"]
     res["cpu_seconds"] = round(time.process_time() - c_start, 4)
-    return res
+    return _unscale(res, A.scale)
 
 
 def _face_boundary(F: Faces, f: int) -> np.ndarray:
@@ -422,10 +455,10 @@ def _other_objective(A: PointConfiguration, objective: str, formulation: str | N
                 "triangles; the Delaunay triangulation, checked exactly"
             ),
         }
-    try:
-        from formulations import solve as general  # type: ignore[attr-defined]
-    except ImportError:
-        raise InvalidConfiguration(
-            f"objective {objective!r} is handled by formulations.solve, which is not available"
-        ) from None
-    return general.solve(A, objective=objective, formulation=formulation)  # type: ignore[no-any-return]
+    from formulations.solve import solve as general_solve
+
+    form: int | str = 2 if formulation in (None, "faces", "triangle", "plain") else formulation
+    result = general_solve(A, formulation=form, objective=objective)
+    out: dict[str, Any] = result.to_json()
+    out["delegated_to"] = "formulations.solve"
+    return out

@@ -119,8 +119,31 @@ def segments_cross_mask(P: np.ndarray, E: np.ndarray, F: np.ndarray) -> np.ndarr
     return (o1 * o2 < 0) & (o3 * o4 < 0)
 
 
-def walk_segments(P: np.ndarray, D: DelaunayData, segments: np.ndarray) -> Walk:
-    """Walk every segment ``(p, q)`` through the triangulation ``D`` (exact, vectorized)."""
+def walk_segments(P: np.ndarray, D: DelaunayData, segments: np.ndarray, chunk: int = 1 << 20) -> Walk:
+    """Walk every segment ``(p, q)`` through the triangulation ``D`` (exact, vectorized).
+
+    Segments are processed in chunks of ``chunk`` to bound the memory.
+    """
+    m = segments.shape[0]
+    if m > chunk:
+        parts = [_walk(P, D, segments[s : s + chunk]) for s in range(0, m, chunk)]
+        offs = np.arange(0, m, chunk)
+        W = Walk(
+            valid=np.concatenate([p.valid for p in parts]),
+            is_dt=np.concatenate([p.is_dt for p in parts]),
+            dt_edge=np.concatenate([p.dt_edge for p in parts]),
+            cross_seg=np.concatenate([p.cross_seg + o for p, o in zip(parts, offs, strict=True)]),
+            cross_dte=np.concatenate([p.cross_dte for p in parts]),
+            trav_seg=np.concatenate([p.trav_seg + o for p, o in zip(parts, offs, strict=True)]),
+            trav_tri=np.concatenate([p.trav_tri for p in parts]),
+            segments=np.asarray(segments, dtype=np.intp).reshape(m, 2),
+        )
+        W._P = P
+        return W
+    return _walk(P, D, segments)
+
+
+def _walk(P: np.ndarray, D: DelaunayData, segments: np.ndarray) -> Walk:
     n = P.shape[0]
     m = segments.shape[0]
     seg = np.asarray(segments, dtype=np.intp).reshape(m, 2)
@@ -233,7 +256,7 @@ def walk_segments(P: np.ndarray, D: DelaunayData, segments: np.ndarray) -> Walk:
 
 
 def _cat(parts: list[np.ndarray]) -> np.ndarray:
-    return np.concatenate(parts).astype(np.intp) if parts else np.zeros(0, dtype=np.intp)
+    return np.concatenate(parts).astype(np.int32) if parts else np.zeros(0, dtype=np.int32)
 
 
 def _edge_id(D: DelaunayData, n: int, u: np.ndarray, v: np.ndarray) -> np.ndarray:

@@ -82,7 +82,7 @@ def conjecture_1(A: Any) -> Outcome:
         G = triangle_graph(A, fine=fine)
         for cut in triangle_convex_polygon_cuts(G):
             n_cuts += 1
-            obj = dict(cut.terms)
+            obj: dict[Any, Fraction] = dict(cut.terms)
             r = P.optimize(obj, sense="max")
             if r.status != "optimal" or r.value is None:
                 continue
@@ -141,10 +141,22 @@ def edge_cuts_integral(A: Any) -> Outcome:
 
 
 register("conjecture-1", conjecture_1, "TI-conj1", description=conjecture_1.__doc__ or "", extra_points=2)
-register("lp-integral-mwt", lp_integral_mwt, "YY-polygon", general_position=True, description=lp_integral_mwt.__doc__ or "")
+register(
+    "lp-integral-mwt",
+    lp_integral_mwt,
+    "YY-polygon",
+    general_position=True,
+    description=lp_integral_mwt.__doc__ or "",
+)
 register("heuristics-imply-lp-integral", heuristics_imply_lp_integral, "YY-prop41", general_position=True,
          description=heuristics_imply_lp_integral.__doc__ or "")  # fmt: skip
-register("edge-cuts-integral", edge_cuts_integral, "KITT-ellipse", general_position=True, description=edge_cuts_integral.__doc__ or "")
+register(
+    "edge-cuts-integral",
+    edge_cuts_integral,
+    "KITT-ellipse",
+    general_position=True,
+    description=edge_cuts_integral.__doc__ or "",
+)
 register("p2-integral", p2_integral, "TI-pentagon", description=p2_integral.__doc__ or "", extra_points=2)
 register(
     "p2-fine-integral",

@@ -49,7 +49,9 @@ def _move(A: PointConfiguration, rng: random.Random, scale: Fraction) -> PointCo
     return PointConfiguration(pts, name=A.name)
 
 
-def gap_search(k: int = 13, steps: int = 200, seed: int = 0, store: str | None = None, progress: bool | None = None) -> dict[str, Any]:
+def gap_search(
+    k: int = 13, steps: int = 200, seed: int = 0, store: str | None = None, progress: bool | None = None
+) -> dict[str, Any]:
     """Local search for a large MWT / LP ratio from the k-gon + center."""
     import sqlite3
 
@@ -63,7 +65,9 @@ def gap_search(k: int = 13, steps: int = 200, seed: int = 0, store: str | None =
     start = 0
     if con is not None:
         con.executescript(SCHEMA)
-        row = con.execute("SELECT step, points FROM gap WHERE run_key = ? ORDER BY ratio DESC, step LIMIT 1", (key,)).fetchone()
+        row = con.execute(
+            "SELECT step, points FROM gap WHERE run_key = ? ORDER BY ratio DESC, step LIMIT 1", (key,)
+        ).fetchone()
         last = con.execute("SELECT MAX(step) FROM gap WHERE run_key = ?", (key,)).fetchone()[0]
         if row:
             A = PointConfiguration(json.loads(row[1]), name=A.name)
@@ -85,9 +89,15 @@ def gap_search(k: int = 13, steps: int = 200, seed: int = 0, store: str | None =
             if g[0] > best[0]:
                 A, best = B, g
                 if con is not None:
-                    con.execute("INSERT OR REPLACE INTO gap VALUES (?, ?, ?, ?, ?, ?)", (key, step, g[0], g[1], g[2], json.dumps(B.to_strings())))
+                    con.execute(
+                        "INSERT OR REPLACE INTO gap VALUES (?, ?, ?, ?, ?, ?)",
+                        (key, step, g[0], g[1], g[2], json.dumps(B.to_strings())),
+                    )
             if con is not None and step == steps - 1:
-                con.execute("INSERT OR IGNORE INTO gap VALUES (?, ?, ?, ?, ?, ?)", (key, step, best[0], best[1], best[2], json.dumps(A.to_strings())))
+                con.execute(
+                    "INSERT OR IGNORE INTO gap VALUES (?, ?, ?, ?, ?, ?)",
+                    (key, step, best[0], best[1], best[2], json.dumps(A.to_strings())),
+                )
     if con is not None:
         con.close()
     return {

@@ -1,0 +1,201 @@
+"""The ``tripoly formulation`` and ``tripoly mwt`` commands.
+
+``tripoly formulation {0,1,2,edge} CONFIG [--fine] [--json] [--write FILE.lp|.mps]``
+prints the size of a formulation (``variables``, ``equations``, ``inequalities``) and can
+write it for other solvers (HiGHS ``writeModel``; the objective is the weight, the
+variables binary).
+
+``tripoly mwt CONFIG [--objective ...] [--formulation 0|1|2|edge] [--lp-only] [--json]``
+solves for an optimal triangulation (:func:`formulations.solve.solve`) and reports the
+objective value, the triangulation, whether it is proven optimal and how
+(``guarantee``), the LP relaxation and statistics.  Large planar weight problems
+(``n > 40``, formulation unspecified or 2) go to the at-scale solver
+:func:`formulations.mwt.solve_mwt` (skeleton heuristics, dynamic programming, LP on the
+remaining faces) when it is installed.
+
+Examples
+--------
+>>> import argparse
+>>> p = argparse.ArgumentParser(); sub = p.add_subparsers(dest="command")
+>>> register(sub)
+>>> a = p.parse_args(["mwt", "convex:6", "--objective", "cardinality", "--json"])
+>>> a.objective, a.formulation, a.json
+('cardinality', None, True)
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import sys
+from typing import Any
+
+from formulations.objectives import OBJECTIVES
+
+#: Planar weight instances with more points than this go to formulations.mwt.solve_mwt.
+AT_SCALE_N = 40
+
+
+def register(subparsers: Any) -> None:
+    """Add ``formulation`` and ``mwt`` to the ``tripoly`` command line."""
+    from tripoly.cli import add_config_argument
+
+    p = subparsers.add_parser(
+        "formulation",
+        help="size of a formulation (TI §2, KITT edge formulation); write it as .lp/.mps",
+        description="Build Formulation 0, 1 or 2 of Tajima-Imai, or the edge formulation of "
+        "Kyoda et al., and print its size.",
+    )
+    p.add_argument("which", choices=("0", "1", "2", "edge"), help="the formulation")
+    add_config_argument(p)
+    p.add_argument("--fine", action="store_true", help="spanning triangulations: empty simplices only")
+    p.add_argument("--json", action="store_true", help="one line of JSON")
+    p.add_argument(
+        "--write", metavar="FILE", help="write the 0/1 program (weight objective) as FILE.lp or FILE.mps"
+    )
+    p.set_defaults(func=run_formulation)
+
+    m = subparsers.add_parser(
+        "mwt",
+        help="optimal triangulation for a TI §3 objective (minimum weight by default)",
+        description="Solve for an optimal (spanning) triangulation by LP/IP with HiGHS, with "
+        "an exact or certified optimality proof.",
+    )
+    add_config_argument(m)
+    m.add_argument("--objective", choices=OBJECTIVES, default="weight", help="default: weight")
+    m.add_argument("--formulation", choices=("0", "1", "2", "edge"), default=None, help="default: 2")
+    m.add_argument("--lp-only", action="store_true", help="solve the LP relaxation only")
+    m.add_argument("--all", dest="fine", action="store_false", help="allow non-spanning triangulations")
+    m.add_argument(
+        "--angle", choices=("plane", "dihedral", "solid"), default=None, help="angle of --objective min-angle"
+    )
+    m.add_argument("--time-limit", type=float, default=None, metavar="SECONDS")
+    m.add_argument("--threads", type=int, default=None)
+    m.add_argument(
+        "--no-scale", action="store_true", help="never route to formulations.mwt (the at-scale solver)"
+    )
+    m.add_argument("--json", action="store_true", help="one line of JSON")
+    m.set_defaults(func=run_mwt, fine=True)
+
+
+def _at_scale_available() -> bool:
+    try:
+        return importlib.util.find_spec("formulations.mwt") is not None
+    except ModuleNotFoundError:
+        return False
+
+
+def run_formulation(args: argparse.Namespace) -> int:
+    """Handler of ``tripoly formulation``."""
+    from formulations.model import write_model
+    from formulations.solve import build_model, model_cost
+    from tripoly.cli import config_from_args, print_json
+
+    A = config_from_args(args)
+    fine = bool(args.fine) or args.which == "edge"
+    model = build_model(A, args.which, fine)
+    sizes = model.sizes()
+    out: dict[str, Any] = {
+        "formulation": args.which,
+        "fine": fine,
+        "variables": sizes["variables"],
+        "equations": sizes["equations"],
+        "inequalities": sizes["inequalities"],
+        "nonzeros": sizes["nonzeros"],
+        "name": model.name,
+    }
+    if args.write:
+        cost = model_cost(A, model, args.which, "weight")
+        out["written"] = str(write_model(model, args.write, cost=cost.values, integer=True))
+    if args.json:
+        print_json(out)
+    else:
+        print(
+            f"{model.name}: {out['variables']} variables, {out['equations']} equations, {out['inequalities']} inequalities, {out['nonzeros']} nonzeros"
+        )
+        if args.write:
+            print(f"written to {out['written']}")
+    return 0
+
+
+def _json_safe(obj: Any) -> Any:
+    from fractions import Fraction
+
+    if isinstance(obj, dict):
+        return {str(k): _json_safe(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_json_safe(v) for v in obj]
+    if isinstance(obj, Fraction):
+        return float(obj)
+    if hasattr(obj, "item") and not isinstance(obj, str):
+        try:
+            return obj.item()
+        except (TypeError, ValueError):
+            return str(obj)
+    if isinstance(obj, int | float | str | bool) or obj is None:
+        return obj
+    return str(obj)
+
+
+def run_mwt(args: argparse.Namespace) -> int:
+    """Handler of ``tripoly mwt``."""
+    from formulations.solve import solve
+    from tripoly.cli import UsageError, config_from_args, print_json, progress_for
+
+    A = config_from_args(args)
+    if args.formulation == "edge" and args.objective != "weight":
+        raise UsageError("--formulation edge supports --objective weight only")
+    if args.angle is not None and args.objective != "min-angle":
+        raise UsageError("--angle goes with --objective min-angle")
+    bar = progress_for(args, desc="mwt")
+    route = (
+        not args.no_scale
+        and A.d == 2
+        and A.n > AT_SCALE_N
+        and args.objective == "weight"
+        and args.fine
+        and args.formulation in (None, "2")
+        and _at_scale_available()
+    )
+    with bar:
+        if route:
+            from formulations.mwt import solve_mwt
+
+            bar.set_description("mwt (at scale)")
+            out = solve_mwt(
+                A,
+                objective="weight",
+                formulation=None,
+                lp_only=args.lp_only,
+                progress=lambda s: bar.set_postfix_str(s),
+            )
+            out = dict(out)
+            out.setdefault("solver", "formulations.mwt.solve_mwt")
+        else:
+            bar.set_postfix_str("solving")
+            res = solve(
+                A,
+                formulation=args.formulation or 2,
+                objective=args.objective,
+                fine=args.fine,
+                lp_only=args.lp_only,
+                time_limit=args.time_limit,
+                threads=args.threads,
+                angle=args.angle,
+            )
+            out = res.to_json()
+            out["solver"] = "formulations.solve.solve"
+    out = _json_safe(out)
+    if args.json:
+        print_json(out)
+        return 0
+    tri = out.get("triangulation")
+    value = out.get("weight", out.get("value"))
+    print(f"objective: {out.get('objective')}  value: {value}")
+    print(f"optimal: {out.get('optimal')}  guarantee: {out.get('guarantee')}")
+    print(f"LP relaxation: {out.get('lp_value')}  integral: {out.get('lp_integral')}")
+    if tri is not None:
+        print(f"triangulation ({len(tri)} simplices): {json.dumps(tri)}")
+    print(f"seconds: {out.get('seconds')}", file=sys.stdout)
+    return 0

@@ -1,0 +1,504 @@
+"""Optimal triangulations by linear and integer programming (Tajima-Imai §3-4).
+
+:func:`solve` builds a formulation (0, 1, 2 or the planar edge formulation of Kyoda et
+al.), puts an objective of TI §3 on it, solves the LP relaxation with HiGHS, certifies it
+(:mod:`formulations.certify`), runs branch and bound only if the relaxation is fractional,
+and checks the triangulation it returns exactly (:meth:`geometry.triangulation.Triangulation.check`).
+Bottleneck objectives go to :mod:`formulations.bottleneck`.
+
+Guarantees (``SolveResult.guarantee``):
+
+- ``"exact"``: the LP optimum was re-solved exactly with the true (irrational) costs and is
+  the returned triangulation; it is optimal, no tolerance involved.
+- ``"certified-bound"``: a rigorous lower bound (rounded duals, rational cost intervals)
+  is within ``rtol`` (default ``1e-9``) of the triangulation's exact value.
+- ``"float"``: HiGHS' word (branch and bound in floating point).
+
+References
+----------
+.. [TI] Tajima-Imai 1998, §3, §4.1 ("we obtained integer solutions by means of the linear
+   programming relaxations in all the cases"), Tables 2-3.
+.. [KITT] Kyoda-Imai-Takeuchi-Tajima 1997, §2 (edge formulation).
+
+Examples
+--------
+>>> from geometry.configuration import PointConfiguration
+>>> sq = PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2], [1, 0]])
+>>> r = solve(sq, objective="weight")
+>>> r.triangulation, r.guarantee, r.lp_integral
+([(0, 3, 4), (1, 2, 4), (2, 3, 4)], 'exact', True)
+>>> r.value.compare(8 + 2 * SqrtSum.sqrt(5)), r.optimal
+(0, True)
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+import numpy as np
+
+from formulations.certify import LPCertificate, certify_lp
+from formulations.model import (
+    LPModel,
+    LPSolution,
+    SolverOptions,
+    cocircuit_model,
+    edge_model,
+    from_system,
+    solve_lp,
+    solve_mip,
+)
+from formulations.objectives import BOTTLENECK_OBJECTIVES, LinearCost, SqrtSum, linear_cost
+from geometry.configuration import PointConfiguration, Simplex
+from tripoly.errors import InvalidConfiguration, SolverFailed
+
+FORMULATIONS = ("0", "1", "2", "edge")
+INTEGRALITY_TOL = 1e-9
+
+
+@dataclass
+class SolveResult:
+    """The answer of :func:`solve` (and of the bottleneck solver).
+
+    Attributes
+    ----------
+    objective, formulation : str
+    fine : bool
+    triangulation : list of Simplex or None
+        The d-simplices (for the edge formulation: the triangles of the edge set).
+    value : SqrtSum or None
+        Exact objective value of :attr:`triangulation` (user's sense; bottleneck: the key).
+    value_float : float or None
+    optimal : bool
+        Proven optimal, with the strength given by :attr:`guarantee`.
+    guarantee : {"exact", "certified-bound", "float", "none"}
+    lp_value : float or None
+        HiGHS' LP relaxation value (user's sense).
+    lp_integral : bool or None
+    lp_lower_bound : Fraction or None
+        Rigorous bound on the LP optimum (minimization sign: lower bound; for "max"
+        objectives it bounds the negated value).
+    lp_exact_value : SqrtSum or None
+    gap : float or None
+        Certified relative gap between the triangulation and the bound.
+    status : str
+    statistics : dict
+    notes : list of str
+    edges : list of (i, j) or None
+        The edge formulation's optimal edge set.
+    lp_guarantee : {"exact", "certified-bound", "float", "none"}
+        What is proved about the LP relaxation's value.
+    sense : {"min", "max"}
+        The user's sense; JSON ``lp_bound`` is a lower bound for "min", an upper bound for
+        "max" objectives.
+    """
+
+    objective: str
+    formulation: str
+    fine: bool
+    triangulation: list[Simplex] | None
+    value: SqrtSum | None
+    value_float: float | None
+    optimal: bool
+    guarantee: str
+    lp_value: float | None = None
+    lp_integral: bool | None = None
+    lp_lower_bound: Fraction | None = None
+    lp_exact_value: SqrtSum | None = None
+    gap: float | None = None
+    status: str = ""
+    statistics: dict[str, Any] = field(default_factory=dict)
+    notes: list[str] = field(default_factory=list)
+    edges: list[Simplex] | None = None
+    lp_guarantee: str = "none"
+    sense: str = "min"
+
+    def to_json(self) -> dict[str, Any]:
+        """The JSON form used by ``tripoly mwt --json``."""
+        return {
+            "objective": self.objective,
+            "formulation": self.formulation,
+            "fine": self.fine,
+            "weight": self.value_float,
+            "weight_exact": None if self.value is None else self.value.to_json()["terms"],
+            "triangulation": None if self.triangulation is None else [list(s) for s in self.triangulation],
+            "optimal": self.optimal,
+            "guarantee": self.guarantee,
+            "lp_value": self.lp_value,
+            "lp_integral": self.lp_integral,
+            "lp_bound": None if self.lp_lower_bound is None else float(self.lp_lower_bound) * (-1 if self.sense == "max" else 1),
+            "lp_bound_kind": "upper" if self.sense == "max" else "lower",
+            "lp_guarantee": self.lp_guarantee,
+            "lp_value_exact": None if self.lp_exact_value is None else self.lp_exact_value.to_json()["terms"],
+            "gap": self.gap,
+            "status": self.status,
+            "seconds": self.statistics.get("seconds"),
+            "statistics": self.statistics,
+            "notes": self.notes,
+        }
+
+
+# ---------------------------------------------------------------------------- building
+def normalize_formulation(formulation: int | str | None) -> str:
+    """``0, 1, 2, "edge"`` (or their strings) to the canonical string; ``None`` means 2."""
+    f = "2" if formulation is None else str(formulation).strip().lower()
+    if f not in FORMULATIONS:
+        raise InvalidConfiguration(f"unknown formulation {formulation!r}; use 0, 1, 2 or edge")
+    return f
+
+
+def build_model(A: PointConfiguration, formulation: int | str = 2, fine: bool = True) -> LPModel:
+    """The LP model of a formulation (columns labelled by simplices or edges).
+
+    Formulation 2 uses the vectorized cocircuit builder when the cocircuit form is valid
+    (every hull facet has d points) and the interior+volume form of
+    :func:`formulations.formulation2.formulation2` otherwise.
+    """
+    f = normalize_formulation(formulation)
+    A.require_full_dimension("a triangulation formulation")
+    if f == "edge":
+        if not fine:
+            raise InvalidConfiguration("the edge formulation describes spanning (fine) triangulations only")
+        return edge_model(A)[0]
+    if f == "2":
+        from formulations.formulation0 import d_simplices
+        from formulations.formulation2 import formulation2, non_simplicial_facet
+
+        if non_simplicial_facet(A) is None:
+            simps = d_simplices(A, fine)
+            return cocircuit_model(A, simps, name=f"Formulation 2{' (fine)' if fine else ''}, cocircuit form")
+        return from_system(formulation2(A, fine=fine))
+    if f == "1":
+        from formulations.formulation1 import formulation1
+
+        return from_system(formulation1(A, fine=fine))
+    from formulations.formulation0 import formulation0
+
+    return from_system(formulation0(A, fine=fine))
+
+
+def _edge_cost(
+    A: PointConfiguration, edges: Sequence[Simplex], objective: str | Mapping[Any, Any]
+) -> LinearCost:
+    from formulations.objectives import squared_volume
+
+    if isinstance(objective, Mapping):
+        return linear_cost(A, edges, objective)  # rational user costs on edges
+    if objective != "weight":
+        raise InvalidConfiguration(
+            f"the edge formulation supports the weight objective only, not {objective!r}"
+        )
+    rad = tuple(squared_volume(A, e) for e in edges)
+    values = np.sqrt(np.array([float(r) for r in rad], dtype=np.float64))
+    return LinearCost(
+        "weight", "min", values, rad, [{j: Fraction(1)} for j in range(len(edges))], "total edge length"
+    )
+
+
+def model_cost(
+    A: PointConfiguration, model: LPModel, formulation: str, objective: str | Mapping[Any, Any]
+) -> LinearCost:
+    """The exact cost of ``objective`` on the columns of ``model`` (0 on lower simplices)."""
+    if formulation == "edge":
+        return _edge_cost(A, model.labels, objective)  # type: ignore[arg-type]
+    d = A.d
+    top = [j for j, s in enumerate(model.labels) if isinstance(s, tuple) and len(s) == d + 1]
+    cost = linear_cost(A, [model.labels[j] for j in top], objective)  # type: ignore[misc]
+    if len(top) == model.n_cols:
+        return cost
+    values = np.zeros(model.n_cols)
+    terms: list[dict[int, Fraction]] = [{} for _ in range(model.n_cols)]
+    for k, j in enumerate(top):
+        values[j] = cost.values[k]
+        terms[j] = cost.terms[k]
+    return LinearCost(cost.name, cost.sense, values, cost.radicands, terms, cost.note)
+
+
+def triangles_of_edges(A: PointConfiguration, edges: Sequence[Simplex]) -> list[Simplex]:
+    """The triangles of a planar triangulation given by its edge set: the empty 3-cliques."""
+    from geometry.empty import is_empty
+
+    adj: dict[int, set[int]] = {}
+    for i, j in edges:
+        adj.setdefault(i, set()).add(j)
+        adj.setdefault(j, set()).add(i)
+    out = []
+    for i, j in edges:
+        for k in adj[i] & adj[j]:
+            if k > j and A.orientation((i, j, k)) != 0 and is_empty(A, (i, j, k)):
+                out.append((i, j, k))
+    return sorted(out)
+
+
+def check_triangulation(A: PointConfiguration, simplices: Sequence[Simplex], fine: bool) -> None:
+    """Raise :class:`SolverFailed` unless ``simplices`` is a (fine) triangulation, exactly."""
+    from geometry.triangulation import Triangulation
+
+    T = Triangulation(A, simplices)
+    rep = T.check()
+    if not rep.valid:
+        raise SolverFailed(f"the solver's answer is not a triangulation: {rep.reason}")
+    if fine and not T.is_fine():
+        missing = sorted(set(range(A.n)) - set(T.used_points))
+        raise SolverFailed(f"the solver's triangulation is not fine: points {missing} are unused")
+
+
+# ---------------------------------------------------------------------------- solving
+def _scaled(cost: LinearCost) -> tuple[np.ndarray, float]:
+    """Float costs scaled to a median absolute value of 1 (HiGHS converges better)."""
+    nz = np.abs(cost.values[cost.values != 0])
+    s = float(np.median(nz)) if nz.size else 1.0
+    if not math.isfinite(s) or s <= 0:
+        s = 1.0
+    return cost.values / s, s
+
+
+def _unscale(sol: LPSolution, s: float) -> LPSolution:
+    sol.value *= s
+    sol.row_dual = sol.row_dual * s
+    sol.col_dual = sol.col_dual * s
+    if sol.mip_dual_bound is not None:
+        sol.mip_dual_bound *= s
+    return sol
+
+
+def default_lp_options(
+    model: LPModel, d: int, time_limit: float | None, threads: int | None, solver: str | None
+) -> SolverOptions:
+    """Simplex for planar and small models; :func:`formulations.certify.solve_lp_dual_box`
+    (``solver="ipm-box"``) for large equality-form models in ``R^3``.
+
+    HiGHS' dual simplex stalls on the degenerate Formulation 2 LPs in R^3 beyond ~40 points
+    (measured: > 5 min at n = 40, where a full-accuracy IPX takes ~20 s and the dual-box
+    method ~7 s).
+    """
+    if solver is None or solver == "auto":
+        equalities = model.equations() == model.n_rows
+        if d >= 3 and model.n_cols > 25_000 and equalities:
+            return SolverOptions(time_limit=time_limit, threads=threads, solver="ipm-box")
+        solver = "choose"
+    return SolverOptions(time_limit=time_limit, threads=threads, solver=solver)
+
+
+def _run_lp(model: LPModel, cvec: np.ndarray, opts: SolverOptions) -> LPSolution:
+    if opts.solver == "ipm-box":
+        from formulations.certify import solve_lp_dual_box
+
+        return solve_lp_dual_box(model, cvec, SolverOptions(time_limit=opts.time_limit, threads=opts.threads))
+    return solve_lp(model, cvec, opts)
+
+
+def _integral(x: np.ndarray) -> bool:
+    return bool(np.all((np.abs(x) < INTEGRALITY_TOL) | (np.abs(x - 1) < INTEGRALITY_TOL)))
+
+
+def _decide(cost: LinearCost, total: SqrtSum, lb: Fraction | None, rtol: float) -> tuple[bool, float | None]:
+    """Whether ``total - lb <= rtol * |total|`` (exactly), and the relative gap."""
+    if lb is None:
+        return False, None
+    lo, hi = total.interval(64)
+    gap_abs = hi - lb
+    scale = max(abs(lo), abs(hi), Fraction(1, 10**30))
+    rel = float(gap_abs / scale) if gap_abs > 0 else 0.0
+    return gap_abs <= Fraction(rtol) * scale, rel
+
+
+def solve(
+    A: PointConfiguration,
+    formulation: int | str = 2,
+    objective: str | Mapping[Simplex, Any] = "weight",
+    fine: bool = True,
+    lp_only: bool = False,
+    time_limit: float | None = None,
+    threads: int | None = None,
+    exact: bool | None = None,
+    solver: str | None = None,
+    rtol: float = 1e-9,
+    angle: str | None = None,
+    check: bool = True,
+) -> SolveResult:
+    """An optimal triangulation of ``A`` for a TI §3 objective, with a certificate.
+
+    Parameters
+    ----------
+    A : PointConfiguration
+        Full-dimensional, any dimension.
+    formulation : {0, 1, 2, "edge"}
+        Formulation of TI §2 (``"edge"``: KITT's edge formulation, plane only).
+    objective : str or mapping
+        ``"weight"``, ``"cardinality"``, ``"max-cardinality"``, ``"max-aspect-ratio"``,
+        ``"min-angle"`` or a ``{simplex: cost}`` mapping.
+    fine : bool
+        Spanning triangulations only (empty simplices as columns, TI §2.4.2).
+    lp_only : bool
+        Stop after the LP relaxation (a triangulation is returned only if it is integral).
+    time_limit, threads : optional
+        Passed to HiGHS.
+    exact : bool or None
+        Exact basis verification: ``None`` decides by size, ``False`` never, ``True`` always.
+    solver : str or None
+        HiGHS' LP algorithm (``None``: :func:`default_lp_options`).
+    rtol : float
+        Relative tolerance of the ``"certified-bound"`` guarantee.
+    angle : str, optional
+        ``"plane"``, ``"dihedral"`` or ``"solid"`` for ``"min-angle"``.
+    check : bool
+        Check the returned triangulation exactly (default; raises SolverFailed if invalid).
+
+    Returns
+    -------
+    SolveResult
+    """
+    if not isinstance(A, PointConfiguration):
+        raise InvalidConfiguration(f"solve needs a PointConfiguration, got {type(A).__name__}")
+    f = normalize_formulation(formulation)
+    if isinstance(objective, str) and objective in BOTTLENECK_OBJECTIVES:
+        from formulations.bottleneck import solve_bottleneck
+
+        return solve_bottleneck(
+            A, objective, formulation=f, fine=fine, time_limit=time_limit, threads=threads, angle=angle
+        )
+    t_start = time.perf_counter()
+    model = build_model(A, f, fine)
+    cost = model_cost(A, model, f, objective)
+    t_build = time.perf_counter() - t_start
+    stats: dict[str, Any] = {
+        "rows": model.n_rows,
+        "columns": model.n_cols,
+        "nonzeros": model.nnz,
+        **{k: v for k, v in model.sizes().items() if k in ("equations", "inequalities")},
+        "seconds_build": round(t_build, 4),
+    }
+    name = cost.name if isinstance(objective, Mapping) else str(objective)
+    result = SolveResult(name, f, fine, None, None, None, False, "none", statistics=stats, sense=cost.sense)
+    if model.n_cols == 0:
+        raise SolverFailed(f"the {model.name} of {A.name or 'A'} has no columns")
+    cvec, s = _scaled(cost)
+    opts = default_lp_options(model, A.d, time_limit, threads, solver)
+    sol = _unscale(_run_lp(model, cvec, opts), s)
+    stats.update(seconds_lp=round(sol.seconds, 4), lp_iterations=sol.iterations, lp_algorithm=opts.solver)
+    result.status = "lp " + sol.status
+    if sol.status != "optimal":
+        if sol.status == "time-limit":
+            result.notes.append("time limit reached in the LP relaxation")
+            stats["seconds"] = round(time.perf_counter() - t_start, 4)
+            return result
+        raise SolverFailed(f"HiGHS: the LP relaxation of the {model.name} is {sol.status}")
+    sign = -1.0 if cost.sense == "max" else 1.0
+    result.lp_value = sign * sol.value
+    result.lp_integral = _integral(sol.x)
+    cert: LPCertificate = certify_lp(model, cost, sol, exact=exact)
+    if cert.guarantee != "exact" and "wrong sign" in cert.note and opts.crossover and opts.solver != "ipm-box":
+        # HiGHS' basis is optimal within its tolerance 1e-7 only: re-solve tighter, re-check
+        tight = SolverOptions(
+            time_limit=time_limit, threads=threads, solver=opts.solver, tolerance=1e-10, presolve=False
+        )
+        sol2 = _unscale(solve_lp(model, cvec, tight), s)
+        cert2 = certify_lp(model, cost, sol2, exact=exact)
+        stats["lp_retry_tight_tolerance"] = cert2.guarantee
+        if cert2.guarantee == "exact":
+            sol, cert = sol2, cert2
+            result.lp_value = sign * sol.value
+            result.lp_integral = _integral(sol.x)
+    stats["seconds_certify"] = round(cert.seconds, 4)
+    result.lp_lower_bound = cert.lower_bound
+    result.lp_exact_value = cert.exact_value
+    result.lp_guarantee = cert.guarantee
+    stats["lp_unique_optimum"] = cert.unique
+    if cert.note:
+        result.notes.append(cert.note)
+    chosen: list[int] | None = None
+    if cert.guarantee == "exact" and cert.exact_x is not None:
+        result.lp_integral = all(v == 1 for v in cert.exact_x.values())
+        if result.lp_integral:
+            chosen = sorted(cert.exact_x)
+            result.guarantee, result.optimal = "exact", True
+            result.gap = 0.0
+    if chosen is None and result.lp_integral:
+        chosen = [int(j) for j in np.flatnonzero(sol.x > 0.5)]
+        total = cost.total(chosen)
+        ok, rel = _decide(cost, total, cert.lower_bound, rtol)
+        result.gap = rel
+        if ok:
+            result.guarantee, result.optimal = "certified-bound", True
+        else:
+            result.guarantee = "float"
+            result.optimal = True
+            result.notes.append("LP integral but the certified bound is not within rtol; HiGHS' word only")
+    if chosen is None and not lp_only:
+        lp_exact = cert.exact_value if cert.guarantee == "exact" else None
+        msol = _unscale(
+            solve_mip(model, cvec, SolverOptions(time_limit=time_limit, threads=threads, mip_rel_gap=0.0)), s
+        )
+        stats.update(seconds_mip=round(msol.seconds, 4), mip_nodes=msol.nodes)
+        result.status = "mip " + msol.status
+        if msol.x.size and msol.status in ("optimal", "time-limit"):
+            chosen = [int(j) for j in np.flatnonzero(msol.x > 0.5)]
+            total = cost.total(chosen)
+            ok, rel = _decide(cost, total, cert.lower_bound, rtol)
+            result.gap = rel
+            if lp_exact is not None and lp_exact.compare(total) == 0:
+                result.guarantee, result.optimal, result.gap = "exact", True, 0.0
+                result.notes.append(
+                    "the 0/1 solution attains the exact LP optimum (fractional optima exist too)"
+                )
+            elif ok:
+                result.guarantee, result.optimal = "certified-bound", True
+            else:
+                result.guarantee = "float"
+                result.optimal = msol.status == "optimal"
+                if msol.mip_gap is not None:
+                    result.notes.append(f"branch and bound in floating point (HiGHS gap {msol.mip_gap:.3g})")
+        elif msol.status == "infeasible":
+            raise SolverFailed(f"HiGHS: the 0/1 program of the {model.name} is infeasible")
+    if chosen is not None:
+        labels = [model.labels[j] for j in chosen]
+        if f == "edge":
+            result.edges = labels  # type: ignore[assignment]
+            simps = triangles_of_edges(A, labels)  # type: ignore[arg-type]
+        else:
+            simps = [s for s in labels if isinstance(s, tuple) and len(s) == A.d + 1]  # type: ignore[misc]
+        t0 = time.perf_counter()
+        if check:
+            check_triangulation(A, simps, fine)
+        stats["seconds_check"] = round(time.perf_counter() - t0, 4)
+        result.triangulation = sorted(simps)
+        top = [j for j in chosen if f == "edge" or len(model.labels[j]) == A.d + 1]  # type: ignore[arg-type]
+        result.value = cost.report(cost.total(top))
+        result.value_float = float(result.value)
+    stats["seconds"] = round(time.perf_counter() - t_start, 4)
+    return result
+
+
+def plain_mwt_lp(A: PointConfiguration, solver: str | None = None) -> dict[str, Any]:
+    """The plain planar approach: every empty triangle a column, Formulation 2 rows, HiGHS.
+
+    The baseline for :mod:`formulations.mwt` (the at-scale MWT).  Returns
+    ``{"value", "seconds", "seconds_build", "seconds_lp", "rows", "columns", "integral",
+    "lower_bound"}`` (``lower_bound``: the certified rounded-dual bound, float).
+    """
+    t0 = time.perf_counter()
+    model = build_model(A, 2, True)
+    cost = model_cost(A, model, "2", "weight")
+    t1 = time.perf_counter()
+    cvec, s = _scaled(cost)
+    sol = _unscale(_run_lp(model, cvec, default_lp_options(model, A.d, None, None, solver)), s)
+    from formulations.certify import certified_lower_bound
+
+    lb = certified_lower_bound(model, cost, sol.row_dual)
+    return {
+        "value": sol.value,
+        "seconds": time.perf_counter() - t0,
+        "seconds_build": t1 - t0,
+        "seconds_lp": sol.seconds,
+        "rows": model.n_rows,
+        "columns": model.n_cols,
+        "integral": _integral(sol.x),
+        "lower_bound": float(lb),
+        "status": sol.status,
+    }

@@ -1,0 +1,1012 @@
+"""Verifier functions for the Kyoda-Imai-Takeuchi-Tajima claims (independent exact path).
+
+Only :mod:`proofs.exact`, :mod:`proofs.certificate` and the standard library are used.
+Everything a verifier relies on is recomputed from the points: the edges, the hull, the
+crossing pairs (:func:`proofs.exact.segments_cross`), ``M = 3n - 3 - 2h`` (edges of a
+spanning triangulation minus the ``h`` hull edges, which are not coordinates), the cut
+families and the independent (non-crossing) edge sets.  Sets of edges are bit masks over
+the verifier's own edge order (lexicographic, hull edges left out); a certificate that
+lists its edges must list exactly these.
+
+The shared helpers (:class:`Plane`, :func:`check_lp_optimum`, ...) are also used by
+:mod:`proofs.verify_yy`.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Sequence
+from fractions import Fraction
+from typing import Any
+
+from proofs import exact as X
+from proofs.certificate import points_of
+from proofs.verifier import require, verifies
+from tripoly.errors import MalformedCertificate
+
+Edge = tuple[int, int]
+_ZERO = Fraction(0)
+_ONE = Fraction(1)
+
+
+# ====================================================================== edge data
+def in_general_position(P: Sequence[X.Point]) -> bool:
+    """No three points collinear (planar)."""
+    return all(X.orient2(P, i, j, k) != 0 for i, j, k in itertools.combinations(range(len(P)), 3))
+
+
+class Plane:
+    """The edge intersection graph of a planar configuration in general position.
+
+    Attributes
+    ----------
+    hull : list of int
+        Hull vertices counter-clockwise.
+    hull_edges : set of (i, j)
+    edges : list of (i, j)
+        The coordinates: all other pairs, lexicographically.
+    index : dict
+        Edge -> position.
+    cross : list of int
+        ``cross[k]`` = bit mask of the edges crossing edge ``k``.
+    M : int
+        ``3n - 3 - 2h``: edges of a spanning triangulation that are coordinates.
+    """
+
+    def __init__(self, P: Sequence[X.Point], what: str = "the configuration") -> None:
+        require(len(P[0]) == 2, f"{what} is not planar")
+        require(in_general_position(P), f"{what} has three collinear points (general position is assumed)")
+        n = len(P)
+        self.P = P
+        self.n = n
+        self.hull = X.plane_hull(P)
+        h = len(self.hull)
+        self.hull_edges = {tuple(sorted((self.hull[t], self.hull[(t + 1) % h]))) for t in range(h)}
+        self.edges: list[Edge] = [e for e in itertools.combinations(range(n), 2) if e not in self.hull_edges]
+        self.index = {e: k for k, e in enumerate(self.edges)}
+        self.cross = [0] * len(self.edges)
+        for a, b in itertools.combinations(range(len(self.edges)), 2):
+            if X.segments_cross(P, self.edges[a], self.edges[b]):
+                self.cross[a] |= 1 << b
+                self.cross[b] |= 1 << a
+        self.M = 3 * n - 3 - 2 * h
+
+    @property
+    def N(self) -> int:
+        """Number of coordinates."""
+        return len(self.edges)
+
+    @property
+    def n_crossing_pairs(self) -> int:
+        """Number of crossing pairs."""
+        return sum(c.bit_count() for c in self.cross) // 2
+
+    def mask(self, edges: Iterable[Sequence[int]], where: str) -> int:
+        """Bit mask of a list of edges (each must be a coordinate)."""
+        m = 0
+        for e in edges:
+            key = tuple(sorted(int(v) for v in e))
+            require(key in self.index, f"{where}: {list(key)} is not an edge coordinate")
+            m |= 1 << self.index[key]  # type: ignore[index]
+        return m
+
+    def edges_of(self, mask: int) -> list[Edge]:
+        """The edges of a bit mask."""
+        return [self.edges[k] for k in bits(mask)]
+
+    def is_independent(self, mask: int) -> bool:
+        """No two edges of the mask cross."""
+        return all(not (self.cross[k] & mask) for k in bits(mask))
+
+    def check_edges(self, listed: Any, where: str = "witness") -> None:
+        """The certificate's edge list is the verifier's own coordinate list."""
+        got = [tuple(int(v) for v in e) for e in listed]
+        require(got == self.edges, f"{where}: the edge coordinates differ from the recomputed ones")
+
+
+def bits(mask: int) -> Iterable[int]:
+    """Positions of the set bits, increasing."""
+    while mask:
+        low = mask & -mask
+        yield low.bit_length() - 1
+        mask ^= low
+
+
+def independent_sets(cross: Sequence[int], universe: int, size: int | None = None) -> list[int]:
+    """All independent sets (bit masks) of the graph ``cross`` inside ``universe``
+    (only those of exactly ``size`` elements when given)."""
+    out: list[int] = []
+
+    def rec(cur: int, count: int, allowed: int) -> None:
+        if size is None or count == size:
+            out.append(cur)
+            if size is not None:
+                return
+        if size is not None and count + allowed.bit_count() < size:
+            return
+        a = allowed
+        while a:
+            low = a & -a
+            a ^= low
+            rec(cur | low, count + 1, a & ~cross[low.bit_length() - 1])
+
+    rec(0, 0, universe)
+    return out
+
+
+def max_independent(cross: Sequence[int], universe: int) -> int:
+    """Size of a maximum independent set of ``cross`` inside ``universe`` (memoized
+    branching on a vertex of largest degree)."""
+    memo: dict[int, int] = {}
+
+    def f(m: int) -> int:
+        if m == 0:
+            return 0
+        got = memo.get(m)
+        if got is not None:
+            return got
+        best_v, best_d = -1, -1
+        for v in bits(m):
+            d = (cross[v] & m).bit_count()
+            if d > best_d:
+                best_v, best_d = v, d
+        if best_d == 0:
+            r = m.bit_count()
+        else:
+            b = 1 << best_v
+            r = max(f(m & ~b), 1 + f(m & ~b & ~cross[best_v]))
+        memo[m] = r
+        return r
+
+    return f(universe)
+
+
+def maximal_cliques(cross: Sequence[int], universe: int) -> list[int]:
+    """All maximal cliques (Bron-Kerbosch with pivoting), as bit masks."""
+    out: list[int] = []
+
+    def bk(R: int, Pm: int, Xm: int) -> None:
+        if not Pm and not Xm:
+            out.append(R)
+            return
+        u = next(bits(Pm | Xm))
+        for v in list(bits(Pm & ~cross[u])):
+            b = 1 << v
+            bk(R | b, Pm & cross[v], Xm & cross[v])
+            Pm &= ~b
+            Xm |= b
+
+    bk(0, universe, 0)
+    return out
+
+
+def is_induced_cycle(cross: Sequence[int], mask: int) -> bool:
+    """Whether the subgraph induced by ``mask`` is a single cycle (chordless)."""
+    nodes = list(bits(mask))
+    if len(nodes) < 3 or any((cross[v] & mask).bit_count() != 2 for v in nodes):
+        return False
+    seen, stack = 1 << nodes[0], [nodes[0]]
+    while stack:
+        v = stack.pop()
+        for w in bits(cross[v] & mask & ~seen):
+            seen |= 1 << w
+            stack.append(w)
+    return seen == mask
+
+
+def chordless_odd_cycles(cross: Sequence[int], N: int, min_len: int = 5) -> list[int]:
+    """All chordless odd cycles of length >= ``min_len`` by brute force over subsets
+    (meant for the hexagon and heptagon: 9 and 14 coordinates)."""
+    out = []
+    for k in range(min_len, N + 1, 2):
+        for S in itertools.combinations(range(N), k):
+            m = sum(1 << v for v in S)
+            if is_induced_cycle(cross, m):
+                out.append(m)
+    return out
+
+
+def odd_cycle_ok(cross: Sequence[int], x: Sequence[Fraction]) -> bool:
+    """Whether ``x`` (satisfying ``x_e + x_f <= 1`` on crossing pairs) satisfies every
+    odd-cycle inequality ``x(C) <= (|C| - 1)/2`` (chordless or not).
+
+    Exact Grötschel-Lovász-Schrijver separation: with weights ``1 - x_u - x_v >= 0`` on
+    the crossing pairs, an odd cycle ``C`` has weight ``|C| - 2 x(C)``, so it is violated
+    iff its weight is < 1; a closed odd walk of weight < 1 contains such a cycle.  The
+    shortest closed odd walk through each node is a shortest path from ``(v, 0)`` to
+    ``(v, 1)`` in the bipartite double cover (Dijkstra over Fractions).
+    """
+    import heapq
+
+    N = len(cross)
+    nodes = [v for v in range(N) if 0 < x[v] < 1]
+    alive = sum(1 << v for v in nodes)
+    for s in nodes:
+        dist: dict[tuple[int, int], Fraction] = {(s, 0): _ZERO}
+        heap: list[tuple[Fraction, int, int]] = [(_ZERO, s, 0)]
+        done: set[tuple[int, int]] = set()
+        while heap:
+            d, u, p = heapq.heappop(heap)
+            if (u, p) in done:
+                continue
+            done.add((u, p))
+            if (u, p) == (s, 1):
+                if d < 1:
+                    return False
+                break
+            if d >= 1:
+                break
+            for v in bits(cross[u] & alive):
+                nd = d + 1 - x[u] - x[v]
+                key = (v, 1 - p)
+                if nd < dist.get(key, Fraction(2)):
+                    dist[key] = nd
+                    heapq.heappush(heap, (nd, v, 1 - p))
+    return True
+
+
+def convex_position_subsets(P: Sequence[X.Point], min_size: int = 3) -> list[tuple[int, ...]]:
+    """Every subset of at least ``min_size`` points in strictly convex position, as its
+    hull order (counter-clockwise from the least index)."""
+    out = []
+    n = len(P)
+    for k in range(min_size, n + 1):
+        for S in itertools.combinations(range(n), k):
+            sub = [P[i] for i in S]
+            h = X.plane_hull(sub)
+            if len(h) == k:
+                order = [S[i] for i in h]
+                r = order.index(min(order))
+                out.append(tuple(order[r:] + order[:r]))
+    return out
+
+
+def points_in_polygon(P: Sequence[X.Point], polygon: Sequence[int]) -> set[int]:
+    """``V = S ∩ conv(polygon)`` for a counter-clockwise convex polygon (closed)."""
+    k = len(polygon)
+    return {
+        p
+        for p in range(len(P))
+        if all(X.orient2(P, polygon[t], polygon[(t + 1) % k], p) >= 0 for t in range(k))
+    }
+
+
+def polygon_diagonals(polygon: Sequence[int]) -> list[Edge]:
+    """Diagonals of a convex polygon given in cyclic order."""
+    k = len(polygon)
+    return sorted(
+        tuple(sorted((polygon[s], polygon[t])))  # type: ignore[misc]
+        for s in range(k)
+        for t in range(s + 2, k)
+        if not (s == 0 and t == k - 1)
+    )
+
+
+def rank_mod_p(rows: Sequence[Sequence[int]], p: int = (1 << 61) - 1) -> int:
+    """Rank over GF(p) of an integer matrix.  The rank over Q is at least this (a nonzero
+    minor mod p is a nonzero integer), so it certifies full rank."""
+    m = [[v % p for v in r] for r in rows]
+    rank, ncols = 0, len(m[0]) if m else 0
+    for c in range(ncols):
+        piv = next((i for i in range(rank, len(m)) if m[i][c]), None)
+        if piv is None:
+            continue
+        m[rank], m[piv] = m[piv], m[rank]
+        inv = pow(m[rank][c], p - 2, p)
+        m[rank] = [v * inv % p for v in m[rank]]
+        for i in range(len(m)):
+            if i != rank and m[i][c]:
+                f = m[i][c]
+                m[i] = [(a - f * b) % p for a, b in zip(m[i], m[rank], strict=True)]
+        rank += 1
+    return rank
+
+
+# ====================================================================== vertex enumeration
+Ineq = tuple[tuple[Fraction, ...], Fraction]
+
+
+def vertices_dd(rows: Sequence[Ineq], N: int, s: Fraction) -> list[tuple[Fraction, ...]]:
+    """The vertices of ``{x : a.x <= b for (a, b) in rows}`` by the double description
+    method (Motzkin et al.), exactly.
+
+    Start: the simplex ``{x >= 0, sum x <= s}`` (vertices ``0`` and ``s e_j``); the caller
+    guarantees ``x >= 0`` and ``sum x <= s`` are implied by ``rows`` (e.g. ``rows`` holds
+    ``-x_j <= 0`` and ``x_j <= 1`` and ``s = N``), so the result is the vertex set of the
+    polytope.  Each row cuts the current polytope: vertices strictly violating it are
+    dropped and every edge ``[u, w]`` from a satisfying ``u`` to a violating ``w`` gives
+    the new vertex where it meets the hyperplane.  Adjacency is the combinatorial test:
+    ``u, w`` are adjacent iff no third vertex is tight on every row tight at both.  Rows
+    with many nonzeros are processed first (the order does not change the result, only
+    the sizes of the intermediate polytopes).
+    """
+    rows = sorted(rows, key=lambda r: -sum(1 for a in r[0] if a))
+    # tight sets are bit masks over: 0..N-1 the rows -x_j <= 0, N the row sum x <= s, then
+    # N+1+i the given rows
+    verts: list[tuple[Fraction, ...]] = [tuple([_ZERO] * N)]
+    tight: list[int] = [(1 << N) - 1]
+    for j in range(N):
+        verts.append(tuple(s if i == j else _ZERO for i in range(N)))
+        tight.append(((1 << N) - 1) & ~(1 << j) | (1 << N))
+    for r, (a, b) in enumerate(rows):
+        bit = 1 << (N + 1 + r)
+        val = [sum((ai * vi for ai, vi in zip(a, v, strict=True) if ai), _ZERO) - b for v in verts]
+        neg = [i for i, t in enumerate(val) if t < 0]
+        pos = [i for i, t in enumerate(val) if t > 0]
+        if not pos:
+            tight = [t | bit if val[i] == 0 else t for i, t in enumerate(tight)]
+            continue
+        new_v: list[tuple[Fraction, ...]] = []
+        new_t: list[int] = []
+        for u in neg:
+            for w in pos:
+                common = tight[u] & tight[w]
+                if common.bit_count() < N - 1:
+                    continue
+                if any(k != u and k != w and tight[k] & common == common for k in range(len(verts))):
+                    continue
+                lam = val[u] / (val[u] - val[w])
+                new_v.append(tuple(p + lam * (q - p) for p, q in zip(verts[u], verts[w], strict=True)))
+                new_t.append(common | bit)
+        keep = [i for i, t in enumerate(val) if t <= 0]
+        verts = [verts[i] for i in keep] + new_v
+        tight = [tight[i] | (bit if val[i] == 0 else 0) for i in keep] + new_t
+    return verts
+
+
+def is_vertex_of(rows: Sequence[Ineq], x: Sequence[Fraction], N: int) -> bool:
+    """Feasible and the tight rows have rank ``N``."""
+    tight = []
+    for a, b in rows:
+        v = sum((ai * xi for ai, xi in zip(a, x, strict=True) if ai), _ZERO)
+        if v > b:
+            return False
+        if v == b:
+            tight.append(list(a))
+    return X.rank(tight) == N
+
+
+# ====================================================================== KITT-pmax-face
+def _instances(cert: dict[str, Any]) -> list[tuple[list[X.Point], dict[str, Any]]]:
+    confs = cert.get("configurations")
+    ws = cert["witness"].get("instances")
+    if not isinstance(confs, list) or not isinstance(ws, list) or len(confs) != len(ws):
+        raise MalformedCertificate("expected 'configurations' and witness 'instances' of equal length")
+    return [(points_of(c), w) for c, w in zip(confs, ws, strict=True)]
+
+
+def _same(got: object, said: object, what: str) -> None:
+    require(got == said, f"{what}: recomputed {got}, the certificate says {said}")
+
+
+@verifies("KITT-pmax-face")
+def verify_pmax_face(cert: dict[str, Any]) -> str:
+    """Witness per instance: ``n_edges``, ``n_crossing_pairs``, ``M``,
+    ``n_independent_sets``, ``n_maximum``, ``n_maximal``.
+
+    Recomputes the edge graph and every independent set.  ``sum x <= M`` is valid on
+    ``P_ind`` iff no independent set has more than ``M`` edges; the face it defines is the
+    hull of the sets with ``M`` edges, and it equals ``P_max`` iff every *maximal*
+    independent set has ``M`` edges (then maximal = maximum).
+    """
+    total = 0
+    for k, (P, w) in enumerate(_instances(cert)):
+        G = Plane(P, f"instance {k}")
+        full = (1 << G.N) - 1
+        S = independent_sets(G.cross, full)
+        sizes = [m.bit_count() for m in S]
+        maximal = [m for m in S if all(m >> j & 1 or G.cross[j] & m for j in range(G.N))]
+        _same(G.N, w["n_edges"], f"instance {k}: edges")
+        _same(G.n_crossing_pairs, w["n_crossing_pairs"], f"instance {k}: crossing pairs")
+        _same(G.M, w["M"], f"instance {k}: M")
+        _same(len(S), w["n_independent_sets"], f"instance {k}: independent sets")
+        require(max(sizes) <= G.M, f"instance {k}: an independent set has {max(sizes)} > M edges")
+        n_max = sizes.count(G.M)
+        _same(n_max, w["n_maximum"], f"instance {k}: sets with M edges")
+        _same(len(maximal), w["n_maximal"], f"instance {k}: maximal sets")
+        require(all(m.bit_count() == G.M for m in maximal), f"instance {k}: a maximal independent set has fewer than M edges")
+        total += len(S)
+    return f"sum x <= M valid and P_ind ∩ {{sum x = M}} = P_max on {len(cert['configurations'])} instances ({total} independent sets enumerated)"
+
+
+# ====================================================================== KITT-thm1
+def convex_polygon_cut(G: Plane, polygon: Sequence[int]) -> tuple[int, int, set[int]]:
+    """KITT Thm. 1 for a convex polygon ``P``: ``(support mask, m, V)`` with ``V = S ∩
+    conv(P)``, support the coordinates with both ends in V not on the boundary of conv(V),
+    and ``m = 3|V| - 3 - 2|P|`` (edges of a triangulation of V minus its hull edges)."""
+    V = points_in_polygon(G.P, polygon)
+    k = len(polygon)
+    boundary = {tuple(sorted((polygon[t], polygon[(t + 1) % k]))) for t in range(k)}
+    sup = 0
+    for e, idx in G.index.items():
+        if e[0] in V and e[1] in V and e not in boundary:
+            sup |= 1 << idx
+    return sup, 3 * len(V) - 3 - 2 * k, V
+
+
+@verifies("KITT-thm1")
+def verify_thm1(cert: dict[str, Any]) -> str:
+    """Witness per instance: ``cuts`` (``[polygon, m]`` for every nontrivial convex
+    polygon cut, polygons counter-clockwise from their least index), ``n_triangulations``
+    (informational).
+
+    The verifier lists every subset in convex position itself, computes ``V``, the
+    support and ``m``, keeps the nontrivial cuts (more than ``m`` terms) and compares the
+    list; validity for every triangulation follows from the maximum number of pairwise
+    non-crossing support edges, computed exactly, being at most ``m`` (a triangulation's
+    edges never cross).
+    """
+    n_cuts = 0
+    for k, (P, w) in enumerate(_instances(cert)):
+        G = Plane(P, f"instance {k}")
+        mine = []
+        for poly in convex_position_subsets(P, 3):
+            sup, m, _ = convex_polygon_cut(G, poly)
+            if sup.bit_count() > m:
+                mine.append((poly, m, sup))
+        said = sorted((tuple(int(v) for v in c[0]), int(c[1])) for c in w["cuts"])
+        require(said == sorted((p, m) for p, m, _ in mine), f"instance {k}: the list of nontrivial convex polygon cuts differs from the recomputed one")
+        for poly, m, sup in mine:
+            best = max_independent(G.cross, sup)
+            require(best <= m, f"instance {k}: polygon {list(poly)} has {best} > m = {m} non-crossing support edges")
+        n_cuts += len(mine)
+    return f"{n_cuts} convex polygon cuts recomputed; each is valid for every non-crossing edge set (hence every triangulation)"
+
+
+# ====================================================================== KITT-prop2 / cor3
+def polygon_face_check(G: Plane, item: dict[str, Any], where: str) -> bool:
+    """Check one Prop. 2 face.  Returns whether it is a facet.
+
+    Recomputed: the diagonals ``E_m`` of the polygon and the triangulations of the m-gon
+    (non-crossing sets of ``m - 3`` diagonals; no non-crossing set has more).  A facet
+    witness is ``N`` (= dim P_ind, which is full-dimensional: it holds 0 and the unit
+    vectors) independent sets with exactly ``m - 3`` diagonals and affinely independent
+    (rank mod p of the differences = N - 1, a lower bound on the rational rank).  A
+    non-facet witness is an edge outside ``E_m`` crossing every triangulation of the
+    m-gon: every tight independent set contains a triangulation of the m-gon, so it
+    misses that edge and the face lies in ``{x_e = 0}`` too (dimension <= N - 2).  Either
+    way the criterion of Prop. 2 is evaluated for every outside edge, so the facet
+    decision and the criterion are both confirmed.
+    """
+    poly = tuple(int(v) for v in item["polygon"])
+    m = len(poly)
+    require(m >= 4, f"{where}: a polygon face needs m >= 4")
+    diags = polygon_diagonals(poly)
+    dm = G.mask(diags, where)
+    require(max_independent(G.cross, dm) == m - 3, f"{where}: the diagonals of {list(poly)} admit more than m - 3 non-crossing edges")
+    tris = independent_sets(G.cross, dm, m - 3)
+    outside = [j for j in range(G.N) if not dm >> j & 1]
+    blockers = [j for j in outside if all(G.cross[j] & T for T in tris)]
+    facet = bool(item["facet"])
+    require(facet == (not blockers), f"{where}: Prop. 2's criterion says {'facet' if not blockers else 'no facet'} (edge(s) crossing every triangulation: {[list(G.edges[j]) for j in blockers]})")
+    if facet:
+        pts = [int(v) for v in item["points"]]
+        require(len(pts) == G.N, f"{where}: a facet needs {G.N} affinely independent points, got {len(pts)}")
+        for p in pts:
+            require(G.is_independent(p), f"{where}: a facet point is not a non-crossing edge set")
+            require((p & dm).bit_count() == m - 3, f"{where}: a facet point is not on the face")
+        vecs = [[p >> j & 1 for j in range(G.N)] for p in pts]
+        diffs = [[a - b for a, b in zip(v, vecs[0], strict=True)] for v in vecs[1:]]
+        require(rank_mod_p(diffs) == G.N - 1, f"{where}: the facet points are not affinely independent")
+    else:
+        e = G.mask([item["edge"]], where)
+        j = e.bit_length() - 1
+        require(j in blockers, f"{where}: edge {item['edge']} does not cross every triangulation of the polygon")
+    return facet
+
+
+def _gap_sides(positions: Sequence[int], n: int) -> list[int]:
+    """Sides ``t`` (from the t-th to the next vertex, cyclically) of a k-gon of a convex
+    n-gon with points of the n-gon strictly between their ends."""
+    pos = sorted(positions)
+    k = len(pos)
+    return [t for t in range(k) if ((pos[(t + 1) % k] - pos[t]) % n or n) > 1]
+
+
+def _verify_faces(cert: dict[str, Any], convex: bool) -> tuple[int, int, int, bool]:
+    """Check every polygon face; returns (facets, non-facets, non-consecutive facets or
+    consecutive non-facets, whether the adjacent-gaps criterion matched everywhere)."""
+    facets = others = mismatches = 0
+    derived = True
+    for k, (P, w) in enumerate(_instances(cert)):
+        G = Plane(P, f"instance {k}")
+        G.check_edges(w["edges"], f"instance {k}")
+        if convex:
+            require(len(G.hull) == G.n, f"instance {k} is not in convex position")
+        mine = sorted(convex_position_subsets(P, 4))
+        listed = sorted(tuple(int(v) for v in it["polygon"]) for it in w["polygons"])
+        require(listed == mine, f"instance {k}: the polygons listed are not all convex sub-polygons (k >= 4)")
+        for it in w["polygons"]:
+            f = polygon_face_check(G, it, f"instance {k}, polygon {it['polygon']}")
+            if convex:
+                sides = _gap_sides([G.hull.index(int(v)) for v in it["polygon"]], G.n)
+                kk = len(it["polygon"])
+                consecutive = len(sides) <= 1
+                adjacent = consecutive or (len(sides) == 2 and (sides[1] - sides[0]) % kk in (1, kk - 1))
+                mismatches += f != consecutive
+                derived &= f == adjacent
+            facets += f
+            others += not f
+    return facets, others, mismatches, derived
+
+
+@verifies("KITT-prop2")
+def verify_prop2(cert: dict[str, Any]) -> str:
+    """Witness per instance: ``edges`` (coordinates), ``polygons`` (every convex
+    sub-polygon with >= 4 vertices: ``{polygon, facet, points | edge}``, see
+    :func:`polygon_face_check`)."""
+    f, o, _, _ = _verify_faces(cert, convex=False)
+    require(f > 0 and o > 0, "both outcomes of Prop. 2 must occur on the instances")
+    return f"Prop. 2 confirmed on every convex sub-polygon: {f} facets (affinely independent points), {o} non-facets (an edge crossing every triangulation)"
+
+
+@verifies("KITT-cor3")
+def verify_cor3(cert: dict[str, Any]) -> str:
+    """As KITT-prop2 on convex n-gons (every k-subset, k >= 4), then: ``refuted`` needs a
+    k-subset whose face is a facet but which is not consecutive (or conversely),
+    ``holds-on-instances`` needs none.  Also recomputed: whether "facet iff the outside
+    points lie in the gaps of at most two sides sharing a vertex" held everywhere."""
+    f, o, bad, derived = _verify_faces(cert, convex=True)
+    if cert.get("verdict") == "refuted":
+        require(bad > 0, "the certificate says refuted but every facet is consecutive and conversely")
+        return (f"Cor. 3 refuted: {bad} k-subsets where facet != consecutive ({f} facets, {o} non-facets, all "
+                f"certified); facet iff outside points in the gaps of <= 2 adjacent sides: {derived}")
+    require(bad == 0, f"{bad} k-subsets contradict Cor. 3 but the certificate says it holds")
+    return f"Cor. 3 confirmed: {f} consecutive k-gons are facets, {o} others are not"
+
+
+# ====================================================================== hexagon / heptagon
+def cut_system(G: Plane, polygon_cuts: bool) -> tuple[list[Ineq], dict[str, int]]:
+    """``P_rel`` + clique + odd-cycle (+ convex polygon) cuts, recomputed by brute force:
+    maximal cliques of size >= 3, chordless odd cycles of length >= 5, and (convex
+    position) the diagonals of every sub-polygon with at most ``k - 3``."""
+    N = G.N
+    rows: list[Ineq] = []
+
+    def row(mask: int, rhs: int) -> None:
+        rows.append((tuple(_ONE if mask >> j & 1 else _ZERO for j in range(N)), Fraction(rhs)))
+
+    for j in range(N):
+        rows.append((tuple(-_ONE if i == j else _ZERO for i in range(N)), _ZERO))
+        row(1 << j, 1)
+    for a in range(N):
+        for b in bits(G.cross[a] >> (a + 1) << (a + 1)):
+            row(1 << a | 1 << b, 1)
+    counts = {"crossing": G.n_crossing_pairs}
+    cl = [c for c in maximal_cliques(G.cross, (1 << N) - 1) if c.bit_count() >= 3]
+    for c in cl:
+        row(c, 1)
+    oc = chordless_odd_cycles(G.cross, N)
+    for c in oc:
+        row(c, (c.bit_count() - 1) // 2)
+    counts.update(clique=len(cl), odd_cycle=len(oc))
+    if polygon_cuts:
+        npc = 0
+        for poly in convex_position_subsets(G.P, 3):
+            sup, m, _ = convex_polygon_cut(G, poly)
+            if sup.bit_count() > m:
+                row(sup, m)
+                npc += 1
+        counts["convex_polygon"] = npc
+    return rows, counts
+
+
+def _vec(entry: Any, N: int, where: str) -> tuple[Fraction, ...]:
+    v = tuple(X.parse_rational(s, where) for s in entry)
+    if len(v) != N:
+        raise MalformedCertificate(f"{where}: expected {N} coordinates")
+    return v
+
+
+@verifies("KITT-hexagon")
+def verify_hexagon(cert: dict[str, Any]) -> str:
+    """Witness: ``edges``, ``basic`` {``counts``, ``n_vertices``, ``fractional``} for
+    P_rel + clique + odd-cycle, ``with_polygon_cuts`` {``counts``, ``n_vertices``}.
+
+    Both systems are regenerated and their vertices enumerated by :func:`vertices_dd`
+    (start simplex ``{x >= 0, sum x <= N}``, implied by the bounds).  Claimed: the first
+    has exactly the listed fractional vertices; the second has only integral vertices,
+    exactly the independent sets of the crossing graph (so it is ``P_ind``).
+    """
+    P = points_of(cert["configuration"])
+    w = cert["witness"]
+    G = Plane(P)
+    require(len(G.hull) == 6 == G.n, "the configuration is not a convex hexagon")
+    G.check_edges(w["edges"])
+    N = G.N
+    rows1, c1 = cut_system(G, False)
+    _same(c1, w["basic"]["counts"], "basic system sizes")
+    V1 = vertices_dd(rows1, N, Fraction(N))
+    _same(len(V1), w["basic"]["n_vertices"], "vertices of P_rel + clique + odd-cycle")
+    frac = sorted(v for v in V1 if any(x.denominator != 1 for x in v))
+    said = sorted(_vec(v, N, "fractional vertex") for v in w["basic"]["fractional"])
+    require(frac == said, "the fractional vertices of P_rel + clique + odd-cycle differ from the certificate's")
+    require(bool(frac), "P_rel + clique + odd-cycle has no fractional vertex")
+    rows2, c2 = cut_system(G, True)
+    _same(c2, w["with_polygon_cuts"]["counts"], "system sizes with polygon cuts")
+    V2 = vertices_dd(rows2, N, Fraction(N))
+    _same(len(V2), w["with_polygon_cuts"]["n_vertices"], "vertices with convex polygon cuts")
+    require(all(x.denominator == 1 for v in V2 for x in v), "the system with convex polygon cuts has a fractional vertex")
+    ind = independent_sets(G.cross, (1 << N) - 1)
+    as_vec = sorted(tuple(Fraction(m >> j & 1) for j in range(N)) for m in ind)
+    require(sorted(V2) == as_vec, "the integral vertices are not exactly the independent sets")
+    return (
+        f"hexagon: P_rel + clique + odd-cycle has {len(V1)} vertices, {len(frac)} fractional; "
+        f"with convex polygon cuts {len(V2)} vertices, all integral = the {len(ind)} independent sets (P_ind)"
+    )
+
+
+@verifies("KITT-heptagon")
+def verify_heptagon(cert: dict[str, Any]) -> str:
+    """Witness: ``edges``, ``counts``, ``fractional`` (vertices found).  The system
+    P_rel + clique + odd-cycle + convex polygon cuts is regenerated; each listed point is
+    checked to be a vertex (feasible, tight rows of rank N) with a fractional coordinate."""
+    P = points_of(cert["configuration"])
+    w = cert["witness"]
+    G = Plane(P)
+    require(len(G.hull) == 7 == G.n, "the configuration is not a convex heptagon")
+    G.check_edges(w["edges"])
+    rows, counts = cut_system(G, True)
+    _same(counts, w["counts"], "system sizes")
+    pts = [_vec(v, G.N, "fractional vertex") for v in w["fractional"]]
+    require(bool(pts), "no fractional vertex given")
+    for v in pts:
+        require(any(x.denominator != 1 for x in v), "a listed vertex is integral")
+        require(is_vertex_of(rows, v, G.N), f"{[str(x) for x in v]} is not a vertex of the cut polytope")
+    return f"heptagon: {len(pts)} fractional vertices of P_rel + clique + odd-cycle + convex polygon cuts confirmed"
+
+
+# ====================================================================== exact LP optimality
+Form = dict[tuple[int, ...], Fraction]
+"""A linear form in edge lengths: ``{(i, j): c}`` stands for ``c |p_i p_j|``, ``{(): c}`` for ``c``."""
+LPRow = tuple[dict[Any, Fraction], str, Fraction]
+"""``(coefficients by column key, "<=" | ">=" | "==", rhs)``."""
+
+
+def parse_form(entries: Any, where: str) -> Form:
+    """A form from ``[[edge or [], "p/q"], ...]``."""
+    if not isinstance(entries, list):
+        raise MalformedCertificate(f"{where}: a form is a list of [edge, coefficient] pairs")
+    out: Form = {}
+    for e in entries:
+        if not isinstance(e, list) or len(e) != 2 or not isinstance(e[0], list) or len(e[0]) not in (0, 2):
+            raise MalformedCertificate(f"{where}: bad form term {e!r}")
+        s = tuple(sorted(int(v) for v in e[0]))
+        out[s] = out.get(s, _ZERO) + X.parse_rational(e[1], where)
+    return {s: c for s, c in out.items() if c}
+
+
+class Lengths:
+    """Square roots of squared edge lengths of a configuration, exact and as intervals."""
+
+    def __init__(self, P: Sequence[X.Point], bits: int = 64) -> None:
+        self.P = P
+        self.bits = bits
+        self._iv: dict[tuple[int, ...], tuple[Fraction, Fraction]] = {}
+
+    def radicand(self, s: tuple[int, ...]) -> Fraction:
+        """``|p_i p_j|^2`` for ``(i, j)``, 1 for ``()``."""
+        if not s:
+            return _ONE
+        require(len(s) == 2 and 0 <= s[0] < s[1] < len(self.P), f"{list(s)} is not an edge")
+        return X.sq_dist(self.P, s[0], s[1])
+
+    def interval(self, s: tuple[int, ...]) -> tuple[Fraction, Fraction]:
+        """Rigorous bounds of the length (or 1)."""
+        got = self._iv.get(s)
+        if got is None:
+            got = self._iv[s] = X.sqrt_interval(self.radicand(s), self.bits)
+        return got
+
+    def form_interval(self, form: Form) -> tuple[Fraction, Fraction]:
+        """Rigorous bounds of a form's value."""
+        lo = hi = _ZERO
+        for s, c in form.items():
+            a, b = self.interval(s)
+            lo += c * (a if c > 0 else b)
+            hi += c * (b if c > 0 else a)
+        return lo, hi
+
+    def sign(self, form: Form) -> int:
+        """Exact sign of a form (intervals first, then :func:`proofs.exact.sqrt_sum_sign`)."""
+        if not form:
+            return 0
+        lo, hi = self.form_interval(form)
+        if lo > 0:
+            return 1
+        if hi < 0:
+            return -1
+        return X.sqrt_sum_sign([(self.radicand(s), c) for s, c in form.items()])
+
+
+def add_form(acc: Form, form: Form, factor: Fraction) -> None:
+    """``acc += factor * form`` in place."""
+    for s, c in form.items():
+        v = acc.get(s, _ZERO) + factor * c
+        if v:
+            acc[s] = v
+        else:
+            acc.pop(s, None)
+
+
+def check_lp_optimum(L: Lengths, rows: dict[Any, LPRow], cols: Sequence[Any], cost: dict[Any, Form],
+                     upper: dict[Any, Fraction | None], x: dict[Any, Fraction], duals: dict[Any, Form],
+                     strict: bool = False, where: str = "LP") -> Form:
+    """Check that ``x`` minimizes ``sum_j cost_j x_j`` over ``{rows, 0 <= x <= upper}``,
+    given duals on (some of) the rows; return the optimal value as a form.
+
+    The caller has checked that ``x`` satisfies every constraint of the LP's polytope and
+    that every row with a dual is valid for it.  Here: the bounds, then for every dual
+    ``y_i`` (a form in the edge lengths, exact) its sign (``<= 0`` on ``<=`` rows, ``>= 0``
+    on ``>=`` rows) and that its row is tight at ``x``; then every reduced cost
+    ``d_j = c_j - sum_i y_i a_ij``: ``d_j >= 0`` where ``x_j = 0``, ``d_j <= 0`` where
+    ``x_j = upper_j``, ``d_j = 0`` in between.  Then for every feasible ``x'``,
+    ``c x' = sum_i y_i a_i x' + sum_j d_j x'_j >= sum_i y_i b_i + sum_{d_j < 0} d_j u_j =
+    c x`` (weak duality with complementary slackness).  With ``strict``, additionally
+    ``d_j > 0`` resp. ``< 0`` at the bounds: then an optimal ``x'`` agrees with ``x`` on the
+    columns at their bounds and satisfies the dual rows with equality, which the caller
+    can use to prove uniqueness.  Signs are exact (interval evaluation, then
+    :func:`proofs.exact.sqrt_sum_sign`).
+    """
+    colset = set(cols)
+    for j, v in x.items():
+        require(j in colset, f"{where}: {j} is not a variable")
+        u = upper.get(j)
+        require(v >= 0 and (u is None or v <= u), f"{where}: {j} = {v} violates its bounds")
+    col_dual: dict[Any, list[tuple[Form, Fraction]]] = {}
+    for key, y in duals.items():
+        require(key in rows, f"{where}: the dual row {key} is not a row of the LP")
+        coeffs, sense, rhs = rows[key]
+        lhs = sum((a * x.get(j, _ZERO) for j, a in coeffs.items()), _ZERO)
+        require(lhs == rhs, f"{where}: row {key} has a dual but is not tight ({lhs} vs {rhs})")
+        s = L.sign(y)
+        require(not (sense == "<=" and s > 0) and not (sense == ">=" and s < 0), f"{where}: the dual of row {key} has the wrong sign")
+        for j, a in coeffs.items():
+            col_dual.setdefault(j, []).append((y, a))
+    # interval bounds of the duals, once
+    iv = {id(y): L.form_interval(y) for y in duals.values()}
+    for j in cols:
+        v = x.get(j, _ZERO)
+        u = upper.get(j)
+        c = cost.get(j, {})
+        need = 0 if (0 < v and (u is None or v < u)) else (1 if v == 0 else -1)
+        s = None
+        if need != 0:
+            lo, hi = L.form_interval(c)
+            for y, a in col_dual.get(j, ()):
+                ylo, yhi = iv[id(y)]
+                if a > 0:
+                    lo, hi = lo - a * yhi, hi - a * ylo
+                else:
+                    lo, hi = lo - a * ylo, hi - a * yhi
+            if lo > 0:
+                s = 1
+            elif hi < 0:
+                s = -1
+        if s is None:
+            d: Form = dict(c)
+            for y, a in col_dual.get(j, ()):
+                add_form(d, y, -a)
+            s = L.sign(d)
+        if need == 0:
+            require(s == 0, f"{where}: {j} is strictly between its bounds but its reduced cost is not 0")
+        elif need == 1:
+            require(s > 0 if strict else s >= 0, f"{where}: {j} = 0 but its reduced cost is {'not positive' if strict else 'negative'}")
+        else:
+            require(s < 0 if strict else s <= 0, f"{where}: {j} is at its upper bound but its reduced cost is {'not negative' if strict else 'positive'}")
+    value: Form = {}
+    for j, v in x.items():
+        add_form(value, cost.get(j, {}), v)
+    return value
+
+
+def parse_lp(w: dict[str, Any], col: Any, row: Any, where: str) -> tuple[dict[Any, Fraction], dict[Any, Form]]:
+    """``x`` and ``duals`` of an LP witness, with the keys normalized by ``col``/``row``."""
+    x: dict[Any, Fraction] = {}
+    for k, v in w["x"]:
+        x[col(k)] = X.parse_rational(v, f"{where}: x")
+    duals: dict[Any, Form] = {}
+    for k, f in w["duals"]:
+        duals[row(k)] = parse_form(f, f"{where}: dual")
+    return x, duals
+
+
+def form_str(form: Form, L: Lengths, digits: int = 12) -> str:
+    """A decimal approximation of a form (for messages)."""
+    lo, hi = L.form_interval(form)
+    return f"{float((lo + hi) / 2):.{digits}g}"
+
+
+# ====================================================================== KITT-ellipse
+def _edge_key(v: Any, where: str) -> Edge:
+    if not isinstance(v, list) or len(v) != 2:
+        raise MalformedCertificate(f"{where}: an edge is a pair [i, j], got {v!r}")
+    a, b = sorted(int(t) for t in v)
+    return (a, b)
+
+
+def edge_lp_row(G: Plane, key: Any, where: str) -> tuple[tuple[Any, ...], LPRow]:
+    """Regenerate one row of the edge LP from its key and check it is a valid member of
+    its family: ``["crossing", e, f]`` (e, f cross: ``x_e + x_f <= 1``), ``["sum"]``
+    (``sum x = M``), ``["clique", edges]`` (pairwise crossing: ``x(K) <= 1``),
+    ``["odd-cycle", edges]`` (consecutive ones cross, odd length: ``x(C) <= (|C|-1)/2``),
+    ``["polygon", points]`` (convex position: KITT Thm. 1's cut, :func:`convex_polygon_cut`)."""
+    if not isinstance(key, list) or not key or not isinstance(key[0], str):
+        raise MalformedCertificate(f"{where}: bad row key {key!r}")
+    kind = key[0]
+    if kind == "sum":
+        return ("sum",), ({e: _ONE for e in G.edges}, "==", Fraction(G.M))
+    if kind == "crossing":
+        e, f = _edge_key(key[1], where), _edge_key(key[2], where)
+        m = G.mask([e, f], where)
+        require(not G.is_independent(m), f"{where}: {list(e)} and {list(f)} do not cross")
+        return ("crossing", e, f), ({e: _ONE, f: _ONE}, "<=", _ONE)
+    if kind in ("clique", "odd-cycle"):
+        es = [_edge_key(v, where) for v in key[1]]
+        G.mask(es, where)
+        require(len(set(es)) == len(es) >= 3, f"{where}: a {kind} needs >= 3 distinct edges")
+        if kind == "clique":
+            ok = all(X.segments_cross(G.P, a, b) for a, b in itertools.combinations(es, 2))
+            require(ok, f"{where}: the clique's edges do not pairwise cross")
+            rhs = _ONE
+        else:
+            require(len(es) % 2 == 1, f"{where}: the cycle has even length")
+            ok = all(X.segments_cross(G.P, a, b) for a, b in zip(es, es[1:] + es[:1], strict=True))
+            require(ok, f"{where}: consecutive edges of the cycle do not cross")
+            rhs = Fraction((len(es) - 1) // 2)
+        return (kind, tuple(sorted(es))), ({e: _ONE for e in es}, "<=", rhs)
+    if kind == "polygon":
+        poly = [int(v) for v in key[1]]
+        sub = [G.P[i] for i in poly]
+        h = X.plane_hull(sub)
+        require(len(h) == len(poly) >= 3, f"{where}: {poly} is not in convex position")
+        order = [poly[i] for i in h]
+        sup, m, _ = convex_polygon_cut(G, order)
+        return ("polygon", tuple(sorted(poly))), ({e: _ONE for e in G.edges_of(sup)}, "<=", Fraction(m))
+    raise MalformedCertificate(f"{where}: unknown row kind {kind!r}")
+
+
+def check_cut_polytope(G: Plane, xv: dict[Edge, Fraction], families: Sequence[str], cardinality: bool, where: str) -> None:
+    """``x`` lies in ``P_rel`` (+ ``sum x = M``) with every inequality of the families:
+    all maximal cliques (Bron-Kerbosch), every odd cycle (exact separation,
+    :func:`odd_cycle_ok`), every convex polygon cut (all subsets in convex position)."""
+    x = [xv.get(e, _ZERO) for e in G.edges]
+    require(all(0 <= v <= 1 for v in x), f"{where}: x is not in [0, 1]")
+    for a in range(G.N):
+        for b in bits(G.cross[a]):
+            require(x[a] + x[b] <= 1, f"{where}: crossing pair {list(G.edges[a])}, {list(G.edges[b])} violated")
+    if cardinality:
+        require(sum(x, _ZERO) == G.M, f"{where}: sum x != M = {G.M}")
+    if "clique" in families:
+        for c in maximal_cliques(G.cross, (1 << G.N) - 1):
+            require(sum((x[j] for j in bits(c)), _ZERO) <= 1, f"{where}: a clique inequality is violated")
+    if "odd-cycle" in families:
+        require(odd_cycle_ok(G.cross, x), f"{where}: an odd-cycle inequality is violated")
+    if "convex-polygon" in families:
+        for poly in convex_position_subsets(G.P, 3):
+            sup, m, _ = convex_polygon_cut(G, poly)
+            require(sum((x[j] for j in bits(sup)), _ZERO) <= m, f"{where}: the convex polygon cut of {list(poly)} is violated")
+
+
+@verifies("KITT-ellipse")
+def verify_ellipse(cert: dict[str, Any]) -> str:
+    """Witness: ``ratio``, ``edges``, ``lp`` {``x``, ``duals``}, ``n_triangulations``.
+
+    Checks: the 8 points lie on ``x^2 + (y/ratio)^2 = 1`` in convex position; ``x`` is in
+    the polytope ``P_rel ∩ {sum x = M}`` with all clique, odd-cycle and convex polygon
+    cuts (:func:`check_cut_polytope`); every dual row is a valid member of its family
+    (:func:`edge_lp_row`) and the duals prove ``x`` optimal for the lengths
+    (:func:`check_lp_optimum`); ``x`` is fractional; its value is strictly below the weight
+    of every triangulation (the recomputed non-crossing sets of ``M`` diagonals), exactly.
+    """
+    P = points_of(cert["configuration"])
+    w = cert["witness"]
+    ratio = X.parse_rational(w["ratio"], "ratio")
+    require(all(p[0] ** 2 + (p[1] / ratio) ** 2 == 1 for p in P), f"the points are not on the ellipse of axis ratio {ratio}")
+    G = Plane(P)
+    require(len(G.hull) == G.n == 8, "not 8 points in convex position")
+    G.check_edges(w["edges"])
+    rows: dict[Any, LPRow] = {}
+
+    def row(k: Any) -> Any:
+        key, r = edge_lp_row(G, k, "dual row")
+        rows[key] = r
+        return key
+
+    x, duals = parse_lp(w["lp"], lambda k: _edge_key(k, "x"), row, "lp")
+    check_cut_polytope(G, x, ("clique", "odd-cycle", "convex-polygon"), True, "optimum")
+    L = Lengths(P)
+    cost = {e: {e: _ONE} for e in G.edges}
+    value = check_lp_optimum(L, rows, G.edges, cost, {e: _ONE for e in G.edges}, x, duals, where="cut LP")
+    frac = sorted(str(v) for v in set(x.values()) if v.denominator != 1)
+    require(bool(frac), "the optimum is integral")
+    tris = independent_sets(G.cross, (1 << G.N) - 1, G.M)
+    _same(len(tris), w["n_triangulations"], "triangulations")
+    for T in tris:
+        d = dict(value)
+        for e in G.edges_of(T):
+            add_form(d, {e: _ONE}, -_ONE)
+        require(L.sign(d) < 0, f"the LP value is not below the weight of the triangulation {G.edges_of(T)}")
+    return (f"fractional optimum (values {', '.join(frac)}) of the cut LP, value {form_str(value, L)}, strictly below "
+            f"all {len(tris)} triangulations; optimality by exact duals")
+
+
+# ====================================================================== KITT-nt / KITT-prop4
+@verifies("KITT-nt")
+def verify_nt(cert: dict[str, Any]) -> str:
+    """Witness per instance: ``U``, ``edges``, ``packing`` {``x``, ``duals``} (duals on
+    crossing rows), ``mwt`` (a (1.2) LP certificate, :func:`proofs.verify_yy.check_mwt`).
+
+    Checks: ``U`` exceeds every coordinate's length; ``x`` is in ``P_rel`` and optimal for
+    ``max sum (U - |e|) x_e`` (:func:`check_lp_optimum` on ``min sum (|e| - U) x_e``); ``x``
+    is half-integral; the (1.2) certificate proves a triangulation ``T`` is an MWT.  All
+    weights ``U - |e|`` are positive, so an optimal stable set is maximal -- a
+    triangulation, of value ``U M - |T|`` -- hence ``T``'s coordinates form an optimal
+    integer solution; it must contain every edge with ``x_e = 1`` and none with ``x_e = 0``.
+    """
+    from proofs.verify_yy import TriangleLP, check_mwt, edges_of
+
+    halves = 0
+    for k, (P, w) in enumerate(_instances(cert)):
+        G = Plane(P, f"instance {k}")
+        G.check_edges(w["edges"], f"instance {k}")
+        U = X.parse_rational(w["U"], "U")
+        require(U > 0 and all(U * U > X.sq_dist(P, *e) for e in G.edges), f"instance {k}: U is not above every length")
+        rows: dict[Any, LPRow] = {}
+
+        def row(key: Any, G: Plane = G, rows: dict[Any, LPRow] = rows) -> Any:
+            kk, r = edge_lp_row(G, key, "packing dual")
+            require(kk[0] == "crossing", "the packing LP has crossing rows only")
+            rows[kk] = r
+            return kk
+
+        x, duals = parse_lp(w["packing"], lambda e: _edge_key(e, "x"), row, f"instance {k} packing")
+        check_cut_polytope(G, x, (), False, f"instance {k} packing")
+        cost = {e: {e: _ONE, (): -U} for e in G.edges}
+        check_lp_optimum(Lengths(P), rows, G.edges, cost, {e: _ONE for e in G.edges}, x, duals, where=f"instance {k} packing")
+        require(all(v in (Fraction(1, 2), _ONE) for v in x.values()), f"instance {k}: the packing optimum is not half-integral")
+        halves += sum(1 for v in x.values() if v == Fraction(1, 2))
+        T = TriangleLP(P, f"instance {k}")
+        _, support = check_mwt(T, w["mwt"], f"instance {k} MWT", unique=False)
+        mwt = edges_of(support)
+        for e in G.edges:
+            v = x.get(e, _ZERO)
+            require(not (v == 1 and e not in mwt) and not (v == 0 and e in mwt), f"instance {k}: x_{list(e)} = {v} disagrees with the MWT")
+    return f"half-integral packing optima ({halves} halves) agree with an MWT on their integral coordinates, {len(cert['configurations'])} instances"
+
+
+@verifies("KITT-prop4")
+def verify_prop4(cert: dict[str, Any]) -> str:
+    """Witness per instance: ``cases`` {``U``, ``triangulation``, and when true ``packing``
+    (the edges the packing problem returned) and ``lp`` (a (1.2) certificate over the empty
+    triangles whose edges are all shorter than ``U``)}.
+
+    For each applicable case: the packing edges are a triangulation (``3n - 3 - h``
+    pairwise non-crossing edges, all shorter than ``U``), and the restricted LP's optimum
+    -- optimal over all fractional triangulations with such triangles, hence over the
+    triangulations using only edges shorter than ``U`` -- is a triangulation with exactly
+    these edges.  (That the packing IP returned them is the hypothesis; it is not
+    re-solved.)
+    """
+    from proofs.verify_yy import TriangleLP, check_mwt, edges_of
+
+    n_ok = 0
+    for k, (P, w) in enumerate(_instances(cert)):
+        T: TriangleLP | None = None
+        for c in w["cases"]:
+            if not c["triangulation"]:
+                continue
+            U = X.parse_rational(c["U"], "U")
+            T = T or TriangleLP(P, f"instance {k}")
+            S = {_edge_key(e, "packing") for e in c["packing"]}
+            n = len(P)
+            require(len(S) == 3 * n - 3 - len(T.hull), f"instance {k}: the packing edges are not 3n - 3 - h")
+            require(all(X.sq_dist(P, *e) < U * U for e in S), f"instance {k}: a packing edge is not shorter than U")
+            require(all(not X.segments_cross(P, a, b) for a, b in itertools.combinations(sorted(S), 2) if len(set(a) | set(b)) == 4),
+                    f"instance {k}: the packing edges cross")
+            short = [t for t in T.empty_triangles() if all(X.sq_dist(P, *e) < U * U for e in itertools.combinations(t, 2))]
+            _, support = check_mwt(T, c["lp"], f"instance {k}, U = {c['U']}", unique=False, tris=short)
+            require(edges_of(support) == S, f"instance {k}: the restricted MWT differs from the packing triangulation")
+            n_ok += 1
+    require(n_ok > 0, "no case where the packing problem returned a triangulation")
+    return f"{n_ok} packing triangulations are the MWT among triangulations with edges shorter than U"
