@@ -55,9 +55,7 @@ def run(
         if n <= baseline_max:
             t_brute, _ = _timed(partial(empty_simplices_bruteforce, A), 1)
             if empty_simplices_bruteforce(A) != empty_simplices(A):
-                raise SystemExit(
-                    f"MISMATCH between the fast and the brute-force algorithm, n = {n}"
-                )
+                raise SystemExit(f"MISMATCH between the fast and the brute-force algorithm, n = {n}")
             brute, speed = f"{t_brute:10.3f}", f"{t_brute / max(t_fast, 1e-9):8.1f}x"
         else:
             brute, speed = f"{'-':>10}", f"{'-':>9}"

@@ -86,9 +86,7 @@ def best(f: Callable[[], Any], repeat: int) -> tuple[float, Any]:
     return min(times), value
 
 
-def topcom_best(
-    program: str, A: PointConfiguration, repeat: int, listing: bool = False
-) -> tuple[float, int]:
+def topcom_best(program: str, A: PointConfiguration, repeat: int, listing: bool = False) -> tuple[float, int]:
     times, value = [], 0
     for _ in range(repeat):
         if listing:

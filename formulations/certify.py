@@ -625,7 +625,15 @@ def solve_lp_dual_box(
             x = np.zeros(model.n_cols)
             x[S] = primal.x
             return LPSolution(
-                "optimal", ub, x, model.true_row_duals(y1), r1, None, None, time.perf_counter() - t0, iterations
+                "optimal",
+                ub,
+                x,
+                model.true_row_duals(y1),
+                r1,
+                None,
+                None,
+                time.perf_counter() - t0,
+                iterations,
             )
         y0 = y1
     from formulations.model import solve_lp

@@ -582,6 +582,7 @@ class LPSolution:
     mip_dual_bound: float | None = None
     nodes: int | None = None
     dual_valid: bool = False
+    has_solution: bool = True
 
 
 def _status(h: Any) -> str:
@@ -629,6 +630,7 @@ def collect(h: Any, seconds: float, mip: bool = False) -> LPSolution:
         float(info.mip_dual_bound) if mip else None,
         int(info.mip_node_count) if mip else None,
         bool(sol.dual_valid),
+        int(info.primal_solution_status) == 2 and x.size > 0,
     )
 
 

@@ -131,7 +131,9 @@ class SolveResult:
             "guarantee": self.guarantee,
             "lp_value": self.lp_value,
             "lp_integral": self.lp_integral,
-            "lp_bound": None if self.lp_lower_bound is None else float(self.lp_lower_bound) * (-1 if self.sense == "max" else 1),
+            "lp_bound": None
+            if self.lp_lower_bound is None
+            else float(self.lp_lower_bound) * (-1 if self.sense == "max" else 1),
             "lp_bound_kind": "upper" if self.sense == "max" else "lower",
             "lp_guarantee": self.lp_guarantee,
             "lp_value_exact": None if self.lp_exact_value is None else self.lp_exact_value.to_json()["terms"],
@@ -393,7 +395,12 @@ def solve(
     result.lp_value = sign * sol.value
     result.lp_integral = _integral(sol.x)
     cert: LPCertificate = certify_lp(model, cost, sol, exact=exact)
-    if cert.guarantee != "exact" and "wrong sign" in cert.note and opts.crossover and opts.solver != "ipm-box":
+    if (
+        cert.guarantee != "exact"
+        and "wrong sign" in cert.note
+        and opts.crossover
+        and opts.solver != "ipm-box"
+    ):
         # HiGHS' basis is optimal within its tolerance 1e-7 only: re-solve tighter, re-check
         tight = SolverOptions(
             time_limit=time_limit, threads=threads, solver=opts.solver, tolerance=1e-10, presolve=False
@@ -435,9 +442,11 @@ def solve(
         msol = _unscale(
             solve_mip(model, cvec, SolverOptions(time_limit=time_limit, threads=threads, mip_rel_gap=0.0)), s
         )
-        stats.update(seconds_mip=round(msol.seconds, 4), mip_nodes=msol.nodes)
+        stats.update(seconds_mip=round(msol.seconds, 4), mip_nodes=msol.nodes, mip_gap=msol.mip_gap)
+        if msol.mip_dual_bound is not None and math.isfinite(msol.mip_dual_bound):
+            stats["mip_dual_bound"] = sign * msol.mip_dual_bound
         result.status = "mip " + msol.status
-        if msol.x.size and msol.status in ("optimal", "time-limit"):
+        if msol.has_solution and msol.status in ("optimal", "time-limit"):
             chosen = [int(j) for j in np.flatnonzero(msol.x > 0.5)]
             total = cost.total(chosen)
             ok, rel = _decide(cost, total, cert.lower_bound, rtol)
@@ -452,10 +461,14 @@ def solve(
             else:
                 result.guarantee = "float"
                 result.optimal = msol.status == "optimal"
+                if msol.status == "time-limit":
+                    result.notes.append("time limit reached in branch and bound: best triangulation found, not proven optimal")
                 if msol.mip_gap is not None:
                     result.notes.append(f"branch and bound in floating point (HiGHS gap {msol.mip_gap:.3g})")
         elif msol.status == "infeasible":
             raise SolverFailed(f"HiGHS: the 0/1 program of the {model.name} is infeasible")
+        else:
+            result.notes.append(f"branch and bound ended ({msol.status}) without a triangulation")
     if chosen is not None:
         labels = [model.labels[j] for j in chosen]
         if f == "edge":

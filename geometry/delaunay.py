@@ -109,16 +109,12 @@ def in_sphere(A: PointConfiguration, simplex: Sequence[int], p: int) -> int:
     """
     s = tuple(sorted(int(i) for i in simplex))
     if len(s) != A.d + 1 or len(set(s)) != len(s) or not all(0 <= i < A.n for i in s):
-        raise InvalidConfiguration(
-            f"{tuple(simplex)} is not a d-simplex of {A.n} points in R^{A.d}"
-        )
+        raise InvalidConfiguration(f"{tuple(simplex)} is not a d-simplex of {A.n} points in R^{A.d}")
     if A.orientation(s) == 0:
         raise InvalidConfiguration(f"simplex {s} is degenerate: its points are affinely dependent")
     if isinstance(p, bool) or not 0 <= int(p) < A.n:
         raise InvalidConfiguration(f"point {p!r} is not a point index in 0..{A.n - 1}")
-    return int(
-        _in_sphere_pairs(A, np.array([s], dtype=np.intp), np.array([int(p)], dtype=np.intp))[0]
-    )
+    return int(_in_sphere_pairs(A, np.array([s], dtype=np.intp), np.array([int(p)], dtype=np.intp))[0])
 
 
 # ---------------------------------------------------------------------- local Delaunay
@@ -162,9 +158,7 @@ def _certify(A: PointConfiguration, T: Triangulation) -> set[frozenset[int]] | N
     adj, sg = _local_signs(A, S)
     if (sg > 0).any():
         return None
-    return _merge_cells(
-        S, [(i, j) for (i, j, _), g in zip(adj, sg.tolist(), strict=True) if g == 0]
-    )
+    return _merge_cells(S, [(i, j) for (i, j, _), g in zip(adj, sg.tolist(), strict=True) if g == 0])
 
 
 # ---------------------------------------------------------------------- cells
@@ -242,9 +236,7 @@ def _from_qhull(A: PointConfiguration) -> tuple[set[frozenset[int]], Triangulati
     # qhull triangulates cospherical cells facet by facet, not always consistently: merge
     # its simplices into cells first and triangulate each cell by placing
     adj, sg = _local_signs(A, S)
-    groups = _merge_cells(
-        S, [(i, j) for (i, j, _), g in zip(adj, sg.tolist(), strict=True) if g == 0]
-    )
+    groups = _merge_cells(S, [(i, j) for (i, j, _), g in zip(adj, sg.tolist(), strict=True) if g == 0])
     T = (
         Triangulation._trusted(A, frozenset(S))
         if all(len(c) == A.d + 1 for c in groups)
@@ -272,10 +264,7 @@ def _subdivision(A: PointConfiguration) -> tuple[set[frozenset[int]], Triangulat
         return found
     S = _bruteforce_delaunay(A)
     table = _sphere_table(A, S)
-    cells = {
-        frozenset(int(i) for i in np.flatnonzero(table[r] == 0)) | frozenset(s)
-        for r, s in enumerate(S)
-    }
+    cells = {frozenset(int(i) for i in np.flatnonzero(table[r] == 0)) | frozenset(s) for r, s in enumerate(S)}
     T = _refine(A, cells)
     if _certify(A, T) != cells:  # pragma: no cover - the exact construction is a triangulation
         raise SolverFailed(f"the exact Delaunay refinement failed its check: {T.check().reason}")

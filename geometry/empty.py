@@ -234,9 +234,7 @@ def containment(A: PointConfiguration, S: np.ndarray) -> tuple[np.ndarray, np.nd
     m, k1 = S.shape
     k, d, n = k1 - 1, A.d, A.n
     if k < 0 or k > d:
-        raise InvalidConfiguration(
-            f"k-simplices exist for 0 <= k <= d = {d}, got rows of {k1} points"
-        )
+        raise InvalidConfiguration(f"k-simplices exist for 0 <= k <= d = {d}, got rows of {k1} points")
     P = _work_array(A, _fits_int64(A, k + 1))
     inside = np.zeros((m, n), dtype=bool)
     degenerate = np.zeros(m, dtype=bool)
@@ -503,9 +501,7 @@ def _check_simplex(A: PointConfiguration, simplex: Sequence[int]) -> Simplex:
     try:
         raw = tuple(simplex)
     except TypeError:
-        raise InvalidConfiguration(
-            f"a simplex is a sequence of point indices, got {simplex!r}"
-        ) from None
+        raise InvalidConfiguration(f"a simplex is a sequence of point indices, got {simplex!r}") from None
     for i in raw:
         if isinstance(i, bool) or not isinstance(i, int | np.integer):
             raise InvalidConfiguration(f"simplex {raw}: {i!r} is not a point index")

@@ -275,9 +275,7 @@ def _solved(A: PointConfiguration, fine: bool, progress: _Reporter) -> tuple[_Pr
 
 
 # ---------------------------------------------------------------------- public API
-def count_triangulations(
-    A: PointConfiguration, fine: bool = False, progress: Progress | None = None
-) -> int:
+def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Progress | None = None) -> int:
     """The number of triangulations of ``A`` (all, or fine ones with ``fine=True``).
 
     Parameters

@@ -96,21 +96,15 @@ def _simplices(
         try:
             raw = tuple(s)
         except TypeError:
-            raise InvalidConfiguration(
-                f"a {what} is a sequence of point indices, got {s!r}"
-            ) from None
+            raise InvalidConfiguration(f"a {what} is a sequence of point indices, got {s!r}") from None
         for i in raw:
             if isinstance(i, bool) or not isinstance(i, int | np.integer) or not 0 <= int(i) < A.n:
-                raise InvalidConfiguration(
-                    f"{what} {raw}: {i!r} is not a point index in 0..{A.n - 1}"
-                )
+                raise InvalidConfiguration(f"{what} {raw}: {i!r} is not a point index in 0..{A.n - 1}")
         t = tuple(sorted(int(i) for i in raw))
         if len(set(t)) != len(t):
             raise InvalidConfiguration(f"{what} {raw}: repeated vertex")
         if not 1 <= len(t) <= A.d + 1:
-            raise InvalidConfiguration(
-                f"{what} {raw}: a simplex in R^{A.d} has 1..{A.d + 1} vertices"
-            )
+            raise InvalidConfiguration(f"{what} {raw}: a simplex in R^{A.d} has 1..{A.d + 1} vertices")
         out.append(t)
     for size in {len(t) for t in out}:
         if size <= 2:
@@ -120,9 +114,7 @@ def _simplices(
         if dep.any():
             bad = rows[int(np.flatnonzero(dep)[0])]
             pts = ", ".join(f"{i} {A.point_string(i)}" for i in bad)
-            raise InvalidConfiguration(
-                f"{bad} is not a simplex: points {pts} are affinely dependent"
-            )
+            raise InvalidConfiguration(f"{bad} is not a simplex: points {pts} are affinely dependent")
     return out
 
 
@@ -287,9 +279,7 @@ def prop1_improper(A: PointConfiguration, s: Iterable[int], t: Iterable[int]) ->
     s, t = _simplex(A, s), _simplex(A, t)
     d = A.d
     if len(s) != d + 1 or len(t) != d + 1:
-        raise InvalidConfiguration(
-            f"Prop. 1 compares two d-simplices ({d + 1} vertices), got {s} and {t}"
-        )
+        raise InvalidConfiguration(f"Prop. 1 compares two d-simplices ({d + 1} vertices), got {s} and {t}")
     pts = A.points
     for k in range(d + 1):
         j = d - k
@@ -312,9 +302,7 @@ def prop1_improper(A: PointConfiguration, s: Iterable[int], t: Iterable[int]) ->
 # ---------------------------------------------------------------------- planar, vectorized
 def _orient(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     """Signs of orientations of coordinate arrays ``a, b, c`` (``(..., 2)``), as int8."""
-    v = (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (
-        c[..., 0] - a[..., 0]
-    )
+    v = (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (c[..., 0] - a[..., 0])
     return np.sign(v).astype(np.int8)
 
 
@@ -371,12 +359,8 @@ def _gp_improper_aligned(
     """
     p, k = S.shape
     W = np.concatenate([S, T], axis=1)
-    in_s = np.concatenate(
-        [np.ones((p, k), dtype=bool), (T[:, :, None] == S[:, None, :]).any(axis=2)], axis=1
-    )
-    in_t = np.concatenate(
-        [(S[:, :, None] == T[:, None, :]).any(axis=2), np.ones((p, k), dtype=bool)], axis=1
-    )
+    in_s = np.concatenate([np.ones((p, k), dtype=bool), (T[:, :, None] == S[:, None, :]).any(axis=2)], axis=1)
+    in_t = np.concatenate([(S[:, :, None] == T[:, None, :]).any(axis=2), np.ones((p, k), dtype=bool)], axis=1)
     positions = range(2 * k)
     subsets = list(itertools.combinations(positions, k))
     col = {q: c for c, q in enumerate(subsets)}
@@ -419,18 +403,14 @@ def _bbox_pairs(A: PointConfiguration, simplices: Sequence[Simplex]) -> np.ndarr
     step = max(1, _BLOCK // m)
     for r0 in range(0, m, step):
         r1 = min(m, r0 + step)
-        ok = ((lo[r0:r1, None, :] <= hi[None, :, :]) & (lo[None, :, :] <= hi[r0:r1, None, :])).all(
-            axis=2
-        )
+        ok = ((lo[r0:r1, None, :] <= hi[None, :, :]) & (lo[None, :, :] <= hi[r0:r1, None, :])).all(axis=2)
         ok &= np.arange(m)[None, :] > np.arange(r0, r1)[:, None]
         i, j = np.nonzero(ok)
         out.append(np.stack([i + r0, j], axis=1))
     return np.concatenate(out)
 
 
-def improper_pairs(
-    A: PointConfiguration, simplices: Sequence[Iterable[int]]
-) -> list[tuple[int, int]]:
+def improper_pairs(A: PointConfiguration, simplices: Sequence[Iterable[int]]) -> list[tuple[int, int]]:
     """All pairs ``(i, j)``, ``i < j``, of the listed simplices that intersect improperly.
 
     Exact.  Candidate pairs are those whose bounding boxes meet; they are decided by the
@@ -466,9 +446,7 @@ def improper_pairs(
                 hit = np.zeros(sel.shape[0], dtype=bool)
                 step = max(1, _BLOCK // 64)
                 for r0 in range(0, sel.shape[0], step):
-                    hit[r0 : r0 + step] = _planar_improper_aligned(
-                        P[I[r0 : r0 + step]], P[J[r0 : r0 + step]]
-                    )
+                    hit[r0 : r0 + step] = _planar_improper_aligned(P[I[r0 : r0 + step]], P[J[r0 : r0 + step]])
             elif a == b == d + 1:
                 I = np.array([S[i] for i in sel[:, 0]], dtype=np.intp)
                 J = np.array([S[j] for j in sel[:, 1]], dtype=np.intp)

@@ -141,7 +141,7 @@ def solve_frac(
     if not rows:
         return []
     n = len(rows[0])
-    aug = [list(r) + [b] for r, b in zip(rows, rhs, strict=True)]
+    aug = [[*list(r), b] for r, b in zip(rows, rhs, strict=True)]
     m, pivots = _rref(aug)
     if n in pivots:
         return None

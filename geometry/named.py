@@ -188,9 +188,7 @@ def cyclic(n: int, d: int = 2) -> PointConfiguration:
     """
     n = _require_int(n, "number of points n", 1)
     d = _require_int(d, "dimension d", 1)
-    return PointConfiguration(
-        [[t**e for e in range(1, d + 1)] for t in range(n)], name=f"cyclic:{n}:{d}"
-    )
+    return PointConfiguration([[t**e for e in range(1, d + 1)] for t in range(n)], name=f"cyclic:{n}:{d}")
 
 
 # ---------------------------------------------------------------------- circle and ellipse
@@ -321,9 +319,7 @@ def ellipse_points(
     [['1', '0'], ['0', '3/4'], ['-1', '0'], ['0', '-3/4']]
     """
     if isinstance(ratio, float) or not isinstance(ratio, Fraction | int) or isinstance(ratio, bool):
-        raise InvalidConfiguration(
-            f"ellipse ratio must be an exact rational (Fraction), got {ratio!r}"
-        )
+        raise InvalidConfiguration(f"ellipse ratio must be an exact rational (Fraction), got {ratio!r}")
     r = Fraction(ratio)
     if r <= 0:
         raise InvalidConfiguration(f"ellipse ratio must be positive, got {r}")
@@ -334,9 +330,7 @@ def ellipse_points(
         elif isinstance(t, Fraction | int) and not isinstance(t, bool):
             ts.append(Fraction(t))
         else:
-            raise InvalidConfiguration(
-                f"ellipse parameter {i}: {t!r} is not an exact rational or None"
-            )
+            raise InvalidConfiguration(f"ellipse parameter {i}: {t!r} is not an exact rational or None")
     return PointConfiguration([_conic_point(t, r) for t in ts], name=name)
 
 
@@ -432,10 +426,7 @@ def random_uniform(
         if general_position:
             m = len(pts)
             if m < d:
-                if (
-                    m >= 1
-                    and rank_frac([[a - b for a, b in zip(p, q, strict=True)] for p in pts]) < m
-                ):
+                if m >= 1 and rank_frac([[a - b for a, b in zip(p, q, strict=True)] for p in pts]) < m:
                     continue
             else:
                 qa: np.ndarray = np.array(q, dtype=dtype)
@@ -604,9 +595,7 @@ def by_name(spec: str) -> PointConfiguration:
     fields = [f.strip() for f in spec.strip().split(":")]
     name = fields[0].lower()
     if name not in NAMED:
-        raise InvalidConfiguration(
-            f"unknown configuration {spec.strip()!r}; valid names: {_valid_names()}"
-        )
+        raise InvalidConfiguration(f"unknown configuration {spec.strip()!r}; valid names: {_valid_names()}")
     usage = USAGE[name]
     positional = [f for f in fields[1:] if "=" not in f]
     options: dict[str, str] = {}
@@ -622,17 +611,13 @@ def by_name(spec: str) -> PointConfiguration:
             options[key] = value.strip()
     lo, hi = _POSITIONAL[name]
     if not lo <= len(positional) <= hi:
-        raise InvalidConfiguration(
-            f"{name}: wrong number of fields in {spec.strip()!r} (usage: {usage})"
-        )
+        raise InvalidConfiguration(f"{name}: wrong number of fields in {spec.strip()!r} (usage: {usage})")
 
     def integer(text: str) -> int:
         try:
             return int(text)
         except ValueError:
-            raise InvalidConfiguration(
-                f"{name}: {text!r} is not an integer (usage: {usage})"
-            ) from None
+            raise InvalidConfiguration(f"{name}: {text!r} is not an integer (usage: {usage})") from None
 
     opts_int = {k: integer(v) for k, v in options.items() if k != "ratio"}
     if name == "pentagon-center":

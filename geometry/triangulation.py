@@ -88,9 +88,7 @@ def _normalize(A: PointConfiguration, simplices: Iterable[Iterable[int]]) -> fro
             raise InvalidConfiguration(f"simplex {s!r} is not a list of point indices") from None
         for i in raw:
             if isinstance(i, bool) or not isinstance(i, int | np.integer) or not 0 <= int(i) < A.n:
-                raise InvalidConfiguration(
-                    f"simplex {raw}: {i!r} is not a point index in 0..{A.n - 1}"
-                )
+                raise InvalidConfiguration(f"simplex {raw}: {i!r} is not a point index in 0..{A.n - 1}")
         t = tuple(sorted(int(i) for i in raw))
         if len(set(t)) != len(t):
             raise InvalidConfiguration(f"simplex {raw}: repeated vertex")
@@ -122,9 +120,7 @@ class Triangulation:
     configuration: PointConfiguration
     simplices: frozenset[Simplex]
 
-    def __init__(
-        self, configuration: PointConfiguration, simplices: Iterable[Iterable[int]]
-    ) -> None:
+    def __init__(self, configuration: PointConfiguration, simplices: Iterable[Iterable[int]]) -> None:
         if not isinstance(configuration, PointConfiguration):
             raise InvalidConfiguration(
                 f"configuration must be a PointConfiguration, got {type(configuration).__name__}"
@@ -133,9 +129,7 @@ class Triangulation:
         object.__setattr__(self, "simplices", _normalize(configuration, simplices))
 
     @classmethod
-    def _trusted(
-        cls, configuration: PointConfiguration, simplices: frozenset[Simplex]
-    ) -> Triangulation:
+    def _trusted(cls, configuration: PointConfiguration, simplices: frozenset[Simplex]) -> Triangulation:
         """Build without validation (for enumerators that produce sorted tuples)."""
         T = object.__new__(cls)
         object.__setattr__(T, "configuration", configuration)
@@ -150,9 +144,7 @@ class Triangulation:
         return cls(configuration, simplices)
 
     @classmethod
-    def placing(
-        cls, configuration: PointConfiguration, order: Sequence[int] | None = None
-    ) -> Triangulation:
+    def placing(cls, configuration: PointConfiguration, order: Sequence[int] | None = None) -> Triangulation:
         """The placing triangulation (:func:`geometry.hull.placing_triangulation`)."""
         order_t = None if order is None else tuple(int(i) for i in order)
         return cls._trusted(configuration, frozenset(placing_triangulation(configuration, order_t)))
@@ -258,9 +250,7 @@ class Triangulation:
         """
         A = self.configuration
         if A.n < A.d + 1 or not A.is_full_dimensional:
-            return CheckReport(
-                False, f"the configuration spans dimension {A.affine_dimension} < d = {A.d}"
-            )
+            return CheckReport(False, f"the configuration spans dimension {A.affine_dimension} < d = {A.d}")
         if not self.simplices:
             return CheckReport(False, "no simplices")
         S = sorted(self.simplices)

@@ -1,17 +1,11 @@
-"""The Yousefi-Young claims of ``shared/CLAIMS.md`` (ids ``YY-*``), and the exact LP
-certificates shared with :mod:`proofs.claims_kitt`.
+"""The Yousefi-Young claims of ``shared/CLAIMS.md`` (ids ``YY-*``).
 
-The LP (1.1)/(1.2) over empty triangles is built by :func:`formulations.formulation2.
-formulation2` (``fine=True``; its cocircuit rows are YY's (1.2)), solved by HiGHS
-(:mod:`formulations.model`) and certified by :func:`formulations.certify.verify_basis`:
-the basis is re-solved exactly, the duals symbolically in the square roots of the edge
-lengths, and every reduced cost is signed exactly.  The certificates carry the optimal
-point and the row duals as *linear forms in the edge lengths*; :mod:`proofs.verify_yy`
-recomputes the rows from the points and checks feasibility, dual signs, complementary
-slackness and the signs of all reduced costs (:func:`proofs.verify_kitt.check_lp_optimum`).
-
-Costs follow YY §1: a triangle pays its hull edges fully and its other edges half, so a
-triangulation costs its total edge length.
+Each check settles its claim with the main code -- :mod:`formulations.formulation2` (the
+cocircuit rows are YY's (1.2)), :mod:`formulations.chambers` (the covering form (1.1)),
+:mod:`formulations.model` / :mod:`formulations.certify` (HiGHS, exact basis
+re-solution), :mod:`formulations.mwt` (heuristics, skeleton, DP, pipeline) -- through
+:mod:`proofs.lp_certificates`, and returns a certificate that :mod:`proofs.verify_yy`
+re-checks from the points alone.
 
 References
 ----------
@@ -22,403 +16,32 @@ References
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Hashable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
 import numpy as np
 
-from formulations.certify import BasisCertificate, verify_basis
-from formulations.model import LPModel, LPSolution, from_system, solve_lp
-from formulations.objectives import LinearCost, SqrtSum
-from formulations.system import LinearSystem, Row
+from formulations.model import from_system
+from formulations.system import LinearSystem
 from geometry.configuration import PointConfiguration
-from proofs.certificate import q
-
-Sym = tuple[int, ...]
-"""A square-root symbol: an edge ``(i, j)`` stands for its length, ``()`` for 1."""
-
-
-# ====================================================================== exact LP certificates
-@dataclass
-class CertifiedLP:
-    """An LP solved by HiGHS and certified exactly.
-
-    Attributes
-    ----------
-    basis : BasisCertificate
-        :func:`formulations.certify.verify_basis`'s verdict (``basis.optimal``).
-    x : dict
-        Exact optimal point ``{column: value}`` (nonzeros).
-    value : SqrtSum
-        The optimum (minimization sign).
-    duals : dict
-        Row duals ``{row: {symbol: coefficient}}`` (nonzero forms), true (unscaled) rows.
-    """
-
-    basis: BasisCertificate
-    x: dict[int, Fraction]
-    value: SqrtSum | None
-    duals: dict[int, dict[Sym, Fraction]]
-
-    @property
-    def optimal(self) -> bool:
-        """Whether the basis is exactly optimal."""
-        return self.basis.optimal
-
-    def witness(self, row_key: Callable[[int], Any], col_key: Callable[[int], Any]) -> dict[str, Any]:
-        """The JSON part for :func:`proofs.verify_kitt.check_lp_optimum`."""
-        return {
-            "x": [[col_key(j), q(v)] for j, v in sorted(self.x.items())],
-            "duals": [[row_key(i), form_json(f)] for i, f in sorted(self.duals.items())],
-        }
-
-
-def form_json(form: dict[Sym, Fraction]) -> list[list[Any]]:
-    """A linear form in edge lengths as ``[[edge or [], "p/q"], ...]``."""
-    return [[list(s), q(c)] for s, c in sorted(form.items()) if c]
-
-
-def form_value(form: dict[Sym, Fraction], A: PointConfiguration) -> SqrtSum:
-    """The exact number a form stands for."""
-    return SqrtSum((Fraction(1) if not s else _sq(A, s), c) for s, c in form.items())
-
-
-def _sq(A: PointConfiguration, e: Sequence[int]) -> Fraction:
-    p, r = A.points[e[0]], A.points[e[1]]
-    return (p[0] - r[0]) ** 2 + (p[1] - r[1]) ** 2
-
-
-def edge_cost(A: PointConfiguration, columns: Sequence[Sym], coeffs: Sequence[dict[Sym, Fraction]],
-              sense: str = "min") -> tuple[LinearCost, list[Sym]]:
-    """A :class:`LinearCost` whose square roots are edge lengths (symbols) and 1.
-
-    ``coeffs[j]`` gives column ``j``'s cost as ``{symbol: coefficient}``; returns the cost
-    and the symbol of each radicand."""
-    syms: list[Sym] = []
-    pos: dict[Sym, int] = {}
-    terms: list[dict[int, Fraction]] = []
-    for row in coeffs:
-        t: dict[int, Fraction] = {}
-        for s, c in row.items():
-            if s not in pos:
-                pos[s] = len(syms)
-                syms.append(s)
-            t[pos[s]] = t.get(pos[s], Fraction(0)) + Fraction(c)
-        terms.append(t)
-    rads = tuple(Fraction(1) if not s else _sq(A, s) for s in syms)
-    vals = np.array([sum(float(c) * math.sqrt(float(rads[k])) for k, c in t.items()) for t in terms])
-    return LinearCost("custom", "min" if sense == "min" else "max", vals, rads, terms), syms
-
-
-def _dual_forms(model: LPModel, cost: LinearCost, sol: LPSolution, syms: Sequence[Sym]) -> dict[int, dict[Sym, Fraction]]:
-    """HiGHS' basis duals as exact forms in the square roots (the computation inside
-    :func:`formulations.certify.verify_basis`, redone here because the certificate needs
-    the duals themselves): ``A[N, B]^T Y = E_B`` over the nonbasic rows ``N`` and basic
-    columns ``B``; the dual of the true row ``i`` is ``row_den[i] * Y[i]``.
-
-    Solved in floating point by a sparse LU, rounded to rationals of small denominators
-    and checked exactly (sparse products); if the check fails, solved exactly by flint.
-    """
-    import scipy.sparse
-    import scipy.sparse.linalg
-
-    from formulations.certify import BASIC
-
-    E = model.exact
-    cs, rs = sol.col_status, sol.row_status
-    assert cs is not None and rs is not None
-    B = [j for j in range(E.n_cols) if cs[j] == BASIC]
-    N = [i for i in range(E.n_rows) if rs[i] != BASIC]
-    k = len(B)
-    if not k:
-        return {}
-    bpos = {j: c for c, j in enumerate(B)}
-    rad = sorted({kk for j in B for kk in cost.terms[j]})
-    rpos = {kk: t for t, kk in enumerate(rad)}
-    ent = [(bpos[j], r, a) for r, i in enumerate(N) for j, a in E.row(i) if j in bpos]
-    rhs_ent = [(bpos[j], rpos[kk], c) for j in B for kk, c in cost.terms[j].items()]
-    Y: list[list[Fraction]] | None = None
-    D = 720720  # lcm(1..16): the duals of these bases have small denominators
-    try:
-        rows_i = np.array([p for p, _, _ in ent], dtype=np.int64)
-        cols_i = np.array([r for _, r, _ in ent], dtype=np.int64)
-        vals_i = np.array([a for _, _, a in ent], dtype=np.int64)
-        MT = scipy.sparse.csc_matrix((vals_i.astype(float), (rows_i, cols_i)), shape=(k, k))
-        Dr = 1
-        for _, _, c in rhs_ent:
-            Dr = Dr * c.denominator // math.gcd(Dr, c.denominator)
-        R = np.zeros((k, len(rad)), dtype=np.int64)
-        for p, t, c in rhs_ent:
-            R[p, t] = int(c * Dr)
-        small = np.abs(vals_i).max(initial=0) < 2**10 and k < 2**12 and np.abs(R).max(initial=0) < 2**20
-        if small:
-            Yf = scipy.sparse.linalg.splu(MT).solve(R.astype(float)).reshape(k, len(rad))
-            Yi = np.rint(Yf * D)
-            if np.all(np.abs(Yi) < 2**40):
-                Yi = Yi.astype(np.int64)
-                MTi = scipy.sparse.csr_matrix((vals_i, (rows_i, cols_i)), shape=(k, k), dtype=np.int64)
-                # exact in int64: |sum| < 2^12 * 2^10 * 2^40 < 2^63
-                if np.array_equal(MTi @ Yi, R * D):
-                    Y = [[Fraction(int(v), D * Dr) for v in row] for row in Yi]
-    except (RuntimeError, ValueError):  # singular in floats: fall back to exact
-        Y = None
-    if Y is None:
-        import flint
-
-        MTq = flint.fmpq_mat(k, k)
-        for p, r, a in ent:
-            MTq[p, r] = a
-        Rq = flint.fmpq_mat(k, max(1, len(rad)))
-        for p, t, c in rhs_ent:
-            Rq[p, t] = flint.fmpq(c.numerator, c.denominator)
-        Ys = MTq.solve(Rq)
-        Y = [[Fraction(int(Ys[r, t].p), int(Ys[r, t].q)) for t in range(len(rad))] for r in range(k)]
-    out: dict[int, dict[Sym, Fraction]] = {}
-    for r, i in enumerate(N):
-        f = {syms[kk]: Y[r][t] * E.row_den[i] for t, kk in enumerate(rad) if Y[r][t]}
-        if f:
-            out[i] = f
-    return out
-
-
-def certified_lp(system: LinearSystem, cost: LinearCost, syms: Sequence[Sym], upper_one: bool = True) -> CertifiedLP:
-    """Solve ``min cost . x`` over the system with HiGHS and certify the basis exactly."""
-    model = from_system(system, upper_one=upper_one)
-    sol = solve_lp(model, cost.values)
-    if sol.status != "optimal":
-        from tripoly.errors import SolverFailed
-
-        raise SolverFailed(f"HiGHS: {sol.status} on {system.name}")
-    basis = verify_basis(model, cost, sol)
-    duals = _dual_forms(model, cost, sol, syms) if basis.optimal else {}
-    return CertifiedLP(basis, dict(basis.x), basis.value, duals)
-
-
-def system_from_rows(labels: Sequence[Hashable], rows: Sequence[tuple[dict[int, Fraction], str, Fraction]],
-                     upper: Fraction | None = Fraction(1), name: str = "") -> LinearSystem:
-    """A :class:`LinearSystem` with bounds ``0 <= x <= upper``."""
-    return LinearSystem(labels, [Row(c, s, Fraction(b), "") for c, s, b in rows],
-                        lower=[Fraction(0)] * len(labels), upper=[upper] * len(labels), name=name)
-
-
-# ====================================================================== the (1.2) LP
-Tri = tuple[int, int, int]
-Edge = tuple[int, int]
-
-
-@dataclass
-class TriangleLP:
-    """The (1.2) LP of a configuration or region with the YY costs, and its certificate."""
-
-    tris: list[Tri]
-    boundary: set[Edge]
-    keys: list[list[Any]]
-    lp: CertifiedLP
-    rows: list[tuple[dict[int, Fraction], str, Fraction]]
-
-    @property
-    def support(self) -> list[Tri]:
-        """Triangles with positive value at the optimum."""
-        return [self.tris[j] for j in sorted(self.lp.x)]
-
-    @property
-    def integral(self) -> bool:
-        """Whether the optimum is a 0/1 vector."""
-        return all(v == 1 for v in self.lp.x.values())
-
-    def witness(self) -> dict[str, Any]:
-        """``x`` and ``duals`` for :func:`proofs.verify_yy.check_triangle_lp`."""
-        return self.lp.witness(lambda i: self.keys[i], lambda j: list(self.tris[j]))
-
-
-def hull_edges(A: PointConfiguration) -> set[Edge]:
-    """The edges between consecutive hull vertices."""
-    from geometry.hull import hull_facets
-
-    return {tuple(sorted(f)) for f in hull_facets(A) if len(f) == 2}  # type: ignore[misc]
-
-
-def yy_costs(A: PointConfiguration, tris: Sequence[Tri], boundary: set[Edge]) -> tuple[LinearCost, list[Sym]]:
-    """YY §1 costs on triangles: boundary edges full length, the others half."""
-    half, one = Fraction(1, 2), Fraction(1)
-    rows = []
-    for t in tris:
-        rows.append({e: (one if e in boundary else half) for e in ((t[0], t[1]), (t[0], t[2]), (t[1], t[2]))})
-    return edge_cost(A, tris, rows)
-
-
-def region_rows(A: PointConfiguration, tris: Sequence[Tri], boundary: set[Edge]
-                ) -> tuple[list[tuple[dict[int, Fraction], str, Fraction]], list[list[Any]]]:
-    """Rows (1.2) over the columns ``tris``: interior edges ``left - right = 0``, boundary
-    edges ``sum = 1`` (their triangles lie on the region's side)."""
-    acc: dict[Edge, dict[int, Fraction]] = {}
-    for j, t in enumerate(tris):
-        for a, b, c in ((t[0], t[1], t[2]), (t[0], t[2], t[1]), (t[1], t[2], t[0])):
-            acc.setdefault((a, b), {})[j] = Fraction(A.orientation((a, b, c)))
-    rows, keys = [], []
-    for e in sorted(set(acc) | boundary):
-        co = acc.get(e, {})
-        if e in boundary:
-            rows.append(({j: Fraction(1) for j in co}, "==", Fraction(1)))
-        else:
-            rows.append((co, "==", Fraction(0)))
-        keys.append(["edge", *e])
-    return rows, keys
-
-
-def triangle_lp(A: PointConfiguration, tris: Sequence[Tri] | None = None, boundary: set[Edge] | None = None) -> TriangleLP:
-    """Solve and certify the (1.2) LP with YY costs.
-
-    Default: all empty triangles of ``A`` (:func:`geometry.empty.empty_simplices`) with
-    the rows of :func:`formulations.formulation2.formulation2` (``fine=True``, cocircuit
-    form = YY (1.2)); otherwise the columns ``tris`` of a region with ``boundary``.
-    """
-    import ast
-
-    if tris is None:
-        from formulations.formulation2 import formulation2
-
-        S = formulation2(A, fine=True, form="cocircuit")
-        tris = [tuple(t) for t in S.labels]  # type: ignore[misc]
-        boundary = hull_edges(A)
-        keys = [["edge", *ast.literal_eval(r.name.removeprefix("cocircuit "))] for r in S.rows]
-        system = LinearSystem(S.labels, S.rows, lower=S.lower, upper=[None] * len(S.labels), name=S.name)
-        rows = [(dict(r.coeffs), r.sense, Fraction(r.rhs)) for r in S.rows]
-    else:
-        assert boundary is not None
-        tris = [tuple(sorted(t)) for t in tris]  # type: ignore[misc]
-        rows, keys = region_rows(A, tris, boundary)
-        system = system_from_rows(tris, rows, upper=None, name="(1.2) over a region")
-    cost, syms = yy_costs(A, tris, boundary)
-    lp = certified_lp(system, cost, syms, upper_one=False)
-    return TriangleLP(list(tris), set(boundary), keys, lp, rows)
-
-
-def _reduced_costs(A: PointConfiguration, T: TriangleLP, duals: dict[int, dict[Sym, Fraction]]
-                   ) -> list[tuple[int, Fraction]]:
-    """Exact sign and a rigorous lower bound of every reduced cost ``c_j - sum_i y_i a_ij``:
-    interval evaluation (lengths bracketed by integer square roots, 64 bits) decides
-    almost all; the others are summed exactly and signed by :meth:`SqrtSum.sign`."""
-    cost, syms = yy_costs(A, T.tris, T.boundary)
-    bits = 64
-    iv: dict[Sym, tuple[int, int]] = {}
-
-    def sym_iv(s: Sym) -> tuple[int, int]:
-        got = iv.get(s)
-        if got is None:
-            r = Fraction(1) if not s else _sq(A, s)
-            a = math.isqrt((r.numerator << (2 * bits)) // r.denominator)
-            got = iv[s] = (a, a + 1)
-        return got
-
-    def form_iv(f: dict[Sym, Fraction]) -> tuple[Fraction, Fraction]:
-        """Rigorous bounds: integer square roots scaled by 2^64, one common denominator."""
-        D = 1
-        for c in f.values():
-            D = D * c.denominator // math.gcd(D, c.denominator)
-        lo = hi = 0
-        for s, c in f.items():
-            a, b = sym_iv(s)
-            C = c.numerator * (D // c.denominator)
-            if C > 0:
-                lo += C * a
-                hi += C * b
-            else:
-                lo += C * b
-                hi += C * a
-        return Fraction(lo, D << bits), Fraction(hi, D << bits)
-
-    yiv = {i: form_iv(y) for i, y in duals.items()}
-    col_dual: dict[int, list[tuple[int, Fraction]]] = {}
-    for i in duals:
-        for j, a in T.rows[i][0].items():
-            col_dual.setdefault(j, []).append((i, a))
-    out: list[tuple[int, Fraction]] = []
-    for j in range(len(T.tris)):
-        c = {syms[k]: v for k, v in cost.terms[j].items()}
-        lo, hi = form_iv(c)
-        for i, a in col_dual.get(j, ()):
-            ylo, yhi = yiv[i]
-            lo, hi = (lo - a * yhi, hi - a * ylo) if a > 0 else (lo - a * ylo, hi - a * yhi)
-        if lo > 0:
-            out.append((1, lo))
-            continue
-        if hi < 0:
-            out.append((-1, lo))
-            continue
-        acc = dict(c)
-        for i, a in col_dual.get(j, ()):
-            for sym, v in duals[i].items():
-                acc[sym] = acc.get(sym, Fraction(0)) - a * v
-        acc = {sym: v for sym, v in acc.items() if v}
-        out.append((form_value(acc, A).sign() if acc else 0, lo))
-    return out
-
-
-def make_unique(A: PointConfiguration, T: TriangleLP) -> bool:
-    """Try to prove that the certified optimum is the only optimal solution, by making
-    the duals strictly complementary; returns whether it succeeded.
-
-    With duals ``y`` and reduced costs ``d``, let ``Z`` be the columns off the support with
-    ``d_j = 0`` (exactly).  The optimal face is ``{x >= 0, Ax = b, x_j = 0 off Z ∪ S}``.  A
-    second LP, ``min -sum_{j in Z} x_j`` over it (rational costs, certified exactly), has
-    optimum 0 iff the face is the single point; its duals ``y'`` then satisfy
-    ``y' a_j <= -1`` on ``Z`` and ``= 0`` on the support, and ``y + eps y'`` (``eps`` below
-    ``d_j / (y' a_j)`` wherever that is positive, from rigorous intervals) is an optimal dual
-    with ``d_j > 0`` off the support.  The duals of ``T`` are replaced by it.  The verifier
-    then only checks strict signs and the independence of the support columns.
-    """
-    d = _reduced_costs(A, T, T.lp.duals)
-    S = set(T.lp.x)
-    Z = [j for j in range(len(T.tris)) if j not in S and d[j][0] == 0]
-    if any(d[j][0] < 0 for j in range(len(T.tris))):
-        return False
-    if not Z:
-        return True
-    cols = sorted(S | set(Z))
-    pos = {j: k for k, j in enumerate(cols)}
-    rows2 = [({pos[j]: a for j, a in co.items() if j in pos}, sense, rhs) for co, sense, rhs in T.rows]
-    zset = set(Z)
-    cost2, syms2 = edge_cost(A, [T.tris[j] for j in cols], [{(): Fraction(-1)} if j in zset else {} for j in cols])
-    lp2 = certified_lp(system_from_rows([T.tris[j] for j in cols], rows2, upper=None), cost2, syms2, upper_one=False)
-    if not lp2.optimal or lp2.value is None or lp2.value.sign() != 0:
-        return False
-    ya: dict[int, Fraction] = {}
-    for i, y in lp2.duals.items():
-        c = y.get((), Fraction(0))
-        for j, a in T.rows[i][0].items():
-            ya[j] = ya.get(j, Fraction(0)) + a * c
-    eps = Fraction(1)
-    for j in range(len(T.tris)):
-        if j in zset or j in S or ya.get(j, 0) <= 0:
-            continue
-        lo = d[j][1]
-        if lo <= 0:
-            return False
-        eps = min(eps, lo / (2 * ya[j]))
-    new = {i: dict(y) for i, y in T.lp.duals.items()}
-    for i, y in lp2.duals.items():
-        c = y.get((), Fraction(0))
-        if c:
-            f = new.setdefault(i, {})
-            f[()] = f.get((), Fraction(0)) + eps * c
-            if not f[()]:
-                del f[()]
-    new = {i: f for i, f in new.items() if f}
-    d2 = _reduced_costs(A, T, new)
-    if any(d2[j][0] <= 0 for j in range(len(T.tris)) if j not in S) or any(d2[j][0] != 0 for j in S):
-        return False  # pragma: no cover - by construction
-    T.lp.duals = new
-    return True
-
+from proofs.catalog import claim
+from proofs.certificate import config_from, make_certificate, q
+from proofs.lp_certificates import (
+    Edge,
+    Tri,
+    TriangleLP,
+    form_value,
+    hull_edges,
+    make_unique,
+    sq_length,
+    triangle_lp,
+    yy_costs,
+)
+from proofs.result import ClaimResult, Verdict
 
 # ====================================================================== common instances
-from proofs.catalog import claim  # noqa: E402
-from proofs.certificate import config_from, make_certificate  # noqa: E402
-from proofs.result import ClaimResult, Verdict  # noqa: E402
-
 BOUND = 1000
 
 
@@ -446,7 +69,9 @@ def _orient_pt(a: Sequence[Fraction], b: Sequence[Fraction], c: Sequence[Fractio
     return (v > 0) - (v < 0)
 
 
-def _segments_meet(p: Sequence[Fraction], r: Sequence[Fraction], a: Sequence[Fraction], b: Sequence[Fraction]) -> bool:
+def _segments_meet(
+    p: Sequence[Fraction], r: Sequence[Fraction], a: Sequence[Fraction], b: Sequence[Fraction]
+) -> bool:
     """Whether the closed segments ``pr`` and ``ab`` meet (exact)."""
     o1, o2 = _orient_pt(p, r, a), _orient_pt(p, r, b)
     o3, o4 = _orient_pt(a, b, p), _orient_pt(a, b, r)
@@ -454,7 +79,11 @@ def _segments_meet(p: Sequence[Fraction], r: Sequence[Fraction], a: Sequence[Fra
         return True
 
     def on(u: Sequence[Fraction], v: Sequence[Fraction], w: Sequence[Fraction]) -> bool:
-        return _orient_pt(u, v, w) == 0 and min(u[0], v[0]) <= w[0] <= max(u[0], v[0]) and min(u[1], v[1]) <= w[1] <= max(u[1], v[1])
+        return (
+            _orient_pt(u, v, w) == 0
+            and min(u[0], v[0]) <= w[0] <= max(u[0], v[0])
+            and min(u[1], v[1]) <= w[1] <= max(u[1], v[1])
+        )
 
     return on(p, r, a) or on(p, r, b) or on(a, b, p) or on(a, b, r)
 
@@ -515,7 +144,7 @@ def forms_witness(A: PointConfiguration) -> tuple[dict[str, Any], dict[str, Any]
     same = ra == rb == rab and ra0 == ra and rb0 == rb  # equal affine spaces, both consistent
     # coverage of each sample, in the integer coordinates of chamber_points (exact ints)
     Pi = A.integer_points
-    tris = [tuple(t) for t in F2.labels]
+    tris = [tuple(int(v) for v in t) for t in F2.labels]  # type: ignore[attr-defined]
     lines = {}
     for i, j in itertools.combinations(range(A.n), 2):
         (ax, ay), (bx, by) = Pi[i], Pi[j]
@@ -559,8 +188,11 @@ def forms_witness(A: PointConfiguration) -> tuple[dict[str, Any], dict[str, Any]
             if all(separating(p, r) is not None for r in mine):
                 mine.append(p)
         faces.extend((p, cp) for p in mine)
-    seps = [[i, k, list(separating(faces[i][0], faces[k][0]))]  # type: ignore[arg-type]
-            for i, k in itertools.combinations(range(len(faces)), 2) if faces[i][1] == faces[k][1]]
+    seps = [
+        [i, k, list(separating(faces[i][0], faces[k][0]))]  # type: ignore[arg-type]
+        for i, k in itertools.combinations(range(len(faces)), 2)
+        if faces[i][1] == faces[k][1]
+    ]
     rows = [(r, ast_key(r.name)) for r in F2.rows]
     index = {cp: i for i, (_, cp) in enumerate(faces)}  # first face with that coverage
     pairs: list[list[Any]] = []
@@ -576,11 +208,11 @@ def forms_witness(A: PointConfiguration) -> tuple[dict[str, Any], dict[str, Any]
     for r, e in rows:
         pos = frozenset(j for j, c in r.coeffs.items() if c > 0)
         neg = frozenset(j for j, c in r.coeffs.items() if c < 0)
-        found = None
+        found: list[Any] | None = None
         if r.rhs == 1:
-            i = index.get(pos)
-            if i is not None and not neg:
-                found = [i, -1, list(e), 1]
+            i0 = index.get(pos)
+            if i0 is not None and not neg:
+                found = [i0, -1, list(e), 1]
         else:
             for i, (_, cp) in enumerate(faces):
                 for s, add, rem in ((1, pos, neg), (-1, neg, pos)):
@@ -617,9 +249,17 @@ def forms_witness(A: PointConfiguration) -> tuple[dict[str, Any], dict[str, Any]
         "separations": seps,
         "pairs": pairs,
     }
-    numbers = {"n": A.n, "empty_triangles": m, "rows_1_2": len(F2.rows), "chamber_rows": len(CH.rows),
-               "rank": ra0, "faces": n_faces, "samples": len(faces), "same_affine_space": same,
-               "all_rows_paired": covered}
+    numbers = {
+        "n": A.n,
+        "empty_triangles": m,
+        "rows_1_2": len(F2.rows),
+        "chamber_rows": len(CH.rows),
+        "rank": ra0,
+        "faces": n_faces,
+        "samples": len(faces),
+        "same_affine_space": same,
+        "all_rows_paired": covered,
+    }
     return witness, numbers
 
 
@@ -630,7 +270,11 @@ def ast_key(name: str) -> tuple[int, int]:
     return tuple(ast.literal_eval(name.removeprefix("cocircuit ")))  # type: ignore[return-value]
 
 
-@claim("YY-forms", "YY §1 (1.1), (1.2)", "the point-covering LP (1.1) and the edge form (1.2) have the same feasible set")
+@claim(
+    "YY-forms",
+    "YY §1 (1.1), (1.2)",
+    "the point-covering LP (1.1) and the edge form (1.2) have the same feasible set",
+)
 def forms() -> ClaimResult:
     """Chamber form of (1.1) against Formulation 2 (fine) on random 6-8 point sets."""
     configs, ws, per = [], [], []
@@ -669,7 +313,7 @@ def convex_dp_structure(A: PointConfiguration) -> bool:
 
     S = formulation2(A, fine=True, form="cocircuit")
     n = A.n
-    lab = [tuple(t) for t in S.labels]
+    lab = [tuple(int(v) for v in t) for t in S.labels]  # type: ignore[attr-defined]
     H = hull_edges(A)
 
     def sigma(a: int, b: int) -> int:
@@ -705,9 +349,12 @@ def _star_polygon(n: int, seed: int) -> tuple[PointConfiguration, list[int]]:
         A = random_planar(n, seed=seed, bound=BOUND)
         cx = sum(p[0] for p in A.points) / n
         cy = sum(p[1] for p in A.points) / n
-        order = sorted(range(n), key=lambda i: _m.atan2(float(A.points[i][1] - cy), float(A.points[i][0] - cx)))
+        order = sorted(
+            range(n), key=lambda i: _m.atan2(float(A.points[i][1] - cy), float(A.points[i][0] - cx))
+        )
         pts = [A.points[i] for i in order]
-        ok = all(_orient_pt((cx, cy), pts[i], pts[(i + 1) % n]) > 0 for i in range(n))
+        cen = (Fraction(cx), Fraction(cy))
+        ok = all(_orient_pt(cen, pts[i], pts[(i + 1) % n]) > 0 for i in range(n))
         if ok:
             return PointConfiguration(pts, name=f"star-polygon:{n}:seed={seed}"), list(range(n))
         seed += 1000
@@ -740,13 +387,20 @@ def polygon_triangles(A: PointConfiguration, order: Sequence[int]) -> list[Tri]:
             continue
         if not (in_cone(a, b) and in_cone(b, a)):
             continue
-        if any(len({a, b, u, v}) == 4 and o(a, b, u) * o(a, b, v) < 0 and o(u, v, a) * o(u, v, b) < 0 for u, v in sides):
+        if any(
+            len({a, b, u, v}) == 4 and o(a, b, u) * o(a, b, v) < 0 and o(u, v, a) * o(u, v, b) < 0
+            for u, v in sides
+        ):
             continue
         ok.add(tuple(sorted((a, b))))  # type: ignore[arg-type]
     return [t for t in itertools.combinations(sorted(order), 3) if all(e in ok for e in _edges3(t))]
 
 
-@claim("YY-polygon", "YY §1", "for convex and simple polygons the LP has integral extreme points and its optimum equals the O(n^3) DP")
+@claim(
+    "YY-polygon",
+    "YY §1",
+    "for convex and simple polygons the LP has integral extreme points and its optimum equals the O(n^3) DP",
+)
 def polygon() -> ClaimResult:
     """Convex n-gons, n = 4..12: the DP structure of the (1.2) rows
     (:func:`convex_dp_structure`), and for n <= 8 exact vertex enumeration (Catalan many,
@@ -773,7 +427,7 @@ def polygon() -> ClaimResult:
         convex.append(row)
         convex_ok.append(st)
     configs, ws, simple = [], [], []
-    for k, (n, seed) in enumerate(SIMPLE_INSTANCES):
+    for n, seed in SIMPLE_INSTANCES:
         A, order = _star_polygon(n, seed)
         tris = polygon_triangles(A, order)
         bnd = {tuple(sorted((order[i], order[(i + 1) % n]))) for i in range(n)}
@@ -782,20 +436,32 @@ def polygon() -> ClaimResult:
         diag = sorted(_tri_edges(tris) - bnd)
         di = np.array([min(a, b) for a, b in diag])
         dj = np.array([max(a, b) for a, b in diag])
-        dl = np.array([math.sqrt(float(_sq(A, e))) for e in diag])
-        dtri, dcost, _ = triangulate_polygons([np.array(order)], np.zeros(len(diag), dtype=int), di, dj, dl)
+        dl = np.array([math.sqrt(float(sq_length(A, e))) for e in diag])
+        dtri, _, _ = triangulate_polygons([np.array(order)], np.zeros(len(diag), dtype=int), di, dj, dl)
         dp_tris = [tuple(sorted(int(v) for v in t)) for t in dtri.tolist()]
         dp_weight = form_value({e: Fraction(1) for e in _tri_edges(dp_tris)}, A)
         lp_ok = T.lp.optimal and T.integral and T.lp.value is not None
         equal = bool(lp_ok and (T.lp.value - dp_weight).sign() == 0)  # type: ignore[operator]
         configs.append(config_from(A))
         ws.append({"kind": "simple", "polygon": order, "lp": T.witness(), "n_triangles": len(tris)})
-        simple.append({"n": n, "triangles": len(tris), "lp_integral": lp_ok, "lp_value": float(T.lp.value or 0),
-                       "dp_value": float(dp_weight), "equal": equal, "same_triangulation": sorted(T.support) == sorted(dp_tris)})
+        simple.append(
+            {
+                "n": n,
+                "triangles": len(tris),
+                "lp_integral": lp_ok,
+                "lp_value": float(T.lp.value or 0),
+                "dp_value": float(dp_weight),
+                "equal": equal,
+                "same_triangulation": sorted(T.support) == sorted(dp_tris),
+            }
+        )
     ok = all(convex_ok) and all(s["equal"] for s in simple)
     verdict: Verdict = "holds-on-instances" if ok else "refuted"
-    numbers: dict[str, Any] = {"convex": convex, "simple": simple,
-                               "cost": "convex: any linear cost (DP duality); simple: the lengths (YY §1)"}
+    numbers: dict[str, Any] = {
+        "convex": convex,
+        "simple": simple,
+        "cost": "convex: any linear cost (DP duality); simple: the lengths (YY §1)",
+    }
     for n in CONVEX_SIZES:
         configs.append(config_from(convex_polygon(n)))
         ws.append({"kind": "convex"})
@@ -829,7 +495,10 @@ def star_dp_mwt(A: PointConfiguration, center: int = 0) -> float:
         dist = {s0: 0.0}
         for v in range(s0 + 1, s0 + k + 1):
             for u in range(s0, v):
-                if u in dist and _orient_pt(A.points[center], A.points[poly[u % k]], A.points[poly[v % k]]) > 0:
+                if (
+                    u in dist
+                    and _orient_pt(A.points[center], A.points[poly[u % k]], A.points[poly[v % k]]) > 0
+                ):
                     val = dist[u] + d(c, P[v % k]) + (W[u][v] if v - u >= 2 else 0.0)
                     if val < dist.get(v, math.inf):
                         dist[v] = val
@@ -853,9 +522,9 @@ def kirsanov() -> ClaimResult:
     T = triangle_lp(A)
     S = formulation2(A, fine=True, form="cocircuit")
     model = from_system(S)
-    cost, _ = yy_costs(A, [tuple(t) for t in S.labels], hull_edges(A))  # type: ignore[misc]
+    cost, _ = yy_costs(A, [tuple(int(v) for v in t) for t in S.labels], hull_edges(A))  # type: ignore[attr-defined]
     sol = solve_mip(model, cost.values)
-    mwt_tris = [tuple(int(v) for v in S.labels[j]) for j in range(len(S.labels)) if sol.x[j] > 0.5]
+    mwt_tris = [tuple(int(v) for v in S.labels[j]) for j in range(len(S.labels)) if sol.x[j] > 0.5]  # type: ignore[attr-defined]
     mwt = form_value({e: Fraction(1) for e in _tri_edges(mwt_tris)}, A)
     star = star_dp_mwt(A)
     lp = T.lp.value
@@ -863,9 +532,14 @@ def kirsanov() -> ClaimResult:
     verdict: Verdict = "verified" if below else "refuted"
     vals = sorted({q(v) for v in T.lp.x.values()})
     numbers: dict[str, Any] = {
-        "lp_value": float(lp) if lp is not None else None, "mwt_weight": float(mwt), "star_dp_weight": star,
-        "ratio": float(mwt) / float(lp) if lp else None, "lp_fractional": not T.integral,
-        "lp_values": vals, "lp_support": len(T.lp.x), "empty_triangles": len(T.tris),
+        "lp_value": float(lp) if lp is not None else None,
+        "mwt_weight": float(mwt),
+        "star_dp_weight": star,
+        "ratio": float(mwt) / float(lp) if lp else None,
+        "lp_fractional": not T.integral,
+        "lp_values": vals,
+        "lp_support": len(T.lp.x),
+        "empty_triangles": len(T.tris),
         "lp_exact": str(lp) if lp is not None else None,
     }
     witness = {"center": 0, "lp": T.witness(), "mwt": [list(t) for t in mwt_tris]}
@@ -921,12 +595,19 @@ def _forced_instances() -> list[ForcedData]:
     return [forced_data(rnd(n, seed)) for n, seed in FORCED_INSTANCES]
 
 
-@claim("YY-forced", "YY §4 Lemmas 4.1, 4.2", "edges proved in (beta, YXY, maximality) get LP weight 1, edges proved out (diamond, independence, LMT) weight 0, in every optimal LP solution")
+@claim(
+    "YY-forced",
+    "YY §4 Lemmas 4.1, 4.2",
+    "edges proved in (beta, YXY, maximality) get LP weight 1, edges proved out (diamond, independence, LMT) weight 0, in every optimal LP solution",
+)
 def forced() -> ClaimResult:
     """Skeleton of :func:`formulations.mwt.mwt_skeleton` against the unique certified LP
     optimum (strictly complementary duals, :func:`make_unique`): it is a triangulation, so
     every edge has weight 0 or 1 in every optimal solution."""
-    configs, ws, per, ok = [], [], [], []
+    configs: list[dict[str, Any]] = []
+    ws: list[dict[str, Any]] = []
+    per: list[dict[str, Any]] = []
+    ok: list[bool] = []
     for D in _forced_instances():
         sup = _tri_edges(D.T.support)
         fixed_in = {e for es in D.rule_in.values() for e in es}
@@ -935,29 +616,54 @@ def forced() -> ClaimResult:
         holds = D.unique and D.T.integral and good_in and good_out
         ok.append(holds)
         configs.append(config_from(D.A))
-        ws.append({"lp": D.T.witness(), "rule_in": {r: [list(e) for e in es] for r, es in D.rule_in.items()},
-                   "out": [list(e) for e in D.out]})
-        per.append({"n": D.A.n, "unique_optimum": D.unique, "integral": D.T.integral,
-                    "fixed_in": {r: len(es) for r, es in D.rule_in.items()}, "fixed_out": len(D.out),
-                    "in_weight_1": good_in, "out_weight_0": good_out,
-                    "lp_value": float(D.T.lp.value) if D.T.lp.value is not None else None,
-                    "solver_weight": D.solver_weight})
+        ws.append(
+            {
+                "lp": D.T.witness(),
+                "rule_in": {r: [list(e) for e in es] for r, es in D.rule_in.items()},
+                "out": [list(e) for e in D.out],
+            }
+        )
+        per.append(
+            {
+                "n": D.A.n,
+                "unique_optimum": D.unique,
+                "integral": D.T.integral,
+                "fixed_in": {r: len(es) for r, es in D.rule_in.items()},
+                "fixed_out": len(D.out),
+                "in_weight_1": good_in,
+                "out_weight_0": good_out,
+                "lp_value": float(D.T.lp.value) if D.T.lp.value is not None else None,
+                "solver_weight": D.solver_weight,
+            }
+        )
     verdict: Verdict = "holds-on-instances" if all(ok) else "inconclusive"
-    numbers: dict[str, Any] = {"instances": per, "fixed_in": sum(sum(p["fixed_in"].values()) for p in per),
-                               "fixed_out": sum(p["fixed_out"] for p in per)}
-    reason = ("exact certificates for n = 20, 30, 40 (the exact LP certificate over all empty triangles is "
-              "dense in C(n, 2) rows; n up to 200 is beyond the catalog's time budget)")
+    numbers: dict[str, Any] = {
+        "instances": per,
+        "fixed_in": sum(sum(r["fixed_in"].values()) for r in per),
+        "fixed_out": sum(p["fixed_out"] for p in per),
+    }
+    reason = (
+        "exact certificates for n = 20, 30, 40 (the exact LP certificate over all empty triangles is "
+        "dense in C(n, 2) rows; n up to 200 is beyond the catalog's time budget)"
+    )
     if not all(ok):
         reason = "an LP optimum could not be certified unique and integral on some instance; " + reason
     cert = make_certificate("YY-forced", verdict, configs, {"instances": ws}, numbers)
     return ClaimResult("YY-forced", "", verdict, numbers, [c["name"] for c in configs], cert, reason=reason)
 
 
-@claim("YY-prop41", "YY §4 Prop. 4.1", "if the heuristics' edges leave only empty faces, every optimal extreme point of the LP is a triangulation")
+@claim(
+    "YY-prop41",
+    "YY §4 Prop. 4.1",
+    "if the heuristics' edges leave only empty faces, every optimal extreme point of the LP is a triangulation",
+)
 def prop41() -> ClaimResult:
     """Instances solved by the heuristics (no face with points inside, i.e. the proved
     edges connect all points): the certified LP optimum is unique and a triangulation."""
-    configs, ws, per, ok = [], [], [], []
+    configs: list[dict[str, Any]] = []
+    ws: list[dict[str, Any]] = []
+    per: list[dict[str, Any]] = []
+    ok: list[bool] = []
     for D in _forced_instances():
         fixed_in = sorted({e for es in D.rule_in.values() for e in es})
         applicable = D.faces_with_holes == 0
@@ -965,8 +671,16 @@ def prop41() -> ClaimResult:
         ok.append(holds)
         configs.append(config_from(D.A))
         ws.append({"lp": D.T.witness(), "skeleton": [list(e) for e in fixed_in], "applicable": applicable})
-        per.append({"n": D.A.n, "faces_with_holes": D.faces_with_holes, "applicable": applicable,
-                    "unique_optimum": D.unique, "triangulation": D.T.integral, "skeleton_edges": len(fixed_in)})
+        per.append(
+            {
+                "n": D.A.n,
+                "faces_with_holes": D.faces_with_holes,
+                "applicable": applicable,
+                "unique_optimum": D.unique,
+                "triangulation": D.T.integral,
+                "skeleton_edges": len(fixed_in),
+            }
+        )
     n_app = sum(p["applicable"] for p in per)
     verdict: Verdict = ("holds-on-instances" if all(ok) else "refuted") if n_app else "inconclusive"
     numbers: dict[str, Any] = {"instances": per, "applicable": n_app}
@@ -1006,7 +720,12 @@ def circle_center(k: int, seed: int) -> PointConfiguration:
     return PointConfiguration([(0, 0), *chosen], name=f"circle-center:{k}:seed={seed}")
 
 
-@claim("YY-circle", "YY §1, footnote 3", "center + random points on a circle: solved by the LP but not by the LMT-skeleton heuristic", "exists")
+@claim(
+    "YY-circle",
+    "YY §1, footnote 3",
+    "center + random points on a circle: solved by the LP but not by the LMT-skeleton heuristic",
+    "exists",
+)
 def circle() -> ClaimResult:
     """The first seed whose heuristics (:func:`formulations.mwt.solve_mwt`: beta, YXY,
     mutual nearest neighbours, LMT with closure) leave a face with a point inside while the
@@ -1020,14 +739,26 @@ def circle() -> ClaimResult:
         tried.append({"seed": seed, "heuristics_fail": fails, "lp_solves": solved})
         if fails and solved:
             fixed_in = sorted({e for es in D.rule_in.values() for e in es})
-            numbers: dict[str, Any] = {"n": A.n, "seed": seed, "faces_with_holes": D.faces_with_holes,
-                                       "skeleton_edges": len(fixed_in),
-                                       "center_edges_in_skeleton": sum(1 for e in fixed_in if 0 in e),
-                                       "lp_value": float(D.T.lp.value or 0), "empty_triangles": len(D.T.tris),
-                                       "mwt_center_degree": sum(1 for e in _tri_edges(D.T.support) if 0 in e),
-                                       "tried": tried}
+            numbers: dict[str, Any] = {
+                "n": A.n,
+                "seed": seed,
+                "faces_with_holes": D.faces_with_holes,
+                "skeleton_edges": len(fixed_in),
+                "center_edges_in_skeleton": sum(1 for e in fixed_in if 0 in e),
+                "lp_value": float(D.T.lp.value or 0),
+                "empty_triangles": len(D.T.tris),
+                "mwt_center_degree": sum(1 for e in _tri_edges(D.T.support) if 0 in e),
+                "tried": tried,
+            }
             witness = {"center": 0, "lp": D.T.witness(), "skeleton": [list(e) for e in fixed_in]}
             cert = make_certificate("YY-circle", "verified", config_from(A), witness, numbers)
             return ClaimResult("YY-circle", "", "verified", numbers, [A.name], cert)
-    return ClaimResult("YY-circle", "", "inconclusive", {"tried": tried}, [], {},
-                       reason=f"no seed in {CIRCLE_SEEDS} gave a heuristic failure solved by the LP")
+    return ClaimResult(
+        "YY-circle",
+        "",
+        "inconclusive",
+        {"tried": tried},
+        [],
+        {},
+        reason=f"no seed in {CIRCLE_SEEDS} gave a heuristic failure solved by the LP",
+    )

@@ -641,7 +641,9 @@ def sqrt_interval(r: Fraction, bits: int = 64) -> tuple[Fraction, Fraction]:
     return Fraction(s, 1 << bits), Fraction(s if exact else s + 1, 1 << bits)
 
 
-def sqrt_sum_interval(terms: Sequence[tuple[Fraction, Fraction]], bits: int = 64) -> tuple[Fraction, Fraction]:
+def sqrt_sum_interval(
+    terms: Sequence[tuple[Fraction, Fraction]], bits: int = 64
+) -> tuple[Fraction, Fraction]:
     """An interval containing ``sum c * sqrt(r)`` over the ``(r, c)`` pairs."""
     lo = hi = Fraction(0)
     for r, c in terms:

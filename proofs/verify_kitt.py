@@ -15,26 +15,34 @@ The shared helpers (:class:`Plane`, :func:`check_lp_optimum`, ...) are also used
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from fractions import Fraction
 from typing import Any
 
-from proofs import exact as X
+from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of
 from proofs.verifier import require, verifies
+from proofs.verify_lp import (
+    Ineq,
+    Lengths,
+    LPRow,
+    add_form,
+    check_lp_optimum,
+    form_str,
+    in_general_position,
+    is_vertex_of,
+    parse_lp,
+    rank_mod_p,
+    vertices_dd,
+)
 from tripoly.errors import MalformedCertificate
 
-Edge = tuple[int, int]
+Edge = tuple[int, ...]
 _ZERO = Fraction(0)
 _ONE = Fraction(1)
 
 
 # ====================================================================== edge data
-def in_general_position(P: Sequence[X.Point]) -> bool:
-    """No three points collinear (planar)."""
-    return all(X.orient2(P, i, j, k) != 0 for i, j, k in itertools.combinations(range(len(P)), 3))
-
-
 class Plane:
     """The edge intersection graph of a planar configuration in general position.
 
@@ -104,7 +112,7 @@ class Plane:
         require(got == self.edges, f"{where}: the edge coordinates differ from the recomputed ones")
 
 
-def bits(mask: int) -> Iterable[int]:
+def bits(mask: int) -> Iterator[int]:
     """Positions of the set bits, increasing."""
     while mask:
         low = mask & -mask
@@ -169,7 +177,7 @@ def maximal_cliques(cross: Sequence[int], universe: int) -> list[int]:
         if not Pm and not Xm:
             out.append(R)
             return
-        u = next(bits(Pm | Xm))
+        u = next(iter(bits(Pm | Xm)))
         for v in list(bits(Pm & ~cross[u])):
             b = 1 << v
             bk(R | b, Pm & cross[v], Xm & cross[v])
@@ -282,90 +290,6 @@ def polygon_diagonals(polygon: Sequence[int]) -> list[Edge]:
     )
 
 
-def rank_mod_p(rows: Sequence[Sequence[int]], p: int = (1 << 61) - 1) -> int:
-    """Rank over GF(p) of an integer matrix.  The rank over Q is at least this (a nonzero
-    minor mod p is a nonzero integer), so it certifies full rank."""
-    m = [[v % p for v in r] for r in rows]
-    rank, ncols = 0, len(m[0]) if m else 0
-    for c in range(ncols):
-        piv = next((i for i in range(rank, len(m)) if m[i][c]), None)
-        if piv is None:
-            continue
-        m[rank], m[piv] = m[piv], m[rank]
-        inv = pow(m[rank][c], p - 2, p)
-        m[rank] = [v * inv % p for v in m[rank]]
-        for i in range(len(m)):
-            if i != rank and m[i][c]:
-                f = m[i][c]
-                m[i] = [(a - f * b) % p for a, b in zip(m[i], m[rank], strict=True)]
-        rank += 1
-    return rank
-
-
-# ====================================================================== vertex enumeration
-Ineq = tuple[tuple[Fraction, ...], Fraction]
-
-
-def vertices_dd(rows: Sequence[Ineq], N: int, s: Fraction) -> list[tuple[Fraction, ...]]:
-    """The vertices of ``{x : a.x <= b for (a, b) in rows}`` by the double description
-    method (Motzkin et al.), exactly.
-
-    Start: the simplex ``{x >= 0, sum x <= s}`` (vertices ``0`` and ``s e_j``); the caller
-    guarantees ``x >= 0`` and ``sum x <= s`` are implied by ``rows`` (e.g. ``rows`` holds
-    ``-x_j <= 0`` and ``x_j <= 1`` and ``s = N``), so the result is the vertex set of the
-    polytope.  Each row cuts the current polytope: vertices strictly violating it are
-    dropped and every edge ``[u, w]`` from a satisfying ``u`` to a violating ``w`` gives
-    the new vertex where it meets the hyperplane.  Adjacency is the combinatorial test:
-    ``u, w`` are adjacent iff no third vertex is tight on every row tight at both.  Rows
-    with many nonzeros are processed first (the order does not change the result, only
-    the sizes of the intermediate polytopes).
-    """
-    rows = sorted(rows, key=lambda r: -sum(1 for a in r[0] if a))
-    # tight sets are bit masks over: 0..N-1 the rows -x_j <= 0, N the row sum x <= s, then
-    # N+1+i the given rows
-    verts: list[tuple[Fraction, ...]] = [tuple([_ZERO] * N)]
-    tight: list[int] = [(1 << N) - 1]
-    for j in range(N):
-        verts.append(tuple(s if i == j else _ZERO for i in range(N)))
-        tight.append(((1 << N) - 1) & ~(1 << j) | (1 << N))
-    for r, (a, b) in enumerate(rows):
-        bit = 1 << (N + 1 + r)
-        val = [sum((ai * vi for ai, vi in zip(a, v, strict=True) if ai), _ZERO) - b for v in verts]
-        neg = [i for i, t in enumerate(val) if t < 0]
-        pos = [i for i, t in enumerate(val) if t > 0]
-        if not pos:
-            tight = [t | bit if val[i] == 0 else t for i, t in enumerate(tight)]
-            continue
-        new_v: list[tuple[Fraction, ...]] = []
-        new_t: list[int] = []
-        for u in neg:
-            for w in pos:
-                common = tight[u] & tight[w]
-                if common.bit_count() < N - 1:
-                    continue
-                if any(k != u and k != w and tight[k] & common == common for k in range(len(verts))):
-                    continue
-                lam = val[u] / (val[u] - val[w])
-                new_v.append(tuple(p + lam * (q - p) for p, q in zip(verts[u], verts[w], strict=True)))
-                new_t.append(common | bit)
-        keep = [i for i, t in enumerate(val) if t <= 0]
-        verts = [verts[i] for i in keep] + new_v
-        tight = [tight[i] | (bit if val[i] == 0 else 0) for i in keep] + new_t
-    return verts
-
-
-def is_vertex_of(rows: Sequence[Ineq], x: Sequence[Fraction], N: int) -> bool:
-    """Feasible and the tight rows have rank ``N``."""
-    tight = []
-    for a, b in rows:
-        v = sum((ai * xi for ai, xi in zip(a, x, strict=True) if ai), _ZERO)
-        if v > b:
-            return False
-        if v == b:
-            tight.append(list(a))
-    return X.rank(tight) == N
-
-
 # ====================================================================== KITT-pmax-face
 def _instances(cert: dict[str, Any]) -> list[tuple[list[X.Point], dict[str, Any]]]:
     confs = cert.get("configurations")
@@ -404,7 +328,10 @@ def verify_pmax_face(cert: dict[str, Any]) -> str:
         n_max = sizes.count(G.M)
         _same(n_max, w["n_maximum"], f"instance {k}: sets with M edges")
         _same(len(maximal), w["n_maximal"], f"instance {k}: maximal sets")
-        require(all(m.bit_count() == G.M for m in maximal), f"instance {k}: a maximal independent set has fewer than M edges")
+        require(
+            all(m.bit_count() == G.M for m in maximal),
+            f"instance {k}: a maximal independent set has fewer than M edges",
+        )
         total += len(S)
     return f"sum x <= M valid and P_ind ∩ {{sum x = M}} = P_max on {len(cert['configurations'])} instances ({total} independent sets enumerated)"
 
@@ -445,10 +372,16 @@ def verify_thm1(cert: dict[str, Any]) -> str:
             if sup.bit_count() > m:
                 mine.append((poly, m, sup))
         said = sorted((tuple(int(v) for v in c[0]), int(c[1])) for c in w["cuts"])
-        require(said == sorted((p, m) for p, m, _ in mine), f"instance {k}: the list of nontrivial convex polygon cuts differs from the recomputed one")
+        require(
+            said == sorted((p, m) for p, m, _ in mine),
+            f"instance {k}: the list of nontrivial convex polygon cuts differs from the recomputed one",
+        )
         for poly, m, sup in mine:
             best = max_independent(G.cross, sup)
-            require(best <= m, f"instance {k}: polygon {list(poly)} has {best} > m = {m} non-crossing support edges")
+            require(
+                best <= m,
+                f"instance {k}: polygon {list(poly)} has {best} > m = {m} non-crossing support edges",
+            )
         n_cuts += len(mine)
     return f"{n_cuts} convex polygon cuts recomputed; each is valid for every non-crossing edge set (hence every triangulation)"
 
@@ -473,12 +406,18 @@ def polygon_face_check(G: Plane, item: dict[str, Any], where: str) -> bool:
     require(m >= 4, f"{where}: a polygon face needs m >= 4")
     diags = polygon_diagonals(poly)
     dm = G.mask(diags, where)
-    require(max_independent(G.cross, dm) == m - 3, f"{where}: the diagonals of {list(poly)} admit more than m - 3 non-crossing edges")
+    require(
+        max_independent(G.cross, dm) == m - 3,
+        f"{where}: the diagonals of {list(poly)} admit more than m - 3 non-crossing edges",
+    )
     tris = independent_sets(G.cross, dm, m - 3)
     outside = [j for j in range(G.N) if not dm >> j & 1]
     blockers = [j for j in outside if all(G.cross[j] & T for T in tris)]
     facet = bool(item["facet"])
-    require(facet == (not blockers), f"{where}: Prop. 2's criterion says {'facet' if not blockers else 'no facet'} (edge(s) crossing every triangulation: {[list(G.edges[j]) for j in blockers]})")
+    require(
+        facet == (not blockers),
+        f"{where}: Prop. 2's criterion says {'facet' if not blockers else 'no facet'} (edge(s) crossing every triangulation: {[list(G.edges[j]) for j in blockers]})",
+    )
     if facet:
         pts = [int(v) for v in item["points"]]
         require(len(pts) == G.N, f"{where}: a facet needs {G.N} affinely independent points, got {len(pts)}")
@@ -491,7 +430,9 @@ def polygon_face_check(G: Plane, item: dict[str, Any], where: str) -> bool:
     else:
         e = G.mask([item["edge"]], where)
         j = e.bit_length() - 1
-        require(j in blockers, f"{where}: edge {item['edge']} does not cross every triangulation of the polygon")
+        require(
+            j in blockers, f"{where}: edge {item['edge']} does not cross every triangulation of the polygon"
+        )
     return facet
 
 
@@ -549,8 +490,10 @@ def verify_cor3(cert: dict[str, Any]) -> str:
     f, o, bad, derived = _verify_faces(cert, convex=True)
     if cert.get("verdict") == "refuted":
         require(bad > 0, "the certificate says refuted but every facet is consecutive and conversely")
-        return (f"Cor. 3 refuted: {bad} k-subsets where facet != consecutive ({f} facets, {o} non-facets, all "
-                f"certified); facet iff outside points in the gaps of <= 2 adjacent sides: {derived}")
+        return (
+            f"Cor. 3 refuted: {bad} k-subsets where facet != consecutive ({f} facets, {o} non-facets, all "
+            f"certified); facet iff outside points in the gaps of <= 2 adjacent sides: {derived}"
+        )
     require(bad == 0, f"{bad} k-subsets contradict Cor. 3 but the certificate says it holds")
     return f"Cor. 3 confirmed: {f} consecutive k-gons are facets, {o} others are not"
 
@@ -620,13 +563,18 @@ def verify_hexagon(cert: dict[str, Any]) -> str:
     _same(len(V1), w["basic"]["n_vertices"], "vertices of P_rel + clique + odd-cycle")
     frac = sorted(v for v in V1 if any(x.denominator != 1 for x in v))
     said = sorted(_vec(v, N, "fractional vertex") for v in w["basic"]["fractional"])
-    require(frac == said, "the fractional vertices of P_rel + clique + odd-cycle differ from the certificate's")
+    require(
+        frac == said, "the fractional vertices of P_rel + clique + odd-cycle differ from the certificate's"
+    )
     require(bool(frac), "P_rel + clique + odd-cycle has no fractional vertex")
     rows2, c2 = cut_system(G, True)
     _same(c2, w["with_polygon_cuts"]["counts"], "system sizes with polygon cuts")
     V2 = vertices_dd(rows2, N, Fraction(N))
     _same(len(V2), w["with_polygon_cuts"]["n_vertices"], "vertices with convex polygon cuts")
-    require(all(x.denominator == 1 for v in V2 for x in v), "the system with convex polygon cuts has a fractional vertex")
+    require(
+        all(x.denominator == 1 for v in V2 for x in v),
+        "the system with convex polygon cuts has a fractional vertex",
+    )
     ind = independent_sets(G.cross, (1 << N) - 1)
     as_vec = sorted(tuple(Fraction(m >> j & 1) for j in range(N)) for m in ind)
     require(sorted(V2) == as_vec, "the integral vertices are not exactly the independent sets")
@@ -654,167 +602,6 @@ def verify_heptagon(cert: dict[str, Any]) -> str:
         require(any(x.denominator != 1 for x in v), "a listed vertex is integral")
         require(is_vertex_of(rows, v, G.N), f"{[str(x) for x in v]} is not a vertex of the cut polytope")
     return f"heptagon: {len(pts)} fractional vertices of P_rel + clique + odd-cycle + convex polygon cuts confirmed"
-
-
-# ====================================================================== exact LP optimality
-Form = dict[tuple[int, ...], Fraction]
-"""A linear form in edge lengths: ``{(i, j): c}`` stands for ``c |p_i p_j|``, ``{(): c}`` for ``c``."""
-LPRow = tuple[dict[Any, Fraction], str, Fraction]
-"""``(coefficients by column key, "<=" | ">=" | "==", rhs)``."""
-
-
-def parse_form(entries: Any, where: str) -> Form:
-    """A form from ``[[edge or [], "p/q"], ...]``."""
-    if not isinstance(entries, list):
-        raise MalformedCertificate(f"{where}: a form is a list of [edge, coefficient] pairs")
-    out: Form = {}
-    for e in entries:
-        if not isinstance(e, list) or len(e) != 2 or not isinstance(e[0], list) or len(e[0]) not in (0, 2):
-            raise MalformedCertificate(f"{where}: bad form term {e!r}")
-        s = tuple(sorted(int(v) for v in e[0]))
-        out[s] = out.get(s, _ZERO) + X.parse_rational(e[1], where)
-    return {s: c for s, c in out.items() if c}
-
-
-class Lengths:
-    """Square roots of squared edge lengths of a configuration, exact and as intervals."""
-
-    def __init__(self, P: Sequence[X.Point], bits: int = 64) -> None:
-        self.P = P
-        self.bits = bits
-        self._iv: dict[tuple[int, ...], tuple[Fraction, Fraction]] = {}
-
-    def radicand(self, s: tuple[int, ...]) -> Fraction:
-        """``|p_i p_j|^2`` for ``(i, j)``, 1 for ``()``."""
-        if not s:
-            return _ONE
-        require(len(s) == 2 and 0 <= s[0] < s[1] < len(self.P), f"{list(s)} is not an edge")
-        return X.sq_dist(self.P, s[0], s[1])
-
-    def interval(self, s: tuple[int, ...]) -> tuple[Fraction, Fraction]:
-        """Rigorous bounds of the length (or 1)."""
-        got = self._iv.get(s)
-        if got is None:
-            got = self._iv[s] = X.sqrt_interval(self.radicand(s), self.bits)
-        return got
-
-    def form_interval(self, form: Form) -> tuple[Fraction, Fraction]:
-        """Rigorous bounds of a form's value."""
-        lo = hi = _ZERO
-        for s, c in form.items():
-            a, b = self.interval(s)
-            lo += c * (a if c > 0 else b)
-            hi += c * (b if c > 0 else a)
-        return lo, hi
-
-    def sign(self, form: Form) -> int:
-        """Exact sign of a form (intervals first, then :func:`proofs.exact.sqrt_sum_sign`)."""
-        if not form:
-            return 0
-        lo, hi = self.form_interval(form)
-        if lo > 0:
-            return 1
-        if hi < 0:
-            return -1
-        return X.sqrt_sum_sign([(self.radicand(s), c) for s, c in form.items()])
-
-
-def add_form(acc: Form, form: Form, factor: Fraction) -> None:
-    """``acc += factor * form`` in place."""
-    for s, c in form.items():
-        v = acc.get(s, _ZERO) + factor * c
-        if v:
-            acc[s] = v
-        else:
-            acc.pop(s, None)
-
-
-def check_lp_optimum(L: Lengths, rows: dict[Any, LPRow], cols: Sequence[Any], cost: dict[Any, Form],
-                     upper: dict[Any, Fraction | None], x: dict[Any, Fraction], duals: dict[Any, Form],
-                     strict: bool = False, where: str = "LP") -> Form:
-    """Check that ``x`` minimizes ``sum_j cost_j x_j`` over ``{rows, 0 <= x <= upper}``,
-    given duals on (some of) the rows; return the optimal value as a form.
-
-    The caller has checked that ``x`` satisfies every constraint of the LP's polytope and
-    that every row with a dual is valid for it.  Here: the bounds, then for every dual
-    ``y_i`` (a form in the edge lengths, exact) its sign (``<= 0`` on ``<=`` rows, ``>= 0``
-    on ``>=`` rows) and that its row is tight at ``x``; then every reduced cost
-    ``d_j = c_j - sum_i y_i a_ij``: ``d_j >= 0`` where ``x_j = 0``, ``d_j <= 0`` where
-    ``x_j = upper_j``, ``d_j = 0`` in between.  Then for every feasible ``x'``,
-    ``c x' = sum_i y_i a_i x' + sum_j d_j x'_j >= sum_i y_i b_i + sum_{d_j < 0} d_j u_j =
-    c x`` (weak duality with complementary slackness).  With ``strict``, additionally
-    ``d_j > 0`` resp. ``< 0`` at the bounds: then an optimal ``x'`` agrees with ``x`` on the
-    columns at their bounds and satisfies the dual rows with equality, which the caller
-    can use to prove uniqueness.  Signs are exact (interval evaluation, then
-    :func:`proofs.exact.sqrt_sum_sign`).
-    """
-    colset = set(cols)
-    for j, v in x.items():
-        require(j in colset, f"{where}: {j} is not a variable")
-        u = upper.get(j)
-        require(v >= 0 and (u is None or v <= u), f"{where}: {j} = {v} violates its bounds")
-    col_dual: dict[Any, list[tuple[Form, Fraction]]] = {}
-    for key, y in duals.items():
-        require(key in rows, f"{where}: the dual row {key} is not a row of the LP")
-        coeffs, sense, rhs = rows[key]
-        lhs = sum((a * x.get(j, _ZERO) for j, a in coeffs.items()), _ZERO)
-        require(lhs == rhs, f"{where}: row {key} has a dual but is not tight ({lhs} vs {rhs})")
-        s = L.sign(y)
-        require(not (sense == "<=" and s > 0) and not (sense == ">=" and s < 0), f"{where}: the dual of row {key} has the wrong sign")
-        for j, a in coeffs.items():
-            col_dual.setdefault(j, []).append((y, a))
-    # interval bounds of the duals, once
-    iv = {id(y): L.form_interval(y) for y in duals.values()}
-    for j in cols:
-        v = x.get(j, _ZERO)
-        u = upper.get(j)
-        c = cost.get(j, {})
-        need = 0 if (0 < v and (u is None or v < u)) else (1 if v == 0 else -1)
-        s = None
-        if need != 0:
-            lo, hi = L.form_interval(c)
-            for y, a in col_dual.get(j, ()):
-                ylo, yhi = iv[id(y)]
-                if a > 0:
-                    lo, hi = lo - a * yhi, hi - a * ylo
-                else:
-                    lo, hi = lo - a * ylo, hi - a * yhi
-            if lo > 0:
-                s = 1
-            elif hi < 0:
-                s = -1
-        if s is None:
-            d: Form = dict(c)
-            for y, a in col_dual.get(j, ()):
-                add_form(d, y, -a)
-            s = L.sign(d)
-        if need == 0:
-            require(s == 0, f"{where}: {j} is strictly between its bounds but its reduced cost is not 0")
-        elif need == 1:
-            require(s > 0 if strict else s >= 0, f"{where}: {j} = 0 but its reduced cost is {'not positive' if strict else 'negative'}")
-        else:
-            require(s < 0 if strict else s <= 0, f"{where}: {j} is at its upper bound but its reduced cost is {'not negative' if strict else 'positive'}")
-    value: Form = {}
-    for j, v in x.items():
-        add_form(value, cost.get(j, {}), v)
-    return value
-
-
-def parse_lp(w: dict[str, Any], col: Any, row: Any, where: str) -> tuple[dict[Any, Fraction], dict[Any, Form]]:
-    """``x`` and ``duals`` of an LP witness, with the keys normalized by ``col``/``row``."""
-    x: dict[Any, Fraction] = {}
-    for k, v in w["x"]:
-        x[col(k)] = X.parse_rational(v, f"{where}: x")
-    duals: dict[Any, Form] = {}
-    for k, f in w["duals"]:
-        duals[row(k)] = parse_form(f, f"{where}: dual")
-    return x, duals
-
-
-def form_str(form: Form, L: Lengths, digits: int = 12) -> str:
-    """A decimal approximation of a form (for messages)."""
-    lo, hi = L.form_interval(form)
-    return f"{float((lo + hi) / 2):.{digits}g}"
 
 
 # ====================================================================== KITT-ellipse
@@ -866,7 +653,9 @@ def edge_lp_row(G: Plane, key: Any, where: str) -> tuple[tuple[Any, ...], LPRow]
     raise MalformedCertificate(f"{where}: unknown row kind {kind!r}")
 
 
-def check_cut_polytope(G: Plane, xv: dict[Edge, Fraction], families: Sequence[str], cardinality: bool, where: str) -> None:
+def check_cut_polytope(
+    G: Plane, xv: dict[Edge, Fraction], families: Sequence[str], cardinality: bool, where: str
+) -> None:
     """``x`` lies in ``P_rel`` (+ ``sum x = M``) with every inequality of the families:
     all maximal cliques (Bron-Kerbosch), every odd cycle (exact separation,
     :func:`odd_cycle_ok`), every convex polygon cut (all subsets in convex position)."""
@@ -874,7 +663,9 @@ def check_cut_polytope(G: Plane, xv: dict[Edge, Fraction], families: Sequence[st
     require(all(0 <= v <= 1 for v in x), f"{where}: x is not in [0, 1]")
     for a in range(G.N):
         for b in bits(G.cross[a]):
-            require(x[a] + x[b] <= 1, f"{where}: crossing pair {list(G.edges[a])}, {list(G.edges[b])} violated")
+            require(
+                x[a] + x[b] <= 1, f"{where}: crossing pair {list(G.edges[a])}, {list(G.edges[b])} violated"
+            )
     if cardinality:
         require(sum(x, _ZERO) == G.M, f"{where}: sum x != M = {G.M}")
     if "clique" in families:
@@ -885,7 +676,10 @@ def check_cut_polytope(G: Plane, xv: dict[Edge, Fraction], families: Sequence[st
     if "convex-polygon" in families:
         for poly in convex_position_subsets(G.P, 3):
             sup, m, _ = convex_polygon_cut(G, poly)
-            require(sum((x[j] for j in bits(sup)), _ZERO) <= m, f"{where}: the convex polygon cut of {list(poly)} is violated")
+            require(
+                sum((x[j] for j in bits(sup)), _ZERO) <= m,
+                f"{where}: the convex polygon cut of {list(poly)} is violated",
+            )
 
 
 @verifies("KITT-ellipse")
@@ -902,7 +696,10 @@ def verify_ellipse(cert: dict[str, Any]) -> str:
     P = points_of(cert["configuration"])
     w = cert["witness"]
     ratio = X.parse_rational(w["ratio"], "ratio")
-    require(all(p[0] ** 2 + (p[1] / ratio) ** 2 == 1 for p in P), f"the points are not on the ellipse of axis ratio {ratio}")
+    require(
+        all(p[0] ** 2 + (p[1] / ratio) ** 2 == 1 for p in P),
+        f"the points are not on the ellipse of axis ratio {ratio}",
+    )
     G = Plane(P)
     require(len(G.hull) == G.n == 8, "not 8 points in convex position")
     G.check_edges(w["edges"])
@@ -927,8 +724,10 @@ def verify_ellipse(cert: dict[str, Any]) -> str:
         for e in G.edges_of(T):
             add_form(d, {e: _ONE}, -_ONE)
         require(L.sign(d) < 0, f"the LP value is not below the weight of the triangulation {G.edges_of(T)}")
-    return (f"fractional optimum (values {', '.join(frac)}) of the cut LP, value {form_str(value, L)}, strictly below "
-            f"all {len(tris)} triangulations; optimality by exact duals")
+    return (
+        f"fractional optimum (values {', '.join(frac)}) of the cut LP, value {form_str(value, L)}, strictly below "
+        f"all {len(tris)} triangulations; optimality by exact duals"
+    )
 
 
 # ====================================================================== KITT-nt / KITT-prop4
@@ -944,14 +743,17 @@ def verify_nt(cert: dict[str, Any]) -> str:
     triangulation, of value ``U M - |T|`` -- hence ``T``'s coordinates form an optimal
     integer solution; it must contain every edge with ``x_e = 1`` and none with ``x_e = 0``.
     """
-    from proofs.verify_yy import TriangleLP, check_mwt, edges_of
+    from proofs.verify_lp import TriangleLP, check_mwt, edges_of
 
     halves = 0
     for k, (P, w) in enumerate(_instances(cert)):
         G = Plane(P, f"instance {k}")
         G.check_edges(w["edges"], f"instance {k}")
         U = X.parse_rational(w["U"], "U")
-        require(U > 0 and all(U * U > X.sq_dist(P, *e) for e in G.edges), f"instance {k}: U is not above every length")
+        require(
+            U > 0 and all(X.sq_dist(P, *e) < U * U for e in G.edges),
+            f"instance {k}: U is not above every length",
+        )
         rows: dict[Any, LPRow] = {}
 
         def row(key: Any, G: Plane = G, rows: dict[Any, LPRow] = rows) -> Any:
@@ -963,15 +765,30 @@ def verify_nt(cert: dict[str, Any]) -> str:
         x, duals = parse_lp(w["packing"], lambda e: _edge_key(e, "x"), row, f"instance {k} packing")
         check_cut_polytope(G, x, (), False, f"instance {k} packing")
         cost = {e: {e: _ONE, (): -U} for e in G.edges}
-        check_lp_optimum(Lengths(P), rows, G.edges, cost, {e: _ONE for e in G.edges}, x, duals, where=f"instance {k} packing")
-        require(all(v in (Fraction(1, 2), _ONE) for v in x.values()), f"instance {k}: the packing optimum is not half-integral")
+        check_lp_optimum(
+            Lengths(P),
+            rows,
+            G.edges,
+            cost,
+            {e: _ONE for e in G.edges},
+            x,
+            duals,
+            where=f"instance {k} packing",
+        )
+        require(
+            all(v in (Fraction(1, 2), _ONE) for v in x.values()),
+            f"instance {k}: the packing optimum is not half-integral",
+        )
         halves += sum(1 for v in x.values() if v == Fraction(1, 2))
         T = TriangleLP(P, f"instance {k}")
         _, support = check_mwt(T, w["mwt"], f"instance {k} MWT", unique=False)
         mwt = edges_of(support)
         for e in G.edges:
             v = x.get(e, _ZERO)
-            require(not (v == 1 and e not in mwt) and not (v == 0 and e in mwt), f"instance {k}: x_{list(e)} = {v} disagrees with the MWT")
+            require(
+                not (v == 1 and e not in mwt) and not (v == 0 and e in mwt),
+                f"instance {k}: x_{list(e)} = {v} disagrees with the MWT",
+            )
     return f"half-integral packing optima ({halves} halves) agree with an MWT on their integral coordinates, {len(cert['configurations'])} instances"
 
 
@@ -988,7 +805,7 @@ def verify_prop4(cert: dict[str, Any]) -> str:
     these edges.  (That the packing IP returned them is the hypothesis; it is not
     re-solved.)
     """
-    from proofs.verify_yy import TriangleLP, check_mwt, edges_of
+    from proofs.verify_lp import TriangleLP, check_mwt, edges_of
 
     n_ok = 0
     for k, (P, w) in enumerate(_instances(cert)):
@@ -1001,12 +818,28 @@ def verify_prop4(cert: dict[str, Any]) -> str:
             S = {_edge_key(e, "packing") for e in c["packing"]}
             n = len(P)
             require(len(S) == 3 * n - 3 - len(T.hull), f"instance {k}: the packing edges are not 3n - 3 - h")
-            require(all(X.sq_dist(P, *e) < U * U for e in S), f"instance {k}: a packing edge is not shorter than U")
-            require(all(not X.segments_cross(P, a, b) for a, b in itertools.combinations(sorted(S), 2) if len(set(a) | set(b)) == 4),
-                    f"instance {k}: the packing edges cross")
-            short = [t for t in T.empty_triangles() if all(X.sq_dist(P, *e) < U * U for e in itertools.combinations(t, 2))]
+            require(
+                all(X.sq_dist(P, *e) < U * U for e in S),
+                f"instance {k}: a packing edge is not shorter than U",
+            )
+            require(
+                all(
+                    not X.segments_cross(P, a, b)
+                    for a, b in itertools.combinations(sorted(S), 2)
+                    if len(set(a) | set(b)) == 4
+                ),
+                f"instance {k}: the packing edges cross",
+            )
+            short = [
+                t
+                for t in T.empty_triangles()
+                if all(X.sq_dist(P, *e) < U * U for e in itertools.combinations(t, 2))
+            ]
             _, support = check_mwt(T, c["lp"], f"instance {k}, U = {c['U']}", unique=False, tris=short)
-            require(edges_of(support) == S, f"instance {k}: the restricted MWT differs from the packing triangulation")
+            require(
+                edges_of(support) == S,
+                f"instance {k}: the restricted MWT differs from the packing triangulation",
+            )
             n_ok += 1
     require(n_ok > 0, "no case where the packing problem returned a triangulation")
     return f"{n_ok} packing triangulations are the MWT among triangulations with edges shorter than U"

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from proofs import exact as X
+from proofs import exact as X  # noqa: N812
 from proofs.certificate import points_of, vector_from
 from proofs.verifier import require, verifies
 

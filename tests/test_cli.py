@@ -43,9 +43,7 @@ def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
 
 def run_exe(*argv: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
     """Run the installed ``.venv/bin/tripoly`` script."""
-    return subprocess.run(
-        [str(EXE), *argv], input=stdin, capture_output=True, text=True, timeout=120
-    )
+    return subprocess.run([str(EXE), *argv], input=stdin, capture_output=True, text=True, timeout=120)
 
 
 def assert_one_line_error(err: str, message: str) -> None:
@@ -133,9 +131,7 @@ FILE_LEVEL = [c for c in CORPUS if not c[0].startswith(("single", "too-few", "co
 
 
 @pytest.mark.parametrize("command", ["info", "convert"])
-@pytest.mark.parametrize(
-    ("args", "message"), [c[1:] for c in FILE_LEVEL], ids=[c[0] for c in FILE_LEVEL]
-)
+@pytest.mark.parametrize(("args", "message"), [c[1:] for c in FILE_LEVEL], ids=[c[0] for c in FILE_LEVEL])
 def test_bad_input_corpus_other_commands(
     capsys: pytest.CaptureFixture[str], tmp_path: Path, command: str, args: Args, message: str
 ) -> None:
@@ -455,9 +451,7 @@ def test_info_of_a_lower_dimensional_configuration(capsys: pytest.CaptureFixture
     "source",
     ["pentagon_center.json", "pentagon_center.txt", "hexagon_homogeneous.dat", "rational.json"],
 )
-def test_convert_round_trip(
-    capsys: pytest.CaptureFixture[str], tmp_path: Path, source: str, to: str
-) -> None:
+def test_convert_round_trip(capsys: pytest.CaptureFixture[str], tmp_path: Path, source: str, to: str) -> None:
     A = read_configuration(DATA / source)
     rc, out, _ = run(capsys, "convert", str(DATA / source), "--to", to)
     assert rc == 0

@@ -111,10 +111,7 @@ def test_affine_invariance_and_big_integers(
     arithmetic) has the same empty simplices."""
     a, b, c, e = m
     B = PointConfiguration(
-        [
-            [Fraction(a * x + b * y + shift, den), Fraction(c * x + e * y - shift, den)]
-            for x, y in A.points
-        ]
+        [[Fraction(a * x + b * y + shift, den), Fraction(c * x + e * y - shift, den)] for x, y in A.points]
     )
     for k in (1, 2):
         assert empty_simplices(B, k) == empty_simplices(A, k)
@@ -188,9 +185,7 @@ def test_line() -> None:
 
 
 def test_lower_dimensional_faces_in_space() -> None:
-    A = PointConfiguration(
-        [[0, 0, 0], [4, 0, 0], [0, 4, 0], [2, 0, 0], [1, 1, 0], [1, 1, 1], [0, 0, 4]]
-    )
+    A = PointConfiguration([[0, 0, 0], [4, 0, 0], [0, 4, 0], [2, 0, 0], [1, 1, 0], [1, 1, 1], [0, 0, 4]])
     assert points_in_simplex(A, (0, 1)) == (3,)
     assert points_in_simplex(A, (0, 1, 2)) == (3, 4)
     assert points_in_simplex(A, (0, 1, 2, 6)) == (3, 4, 5)
@@ -307,7 +302,5 @@ def test_bad_simplex(simplex: object, message: str) -> None:
 
 def test_degenerate_simplex_is_named() -> None:
     G = grid(3, 3)
-    with pytest.raises(
-        InvalidConfiguration, match=r"\(0, 4, 8\) is not a simplex: points 0 \(0, 0\)"
-    ):
+    with pytest.raises(InvalidConfiguration, match=r"\(0, 4, 8\) is not a simplex: points 0 \(0, 0\)"):
         points_in_simplex(G, (8, 4, 0))

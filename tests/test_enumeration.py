@@ -46,9 +46,7 @@ PENTAGON_CENTER = PointConfiguration(
 )
 GRID3 = PointConfiguration([[x, y] for x in range(3) for y in range(3)], name="3x3 grid")
 GRID34 = PointConfiguration([[x, y] for x in range(3) for y in range(4)], name="3x4 grid")
-CUBE = PointConfiguration(
-    [[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], name="3-cube"
-)
+CUBE = PointConfiguration([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], name="3-cube")
 
 # (configuration, all, fine, source)
 KNOWN = [
@@ -109,9 +107,7 @@ def test_twelve_gon_listing() -> None:
 
 
 # ---------------------------------------------------------------------------- listings
-@pytest.mark.parametrize(
-    "A", [PENTAGON_CENTER, GRID3, CUBE], ids=["pentagon+center", "grid", "cube"]
-)
+@pytest.mark.parametrize("A", [PENTAGON_CENTER, GRID3, CUBE], ids=["pentagon+center", "grid", "cube"])
 def test_every_listed_triangulation_is_valid_and_distinct(A: PointConfiguration) -> None:
     Ts = list(triangulations(A))
     assert len(Ts) == len(set(Ts)) == count_triangulations(A)
@@ -173,9 +169,7 @@ def _empty(A: PointConfiguration, s: Simplex) -> bool:
         random_points(6, 3, 5),
         random_points(7, 3, 6, side=2),
         PENTAGON_CENTER,
-        PointConfiguration(
-            [[0, 0], [4, 0], [0, 4], [2, 0], [0, 2], [2, 2], [1, 1]]
-        ),  # points on hull edges
+        PointConfiguration([[0, 0], [4, 0], [0, 4], [2, 0], [0, 2], [2, 2], [1, 1]]),  # points on hull edges
     ],
     ids=["gp6", "gp7", "grid7", "grid6", "gp3d6", "cube7", "pentagon+center", "edges"],
 )

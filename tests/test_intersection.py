@@ -55,9 +55,7 @@ def all_simplices(A: PointConfiguration) -> list[tuple[int, ...]]:
     return [s for k in range(A.d + 1) for s in simplices(A, k)]
 
 
-SQUARE = PointConfiguration(
-    [[0, 0], [4, 0], [4, 4], [0, 4], [2, 0], [2, 2], [1, 1], [3, 0], [6, 0]]
-)
+SQUARE = PointConfiguration([[0, 0], [4, 0], [4, 4], [0, 4], [2, 0], [2, 2], [1, 1], [3, 0], [6, 0]])
 #                              0       1       2       3       4       5       6       7       8
 
 
@@ -260,9 +258,7 @@ def test_crossing_pairs_matches_segments_cross(seed: int) -> None:
     A = random_grid(9, 2, 200 + seed)
     E = list(itertools.combinations(range(A.n), 2))
     got = set(crossing_pairs(A, E))
-    want = {
-        (i, j) for i, j in itertools.combinations(range(len(E)), 2) if segments_cross(A, E[i], E[j])
-    }
+    want = {(i, j) for i, j in itertools.combinations(range(len(E)), 2) if segments_cross(A, E[i], E[j])}
     assert got == want and want
 
 

@@ -159,9 +159,7 @@ def test_round_trip_string(A: PointConfiguration, fmt: str) -> None:
     assert detect_format(text) == fmt
 
 
-@pytest.mark.parametrize(
-    ("fmt", "ext"), [("json", ".json"), ("text", ".txt"), ("topcom", ".topcom")]
-)
+@pytest.mark.parametrize(("fmt", "ext"), [("json", ".json"), ("text", ".txt"), ("topcom", ".topcom")])
 def test_round_trip_file(tmp_path: Path, fmt: str, ext: str) -> None:
     f = tmp_path / f"conf{ext}"
     write_configuration(RATIONAL, f)  # format from the extension
@@ -180,9 +178,7 @@ def test_json_output_is_strings() -> None:
 
 
 def test_topcom_output_is_homogeneous() -> None:
-    assert (
-        format_configuration(RATIONAL, "topcom") == "[[0,0,1],[1/3,0,1],[0,2/7,1],[1/8,-1/9,1]]\n"
-    )
+    assert format_configuration(RATIONAL, "topcom") == "[[0,0,1],[1/3,0,1],[0,2/7,1],[1/8,-1/9,1]]\n"
 
 
 coordinate = st.fractions(max_denominator=50).filter(lambda x: abs(x) < 10**6) | st.integers(

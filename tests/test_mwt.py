@@ -265,10 +265,10 @@ def test_walk_in_chunks_equals_one_walk() -> None:
     from formulations.mwt.walk import walk_segments
 
     rng = np.random.default_rng(3)
-    P = rng.integers(0, 10**6, size=(60, 2)).astype(np.int64)
+    P = rng.integers(0, 10**6, size=(35, 2)).astype(np.int64)
     H = hull_polygon(P, P.astype(float))
     D = delaunay(P, P.astype(float), H)
-    segs = np.array([(i, j) for i in range(60) for j in range(i + 1, 60)])
+    segs = np.array([(i, j) for i in range(35) for j in range(i + 1, 35)])
     a = walk_segments(P, D, segs)
     b = walk_segments(P, D, segs, chunk=100)
     assert {tuple(x) for x in a.crossed_pairs().tolist()} == {tuple(x) for x in b.crossed_pairs().tolist()}

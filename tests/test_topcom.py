@@ -58,15 +58,9 @@ SPATIAL = [pytest.param(general(n, 3, 40 + n), id=f"gp3-n{n}") for n in range(5,
 ]
 LARGER = (
     [pytest.param(general(n, 2, 60 + n), id=f"gp2-n{n}", marks=pytest.mark.slow) for n in (11, 12)]
-    + [
-        pytest.param(grid(n, 2, 70 + n, 4), id=f"grid2-n{n}", marks=pytest.mark.slow)
-        for n in (11, 12, 13)
-    ]
+    + [pytest.param(grid(n, 2, 70 + n, 4), id=f"grid2-n{n}", marks=pytest.mark.slow) for n in (11, 12, 13)]
     + [pytest.param(general(n, 3, 80 + n), id=f"gp3-n{n}", marks=pytest.mark.slow) for n in (9, 10)]
-    + [
-        pytest.param(grid(n, 3, 90 + n, 3), id=f"grid3-n{n}", marks=pytest.mark.slow)
-        for n in (9, 10, 11)
-    ]
+    + [pytest.param(grid(n, 3, 90 + n, 3), id=f"grid3-n{n}", marks=pytest.mark.slow) for n in (9, 10, 11)]
     + [
         pytest.param(general(8, 4, 99), id="gp4-n8", marks=pytest.mark.slow),
     ]
@@ -90,9 +84,7 @@ def test_listing_equals_topcom_listing(A: PointConfiguration) -> None:
         if ":=" not in line:
             continue
         body = line.split(":=", 1)[1].strip().rstrip(";")
-        simplices = [
-            tuple(sorted(int(x) for x in s.split(","))) for s in body.strip("{}").split("},{")
-        ]
+        simplices = [tuple(sorted(int(x) for x in s.split(","))) for s in body.strip("{}").split("},{")]
         theirs.add(frozenset(simplices))
     ours = {T.simplices for T in triangulations(A)}
     assert ours == theirs and ours

@@ -49,10 +49,7 @@ def test_canonical_form() -> None:
     assert (4, 1, 0) in T and (0, 1, 2) not in T and 3 not in T
     assert Triangulation.from_simplices(SQ, T.sorted_simplices()) == T
     assert T.to_json_dict() == {"simplices": T.sorted_simplices()}
-    assert (
-        Triangulation(PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2], [1, 2]]), T.simplices)
-        != T
-    )
+    assert Triangulation(PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2], [1, 2]]), T.simplices) != T
 
 
 @pytest.mark.parametrize(
@@ -85,9 +82,7 @@ def test_configuration_must_be_a_point_configuration() -> None:
 def test_faces_and_incidence() -> None:
     assert FAN.used_points == frozenset(range(5)) and FAN.is_fine()
     assert FAN.faces(0) == frozenset((i,) for i in range(5))
-    assert FAN.edges() == frozenset(
-        {(0, 1), (1, 2), (2, 3), (0, 3), (0, 4), (1, 4), (2, 4), (3, 4)}
-    )
+    assert FAN.edges() == frozenset({(0, 1), (1, 2), (2, 3), (0, 3), (0, 4), (1, 4), (2, 4), (3, 4)})
     assert FAN.interior_faces() == frozenset({(0, 4), (1, 4), (2, 4), (3, 4)})
     assert FAN.boundary_faces() == frozenset({(0, 1), (1, 2), (2, 3), (0, 3)})
     assert FAN.interior_faces(0) == frozenset({(4,)})
@@ -262,9 +257,7 @@ def test_in_sphere_hand_cases() -> None:
     A = PointConfiguration([[0, 0], [2, 0], [0, 2], [2, 2], [1, 1], [3, 3], [1, 0]])
     assert [in_sphere(A, (0, 1, 2), p) for p in (3, 4, 5, 6)] == [0, 1, -1, 1]
     assert in_sphere(A, (2, 1, 0), 4) == 1  # vertex order does not matter
-    B = PointConfiguration(
-        [[0, 0, 0], [2, 0, 0], [0, 2, 0], [0, 0, 2], [2, 2, 2], [1, 1, 1], [3, 3, 3]]
-    )
+    B = PointConfiguration([[0, 0, 0], [2, 0, 0], [0, 2, 0], [0, 0, 2], [2, 2, 2], [1, 1, 1], [3, 3, 3]])
     assert [in_sphere(B, (0, 1, 2, 3), p) for p in (4, 5, 6)] == [0, 1, -1]
     with pytest.raises(InvalidConfiguration, match="degenerate"):
         in_sphere(A, (0, 4, 5), 1)

@@ -352,13 +352,10 @@ def build_parser(modules: Sequence[str] | None = None) -> argparse.ArgumentParse
     """
     parser = _Parser(
         prog=PROG,
-        description="Exact polyhedral analysis of integer-programming formulations of "
-        "triangulations.",
+        description="Exact polyhedral analysis of integer-programming formulations of triangulations.",
     )
     parser.add_argument("--version", action="version", version=f"{PROG} {__version__}")
-    parser.add_argument(
-        "--debug", action="store_true", help="show the traceback of internal errors"
-    )
+    parser.add_argument("--debug", action="store_true", help="show the traceback of internal errors")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     _register_triangulations(sub)
     _register_info(sub)

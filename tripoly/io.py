@@ -119,9 +119,7 @@ def _build(
         if p in seen:
             k = seen[p]
             other = "" if lines[k] is None else f" (line {lines[k]})"
-            raise _fail(
-                source, f"duplicate point {_fmt_point(p)}: point {i} equals point {k}{other}", ln
-            )
+            raise _fail(source, f"duplicate point {_fmt_point(p)}: point {i} equals point {k}{other}", ln)
         seen[p] = i
         conv.append(p)
     if len(conv) < min_points:
@@ -178,9 +176,7 @@ def _parse_json(
     try:
         data = json.loads(text, parse_float=_JSONFloat, parse_constant=_JSONConstant)
     except json.JSONDecodeError as e:
-        raise _fail(
-            source, f"malformed JSON: {e.msg} at line {e.lineno}, column {e.colno}"
-        ) from None
+        raise _fail(source, f"malformed JSON: {e.msg} at line {e.lineno}, column {e.colno}") from None
     except RecursionError:
         raise _fail(source, "malformed JSON: nested too deeply") from None
     if isinstance(data, list):
@@ -190,8 +186,7 @@ def _parse_json(
             keys = ", ".join(repr(k) for k in data) or "none"
             raise _fail(
                 source,
-                'missing "points": expected {"name": ..., "points": [[x, y], ...]}, '
-                f"found keys {keys}",
+                f'missing "points": expected {{"name": ..., "points": [[x, y], ...]}}, found keys {keys}',
             )
         points, file_name = data["points"], data.get("name")
         if file_name is not None and not isinstance(file_name, str):
@@ -247,9 +242,7 @@ def _check_shape(rows: Sequence[Sequence[Any]], source: str) -> None:
     d = len(rows[0])
     for i, row in enumerate(rows):
         if len(row) != d:
-            raise _fail(
-                source, f"ragged rows: point {i} has {len(row)} coordinates, point 0 has {d}"
-            )
+            raise _fail(source, f"ragged rows: point {i} has {len(row)} coordinates, point 0 has {d}")
 
 
 # ---------------------------------------------------------------------------- text
@@ -329,9 +322,7 @@ def _parse_topcom(text: str, name: str | None, source: str, min_points: int) -> 
                 raise _fail(source, f"TOPCOM format: row {len(rows)} is not closed by ']'", ln)
             t, tl = toks[k]
             if t in "[]{},":
-                raise _fail(
-                    source, f"TOPCOM format: expected a number in row {len(rows)}, found {t!r}", tl
-                )
+                raise _fail(source, f"TOPCOM format: expected a number in row {len(rows)}, found {t!r}", tl)
             row.append(t)
             k += 1
             if k < len(toks) and toks[k][0] == ",":
@@ -441,8 +432,7 @@ def _read_text(path: str) -> str:
         raise InvalidConfiguration(f"{path}: cannot read, permission denied") from None
     except UnicodeDecodeError as e:
         raise InvalidConfiguration(
-            f"{path}: cannot read, not a UTF-8 text file (byte {e.object[e.start]:#04x} at "
-            f"offset {e.start})"
+            f"{path}: cannot read, not a UTF-8 text file (byte {e.object[e.start]:#04x} at offset {e.start})"
         ) from None
     except OSError as e:
         raise InvalidConfiguration(f"{path}: cannot read: {e.strerror or e}") from None
@@ -479,9 +469,7 @@ def read_configuration(
         )
         return A
     text = _read_text(p)
-    A = parse_configuration(
-        text, fmt, name=name, allow_floats=allow_floats, source=p, min_points=min_points
-    )
+    A = parse_configuration(text, fmt, name=name, allow_floats=allow_floats, source=p, min_points=min_points)
     if not A.name:
         A = A.with_name(Path(p).stem)
     return A
@@ -518,9 +506,7 @@ def load_configuration(
     """
     s = os.fspath(spec)
     if s == "-" or os.path.exists(s) or not looks_like_name(s):
-        return read_configuration(
-            s, fmt, allow_floats=allow_floats, min_points=min_points, stdin=stdin
-        )
+        return read_configuration(s, fmt, allow_floats=allow_floats, min_points=min_points, stdin=stdin)
     try:
         from geometry.named import by_name
     except ImportError:
@@ -535,9 +521,7 @@ def load_configuration(
             _one_line(f"{s}: no such file, and not a valid configuration name: {msg}")
         ) from None
     if A.n < min_points:
-        raise InvalidConfiguration(
-            f"{s}: too few points: {A.n} given, at least {min_points} needed"
-        )
+        raise InvalidConfiguration(f"{s}: too few points: {A.n} given, at least {min_points} needed")
     return A
 
 

@@ -1,0 +1,249 @@
+"""The Kyoda-Imai-Takeuchi-Tajima claims (``KITT-*``): verdicts, key numbers, certificates,
+tampering.
+
+Reference values, each from its source:
+
+- a convex hexagon has 45 non-crossing diagonal sets (little Schröder number) and 14
+  triangulations, a convex 8-gon 132 (Catalan); every maximal non-crossing edge set of n
+  points with h on the hull has ``3n - 3 - h`` edges (Euler; KITT §5);
+- KITT §3.1: clique and odd-cycle cuts leave fractional vertices on the hexagon, convex
+  polygon cuts make it integral (= P_ind); the heptagon stays fractional; Fig. 4's
+  fractional optimum has values 2/3 and 1/3;
+- KITT §5 Prop. 2 (facet iff no outside edge crosses every triangulation of the m-gon);
+  its Cor. 3 ("facet iff consecutive") fails: by Prop. 2 the k-gon of a convex n-gon is a
+  facet iff the outside points lie in the gaps of at most two sides sharing a vertex,
+  counted here independently;
+- Nemhauser-Trotter: the packing LP over P_rel is half-integral (KITT §6).
+
+Each certificate is verified by :func:`proofs.verifier.verify`; a copy with a moved point
+(digest recomputed, so only recomputed data can catch it) and a copy with a changed
+witness value are rejected.
+"""
+
+from __future__ import annotations
+
+import copy
+import itertools
+import json
+from fractions import Fraction
+from math import comb
+from typing import Any
+
+import pytest
+
+from proofs import catalog
+from proofs.certificate import config_entry
+from proofs.result import ClaimResult
+from proofs.verifier import verify
+from tripoly.errors import CertificateRejected, MalformedCertificate
+
+_CACHE: dict[str, ClaimResult] = {}
+
+
+def result(cid: str) -> ClaimResult:
+    """Run a claim once per test session."""
+    if cid not in _CACHE:
+        _CACHE[cid] = catalog.run(cid)
+    return _CACHE[cid]
+
+
+def roundtrip(cert: dict[str, Any]) -> dict[str, Any]:
+    """Certificates are JSON: what the verifier sees is what was written."""
+    return json.loads(json.dumps(cert))
+
+
+def moved(cert: dict[str, Any], index: int = 0, point: int = 0, near: tuple[int, int, int] = (1, 2, 3)) -> dict[str, Any]:
+    """A copy with ``point`` moved near the centroid of three other points (the order type
+    changes), digest recomputed."""
+    c = copy.deepcopy(cert)
+    many = "configurations" in c
+    block = c["configurations"][index] if many else c["configuration"]
+    pts = block["points"]
+    cen = [sum(Fraction(pts[i][k]) for i in near) / 3 + Fraction(1, 997 * (k + 1)) for k in range(2)]
+    pts[point] = [str(x) for x in cen]
+    new = config_entry(pts, block.get("name", ""))
+    if many:
+        c["configurations"][index] = new
+    else:
+        c["configuration"] = new
+    return c
+
+
+def rejected(cert: dict[str, Any]) -> bool:
+    try:
+        verify(cert)
+    except (CertificateRejected, MalformedCertificate):
+        return True
+    return False
+
+
+# ---------------------------------------------------------------------- KITT-pmax-face
+def test_pmax_face_numbers_and_certificate() -> None:
+    r = result("KITT-pmax-face")
+    assert r.verdict == "holds-on-instances"
+    for p in r.numbers["instances"]:
+        # maximal = maximum = the triangulations, counted independently
+        assert p["maximum"] == p["maximal"] == p["triangulations"]
+        assert p["holds"]
+    cert = roundtrip(r.certificate)
+    assert "P_max" in verify(cert)
+    assert rejected(moved(cert, index=3))
+    bad = copy.deepcopy(cert)
+    bad["witness"]["instances"][0]["n_maximal"] += 1
+    assert rejected(bad)
+
+
+# ---------------------------------------------------------------------- KITT-thm1
+def test_thm1_every_cut_valid() -> None:
+    r = result("KITT-thm1")
+    assert r.verdict == "holds-on-instances"
+    assert r.numbers["violated"] == 0 and r.numbers["cuts"] > 100
+    assert any(p["interior_point_cuts"] for p in r.numbers["instances"])
+    cert = roundtrip(r.certificate)
+    assert "valid" in verify(cert)
+    assert rejected(moved(cert, index=1))
+    bad = copy.deepcopy(cert)
+    poly, m = bad["witness"]["instances"][0]["cuts"][0]
+    bad["witness"]["instances"][0]["cuts"][0] = [poly, m - 1]
+    assert rejected(bad)
+
+
+# ---------------------------------------------------------------------- KITT-prop2
+def test_prop2_both_outcomes_agree_with_criterion() -> None:
+    r = result("KITT-prop2")
+    assert r.verdict == "holds-on-instances"
+    n = r.numbers
+    assert n["disagreements"] == 0 and n["facets"] > 0 and n["non_facets"] > 0
+    assert n["facets"] + n["non_facets"] == n["polygons"]
+    cert = roundtrip(r.certificate)
+    assert "Prop. 2 confirmed" in verify(cert)
+    assert rejected(moved(cert, index=0))
+    bad = copy.deepcopy(cert)
+    item = next(it for it in bad["witness"]["instances"][0]["polygons"] if it["facet"])
+    item["points"][-1] = item["points"][0]  # no longer affinely independent
+    assert rejected(bad)
+    bad2 = copy.deepcopy(cert)
+    item = next(it for it in bad2["witness"]["instances"][0]["polygons"] if not it["facet"])
+    item["facet"] = True
+    assert rejected(bad2)
+
+
+# ---------------------------------------------------------------------- KITT-cor3
+def _adjacent_gaps(S: tuple[int, ...], n: int) -> bool:
+    k = len(S)
+    sides = [t for t in range(k) if (S[(t + 1) % k] - S[t]) % n != 1]  # sides with points beyond them
+    return len(sides) <= 1 or (len(sides) == 2 and (sides[1] - sides[0]) % k in (1, k - 1))
+
+
+def test_cor3_refuted_with_the_derived_criterion() -> None:
+    r = result("KITT-cor3")
+    assert r.verdict == "refuted"
+    n = r.numbers
+    assert n["subsets"] == sum(comb(m, k) for m in (6, 7, 8) for k in range(4, m + 1))
+    # facets counted from the criterion derived from Prop. 2 (outside points in the gaps
+    # of at most two sides sharing a vertex), independently of the polytope computation
+    expected = sum(
+        _adjacent_gaps(S, m) for m in (6, 7, 8) for k in range(4, m + 1) for S in itertools.combinations(range(m), k)
+    )
+    assert n["facets"] == expected
+    assert n["derived_criterion_holds"]
+    assert {"n": 6, "polygon": [0, 1, 2, 4], "facet": True} in n["first_counterexamples"]
+    cert = roundtrip(r.certificate)
+    assert "Cor. 3 refuted" in verify(cert)
+    assert rejected(moved(cert, index=0, point=0, near=(1, 2, 3)))
+    bad = copy.deepcopy(cert)
+    bad["verdict"] = "holds-on-instances"
+    assert rejected(bad)
+
+
+# ---------------------------------------------------------------------- hexagon / heptagon
+def test_hexagon_cut_polytopes() -> None:
+    r = result("KITT-hexagon")
+    assert r.verdict == "verified"
+    n = r.numbers
+    assert (n["basic_vertices"], n["basic_fractional"]) == (65, 20)
+    assert n["with_polygon_cuts_vertices"] == n["P_ind_vertices"] == 45
+    assert n["with_polygon_cuts_integral"] and n["equals_P_ind"]
+    cert = roundtrip(r.certificate)
+    assert "45 vertices, all integral" in verify(cert)
+    assert rejected(moved(cert, point=0, near=(2, 3, 4)))
+    bad = copy.deepcopy(cert)
+    bad["witness"]["basic"]["fractional"].pop()
+    assert rejected(bad)
+
+
+def test_heptagon_fractional_vertices() -> None:
+    r = result("KITT-heptagon")
+    assert r.verdict == "verified"
+    assert r.numbers["fractional_vertices_found"] >= 14  # an LP optimum and its dihedral images
+    assert "1/3" in r.numbers["fractional_values"]
+    cert = roundtrip(r.certificate)
+    assert "fractional vertices" in verify(cert)
+    assert rejected(moved(cert, point=1, near=(3, 4, 5)))
+    bad = copy.deepcopy(cert)
+    v = bad["witness"]["fractional"][0]
+    j = next(i for i, s in enumerate(v) if s not in ("0", "1"))
+    v[j] = str(Fraction(v[j]) + Fraction(1, 1000))
+    assert rejected(bad)
+
+
+# ---------------------------------------------------------------------- KITT-ellipse
+def test_ellipse_fractional_optimum() -> None:
+    r = result("KITT-ellipse")
+    assert r.verdict == "verified"
+    n = r.numbers
+    assert n["fractional_values"] == ["1/3", "2/3"]
+    assert sorted(n["optimum"].values()).count("2/3") == 2 and n["n_fractional"] == 13
+    assert n["triangulations"] == 132  # Catalan C_6
+    assert n["lp_strictly_below_every_triangulation"]
+    assert n["lp_value"] < n["min_triangulation_weight"]
+    cert = roundtrip(r.certificate)
+    assert "strictly below all 132 triangulations" in verify(cert)
+    assert rejected(moved(cert, point=0, near=(3, 4, 5)))
+    bad = copy.deepcopy(cert)
+    bad["witness"]["lp"]["duals"][0][1][0][1] = str(Fraction(bad["witness"]["lp"]["duals"][0][1][0][1]) * 2)
+    assert rejected(bad)
+
+
+def test_ellipse_search_finds_fractional_instances() -> None:
+    from proofs.claims_kitt import ellipse_search
+
+    found = ellipse_search(budget=300, seed=11)
+    assert found, "a short search finds 8 points with a fractional cut-LP optimum"
+    assert all(len(ts) == 8 for ts in found)
+
+
+# ---------------------------------------------------------------------- KITT-nt / prop4
+def test_nt_half_integral_and_agreeing() -> None:
+    r = result("KITT-nt")
+    assert r.verdict == "holds-on-instances"
+    per = r.numbers["instances"]
+    assert all(p["half_integral"] and p["agree_with_mwt"] for p in per)
+    assert all(p["ones"] + p["halves"] + p["zeros"] == p["coordinates"] for p in per)
+    assert r.numbers["halves"] > 0
+    cert = roundtrip(r.certificate)
+    assert "half-integral" in verify(cert)
+    assert rejected(moved(cert, index=0))
+    bad = copy.deepcopy(cert)
+    bad["witness"]["instances"][0]["U"] = 1  # below the lengths
+    assert rejected(bad)
+
+
+def test_prop4_packing_triangulations_are_restricted_mwts() -> None:
+    r = result("KITT-prop4")
+    assert r.verdict == "holds-on-instances"
+    assert r.numbers["applicable_cases"] >= 3
+    cert = roundtrip(r.certificate)
+    assert "MWT among triangulations" in verify(cert)
+    assert rejected(moved(cert, index=0))
+    bad = copy.deepcopy(cert)
+    case = next(c for c in bad["witness"]["instances"][0]["cases"] if c["triangulation"])
+    case["packing"].pop()
+    assert rejected(bad)
+
+
+@pytest.mark.parametrize("cid", ["KITT-pmax-face", "KITT-hexagon"])
+def test_inconclusive_certificates_certify_nothing(cid: str) -> None:
+    bad = copy.deepcopy(result(cid).certificate)
+    bad["verdict"] = "inconclusive"
+    assert rejected(bad)
