@@ -49,9 +49,11 @@ from formulations.model import (
     SolverOptions,
     cocircuit_model,
     edge_model,
+    collect,
     from_system,
+    highs_model,
+    run,
     solve_lp,
-    solve_mip,
 )
 from formulations.objectives import BOTTLENECK_OBJECTIVES, LinearCost, SqrtSum, linear_cost
 from geometry.configuration import PointConfiguration, Simplex
@@ -438,37 +440,7 @@ def solve(
             result.optimal = True
             result.notes.append("LP integral but the certified bound is not within rtol; HiGHS' word only")
     if chosen is None and not lp_only:
-        lp_exact = cert.exact_value if cert.guarantee == "exact" else None
-        msol = _unscale(
-            solve_mip(model, cvec, SolverOptions(time_limit=time_limit, threads=threads, mip_rel_gap=0.0)), s
-        )
-        stats.update(seconds_mip=round(msol.seconds, 4), mip_nodes=msol.nodes, mip_gap=msol.mip_gap)
-        if msol.mip_dual_bound is not None and math.isfinite(msol.mip_dual_bound):
-            stats["mip_dual_bound"] = sign * msol.mip_dual_bound
-        result.status = "mip " + msol.status
-        if msol.has_solution and msol.status in ("optimal", "time-limit"):
-            chosen = [int(j) for j in np.flatnonzero(msol.x > 0.5)]
-            total = cost.total(chosen)
-            ok, rel = _decide(cost, total, cert.lower_bound, rtol)
-            result.gap = rel
-            if lp_exact is not None and lp_exact.compare(total) == 0:
-                result.guarantee, result.optimal, result.gap = "exact", True, 0.0
-                result.notes.append(
-                    "the 0/1 solution attains the exact LP optimum (fractional optima exist too)"
-                )
-            elif ok:
-                result.guarantee, result.optimal = "certified-bound", True
-            else:
-                result.guarantee = "float"
-                result.optimal = msol.status == "optimal"
-                if msol.status == "time-limit":
-                    result.notes.append("time limit reached in branch and bound: best triangulation found, not proven optimal")
-                if msol.mip_gap is not None:
-                    result.notes.append(f"branch and bound in floating point (HiGHS gap {msol.mip_gap:.3g})")
-        elif msol.status == "infeasible":
-            raise SolverFailed(f"HiGHS: the 0/1 program of the {model.name} is infeasible")
-        else:
-            result.notes.append(f"branch and bound ended ({msol.status}) without a triangulation")
+        chosen = _integer_stage(model, cost, cvec, s, sol, cert, result, stats, rtol, time_limit, threads)
     if chosen is not None:
         labels = [model.labels[j] for j in chosen]
         if f == "edge":
@@ -486,6 +458,129 @@ def solve(
         result.value_float = float(result.value)
     stats["seconds"] = round(time.perf_counter() - t_start, 4)
     return result
+
+
+def _integer_bound(cost: LinearCost, lb: Fraction | None) -> int | None:
+    """``ceil(lb)`` when every cost is an integer (then every 0/1 value is an integer)."""
+    if lb is None or not cost.is_rational:
+        return None
+    if any(c.denominator != 1 for t in cost.terms for c in t.values()):
+        return None
+    return math.ceil(lb)
+
+
+def _dive(
+    model: LPModel, cvec: np.ndarray, sol: LPSolution, s: float, delta: float = 0.1
+) -> list[int] | None:
+    """LP diving: fix the largest fractional variable to 1 and re-solve (warm-started dual
+    simplex) until the LP solution is integral.  Runs on the columns of small reduced cost
+    (``< delta`` in scaled units) plus the support of the LP solution."""
+    y = sol.row_dual * model.row_scale / s
+    red = cvec - model.csc.T @ y
+    keep = np.flatnonzero((red < delta) | (sol.x > INTEGRALITY_TOL))
+    sub = model.restricted([int(j) for j in keep])
+    h = highs_model(sub, cvec[keep], options=SolverOptions())
+    h.run()
+    cur = collect(h, 0.0)
+    for _ in range(sub.n_cols):
+        if cur.status != "optimal":
+            return None
+        x = cur.x
+        frac = np.flatnonzero((x > INTEGRALITY_TOL) & (x < 1 - INTEGRALITY_TOL))
+        if not frac.size:
+            return [int(keep[j]) for j in np.flatnonzero(x > 0.5)]
+        j = int(frac[np.argmax(x[frac])])
+        h.changeColBounds(j, 1.0, 1.0)
+        h.run()
+        cur = collect(h, 0.0)
+    return None
+
+
+def _integer_stage(
+    model: LPModel,
+    cost: LinearCost,
+    cvec: np.ndarray,
+    s: float,
+    sol: LPSolution,
+    cert: LPCertificate,
+    result: SolveResult,
+    stats: dict[str, Any],
+    rtol: float,
+    time_limit: float | None,
+    threads: int | None,
+) -> list[int] | None:
+    """The LP relaxation is fractional: diving heuristic, then branch and bound if needed.
+
+    Proofs, strongest first: the 0/1 value equals the exact LP optimum ("exact"); integer
+    costs and value ``= ceil(certified LP bound)`` ("exact"); within ``rtol`` of the
+    certified bound ("certified-bound"); HiGHS' branch and bound ("float").
+    """
+    import highspy
+
+    t0 = time.perf_counter()
+    lp_exact = cert.exact_value if cert.guarantee == "exact" else None
+    ceil_lb = _integer_bound(cost, cert.lower_bound)
+    dive = _dive(model, cvec, sol, s)
+    stats["seconds_dive"] = round(time.perf_counter() - t0, 4)
+
+    def proved(cols: list[int]) -> str | None:
+        total = cost.total(cols)
+        if lp_exact is not None and lp_exact.compare(total) == 0:
+            return "the 0/1 solution attains the exact LP optimum (fractional optima exist too)"
+        if ceil_lb is not None and total.compare(ceil_lb) == 0:
+            return f"integer objective: the value {ceil_lb} is the ceiling of the certified LP bound {float(cert.lower_bound or 0):.6g}"
+        return None
+
+    if dive is not None and not model.check_integral_point(dive):
+        why = proved(dive)
+        stats["dive_value"] = float(cost.report(cost.total(dive)))
+        if why is not None:
+            result.guarantee, result.optimal, result.gap = "exact", True, 0.0
+            result.notes.append(why + " (solution by LP diving)")
+            result.status = "dive optimal"
+            return dive
+    else:
+        dive = None
+    opts = SolverOptions(time_limit=time_limit, threads=threads, mip_rel_gap=0.0)
+    h = highs_model(model, cvec, integer=True, options=opts)
+    if dive is not None:
+        start = highspy.HighsSolution()
+        x0 = np.zeros(model.n_cols)
+        x0[dive] = 1.0
+        start.col_value = list(x0)
+        h.setSolution(start)
+    msol = _unscale(run(h, mip=True), s)
+    if msol.row_dual.size == model.n_rows:
+        msol.row_dual = model.true_row_duals(msol.row_dual)
+    sign = -1.0 if cost.sense == "max" else 1.0
+    stats.update(seconds_mip=round(msol.seconds, 4), mip_nodes=msol.nodes, mip_gap=msol.mip_gap)
+    if msol.mip_dual_bound is not None and math.isfinite(msol.mip_dual_bound):
+        stats["mip_dual_bound"] = sign * msol.mip_dual_bound
+    result.status = "mip " + msol.status
+    if msol.status == "infeasible":
+        raise SolverFailed(f"HiGHS: the 0/1 program of the {model.name} is infeasible")
+    if not (msol.has_solution and msol.status in ("optimal", "time-limit")):
+        result.notes.append(f"branch and bound ended ({msol.status}) without a triangulation")
+        return None
+    chosen = [int(j) for j in np.flatnonzero(msol.x > 0.5)]
+    why = proved(chosen)
+    ok, rel = _decide(cost, cost.total(chosen), cert.lower_bound, rtol)
+    result.gap = rel
+    if why is not None:
+        result.guarantee, result.optimal, result.gap = "exact", True, 0.0
+        result.notes.append(why)
+    elif ok:
+        result.guarantee, result.optimal = "certified-bound", True
+    else:
+        result.guarantee = "float"
+        result.optimal = msol.status == "optimal"
+        if msol.status == "time-limit":
+            result.notes.append(
+                "time limit reached in branch and bound: best triangulation found, not proven optimal"
+            )
+        if msol.mip_gap is not None:
+            result.notes.append(f"branch and bound in floating point (HiGHS gap {msol.mip_gap:.3g})")
+    return chosen
 
 
 def plain_mwt_lp(A: PointConfiguration, solver: str | None = None) -> dict[str, Any]:

@@ -458,6 +458,10 @@ def polygon() -> ClaimResult:
     ok = all(convex_ok) and all(s["equal"] for s in simple)
     verdict: Verdict = "holds-on-instances" if ok else "refuted"
     numbers: dict[str, Any] = {
+        "convex_sizes": f"{CONVEX_SIZES[0]}..{CONVEX_SIZES[-1]}",
+        "convex_dp_structure": all(c["dp_structure"] for c in convex),
+        "convex_vertices_enumerated": sum(c.get("vertices", 0) for c in convex),
+        "simple_lp_equals_dp": sum(s["equal"] for s in simple),
         "convex": convex,
         "simple": simple,
         "cost": "convex: any linear cost (DP duality); simple: the lengths (YY §1)",
@@ -595,6 +599,44 @@ def _forced_instances() -> list[ForcedData]:
     return [forced_data(rnd(n, seed)) for n, seed in FORCED_INSTANCES]
 
 
+FLOAT_INSTANCES = ((60, 4), (100, 5))
+"""Larger instances checked in floating point only (HiGHS' LP over all empty triangles,
+:func:`formulations.mwt.plain_mwt`): listed in the numbers, not in the certificate."""
+_FLOAT_CACHE: dict[tuple[int, int], dict[str, Any]] = {}
+
+
+def float_check(n: int, seed: int) -> dict[str, Any]:
+    """HiGHS' LP optimum (floats) against the skeleton and :func:`formulations.mwt.solve_mwt`."""
+    from formulations.mwt import mwt_skeleton, plain_mwt, solve_mwt
+
+    got = _FLOAT_CACHE.get((n, seed))
+    if got is not None:
+        return got
+    A = rnd(n, seed)
+    r = plain_mwt(A, lp_only=True)
+    s = solve_mwt(A)
+    _, _, S = mwt_skeleton(A)
+    edges = [tuple(sorted(int(v) for v in e)) for e in S.edges.tolist()]
+    fixed_in = {edges[i] for i in np.flatnonzero(S.fixed_in)}
+    alive = {edges[i] for i in np.flatnonzero(S.alive)}
+    lp_tris = {tuple(sorted(t)) for t in r.get("triangulation") or []}
+    mwt_tris = {tuple(sorted(int(v) for v in t)) for t in s["triangulation"]}
+    E = _tri_edges(sorted(lp_tris))
+    out = {
+        "n": n,
+        "seed": seed,
+        "lp_integral": bool(r["lp_integral"]),
+        "lp_is_solver_mwt": lp_tris == mwt_tris,
+        "in_weight_1": fixed_in <= E,
+        "out_weight_0": all(e in alive for e in E),
+        "faces_with_holes": int(s["faces_with_holes"]),
+        "columns": int(r["columns"]),
+        "guarantee": "float (HiGHS), not certified",
+    }
+    _FLOAT_CACHE[(n, seed)] = out
+    return out
+
+
 @claim(
     "YY-forced",
     "YY §4 Lemmas 4.1, 4.2",
@@ -641,10 +683,12 @@ def forced() -> ClaimResult:
         "instances": per,
         "fixed_in": sum(sum(r["fixed_in"].values()) for r in per),
         "fixed_out": sum(p["fixed_out"] for p in per),
+        "float_checks": [float_check(n, seed) for n, seed in FLOAT_INSTANCES],
     }
     reason = (
-        "exact certificates for n = 20, 30, 40 (the exact LP certificate over all empty triangles is "
-        "dense in C(n, 2) rows; n up to 200 is beyond the catalog's time budget)"
+        "exact certificates for n = 20, 30, 40; n = 60, 100 checked in floating point only (numbers: "
+        "float_checks): the exact basis re-solution grows with the C(n, 2) rows (n = 60 takes ~30 s, "
+        "n = 200 is beyond the catalog's budget)"
     )
     if not all(ok):
         reason = "an LP optimum could not be certified unique and integral on some instance; " + reason
@@ -683,7 +727,11 @@ def prop41() -> ClaimResult:
         )
     n_app = sum(p["applicable"] for p in per)
     verdict: Verdict = ("holds-on-instances" if all(ok) else "refuted") if n_app else "inconclusive"
-    numbers: dict[str, Any] = {"instances": per, "applicable": n_app}
+    numbers: dict[str, Any] = {
+        "instances": per,
+        "applicable": n_app,
+        "float_checks": [float_check(n, seed) for n, seed in FLOAT_INSTANCES],
+    }
     cert = make_certificate("YY-prop41", verdict, configs, {"instances": ws}, numbers)
     reason = "" if n_app else "no instance was solved by the heuristics"
     return ClaimResult("YY-prop41", "", verdict, numbers, [c["name"] for c in configs], cert, reason=reason)
@@ -697,7 +745,12 @@ CIRCLE_POINTS, CIRCLE_SEEDS = 49, (0, 1, 2, 3)
 
 def circle_center(k: int, seed: int) -> PointConfiguration:
     """The center ``(0, 0)`` (point 0) and ``k`` random integer points of the circle of
-    radius :data:`CIRCLE_RADIUS` (no two antipodal, so general position), by angle."""
+    radius :data:`CIRCLE_RADIUS` (no two antipodal, so general position), by angle.
+
+    >>> A = circle_center(6, seed=1)
+    >>> A.n, A.points[0], A.in_general_position
+    (7, (Fraction(0, 1), Fraction(0, 1)), True)
+    """
     import random
 
     R = CIRCLE_RADIUS

@@ -81,7 +81,12 @@ def form_json(form: dict[Sym, Fraction]) -> list[list[Any]]:
 
 
 def form_value(form: dict[Sym, Fraction], A: PointConfiguration) -> SqrtSum:
-    """The exact number a form stands for."""
+    """The exact number a form stands for.
+
+    >>> A = PointConfiguration([[0, 0], [3, 4], [3, 0]])
+    >>> form_value({(0, 1): Fraction(1), (1, 2): Fraction(1, 2), (): Fraction(-7)}, A).sign()
+    0
+    """
     return SqrtSum((Fraction(1) if not s else sq_length(A, s), c) for s, c in form.items())
 
 
@@ -168,7 +173,9 @@ def _dual_forms(
                     den = D * Dr
                     for r, t in zip(*np.nonzero(Yi), strict=True):
                         i = N[int(r)]
-                        out_f.setdefault(i, {})[syms[rad[int(t)]]] = Fraction(int(Yi[r, t]) * E.row_den[i], den)
+                        out_f.setdefault(i, {})[syms[rad[int(t)]]] = Fraction(
+                            int(Yi[r, t]) * E.row_den[i], den
+                        )
                     return out_f
     except (RuntimeError, ValueError):  # singular in floats: fall back to exact
         Y = None

@@ -41,7 +41,11 @@ def in_general_position(P: Sequence[X.Point]) -> bool:
 
 def rank_mod_p(rows: Sequence[Sequence[int]], p: int = (1 << 61) - 1) -> int:
     """Rank over GF(p) of an integer matrix.  The rank over Q is at least this (a nonzero
-    minor mod p is a nonzero integer), so it certifies full rank."""
+    minor mod p is a nonzero integer), so it certifies full rank.
+
+    >>> rank_mod_p([[1, 2], [2, 4]]), rank_mod_p([[1, 0], [1, 1]])
+    (1, 2)
+    """
     m = [[v % p for v in r] for r in rows]
     rank, ncols = 0, len(m[0]) if m else 0
     for c in range(ncols):
@@ -76,6 +80,11 @@ def vertices_dd(rows: Sequence[Ineq], N: int, s: Fraction) -> list[tuple[Fractio
     ``u, w`` are adjacent iff no third vertex is tight on every row tight at both.  Rows
     with many nonzeros are processed first (the order does not change the result, only
     the sizes of the intermediate polytopes).
+
+    >>> o, i = Fraction(0), Fraction(1)
+    >>> square = [((-i, o), o), ((o, -i), o), ((i, o), i), ((o, i), i)]
+    >>> sorted(tuple(int(c) for c in v) for v in vertices_dd(square, 2, Fraction(2)))
+    [(0, 0), (0, 1), (1, 0), (1, 1)]
     """
     rows = sorted(rows, key=lambda r: -sum(1 for a in r[0] if a))
     # tight sets are bit masks over: 0..N-1 the rows -x_j <= 0, N the row sum x <= s, then
@@ -175,7 +184,12 @@ class Lengths:
         return lo, hi
 
     def sign(self, form: Form) -> int:
-        """Exact sign of a form (intervals first, then :func:`proofs.exact.sqrt_sum_sign`)."""
+        """Exact sign of a form (intervals first, then :func:`proofs.exact.sqrt_sum_sign`).
+
+        >>> L = Lengths([(Fraction(0), Fraction(0)), (Fraction(3), Fraction(4)), (Fraction(1), Fraction(1))])
+        >>> L.sign({(0, 1): Fraction(1), (): Fraction(-5)}), L.sign({(0, 2): Fraction(1), (): Fraction(-1)})
+        (0, 1)
+        """
         if not form:
             return 0
         lo, hi = self.form_interval(form)

@@ -421,14 +421,14 @@ def verify_kirsanov(cert: dict[str, Any]) -> str:
 BETA_S = Fraction(2542, 4096)
 """``s >= sqrt(beta*^2 - 1)`` with ``beta* = 1.17682`` (Cheng-Xu): ``beta*^2 - 1 = 2 sqrt(3)/9``,
 so the condition is ``(9 s^2 / 2)^2 >= 3``, checked exactly below."""
+BETA_S_LOW = Fraction(2541, 4096)
+"""``s <= sqrt(beta*^2 - 1)``: ``(9 s^2 / 2)^2 <= 3`` (for proving an edge *not* in the skeleton)."""
 
 
-def in_beta_skeleton(P: Sequence[X.Point], a: int, b: int) -> bool:
-    """Whether no other point ``z`` sees ``ab`` at an angle whose cotangent is at most
-    ``s`` (``(z - a).(z - b) <= s |cross(b - a, z - a)|``): the union of the two disks of
-    diameter ``beta |ab|`` through ``a, b``, ``s = sqrt(beta^2 - 1)`` (a superset of the
-    beta*-disks), contains no point, so ``ab`` is in the beta*-skeleton."""
-    require((9 * BETA_S**2 / 2) ** 2 >= 3, "s is below sqrt(beta*^2 - 1)")
+def _seen_within(P: Sequence[X.Point], a: int, b: int, s: Fraction) -> bool:
+    """Whether some other point ``z`` has ``(z - a).(z - b) <= s |cross(b - a, z - a)|``, i.e.
+    sees ``ab`` under an angle with cotangent at most ``s``: ``z`` lies in the union of the
+    two disks of diameter ``beta |ab|`` through ``a`` and ``b``, ``s = sqrt(beta^2 - 1)``."""
     (ax, ay), (bx, by) = P[a], P[b]
     for z in range(len(P)):
         if z in (a, b):
@@ -436,9 +436,23 @@ def in_beta_skeleton(P: Sequence[X.Point], a: int, b: int) -> bool:
         zx, zy = P[z]
         dot = (zx - ax) * (zx - bx) + (zy - ay) * (zy - by)
         cr = abs((bx - ax) * (zy - ay) - (by - ay) * (zx - ax))
-        if dot <= BETA_S * cr:
-            return False
-    return True
+        if dot <= s * cr:
+            return True
+    return False
+
+
+def in_beta_skeleton(P: Sequence[X.Point], a: int, b: int) -> bool:
+    """``ab`` is in the beta*-skeleton: the disks for ``s = BETA_S >= sqrt(beta*^2 - 1)``
+    (a superset of the beta*-disks) hold no other point."""
+    require((9 * BETA_S**2 / 2) ** 2 >= 3, "s is below sqrt(beta*^2 - 1)")
+    return not _seen_within(P, a, b, BETA_S)
+
+
+def not_in_beta_skeleton(P: Sequence[X.Point], a: int, b: int) -> bool:
+    """``ab`` is not in the beta*-skeleton: the disks for ``s = BETA_S_LOW <= sqrt(beta*^2 -
+    1)`` (inside the beta*-disks) hold another point."""
+    require((9 * BETA_S_LOW**2 / 2) ** 2 <= 3, "s is above sqrt(beta*^2 - 1)")
+    return _seen_within(P, a, b, BETA_S_LOW)
 
 
 def _edge_list(v: Any, where: str) -> list[Edge]:
@@ -538,7 +552,7 @@ def verify_circle(cert: dict[str, Any]) -> str:
         if i == c:
             continue
         e = tuple(sorted((c, i)))
-        require(not in_beta_skeleton(P, *e), f"{list(e)} is in the beta-skeleton")
+        require(not_in_beta_skeleton(P, *e), f"{list(e)} may be in the beta-skeleton")
         L2 = X.sq_dist(P, *e)
         yxy = all(
             not (len(set(e) | set(f)) == 4 and X.segments_cross(P, e, f))

@@ -30,6 +30,8 @@ from math import comb
 from typing import Any
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from proofs import catalog
 from proofs.certificate import config_entry
@@ -52,7 +54,9 @@ def roundtrip(cert: dict[str, Any]) -> dict[str, Any]:
     return json.loads(json.dumps(cert))
 
 
-def moved(cert: dict[str, Any], index: int = 0, point: int = 0, near: tuple[int, int, int] = (1, 2, 3)) -> dict[str, Any]:
+def moved(
+    cert: dict[str, Any], index: int = 0, point: int = 0, near: tuple[int, int, int] = (1, 2, 3)
+) -> dict[str, Any]:
     """A copy with ``point`` moved near the centroid of three other points (the order type
     changes), digest recomputed."""
     c = copy.deepcopy(cert)
@@ -143,7 +147,10 @@ def test_cor3_refuted_with_the_derived_criterion() -> None:
     # facets counted from the criterion derived from Prop. 2 (outside points in the gaps
     # of at most two sides sharing a vertex), independently of the polytope computation
     expected = sum(
-        _adjacent_gaps(S, m) for m in (6, 7, 8) for k in range(4, m + 1) for S in itertools.combinations(range(m), k)
+        _adjacent_gaps(S, m)
+        for m in (6, 7, 8)
+        for k in range(4, m + 1)
+        for S in itertools.combinations(range(m), k)
     )
     assert n["facets"] == expected
     assert n["derived_criterion_holds"]
@@ -206,7 +213,7 @@ def test_ellipse_fractional_optimum() -> None:
 
 
 def test_ellipse_search_finds_fractional_instances() -> None:
-    from proofs.claims_kitt import ellipse_search
+    from proofs.claims_kitt_lp import ellipse_search
 
     found = ellipse_search(budget=300, seed=11)
     assert found, "a short search finds 8 points with a fractional cut-LP optimum"
@@ -247,3 +254,49 @@ def test_inconclusive_certificates_certify_nothing(cid: str) -> None:
     bad = copy.deepcopy(result(cid).certificate)
     bad["verdict"] = "inconclusive"
     assert rejected(bad)
+
+
+# ---------------------------------------------------------------------- the checker's own code
+@settings(max_examples=25, deadline=None)
+@given(
+    st.lists(
+        st.tuples(st.integers(-3, 3), st.integers(-3, 3), st.integers(-3, 3), st.integers(0, 6)),
+        min_size=1,
+        max_size=5,
+    )
+)
+def test_vertices_dd_matches_cdd(extra: list[tuple[int, int, int, int]]) -> None:
+    """The verifier's double description agrees with cddlib on cubes cut by random rows."""
+    from polytopes.polytope import Constraint, Polytope
+    from proofs.verify_lp import vertices_dd
+
+    o, i = Fraction(0), Fraction(1)
+    rows = []
+    for j in range(3):
+        rows.append((tuple(-i if k == j else o for k in range(3)), o))
+        rows.append((tuple(i if k == j else o for k in range(3)), i))
+    rows += [((Fraction(a), Fraction(b), Fraction(c)), Fraction(d, 2)) for a, b, c, d in extra]
+    P = Polytope.from_h("xyz", [Constraint(a, b) for a, b in rows])
+    mine = vertices_dd(rows, 3, Fraction(3))
+    assert sorted(set(mine)) == sorted(P.vertices)
+    assert len(mine) == len(set(mine))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(st.integers(1, 60), st.integers(-9, 9)), min_size=1, max_size=6))
+def test_sqrt_sum_sign_matches_high_precision(terms: list[tuple[int, int]]) -> None:
+    """Exact signs of sums of square roots against 80-digit decimals; sums that are 0 by
+    ``sqrt(k^2 r) = k sqrt(r)`` are recognized."""
+    from decimal import Decimal, getcontext
+
+    from proofs.exact import sqrt_sum_sign
+
+    getcontext().prec = 80
+    val = sum((Decimal(c) * Decimal(r).sqrt() for r, c in terms), Decimal(0))
+    s = sqrt_sum_sign([(Fraction(r), Fraction(c)) for r, c in terms])
+    if abs(val) > Decimal(10) ** -60:
+        assert s == (1 if val > 0 else -1)
+    zero = [(Fraction(r), Fraction(c)) for r, c in terms] + [
+        (Fraction(4 * r), Fraction(-c, 2)) for r, c in terms
+    ]
+    assert sqrt_sum_sign(zero) == 0
