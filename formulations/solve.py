@@ -48,8 +48,8 @@ from formulations.model import (
     LPSolution,
     SolverOptions,
     cocircuit_model,
-    edge_model,
     collect,
+    edge_model,
     from_system,
     highs_model,
     run,
@@ -283,7 +283,7 @@ def default_lp_options(
     """
     if solver is None or solver == "auto":
         equalities = model.equations() == model.n_rows
-        if d >= 3 and model.n_cols > 25_000 and equalities:
+        if d >= 3 and model.n_cols > 10_000 and equalities:
             return SolverOptions(time_limit=time_limit, threads=threads, solver="ipm-box")
         solver = "choose"
     return SolverOptions(time_limit=time_limit, threads=threads, solver=solver)
