@@ -49,7 +49,7 @@ def random_planar(n: int, seed: int, bound: int = 1000) -> PointConfiguration:
 
 
 def _cli(name: str, spec: str, cuts: tuple[str, ...] = (), fine: bool | None = None) -> Polytope:
-    from polytopes.cli import build_polytope
+    from tripoly.commands.polytope import build_polytope
     from tripoly.io import load_configuration
 
     return build_polytope(name, load_configuration(spec), fine, list(cuts))
@@ -121,7 +121,7 @@ def extra_instances() -> list[tuple[str, Callable[[], Polytope]]]:
 
 
 def _cli_hull(name: str, spec: str) -> Polytope:
-    from polytopes.cli import build_polytope
+    from tripoly.commands.polytope import build_polytope
     from tripoly.io import load_configuration
 
     return build_polytope(name, load_configuration(spec), None, [], hull_edges=True)

@@ -53,7 +53,7 @@ from formulations.objectives import (
     exact_sort,
 )
 from geometry.configuration import PointConfiguration, Simplex
-from tripoly.errors import InvalidConfiguration, SolverFailed
+from geometry.errors import InvalidConfiguration, SolverFailed
 
 
 # ---------------------------------------------------------------------------- exact keys

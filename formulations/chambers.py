@@ -48,7 +48,7 @@ from fractions import Fraction
 from formulations.formulation0 import d_simplices
 from formulations.system import ONE, ZERO, LinearSystem, Row
 from geometry.configuration import PointConfiguration, Simplex
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 
 Point = tuple[Fraction, Fraction]
 

@@ -41,7 +41,7 @@ import numpy as np
 from formulations.model import LPModel, SolverOptions, edge_model, solve_lp, solve_mip
 from formulations.solve import check_triangulation, plain_mwt_lp, solve, triangles_of_edges
 from geometry.configuration import PointConfiguration, Simplex
-from tripoly.errors import InvalidConfiguration, SolverFailed
+from geometry.errors import InvalidConfiguration, SolverFailed
 
 __all__ = [
     "TABLE2",

@@ -37,7 +37,7 @@ from fractions import Fraction
 from formulations.formulation0 import volume_row
 from formulations.system import MINUS_ONE, ONE, LinearSystem, Row
 from geometry.configuration import PointConfiguration, Simplex
-from tripoly.errors import TripolyError
+from geometry.errors import TripolyError
 
 
 def all_simplices(A: PointConfiguration, fine: bool = False) -> tuple[tuple[Simplex, ...], ...]:

@@ -24,7 +24,7 @@ general position both forms define the same polytope (tested in
 
 - ``"cocircuit"``: all (d-1)-simplices, boundary ones with right-hand side 1.  Valid when
   every hull facet has exactly d points (in particular in general position); otherwise
-  :class:`~tripoly.errors.NotInGeneralPosition` names a facet with more points.
+  :class:`~geometry.errors.NotInGeneralPosition` names a facet with more points.
 - ``"interior+volume"``: interior (d-1)-simplices and the volume equation.
 - ``"auto"`` (default): ``"cocircuit"`` when every hull facet has exactly d points, else
   ``"interior+volume"``.
@@ -57,9 +57,9 @@ import numpy as np
 from formulations.formulation0 import d_simplices, volume_row
 from formulations.system import MINUS_ONE, ONE, ZERO, LinearSystem, Row
 from geometry.configuration import PointConfiguration, Simplex
+from geometry.errors import InvalidConfiguration, NotInGeneralPosition
 from geometry.hull import hull_facets
 from geometry.predicates import determinants
-from tripoly.errors import InvalidConfiguration, NotInGeneralPosition
 
 Form = Literal["auto", "cocircuit", "interior+volume"]
 FORMS = ("auto", "cocircuit", "interior+volume")

@@ -51,7 +51,7 @@ import numpy as np
 import scipy.sparse
 
 from geometry.configuration import PointConfiguration, Simplex
-from tripoly.errors import InvalidConfiguration, SolverFailed
+from geometry.errors import InvalidConfiguration, SolverFailed
 
 INF = math.inf
 
@@ -430,7 +430,7 @@ def cocircuit_model(A: PointConfiguration, simps: Sequence[Simplex], name: str =
 # ---------------------------------------------------------------------------- HiGHS
 def new_highs() -> Any:
     """A silent ``highspy.Highs`` object (banner swallowed, ``output_flag`` off)."""
-    from tripoly.highs import new_highs as _new
+    from polytopes.highs import new_highs as _new
 
     return _new()
 

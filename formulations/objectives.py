@@ -50,8 +50,8 @@ from typing import Any, Literal
 import numpy as np
 
 from geometry.configuration import PointConfiguration, Simplex
+from geometry.errors import InvalidConfiguration
 from geometry.linalg import det_int
-from tripoly.errors import InvalidConfiguration
 
 Number = int | Fraction
 

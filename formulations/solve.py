@@ -69,7 +69,7 @@ from formulations.model import (
 )
 from formulations.objectives import BOTTLENECK_OBJECTIVES, LinearCost, SqrtSum, linear_cost
 from geometry.configuration import PointConfiguration, Simplex
-from tripoly.errors import InvalidConfiguration, SolverFailed
+from geometry.errors import InvalidConfiguration, SolverFailed
 
 FORMULATIONS = ("0", "1", "2", "edge")
 INTEGRALITY_TOL = 1e-9

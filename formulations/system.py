@@ -31,7 +31,7 @@ from collections.abc import Hashable, Mapping, Sequence
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any, Literal, NamedTuple
 
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 
 if TYPE_CHECKING:
     import scipy.sparse

@@ -43,8 +43,8 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from geometry.configuration import PointConfiguration, Simplex
+from geometry.errors import InvalidConfiguration
 from geometry.predicates import combinations_array, determinants
-from tripoly.errors import InvalidConfiguration
 
 __all__ = ["SignedSet", "circuit_signs", "circuits", "cocircuits", "det_stack"]
 

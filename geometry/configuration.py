@@ -25,7 +25,7 @@ Fraction(1, 2)
 >>> PointConfiguration([[0, 0], [0, 0]])
 Traceback (most recent call last):
 ...
-tripoly.errors.InvalidConfiguration: points 0 and 1 are equal: (0, 0)
+geometry.errors.InvalidConfiguration: points 0 and 1 are equal: (0, 0)
 """
 
 from __future__ import annotations
@@ -41,8 +41,8 @@ from typing import Any
 
 import numpy as np
 
+from geometry.errors import InvalidConfiguration, NotInGeneralPosition
 from geometry.linalg import det_int, rank_frac
-from tripoly.errors import InvalidConfiguration, NotInGeneralPosition
 
 Simplex = tuple[int, ...]
 """A simplex: the sorted tuple of the indices of its vertices."""
@@ -73,7 +73,7 @@ def to_fraction(value: Any, where: str = "value") -> Fraction:
     >>> to_fraction("1/0", "point 2, coordinate 0")
     Traceback (most recent call last):
     ...
-    tripoly.errors.InvalidConfiguration: point 2, coordinate 0: zero denominator in '1/0'
+    geometry.errors.InvalidConfiguration: point 2, coordinate 0: zero denominator in '1/0'
     """
     if isinstance(value, bool):
         raise InvalidConfiguration(f"{where}: {value!r} is a boolean, not a number")

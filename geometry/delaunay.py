@@ -13,7 +13,7 @@ Degenerate input (cospherical points) has non-simplicial Delaunay cells.  By def
 such cell is replaced by its placing triangulation in index order (the same order in every
 cell, so shared faces agree): this is the regular triangulation for the heights
 ``|a|^2 + ε·ω`` with ``ω`` the placing heights, a *Delaunay refinement*; with
-``degenerate="raise"`` a :class:`~tripoly.errors.NotInGeneralPosition` naming ``d+2``
+``degenerate="raise"`` a :class:`~geometry.errors.NotInGeneralPosition` naming ``d+2``
 cospherical points is raised instead.  Tajima-Imai §4.2 (Figs. 5-7) compare Delaunay
 triangulations of random points in the cube with optimal ones.
 
@@ -29,7 +29,7 @@ Examples
 >>> delaunay_triangulation(sq, degenerate="raise")  # doctest: +ELLIPSIS
 Traceback (most recent call last):
 ...
-tripoly.errors.NotInGeneralPosition: cospherical points 0 (0, 0), 1 (1, 0), 2 (0, 1), 3 (1, 1): ...
+geometry.errors.NotInGeneralPosition: cospherical points 0 (0, 0), 1 (1, 0), 2 (0, 1), 3 (1, 1): ...
 """
 
 from __future__ import annotations
@@ -43,10 +43,10 @@ import numpy as np
 
 from geometry.circuits import det_stack
 from geometry.configuration import PointConfiguration, Simplex
+from geometry.errors import InvalidConfiguration, NotInGeneralPosition, SolverFailed
 from geometry.hull import placing_triangulation
 from geometry.predicates import combinations_array, orientations
 from geometry.triangulation import Triangulation
-from tripoly.errors import InvalidConfiguration, NotInGeneralPosition, SolverFailed
 
 __all__ = ["delaunay_cells", "delaunay_triangulation", "in_sphere"]
 

@@ -61,7 +61,7 @@ from typing import Any
 import numpy as np
 
 from geometry.configuration import PointConfiguration, Simplex
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 
 __all__ = [
     "containment",
@@ -533,7 +533,7 @@ def points_in_simplex(A: PointConfiguration, simplex: Sequence[int]) -> tuple[in
     >>> points_in_simplex(A, (0, 1, 3))  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    tripoly.errors.InvalidConfiguration: (0, 1, 3) is not a simplex: points 0 (0, 0), ... dependent
+    geometry.errors.InvalidConfiguration: (0, 1, 3) is not a simplex: points 0 (0, 0), ... dependent
     """
     s = _check_simplex(A, simplex)
     inside, degenerate = containment(A, np.array([s], dtype=np.intp))

@@ -59,12 +59,12 @@ import numpy as np
 
 from geometry.configuration import PointConfiguration, Simplex
 from geometry.empty import empty_simplices
+from geometry.errors import InvalidConfiguration
 from geometry.hull import is_boundary_face
 from geometry.intersection import incompatibility_masks
 from geometry.predicates import combinations_array, determinants, orientations
 from geometry.simplices import simplices as all_simplices
 from geometry.triangulation import Triangulation
-from tripoly.errors import InvalidConfiguration
 
 __all__ = ["count_triangulations", "generic_interior_point", "triangulations"]
 

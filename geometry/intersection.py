@@ -49,9 +49,9 @@ import numpy as np
 
 from geometry.circuits import SignedSet, _all_circuits, _dependent, _raw_circuits
 from geometry.configuration import PointConfiguration, Simplex
+from geometry.errors import InvalidConfiguration
 from geometry.linalg import solve_frac
 from geometry.predicates import determinants
-from tripoly.errors import InvalidConfiguration
 
 __all__ = [
     "crossing_pairs",

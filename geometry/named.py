@@ -35,7 +35,7 @@ Examples
 >>> by_name("pentagon-centre")  # doctest: +ELLIPSIS
 Traceback (most recent call last):
 ...
-tripoly.errors.InvalidConfiguration: unknown configuration 'pentagon-centre'; valid names: ...
+geometry.errors.InvalidConfiguration: unknown configuration 'pentagon-centre'; valid names: ...
 """
 
 from __future__ import annotations
@@ -50,8 +50,8 @@ import numpy as np
 
 from geometry.configuration import PointConfiguration
 from geometry.empty import _cofactor_columns
+from geometry.errors import InvalidConfiguration, TripolyError
 from geometry.linalg import rank_frac
-from tripoly.errors import InvalidConfiguration, TripolyError
 
 __all__ = [
     "NAMED",
@@ -627,7 +627,7 @@ def by_name(spec: str) -> PointConfiguration:
     >>> by_name("convex:x")
     Traceback (most recent call last):
     ...
-    tripoly.errors.InvalidConfiguration: convex: 'x' is not an integer (usage: convex:N)
+    geometry.errors.InvalidConfiguration: convex: 'x' is not an integer (usage: convex:N)
     """
     if not isinstance(spec, str):
         raise InvalidConfiguration(f"a configuration spec is a string, got {spec!r}")

@@ -27,9 +27,9 @@ from typing import Literal
 import numpy as np
 
 from geometry.configuration import PointConfiguration, Simplex
+from geometry.errors import InvalidConfiguration
 from geometry.linalg import solve_frac
 from geometry.predicates import combinations_array, determinants
-from tripoly.errors import InvalidConfiguration
 
 Location = Literal["interior", "boundary", "vertex", "outside"]
 

@@ -26,7 +26,7 @@ Examples
 >>> Triangulation(sq, [[0, 1, 7]])
 Traceback (most recent call last):
 ...
-tripoly.errors.InvalidConfiguration: simplex (0, 1, 7): 7 is not a point index in 0..4
+geometry.errors.InvalidConfiguration: simplex (0, 1, 7): 7 is not a point index in 0..4
 """
 
 from __future__ import annotations
@@ -40,10 +40,10 @@ from typing import Any
 import numpy as np
 
 from geometry.configuration import PointConfiguration, Simplex, format_fraction
+from geometry.errors import InvalidConfiguration
 from geometry.hull import hull_volume, is_boundary_face, placing_triangulation
 from geometry.intersection import improper_pairs, improper_witness
 from geometry.predicates import orientations
-from tripoly.errors import InvalidConfiguration
 
 __all__ = ["CheckReport", "Triangulation"]
 

@@ -10,7 +10,7 @@ Coordinates
 Numbers
     Every coordinate, coefficient and right-hand side is a :class:`fractions.Fraction`.
     Inputs may be ``int``, ``Fraction`` or rational strings (``"1/2"``); floats are refused
-    (:class:`tripoly.errors.InvalidConfiguration`).
+    (:class:`geometry.errors.InvalidConfiguration`).
 
 H-representation
     A :class:`Constraint` ``(coeffs, rhs, equality=False, name=None)`` means

@@ -40,9 +40,9 @@ from formulations.formulation0 import d_simplices, formulation0
 from formulations.formulation1 import formulation1
 from formulations.formulation2 import formulation2
 from geometry.configuration import PointConfiguration
+from geometry.errors import InvalidConfiguration
 from polytopes.compare import contains_by_lp, equal_by_lp
 from polytopes.polytope import Polytope
-from tripoly.errors import InvalidConfiguration
 
 __all__ = [
     "NAMES",
@@ -159,7 +159,7 @@ def build(name: str, A: PointConfiguration, fine: bool = False, **options: Any) 
     >>> build("P3", sq)
     Traceback (most recent call last):
     ...
-    tripoly.errors.InvalidConfiguration: unknown polytope 'P3'; known: P0, P1, P1prime, P2, P2-chambers, universal
+    geometry.errors.InvalidConfiguration: unknown polytope 'P3'; known: P0, P1, P1prime, P2, P2-chambers, universal
     """
     try:
         builder = _BUILDERS[name]

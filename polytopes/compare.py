@@ -42,8 +42,8 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
+from geometry.errors import InvalidConfiguration
 from polytopes.polytope import Constraint, LPResult, Polytope
-from tripoly.errors import InvalidConfiguration
 
 if TYPE_CHECKING:
     from geometry.configuration import PointConfiguration, Simplex
@@ -349,7 +349,7 @@ def p0_within_p1_by_lp(A: PointConfiguration, fine: bool = False, use_rows: bool
     vertex ``x*`` is tested by an exact feasibility LP for a lift into :math:`P_1'`:
     ``contained=False`` with ``x*`` as the witness when there is none, a counterexample
     to TI Prop. 2.  If ``x*`` lifts otherwise (the max-lift is only one lift) the question
-    is open: :class:`~tripoly.errors.SolverFailed` says so.
+    is open: :class:`~geometry.errors.SolverFailed` says so.
 
     Returns
     -------
@@ -365,8 +365,8 @@ def p0_within_p1_by_lp(A: PointConfiguration, fine: bool = False, use_rows: bool
     >>> r.contained, r.n_lps > 0
     (True, True)
     """
+    from geometry.errors import SolverFailed
     from polytopes.builders import P0, P1prime
-    from tripoly.errors import SolverFailed
 
     F1, rows0, above = _max_lift_data(A, fine)
     p0 = P0(A, fine)

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any, Literal
 
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 
 try:  # python-flint is an optional extra; it is ~5x faster than sympy for exact ranks.
     import flint
@@ -57,7 +57,7 @@ def as_fraction(value: object, what: str = "value") -> Fraction:
     >>> as_fraction(0.5)
     Traceback (most recent call last):
     ...
-    tripoly.errors.InvalidConfiguration: value: 0.5 is a float; exact code takes int, \
+    geometry.errors.InvalidConfiguration: value: 0.5 is a float; exact code takes int, \
 Fraction or a rational string
     """
     if type(value) is Fraction:

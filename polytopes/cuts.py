@@ -62,6 +62,7 @@ import networkx as nx
 import numpy as np
 
 from geometry.configuration import PointConfiguration
+from geometry.errors import InvalidConfiguration, NotInGeneralPosition
 from polytopes.edge import (
     EdgeGraph,
     IntersectionGraph,
@@ -69,7 +70,6 @@ from polytopes.edge import (
     edge_graph,
 )
 from polytopes.polytope import Constraint, as_fraction
-from tripoly.errors import InvalidConfiguration, NotInGeneralPosition
 
 Label = tuple[int, ...]
 _ZERO = Fraction(0)

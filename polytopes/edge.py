@@ -57,10 +57,10 @@ import networkx as nx
 
 from geometry.configuration import PointConfiguration, Simplex
 from geometry.empty import empty_simplices
+from geometry.errors import InvalidConfiguration
 from geometry.hull import hull_facets
 from geometry.simplices import simplices
 from polytopes.polytope import Constraint, Polytope
-from tripoly.errors import InvalidConfiguration
 
 if TYPE_CHECKING:
     from polytopes.cuts import Cut
@@ -328,7 +328,7 @@ def independent_sets(G: IntersectionGraph, size: int | None = None, limit: int =
     size : int, optional
         Only the independent sets of exactly this size (pruned search).
     limit : int
-        Raise :class:`~tripoly.errors.InvalidConfiguration` when more sets exist.  The
+        Raise :class:`~geometry.errors.InvalidConfiguration` when more sets exist.  The
         default :data:`MAX_ENUMERATED` (2 * 10^5) covers the convex 8-gon (903 dissections)
         and random 7-point sets; beyond it use P_rel with cuts instead.
 
@@ -455,7 +455,7 @@ def P_ind(
     """The independent set polytope of the edge intersection graph (KITT §5).
 
     V-described by the incidence vectors of all non-crossing edge sets (enumerated; raises
-    :class:`~tripoly.errors.InvalidConfiguration` beyond ``limit`` sets).
+    :class:`~geometry.errors.InvalidConfiguration` beyond ``limit`` sets).
     """
     G = _coordinates(A, hull_edges, fine)
     N = len(G.labels)

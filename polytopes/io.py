@@ -61,8 +61,8 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any, Literal
 
+from geometry.errors import InvalidConfiguration, SolverFailed
 from polytopes.polytope import Constraint, Polytope, Sense, Vector, as_fraction
-from tripoly.errors import InvalidConfiguration, SolverFailed
 
 __all__ = [
     "CddFile",

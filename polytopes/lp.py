@@ -10,8 +10,8 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Literal
 
+from geometry.errors import CertificateRejected
 from polytopes.constraint import _ZERO, Constraint, Sense, Vector, exact_solve
-from tripoly.errors import CertificateRejected
 
 
 @dataclass(frozen=True)
@@ -99,7 +99,7 @@ def _lp_highs(constraints: tuple[Constraint, ...], c: Vector, sense: Sense) -> L
     if any(not con._sparse and con.rhs < 0 for con in constraints):
         return "a constraint 0 <= b with b < 0 is present"
     lp, row_src, lo_src, up_src = highs_lp(constraints, c, sense)
-    from tripoly.highs import new_highs
+    from polytopes.highs import new_highs
 
     h = new_highs()
     h.setOptionValue("output_flag", False)

@@ -28,7 +28,7 @@ lrs's conventions (as for cdd)
 
 Errors
     A missing binary, a failing run or unreadable output raise
-    :class:`~tripoly.errors.SolverFailed`; a run longer than ``timeout`` seconds is killed
+    :class:`~geometry.errors.SolverFailed`; a run longer than ``timeout`` seconds is killed
     and raises :class:`EnumerationTimeout` (a :class:`SolverFailed`).
 
 When to use which backend: see ``docs/performance.md`` (section on vertex enumeration) and
@@ -62,7 +62,7 @@ from fractions import Fraction
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
-from tripoly.errors import InvalidConfiguration, SolverFailed
+from geometry.errors import InvalidConfiguration, SolverFailed
 
 if TYPE_CHECKING:
     from polytopes.polytope import Polytope

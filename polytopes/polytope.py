@@ -25,6 +25,7 @@ from typing import Any, Literal
 import cdd
 import cdd.gmp
 
+from geometry.errors import CertificateRejected, InvalidConfiguration, SolverFailed
 from polytopes import lrs as _lrs
 from polytopes.constraint import (
     _ONE,
@@ -45,7 +46,6 @@ from polytopes.constraint import (
     exact_solve,
 )
 from polytopes.lp import LPResult, _lp_highs, check_lp_certificate
-from tripoly.errors import CertificateRejected, InvalidConfiguration, SolverFailed
 
 __all__ = [
     "Constraint",

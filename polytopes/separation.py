@@ -15,6 +15,7 @@ from typing import Any
 import networkx as nx
 
 from geometry.configuration import PointConfiguration
+from geometry.errors import InvalidConfiguration
 from polytopes.edge import (
     EdgeGraph,
     IntersectionGraph,
@@ -22,7 +23,6 @@ from polytopes.edge import (
     triangle_graph,
 )
 from polytopes.polytope import as_fraction
-from tripoly.errors import InvalidConfiguration
 
 Label = tuple[int, ...]
 _ZERO = Fraction(0)

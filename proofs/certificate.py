@@ -33,8 +33,8 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
+from geometry.errors import MalformedCertificate
 from proofs.exact import Point, canonical_digest, fstr, points_from_strings
-from tripoly.errors import MalformedCertificate
 
 FORMAT = "tripoly-certificate/1"
 
@@ -88,7 +88,7 @@ def points_of(entry: Any) -> list[Point]:
     pts = points_from_strings(entry["points"])
     digest = entry.get("sha256")
     if digest is not None and digest != canonical_digest(pts):
-        from tripoly.errors import CertificateRejected
+        from geometry.errors import CertificateRejected
 
         raise CertificateRejected(
             f"configuration {entry.get('name', '')!r} was changed after the certificate was made "

@@ -269,7 +269,7 @@ def pentagon() -> ClaimResult:
 def conj1_instances() -> list[PointConfiguration]:
     """pentagon+center, random 6-, 7-, 8-point sets, and the search: seeded draws of the
     search generators (uniform integer points; a center with points on a circle)."""
-    from tripoly.search.generators import generate, trial_seed
+    from geometry.generators import generate, trial_seed
 
     out = [pentagon_center(), rnd(6, 2), rnd(7, 2), rnd(8, 2)]
     for gen in ("uniform", "circle-center"):

@@ -19,13 +19,13 @@ from formulations.experiments import TABLE2 as PAPER_TABLE2
 from formulations.experiments import TABLE3 as PAPER_TABLE3
 from formulations.formulation2 import formulation2
 from geometry.configuration import PointConfiguration, Simplex
+from geometry.errors import SolverFailed
 from geometry.named import random_uniform
 from proofs.catalog import claim
 from proofs.certificate import config_from, make_certificate, q, vector_to
 from proofs.claims_ti import _holds
 from proofs.instance import _row_key
 from proofs.result import ClaimResult, Verdict
-from tripoly.errors import SolverFailed
 
 # ---------------------------------------------------------------------- TI §4 (experiments)
 TABLE2 = {n: (rows, cols) for n, (rows, cols, _, _) in PAPER_TABLE2.items()}

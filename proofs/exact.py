@@ -32,7 +32,7 @@ from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
 
-from tripoly.errors import MalformedCertificate
+from geometry.errors import MalformedCertificate
 
 Point = tuple[Fraction, ...]
 Simp = tuple[int, ...]

@@ -52,10 +52,10 @@ from formulations.formulation1 import formulation1
 from formulations.formulation2 import formulation2
 from formulations.system import LinearSystem, Row
 from geometry.configuration import PointConfiguration, Simplex
+from geometry.errors import InvalidConfiguration, SolverFailed
 from polytopes.polytope import LPResult, Polytope, exact_rref
 from proofs.certificate import config_from, make_certificate, q, vector_to
 from proofs.result import ClaimResult, Verdict
-from tripoly.errors import InvalidConfiguration, SolverFailed
 
 Multipliers = list[list[Any]]
 

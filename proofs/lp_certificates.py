@@ -207,7 +207,7 @@ def certified_lp(
     HiGHS' tolerance, as in near-degenerate symmetric instances), HiGHS is rerun with
     feasibility tolerances 1e-10 and 1e-12, then without presolve."""
     from formulations.model import SolverOptions
-    from tripoly.errors import SolverFailed
+    from geometry.errors import SolverFailed
 
     model = from_system(system, upper_one=upper_one)
     tries = (

@@ -2,8 +2,8 @@
 
 Each claim id has one verifier function, registered with :func:`verifies`, that takes the
 certificate dict and either returns a one-line summary of what it confirmed or raises
-:class:`~tripoly.errors.CertificateRejected` with the reason (a structurally bad file
-raises :class:`~tripoly.errors.MalformedCertificate`).  Verifier functions use only
+:class:`~geometry.errors.CertificateRejected` with the reason (a structurally bad file
+raises :class:`~geometry.errors.MalformedCertificate`).  Verifier functions use only
 :mod:`proofs.exact` and :mod:`proofs.certificate` -- never the code that produced the
 certificate -- and recompute from the configuration everything they use.
 
@@ -16,7 +16,7 @@ import importlib
 from collections.abc import Callable
 from typing import Any
 
-from tripoly.errors import CertificateRejected, MalformedCertificate
+from geometry.errors import CertificateRejected, MalformedCertificate
 
 Verifier = Callable[[dict[str, Any]], str]
 _VERIFIERS: dict[str, Verifier] = {}

@@ -11,6 +11,7 @@ import itertools
 from fractions import Fraction
 from typing import Any
 
+from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of, simplex_key, vector_from
 from proofs.verifier import require, verifies
@@ -24,7 +25,6 @@ from proofs.verify_ti import (
     p2_keyed,
     polygon_M,
 )
-from tripoly.errors import MalformedCertificate
 
 
 # ====================================================================== tripoly check: cuts and facets

@@ -20,6 +20,7 @@ from collections.abc import Iterable, Iterator, Sequence
 from fractions import Fraction
 from typing import Any
 
+from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of
 from proofs.verifier import require, verifies
@@ -30,7 +31,6 @@ from proofs.verify_lp import (
     rank_mod_p,
     vertices_dd,
 )
-from tripoly.errors import MalformedCertificate
 
 Edge = tuple[int, ...]
 _ZERO = Fraction(0)

@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
 
+from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of
 from proofs.verifier import require, verifies
@@ -29,7 +30,6 @@ from proofs.verify_kitt import (
     odd_cycle_ok,
 )
 from proofs.verify_lp import Lengths, LPRow, add_form, check_lp_optimum, form_str, parse_lp
-from tripoly.errors import MalformedCertificate
 
 _ZERO = Fraction(0)
 _ONE = Fraction(1)

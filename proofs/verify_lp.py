@@ -23,9 +23,9 @@ from collections.abc import Iterable, Mapping, Sequence
 from fractions import Fraction
 from typing import Any
 
+from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.verifier import require
-from tripoly.errors import MalformedCertificate
 
 Tri = tuple[int, ...]
 Edge = tuple[int, ...]

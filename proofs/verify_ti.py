@@ -9,10 +9,10 @@ import itertools
 from fractions import Fraction
 from typing import Any
 
+from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of, simplex_key, vector_from
 from proofs.verifier import require, verifies
-from tripoly.errors import MalformedCertificate
 
 
 def check_odd_cycle_cut(P: list[X.Point], support: list[X.Simp], rhs: Fraction) -> None:

@@ -12,6 +12,7 @@ from collections.abc import Iterable, Sequence
 from fractions import Fraction
 from typing import Any
 
+from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of
 from proofs.verifier import require, verifies
@@ -26,7 +27,6 @@ from proofs.verify_lp import (
     form_str,
     length_form,
 )
-from tripoly.errors import MalformedCertificate
 
 Tri = tuple[int, ...]
 Edge = tuple[int, ...]

@@ -8,11 +8,11 @@ import json
 from fractions import Fraction
 from typing import Any
 
+from geometry.errors import CertificateRejected, MalformedCertificate
 from proofs import catalog
 from proofs.certificate import config_entry
 from proofs.result import ClaimResult
 from proofs.verifier import verify
-from tripoly.errors import CertificateRejected, MalformedCertificate
 
 _CACHE: dict[str, ClaimResult] = {}
 

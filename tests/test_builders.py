@@ -28,6 +28,7 @@ from topcom import n_triangulations, requires_topcom
 from formulations import formulation0, formulation1, formulation2
 from geometry.configuration import PointConfiguration
 from geometry.enumeration import count_triangulations, triangulations
+from geometry.errors import InvalidConfiguration
 from geometry.named import convex_polygon, cube, grid, pentagon_center
 from polytopes.builders import NAMES, P0, P1, P2, P1prime, P2_chambers, build, universal
 from polytopes.compare import (
@@ -38,7 +39,6 @@ from polytopes.compare import (
 )
 from polytopes.polytope import Constraint
 from tripoly.cli import main
-from tripoly.errors import InvalidConfiguration
 
 F = Fraction
 HALF = F(1, 2)

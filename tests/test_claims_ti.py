@@ -26,11 +26,11 @@ from typing import Any
 
 import pytest
 
+from geometry.errors import CertificateRejected, MalformedCertificate
 from proofs import catalog
 from proofs.certificate import config_entry
 from proofs.result import ClaimResult
 from proofs.verifier import verify
-from tripoly.errors import CertificateRejected, MalformedCertificate
 
 _CACHE: dict[str, ClaimResult] = {}
 

@@ -27,7 +27,7 @@ import pytest
 import tripoly
 import tripoly.cli as cli
 from geometry.configuration import PointConfiguration
-from tripoly.errors import CertificateRejected, MalformedCertificate, SolverFailed
+from geometry.errors import CertificateRejected, MalformedCertificate, SolverFailed
 from tripoly.io import read_configuration
 from tripoly.progress import NoProgress, progress_bar
 
@@ -273,10 +273,10 @@ def test_command_modules_register_and_missing_ones_are_skipped(
 
 def test_the_planned_command_modules_are_listed() -> None:
     assert cli.COMMAND_MODULES == (
-        "polytopes.cli",
-        "proofs.cli",
-        "formulations.cli",
-        "tripoly.search_cli",
+        "tripoly.commands.polytope",
+        "tripoly.commands.proofs",
+        "tripoly.commands.formulation",
+        "tripoly.commands.search",
     )
 
 

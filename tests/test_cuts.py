@@ -21,6 +21,7 @@ from hypothesis import strategies as st
 
 from geometry.configuration import PointConfiguration
 from geometry.enumeration import count_triangulations, triangulations
+from geometry.errors import InvalidConfiguration, NotInGeneralPosition
 from geometry.hull import placing_triangulation
 from geometry.named import convex_polygon, pentagon_center, random_uniform
 from polytopes.cuts import (
@@ -49,7 +50,6 @@ from polytopes.edge import (
     triangle_graph,
 )
 from polytopes.polytope import Constraint, Polytope
-from tripoly.errors import InvalidConfiguration, NotInGeneralPosition
 
 F = Fraction
 HALF = F(1, 2)

@@ -18,6 +18,7 @@ from hypothesis import strategies as st
 
 from geometry.configuration import PointConfiguration
 from geometry.enumeration import count_triangulations, triangulations
+from geometry.errors import InvalidConfiguration
 from geometry.named import convex_polygon, pentagon_center, random_uniform
 from polytopes.edge import (
     EdgeGraph,
@@ -31,7 +32,6 @@ from polytopes.edge import (
     relaxed_mwt,
 )
 from polytopes.polytope import Constraint, Polytope, exact_rank
-from tripoly.errors import InvalidConfiguration
 
 F = Fraction
 DISSECTIONS = {4: 3, 5: 11, 6: 45, 7: 197}  # non-crossing diagonal sets, empty set included

@@ -25,6 +25,7 @@ from geometry.empty import (
     is_empty,
     points_in_simplex,
 )
+from geometry.errors import InvalidConfiguration
 from geometry.named import (
     convex_polygon,
     cube,
@@ -35,7 +36,6 @@ from geometry.named import (
     random_planar,
 )
 from geometry.simplices import locate, simplices
-from tripoly.errors import InvalidConfiguration
 
 # Tajima-Imai §4.1: number of columns (= empty d-simplices) for uniform random points.
 TI_TABLE2 = {10: 71, 20: 482, 30: 1220, 40: 2328, 80: 11209, 160: 47837, 240: 109998, 320: 197883}

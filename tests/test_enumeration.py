@@ -15,11 +15,11 @@ from hypothesis import strategies as st
 from geometry.configuration import PointConfiguration, Simplex
 from geometry.delaunay import delaunay_triangulation
 from geometry.enumeration import count_triangulations, generic_interior_point, triangulations
+from geometry.errors import InvalidConfiguration
 from geometry.hull import hull_volume
 from geometry.intersection import incompatibility_masks
 from geometry.simplices import simplices
 from geometry.triangulation import Triangulation
-from tripoly.errors import InvalidConfiguration
 
 
 def convex_polygon(n: int) -> PointConfiguration:

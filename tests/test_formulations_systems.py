@@ -40,10 +40,10 @@ from formulations.chambers import chamber_sets
 from formulations.formulation0 import normalized_volumes
 from geometry.configuration import PointConfiguration, Simplex
 from geometry.empty import empty_simplices, points_in_simplex
+from geometry.errors import InvalidConfiguration, NotInGeneralPosition
 from geometry.hull import hull_facets, hull_volume, placing_triangulation
 from geometry.simplices import simplices
 from polytopes.compare import equal_by_lp
-from tripoly.errors import InvalidConfiguration, NotInGeneralPosition
 
 F = Fraction
 PENTAGON_CENTER = PointConfiguration([[0, 0], [10, 0], [3, 9], [-8, 6], [-8, -6], [3, -9]], name="pc")

@@ -19,6 +19,7 @@ import pytest
 
 import tripoly.cli as cli
 from geometry.configuration import PointConfiguration
+from geometry.errors import CertificateRejected, InvalidConfiguration, MalformedCertificate
 from geometry.named import convex_polygon, pentagon_center, random_uniform
 from proofs.certificate import config_entry
 from proofs.instance import (
@@ -30,7 +31,6 @@ from proofs.instance import (
     integral_with_cuts,
 )
 from proofs.verifier import verify
-from tripoly.errors import CertificateRejected, InvalidConfiguration, MalformedCertificate
 
 HEX_DIAGONALS = {"0,2": 1, "0,3": 1, "0,4": 1, "1,3": 1, "1,4": 1, "1,5": 1, "2,4": 1, "2,5": 1, "3,5": 1}
 

@@ -15,6 +15,7 @@ from hypothesis import strategies as st
 
 from geometry.circuits import circuit_signs, circuits, cocircuits
 from geometry.configuration import PointConfiguration
+from geometry.errors import InvalidConfiguration, NotInGeneralPosition
 from geometry.intersection import (
     _general_witness,
     _planar_witness,
@@ -28,7 +29,6 @@ from geometry.intersection import (
 )
 from geometry.linalg import nullspace_frac, rank_frac
 from geometry.simplices import simplices
-from tripoly.errors import InvalidConfiguration, NotInGeneralPosition
 
 
 # ---------------------------------------------------------------------------- configurations

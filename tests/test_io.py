@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from geometry.configuration import PointConfiguration
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 from tripoly.io import (
     FORMATS,
     detect_format,

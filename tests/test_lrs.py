@@ -18,6 +18,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from geometry.errors import InvalidConfiguration, SolverFailed
 from geometry.named import convex_polygon, pentagon_center, random_3d, random_planar
 from polytopes.builders import P2
 from polytopes.constraint import Constraint
@@ -31,7 +32,6 @@ from polytopes.lrs import (
     run_lrs,
 )
 from polytopes.polytope import Polytope
-from tripoly.errors import InvalidConfiguration, SolverFailed
 
 needs_lrs = pytest.mark.skipif(not lrs_available(), reason="lrs (lrslib) is not installed")
 
@@ -270,7 +270,7 @@ def test_failing_binary(monkeypatch, tmp_path):
 
 @needs_lrs
 def test_timeout():
-    from polytopes.cli import build_polytope
+    from tripoly.commands.polytope import build_polytope
 
     P0 = build_polytope("P0", pentagon_center())  # tens of thousands of vertices
     Q = P0.with_backend("lrs", timeout=0.5)

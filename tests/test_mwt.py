@@ -22,8 +22,8 @@ from formulations.mwt.exact import exact_points
 from formulations.mwt.verify import check_triangulation
 from geometry.configuration import PointConfiguration
 from geometry.enumeration import triangulations
+from geometry.errors import InvalidConfiguration, NotInGeneralPosition
 from geometry.triangulation import Triangulation
-from tripoly.errors import InvalidConfiguration, NotInGeneralPosition
 
 CATALAN = {4: 2, 5: 5, 6: 14, 7: 42, 8: 132, 9: 429}
 

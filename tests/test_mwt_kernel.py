@@ -21,7 +21,7 @@ from formulations.mwt.grid import Grid
 from formulations.mwt.skeleton import beta_skeleton, candidate_triangles, closure
 from formulations.mwt.walk import walk_segments
 from geometry.configuration import PointConfiguration
-from tripoly.errors import NotInGeneralPosition
+from geometry.errors import NotInGeneralPosition
 
 pytestmark = pytest.mark.skipif(not kernels.HAVE_NUMBA, reason="numba is not installed")
 

@@ -12,6 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from geometry.configuration import PointConfiguration
+from geometry.errors import InvalidConfiguration
 from geometry.named import (
     NAMED,
     USAGE,
@@ -33,7 +34,6 @@ from geometry.named import (
     unit_cube_random,
 )
 from geometry.predicates import all_orientations
-from tripoly.errors import InvalidConfiguration
 
 
 def ccw_convex(A: PointConfiguration, order: list[int]) -> bool:

@@ -33,7 +33,7 @@ BUDGET = 120.0
 SLACK = 2.0
 """Allowance for loaded CI machines."""
 PUBLIC = {"geometry", "polytopes", "formulations", "proofs", "tripoly"}
-TRIPOLY_PUBLIC = {"tripoly.search", "tripoly.plotting", "tripoly.errors"}
+TRIPOLY_PUBLIC = {"tripoly.search", "tripoly.plotting", "geometry.errors"}
 THIRD_PARTY = {"matplotlib", "numpy", "networkx", "IPython"}
 
 

@@ -24,8 +24,8 @@ from formulations.objectives import (
 )
 from geometry.configuration import PointConfiguration
 from geometry.empty import empty_simplices
+from geometry.errors import InvalidConfiguration
 from geometry.named import cube, random_uniform
-from tripoly.errors import InvalidConfiguration
 
 # ---------------------------------------------------------------------------- SqrtSum
 

@@ -24,12 +24,12 @@ from matplotlib.text import Text
 
 from geometry.configuration import PointConfiguration
 from geometry.enumeration import triangulations
+from geometry.errors import InvalidConfiguration
 from geometry.intersection import intersect_properly
 from geometry.named import convex_polygon, cube, pentagon_center
 from polytopes.cuts import generate
 from polytopes.edge import edge_graph, triangle_graph
 from tripoly import plotting
-from tripoly.errors import InvalidConfiguration
 from tripoly.plotting import (
     artist,
     artists,

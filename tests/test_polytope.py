@@ -17,6 +17,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from geometry.errors import CertificateRejected, InvalidConfiguration
 from polytopes.polytope import (
     Constraint,
     Polytope,
@@ -25,7 +26,6 @@ from polytopes.polytope import (
     exact_rank,
     exact_solve,
 )
-from tripoly.errors import CertificateRejected, InvalidConfiguration
 
 L3 = (1, 2, 3)
 HALF = F(1, 2)

@@ -18,12 +18,12 @@ from fractions import Fraction as F  # noqa: N817
 import pytest
 
 import tripoly.cli as cli
+from geometry.errors import InvalidConfiguration, NotInGeneralPosition, SolverFailed
 from geometry.named import convex_polygon, pentagon_center
-from polytopes.cli import build_polytope, h_summary, run_limited
 from polytopes.constraint import Constraint
 from polytopes.lrs import EnumerationTimeout, choose_backend, lrs_available
 from polytopes.polytope import Polytope
-from tripoly.errors import InvalidConfiguration, NotInGeneralPosition, SolverFailed
+from tripoly.commands.polytope import build_polytope, h_summary, run_limited
 
 needs_lrs = pytest.mark.skipif(not lrs_available(), reason="lrs (lrslib) is not installed")
 

@@ -12,6 +12,7 @@ from fractions import Fraction as F  # noqa: N817
 
 import pytest
 
+from geometry.errors import InvalidConfiguration
 from polytopes.io import (
     from_cdd,
     from_polymake_json,
@@ -29,7 +30,6 @@ from polytopes.io import (
     write_polymake_json,
 )
 from polytopes.polytope import Constraint, Polytope
-from tripoly.errors import InvalidConfiguration
 
 SCDD = shutil.which("scdd_gmp")
 needs_scdd = pytest.mark.skipif(SCDD is None, reason="scdd_gmp (libcdd-tools) not on PATH")

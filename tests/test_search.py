@@ -15,10 +15,10 @@ from pathlib import Path
 import pytest
 
 from geometry.configuration import PointConfiguration
+from geometry.generators import GENERATORS, generate, trial_seed
 from tripoly.search import claims as claims_mod
 from tripoly.search.claims import Outcome, register
 from tripoly.search.engine import SearchParams, run_trial, search
-from tripoly.search.generators import GENERATORS, generate, trial_seed
 from tripoly.search.shrink import shrink
 from tripoly.search.store import Store
 

@@ -12,11 +12,11 @@ from hypothesis import strategies as st
 
 import tripoly.search.builtin as builtin
 from geometry.configuration import PointConfiguration
+from geometry.generators import generate
 from geometry.named import ellipse_points, polygon_center
 from proofs.claims_kitt import ELLIPSE_RATIO, ELLIPSE_T
 from proofs.verifier import verify
 from tripoly.search.claims import get_claim
-from tripoly.search.generators import generate
 
 
 def test_lp_integral_mwt_counterexample_13gon_center() -> None:

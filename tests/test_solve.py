@@ -23,8 +23,8 @@ from formulations.objectives import SqrtSum, angle_badness, aspect_ratio, linear
 from formulations.solve import build_model, solve
 from geometry.configuration import PointConfiguration
 from geometry.enumeration import triangulations
+from geometry.errors import InvalidConfiguration
 from geometry.named import convex_polygon, cube, pentagon_center, polygon_center, random_uniform
-from tripoly.errors import InvalidConfiguration
 
 
 class _PaperValues(TypedDict):
@@ -431,7 +431,7 @@ def test_cli_formulation_sizes_and_write(tmp_path) -> None:  # type: ignore[no-u
     for suffix in (".lp", ".mps"):
         path = tmp_path / f"p2{suffix}"
         rc, _ = _cli(["formulation", "2", "pentagon-center", "--fine", "--write", str(path), "--json"])
-        from tripoly.highs import new_highs
+        from polytopes.highs import new_highs
 
         h = new_highs()
         h.readModel(str(path))

@@ -21,9 +21,9 @@ from geometry.delaunay import (
     in_sphere,
 )
 from geometry.enumeration import triangulations
+from geometry.errors import InvalidConfiguration, NotInGeneralPosition
 from geometry.simplices import simplices
 from geometry.triangulation import CheckReport, Triangulation
-from tripoly.errors import InvalidConfiguration, NotInGeneralPosition
 
 SQ = PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]])
 #                         0       1       2       3       4 (center)

@@ -9,9 +9,9 @@ text or TOPCOM, see :mod:`tripoly.io`), ``-`` for standard input, or a name spec
 Exit codes
 ----------
 0 success; 1 internal error (one line on stderr, ``--debug`` shows the traceback) or a
-rejected certificate (:class:`~tripoly.errors.CertificateRejected`, with the reason);
-2 bad input (:class:`~tripoly.errors.InvalidConfiguration`,
-:class:`~tripoly.errors.MalformedCertificate`, usage errors), reported as one line
+rejected certificate (:class:`~geometry.errors.CertificateRejected`, with the reason);
+2 bad input (:class:`~geometry.errors.InvalidConfiguration`,
+:class:`~geometry.errors.MalformedCertificate`, usage errors), reported as one line
 ``tripoly: error: <message>``, never a traceback; 3 a time limit reached before an answer
 (``tripoly polytope --max-seconds``); 130 interrupted (Ctrl-C).
 
@@ -22,7 +22,7 @@ A command module exposes ``register(subparsers)``, which adds its parsers to the
 code (``None`` means 0) and reports problems by raising tripoly's exceptions, which
 :func:`main` turns into exit codes and one-line messages::
 
-    # formulations/cli.py
+    # tripoly/commands/formulation.py
     from tripoly.cli import add_config_argument, config_from_args, print_json
 
     def register(subparsers):
@@ -36,9 +36,8 @@ code (``None`` means 0) and reports problems by raising tripoly's exceptions, wh
         ...
         print_json({...}) if args.json else print(...)
 
-Then add the module to :data:`COMMAND_MODULES` (already done for the planned ones:
-``polytopes.cli``, ``proofs.cli``, ``formulations.cli``, ``tripoly.search_cli``).  Modules
-that do not exist yet are skipped (checked with :func:`importlib.util.find_spec`); a module
+Then add the module to :data:`COMMAND_MODULES` (the modules of :mod:`tripoly.commands`:
+``polytope``, ``proofs``, ``formulation``, ``search``).  Modules that do not exist yet are skipped (checked with :func:`importlib.util.find_spec`); a module
 that exists but fails to import is a bug and is reported as an internal error.  Keep
 ``register`` cheap: import heavy dependencies inside the handler.  Helpers for handlers:
 :func:`add_config_argument`, :func:`config_from_args`, :func:`print_json`,
@@ -67,22 +66,22 @@ from typing import IO, Any, NoReturn
 import numpy as np
 
 from geometry.configuration import PointConfiguration, format_fraction
-from tripoly import __version__
-from tripoly.errors import (
+from geometry.errors import (
     CertificateRejected,
     InvalidConfiguration,
     MalformedCertificate,
     SolverFailed,
     TripolyError,
 )
+from tripoly import __version__
 from tripoly.io import FORMATS, format_configuration, load_configuration, write_configuration
 from tripoly.progress import Progress, progress_bar
 
 COMMAND_MODULES: tuple[str, ...] = (
-    "polytopes.cli",  # polytope
-    "proofs.cli",  # reproduce, verify, check
-    "formulations.cli",  # formulation, mwt
-    "tripoly.search_cli",  # search
+    "tripoly.commands.polytope",  # polytope
+    "tripoly.commands.proofs",  # reproduce, verify, check
+    "tripoly.commands.formulation",  # formulation, mwt
+    "tripoly.commands.search",  # search
 )
 """Modules whose ``register(subparsers)`` adds commands; missing ones are skipped."""
 
@@ -407,7 +406,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = parser.parse_args(args_list)
         args.debug = debug
         if getattr(args, "json", False):
-            from tripoly.highs import swallow_banner
+            from polytopes.highs import swallow_banner
 
             swallow_banner()  # highspy's banner would corrupt the JSON on stdout
         rc = args.func(args)

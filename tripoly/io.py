@@ -27,7 +27,7 @@ JSON and ``[`` is TOPCOM (TOPCOM's own example files use ``.dat``).  ``-`` reads
 input.  :func:`load_configuration` also accepts a *name spec* such as ``pentagon-center``,
 ``convex:7`` or ``grid:3x3`` for the built-in configurations of :mod:`geometry.named`.
 
-Every problem raises :class:`~tripoly.errors.InvalidConfiguration` with a one-line message
+Every problem raises :class:`~geometry.errors.InvalidConfiguration` with a one-line message
 that names the source, the line (text and TOPCOM files) and the offending point.
 
 Examples
@@ -42,7 +42,7 @@ True
 >>> parse_configuration("0 0\\n1 x\\n", source="pts.txt")
 Traceback (most recent call last):
 ...
-tripoly.errors.InvalidConfiguration: pts.txt, line 2: point 1, coordinate 1: 'x' is not a number
+geometry.errors.InvalidConfiguration: pts.txt, line 2: point 1, coordinate 1: 'x' is not a number
 """
 
 from __future__ import annotations
@@ -58,7 +58,7 @@ from pathlib import Path
 from typing import IO, Any, Literal
 
 from geometry.configuration import PointConfiguration, format_fraction, to_fraction
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 
 Format = Literal["json", "text", "topcom"]
 

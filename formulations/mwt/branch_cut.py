@@ -56,8 +56,8 @@ import numpy as np
 from formulations.mwt.exact import orient, sqdist
 from formulations.mwt.faces import Faces
 from formulations.mwt.walk import segments_cross_mask
+from geometry.errors import SolverFailed
 from polytopes.cuts import _diagonals
-from tripoly.errors import SolverFailed
 
 __all__ = ["EdgeSolution", "cut_row", "solve_edge_region", "solve_face_edges"]
 

@@ -59,7 +59,7 @@ from scipy.spatial import ConvexHull, Delaunay
 from formulations.mwt import kernels
 from formulations.mwt.exact import cross, dot, orient, scaled_less
 from formulations.mwt.grid import Grid
-from tripoly.errors import InvalidConfiguration, NotInGeneralPosition, SolverFailed
+from geometry.errors import InvalidConfiguration, NotInGeneralPosition, SolverFailed
 
 __all__ = [
     "ALPHA",

@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from tripoly.errors import SolverFailed
+from geometry.errors import SolverFailed
 
 __all__ = ["triangulate_polygons", "triangulate_polygons_csr"]
 

@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from geometry.configuration import PointConfiguration
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 
 __all__ = [
     "cross",

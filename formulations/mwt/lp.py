@@ -36,7 +36,7 @@ import numpy as np
 from scipy.sparse import csc_matrix
 
 from formulations.mwt.exact import sqdist
-from tripoly.errors import SolverFailed
+from geometry.errors import SolverFailed
 
 __all__ = ["RegionSolution", "certify_region", "region_model", "solve_region"]
 

@@ -45,7 +45,7 @@ from formulations.mwt.candidates import DelaunayData
 from formulations.mwt.exact import cross, dot, orient, scaled_less, sqdist
 from formulations.mwt.grid import Grid, ragged_arange
 from formulations.mwt.walk import Walk, group_pairs, segments_cross_mask
-from tripoly.errors import SolverFailed
+from geometry.errors import SolverFailed
 
 __all__ = [
     "BETA",

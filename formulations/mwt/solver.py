@@ -56,7 +56,7 @@ from formulations.mwt.skeleton import candidate_triangles, closure
 from formulations.mwt.verify import check_triangulation
 from formulations.mwt.walk import walk_segments
 from geometry.configuration import PointConfiguration
-from tripoly.errors import CertificateRejected, InvalidConfiguration
+from geometry.errors import CertificateRejected, InvalidConfiguration
 
 __all__ = ["HEURISTICS", "mwt_skeleton", "plain_mwt", "solve_mwt", "weight_interval"]
 

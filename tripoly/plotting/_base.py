@@ -15,7 +15,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
 from geometry.configuration import PointConfiguration, format_fraction
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 
 Edge = tuple[int, int]
 Number = int | Fraction | float

@@ -13,7 +13,7 @@ from typing import Any
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 from tripoly.plotting._base import (
     _SET_COLORS,
     _new,

@@ -14,7 +14,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 
 from geometry.configuration import PointConfiguration
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 from tripoly.plotting._base import (
     _CUT_COLOR,
     Number,

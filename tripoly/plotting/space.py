@@ -11,7 +11,7 @@ from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
 
 from geometry.configuration import PointConfiguration
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 from tripoly.plotting._base import (
     _EDGE_COLOR,
     _SET_COLORS,

@@ -4,9 +4,9 @@ Public API: :func:`register` (add a claim), :func:`search` with :class:`SearchPa
 :class:`Store`, :func:`shrink`, :func:`generate`.
 """
 
+from geometry.generators import generate, trial_seed
 from tripoly.search.claims import Outcome, register
 from tripoly.search.engine import SearchParams, search
-from tripoly.search.generators import generate, trial_seed
 from tripoly.search.shrink import shrink
 from tripoly.search.store import Store
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import Any
 
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 from tripoly.search.claims import Outcome, register
 
 
@@ -49,10 +49,10 @@ def p0_equals_p1(A: Any) -> Outcome:
     combinatorial argument does not close, decided by exact LPs (over P0 for the max-lift,
     :func:`polytopes.compare.p0_within_p1_by_lp`; over P1' for P1 ⊆ P0),
     and a counterexample carries the point of one polytope outside the other."""
+    from geometry.errors import SolverFailed
     from polytopes.builders import P0, P1prime
     from polytopes.compare import contains_by_lp, p0_lifts_into_p1prime, p0_within_p1_by_lp, p1_within_p0
     from proofs.certificate import config_from, make_certificate, q
-    from tripoly.errors import SolverFailed
 
     a = p0_lifts_into_p1prime(A)
     b = p1_within_p0(A)

@@ -19,7 +19,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 
 
 @dataclass

@@ -1,7 +1,7 @@
 """The search engine: trials in-process, on a local Dask cluster, or on a remote one.
 
 A trial is a pure function of ``(claim, generator, n, d, seed, i)``: it draws the
-configuration of :func:`~tripoly.search.generators.trial_seed` ``(seed, i)``, evaluates the
+configuration of :func:`~geometry.generators.trial_seed` ``(seed, i)``, evaluates the
 claim, and for a counterexample shrinks it and builds a certificate.  The driver writes each
 finished trial to the :class:`~tripoly.search.store.Store` as it arrives, so a search can be
 killed at any moment and resumed by running the same command.
@@ -24,8 +24,8 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
+from geometry.generators import generate, trial_seed
 from tripoly.search.claims import Outcome, SearchClaim, get_claim
-from tripoly.search.generators import generate, trial_seed
 from tripoly.search.store import Store, TrialRecord
 
 
@@ -153,7 +153,7 @@ def _results_dask(
         try:
             client = Client(scheduler, timeout="30s")
         except (OSError, TimeoutError, ValueError) as e:
-            from tripoly.errors import InvalidConfiguration
+            from geometry.errors import InvalidConfiguration
 
             raise InvalidConfiguration(f"--scheduler {scheduler}: cannot connect ({e})") from None
     else:

@@ -19,7 +19,7 @@ from fractions import Fraction
 from typing import Any
 
 from geometry.configuration import PointConfiguration
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS gap (

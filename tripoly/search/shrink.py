@@ -23,7 +23,7 @@ from collections.abc import Callable
 from fractions import Fraction
 
 from geometry.configuration import PointConfiguration
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 
 
 def _simpler(x: Fraction) -> list[Fraction]:

@@ -63,7 +63,7 @@ class Store:
     """A search store in one SQLite file (WAL mode, one transaction per trial)."""
 
     def __init__(self, path: str | Path) -> None:
-        from tripoly.errors import InvalidConfiguration
+        from geometry.errors import InvalidConfiguration
 
         self.path = Path(path)
         if self.path.is_dir():

@@ -7,7 +7,7 @@ import json
 import os
 from typing import Any
 
-from tripoly.errors import InvalidConfiguration
+from geometry.errors import InvalidConfiguration
 
 
 def register(sub: Any) -> None:
@@ -89,7 +89,7 @@ def cmd_search(args: argparse.Namespace) -> int:
         not args.no_shrink,
         args.shrink_seconds,
     )
-    from tripoly.search.generators import GENERATORS
+    from geometry.generators import GENERATORS
 
     if args.generator not in GENERATORS:
         raise InvalidConfiguration(

@@ -8,10 +8,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from geometry.errors import CertificateRejected, InvalidConfiguration
 from proofs import catalog
 from proofs.certificate import read_certificate, write_certificate
 from proofs.result import ClaimResult
-from tripoly.errors import CertificateRejected, InvalidConfiguration
 
 
 def register(sub: Any) -> None:

@@ -187,9 +187,9 @@ def _triangle_cuts(
     A: PointConfiguration, fine: bool, families: Sequence[str], labels: Sequence[Any]
 ) -> list[Any]:
     """Triangle-form cut constraints (TI §2.5) on the simplex coordinates ``labels``."""
+    from geometry.errors import InvalidConfiguration
     from polytopes.polytope import Constraint
     from tripoly.cli import UsageError
-    from tripoly.errors import InvalidConfiguration
 
     if A.d != 2:
         raise InvalidConfiguration(f"triangle-form cuts are planar; the configuration lies in R^{A.d}")
@@ -326,7 +326,7 @@ def _child(work: Any, conn: Any) -> None:  # pragma: no cover - runs in the fork
     import signal
     import sys
 
-    from tripoly.errors import TripolyError
+    from geometry.errors import TripolyError
 
     # SIGTERM (sent first on timeout) unwinds Python code, so lrs's temporary files go away
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
@@ -335,7 +335,7 @@ def _child(work: Any, conn: Any) -> None:  # pragma: no cover - runs in the fork
     except TripolyError as e:
         conn.send(("error", (type(e).__module__, type(e).__qualname__, str(e))))
     except Exception as e:
-        conn.send(("error", ("tripoly.errors", "SolverFailed", f"{type(e).__name__}: {e}")))
+        conn.send(("error", ("geometry.errors", "SolverFailed", f"{type(e).__name__}: {e}")))
     finally:
         conn.close()
 
@@ -357,8 +357,8 @@ def run_limited(work: Any, seconds: float) -> Any:
     import os
     import signal
 
+    from geometry.errors import SolverFailed, TripolyError
     from polytopes.lrs import EnumerationTimeout
-    from tripoly.errors import SolverFailed, TripolyError
 
     ctx = mp.get_context("fork")
     recv, send = ctx.Pipe(duplex=False)
