@@ -23,7 +23,8 @@ from geometry.named import convex_polygon, pentagon_center
 from polytopes.constraint import Constraint
 from polytopes.lrs import EnumerationTimeout, choose_backend, lrs_available
 from polytopes.polytope import Polytope
-from tripoly.commands.polytope import build_polytope, h_summary, run_limited
+from tripoly.commands.polytope import build_polytope, h_summary
+from tripoly.timelimit import run_limited
 
 needs_lrs = pytest.mark.skipif(not lrs_available(), reason="lrs (lrslib) is not installed")
 

@@ -160,6 +160,42 @@ def print_json(obj: Any, stream: IO[str] | None = None) -> None:
     print(json.dumps(obj, default=default), file=stream if stream is not None else sys.stdout)
 
 
+#: Text output lists at most this many items unless ``--limit`` says otherwise.
+DEFAULT_LIMIT = 20
+
+
+def add_limit_argument(parser: argparse.ArgumentParser) -> None:
+    """Add ``--limit N``: text output lists at most N items (0: all) and summarizes the rest."""
+    parser.add_argument(
+        "--limit",
+        type=int,
+        default=DEFAULT_LIMIT,
+        metavar="N",
+        help=f"list at most N items in the text output (default {DEFAULT_LIMIT}; 0 lists all; "
+        "--json always gives everything)",
+    )
+
+
+def print_items(lines: Sequence[str], limit: int | None, what: str = "items") -> None:
+    """Print ``lines``, at most ``limit`` of them (``0``/``None``: all), then a summary line.
+
+    Examples
+    --------
+    >>> print_items([f"item {i}" for i in range(5)], 2, "vertices")
+    item 0
+    item 1
+    ... 3 more vertices not shown (--limit 0 lists all, --json gives everything)
+    """
+    if limit is not None and limit < 0:
+        raise UsageError(f"--limit must be >= 0, not {limit}")
+    shown = lines if not limit else lines[:limit]
+    for line in shown:
+        print(line)
+    rest = len(lines) - len(shown)
+    if rest:
+        print(f"... {rest} more {what} not shown (--limit 0 lists all, --json gives everything)")
+
+
 def progress_for(args: argparse.Namespace, total: int | None = None, desc: str = "") -> Progress:
     """A progress bar on an interactive stderr, silent under ``--json``."""
     quiet = bool(getattr(args, "json", False)) or bool(getattr(args, "quiet", False))
