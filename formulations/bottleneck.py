@@ -438,7 +438,7 @@ def solve_bottleneck(
         :func:`~formulations.objectives.angle_badness`); ``value_float`` the aspect ratio or
         the minimum angle (degrees; steradians for solid angles).
     """
-    from formulations.solve import (
+    from formulations.problem import (
         SolveResult,
         build_model,
         check_triangulation,
@@ -532,7 +532,7 @@ def min_max_edge(A: PointConfiguration, costs: Any) -> tuple[Fraction, list[Simp
     >>> min_max_edge(sq, c)[0]
     Fraction(16, 1)
     """
-    from formulations.solve import build_model, check_triangulation, model_cost
+    from formulations.problem import build_model, check_triangulation, model_cost
 
     model = build_model(A, 2, True)
     keyv = [max(Fraction(costs[e]) for e in ((s[0], s[1]), (s[0], s[2]), (s[1], s[2]))) for s in model.labels]  # type: ignore[index]

@@ -77,6 +77,14 @@ class Row(NamedTuple):
         return v == self.rhs
 
 
+def cut_row(cut: Any, index: Mapping[Any, int]) -> Row:
+    """A cut of :mod:`polytopes.cuts` (``sum coeffs . x <= rhs``) as a ``<=`` :class:`Row`.
+
+    ``index`` maps the cut's coordinate labels to column indices (e.g. ``EdgeGraph.index``).
+    """
+    return Row({index[lab]: a for lab, a in cut.terms}, "<=", cut.constraint.rhs, cut.name)
+
+
 class LinearSystem:
     """A sparse exact linear system with labelled variables and column bounds.
 

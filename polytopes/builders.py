@@ -41,7 +41,6 @@ from formulations.formulation1 import formulation1
 from formulations.formulation2 import formulation2
 from geometry.configuration import PointConfiguration
 from geometry.errors import InvalidConfiguration
-from polytopes.compare import contains_by_lp, equal_by_lp
 from polytopes.polytope import Polytope
 
 __all__ = [
@@ -52,8 +51,6 @@ __all__ = [
     "P1prime",
     "P2_chambers",
     "build",
-    "contains_by_lp",
-    "equal_by_lp",
     "universal",
 ]
 

@@ -1,9 +1,9 @@
 """Cutting planes for the edge and triangle formulations of planar triangulations.
 
 Every family is a generator of :class:`Cut` objects on the coordinates of an intersection
-graph (:class:`~polytopes.edge.EdgeGraph` for edges, :class:`~polytopes.edge.TriangleGraph`
+graph (:class:`~polytopes.graphs.EdgeGraph` for edges, :class:`~polytopes.graphs.TriangleGraph`
 for triangles), usable both to build a polytope (:func:`polytopes.edge.build`) and for
-separation (:func:`separate`).  A cut is ``sum coeffs . x <= rhs`` (``>=`` stored negated),
+separation (:func:`polytopes.separation.separate`).  A cut is ``sum coeffs . x <= rhs`` (``>=`` stored negated),
 named ``"family:support"``.
 
 Edge families (Kyoda-Imai-Takeuchi-Tajima, KITT §3.1 and §5):
@@ -63,7 +63,7 @@ import numpy as np
 
 from geometry.configuration import PointConfiguration
 from geometry.errors import InvalidConfiguration, NotInGeneralPosition
-from polytopes.edge import (
+from polytopes.graphs import (
     EdgeGraph,
     IntersectionGraph,
     TriangleGraph,
@@ -95,7 +95,6 @@ __all__ = [
     "polygon_face_cuts",
     "polygon_triangulations",
     "prop2_facet_criterion",
-    "separate",
     "triangle_convex_polygon_cuts",
 ]
 
@@ -146,12 +145,6 @@ class Cut:
     def violation(self, x: Mapping[Label, Any]) -> Fraction:
         """``lhs - rhs``: positive exactly when ``x`` violates the cut."""
         return self.lhs(x) - self.constraint.rhs
-
-    def to_row(self, index: Mapping[Label, int]) -> Any:
-        """The cut as a :class:`formulations.system.Row` (``<=``) with column ``index``."""
-        from formulations.system import Row
-
-        return Row({index[lab]: a for lab, a in self.terms}, "<=", self.constraint.rhs, self.name)
 
 
 def _fmt(item: object) -> str:
@@ -585,6 +578,3 @@ def generate(family: str, G: IntersectionGraph, **options: Any) -> Iterator[Cut]
     else:
         _require_edges(G, family)
     return gens[family](G, **options)
-
-
-from polytopes.separation import separate  # noqa: E402  (re-exported; separation imports this module)

@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Literal
+from typing import Any, Literal
 
 from geometry.errors import CertificateRejected
 from polytopes.constraint import _ZERO, Constraint, Sense, Vector, exact_solve
@@ -94,8 +94,6 @@ def _lp_highs(constraints: tuple[Constraint, ...], c: Vector, sense: Sense) -> L
     """
     import highspy
 
-    from polytopes.io import highs_lp
-
     if any(not con._sparse and con.rhs < 0 for con in constraints):
         return "a constraint 0 <= b with b < 0 is present"
     lp, row_src, lo_src, up_src = highs_lp(constraints, c, sense)
@@ -172,3 +170,67 @@ def _lp_highs(constraints: tuple[Constraint, ...], c: Vector, sense: Sense) -> L
     except CertificateRejected as exc:
         return f"exact check failed: {exc}"
     return LPResult("optimal", value, vertex, sense, c, "highs+exact-check", tuple(duals), constraints)
+
+
+def highs_lp(
+    constraints: Sequence[Constraint],
+    objective: Sequence[Fraction],
+    sense: Sense,
+    *,
+    bounds: bool = True,
+) -> tuple[Any, list[int], list[int | None], list[int | None]]:
+    """A ``highspy.HighsLp`` for ``sense objective.x`` subject to ``constraints`` (doubles).
+
+    With ``bounds=True`` single-variable constraints become column bounds (the tightest per
+    side; the others are implied) and empty rows are dropped; with ``bounds=False`` every
+    constraint is a row and columns are free.  Returns the model, the constraint index of
+    each row, and per column the index of the constraint giving its lower / upper bound.
+    """
+    import highspy
+    import numpy as np
+
+    n = len(objective)
+    inf = highspy.kHighsInf
+    lo: list[Fraction | None] = [None] * n
+    up: list[Fraction | None] = [None] * n
+    lo_src: list[int | None] = [None] * n
+    up_src: list[int | None] = [None] * n
+    row_src: list[int] = []
+    start: list[int] = [0]
+    index: list[int] = []
+    value: list[float] = []
+    rlo: list[float] = []
+    rup: list[float] = []
+    for i, c in enumerate(constraints):
+        sp = c._sparse
+        if bounds and len(sp) == 1:
+            j, a = sp[0]
+            bnd = c.rhs / a
+            u, low = up[j], lo[j]
+            if (c.equality or a > 0) and (u is None or bnd < u):
+                up[j], up_src[j] = bnd, i
+            if (c.equality or a < 0) and (low is None or bnd > low):
+                lo[j], lo_src[j] = bnd, i
+            continue
+        if bounds and not sp:
+            continue  # 0 <= b: the caller checks it exactly
+        row_src.append(i)
+        index.extend(j for j, _ in sp)
+        value.extend(float(a) for _, a in sp)
+        start.append(len(index))
+        rup.append(float(c.rhs))
+        rlo.append(float(c.rhs) if c.equality else -inf)
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = n, len(row_src)
+    lp.col_cost_ = np.array([float(x) for x in objective], dtype=np.float64)
+    lp.col_lower_ = np.array([-inf if v is None else float(v) for v in lo], dtype=np.float64)
+    lp.col_upper_ = np.array([inf if v is None else float(v) for v in up], dtype=np.float64)
+    lp.row_lower_ = np.array(rlo, dtype=np.float64)
+    lp.row_upper_ = np.array(rup, dtype=np.float64)
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
+    lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = n, len(row_src)
+    lp.a_matrix_.start_ = np.array(start, dtype=np.int32)
+    lp.a_matrix_.index_ = np.array(index, dtype=np.int32)
+    lp.a_matrix_.value_ = np.array(value, dtype=np.float64)
+    lp.sense_ = highspy.ObjSense.kMaximize if sense == "max" else highspy.ObjSense.kMinimize
+    return lp, row_src, lo_src, up_src

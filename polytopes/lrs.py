@@ -336,14 +336,12 @@ def with_backend(p: Polytope, backend: str, timeout: float | None = None) -> Pol
     names the engine that runs.  ``timeout`` (seconds) limits each lrs run.  Derived
     polytopes (:meth:`~Polytope.intersect`, :meth:`~Polytope.project`) use cdd again.
     """
-    from polytopes.polytope import Polytope
-
     if backend not in BACKENDS:
         raise InvalidConfiguration(
             f"unknown enumeration backend {backend!r}; choose from {', '.join(BACKENDS)}"
         )
     given = {"constraints": p._h} if p._h is not None else {"points": p._points, "rays": p._rays}
-    q = Polytope(p.labels, **given, lines=p._lines, origin=p.origin)  # type: ignore[arg-type]
+    q = type(p)(p.labels, **given, lines=p._lines, origin=p.origin)  # type: ignore[arg-type]
     chosen = choose_backend(p) if backend == "auto" else backend
     if chosen == "lrs":
         _program(None)  # fail now, clearly, when lrs is missing

@@ -16,19 +16,7 @@ import networkx as nx
 
 from geometry.configuration import PointConfiguration
 from geometry.errors import InvalidConfiguration
-from polytopes.edge import (
-    EdgeGraph,
-    IntersectionGraph,
-    edge_graph,
-    triangle_graph,
-)
-from polytopes.polytope import as_fraction
-
-Label = tuple[int, ...]
-_ZERO = Fraction(0)
-_ONE = Fraction(1)
-
-from polytopes.cuts import (  # noqa: E402
+from polytopes.cuts import (
     FAMILIES,
     TRIANGLE_FAMILIES,
     ConvexRegion,
@@ -39,6 +27,17 @@ from polytopes.cuts import (  # noqa: E402
     _prefix,
     convex_regions,
 )
+from polytopes.graphs import (
+    EdgeGraph,
+    IntersectionGraph,
+    edge_graph,
+    triangle_graph,
+)
+from polytopes.polytope import as_fraction
+
+Label = tuple[int, ...]
+_ZERO = Fraction(0)
+_ONE = Fraction(1)
 
 
 # ---------------------------------------------------------------------- separation

@@ -36,7 +36,13 @@ class ClaimSpec:
 
 
 _CLAIMS: dict[str, ClaimSpec] = {}
-_MODULES = ("proofs.claims_ti", "proofs.claims_kitt", "proofs.claims_yy")
+_MODULES = (
+    "proofs.claims_ti",
+    "proofs.claims_ti_experiments",
+    "proofs.claims_kitt",
+    "proofs.claims_kitt_lp",
+    "proofs.claims_yy",
+)
 
 
 def claim(

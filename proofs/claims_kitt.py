@@ -557,8 +557,3 @@ def heptagon() -> ClaimResult:
     cert = make_certificate("KITT-heptagon", verdict, config_from(A), witness, numbers)
     reason = "" if frac else f"no fractional vertex among {tries} LP optima"
     return ClaimResult("KITT-heptagon", "", verdict, numbers, [A.name], cert, reason=reason)
-
-
-# the optimization claims (KITT-ellipse, KITT-nt, KITT-prop4) register themselves there
-from proofs import claims_kitt_lp  # noqa: E402, F401
-from proofs.claims_kitt_lp import ELLIPSE_RATIO, ELLIPSE_T, ellipse, ellipse_search  # noqa: E402, F401  (public names)

@@ -4,8 +4,8 @@
 
 The LPs are solved by HiGHS and certified exactly by :mod:`proofs.lp_certificates`
 (duals as forms in the edge lengths); the MWTs are certified by the (1.2) LP of
-Yousefi-Young.  Registered in the catalog through :mod:`proofs.claims_kitt`, which
-imports this module; the verifiers are in :mod:`proofs.verify_kitt_lp`.
+Yousefi-Young.  Registered in the catalog when :mod:`proofs.catalog` loads its claim
+modules; the verifiers are in :mod:`proofs.verify_kitt_lp`.
 
 References
 ----------

@@ -480,7 +480,3 @@ def chambers() -> ClaimResult:
     numbers: dict[str, Any] = {"chambers": [p["chambers"] for p in per], "instances": per}
     cert = make_certificate("TI-chambers", verdict, configs, {"instances": ws}, numbers)
     return ClaimResult("TI-chambers", "", verdict, numbers, [A.name for A in insts], cert)
-
-
-# the computational claims of TI §4 register themselves on import
-from proofs import claims_ti_experiments  # noqa: E402, F401

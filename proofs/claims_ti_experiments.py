@@ -2,7 +2,7 @@
 
 Checked with :mod:`formulations.experiments`, :mod:`formulations.solve` and
 :mod:`formulations.certify`; their certificates are re-checked by
-:mod:`proofs.verify_ti_experiments`.  Registered by importing :mod:`proofs.claims_ti`.
+:mod:`proofs.verify_ti_experiments`.  Registered when :mod:`proofs.catalog` loads its claim modules.
 
 References
 ----------

@@ -20,7 +20,15 @@ from geometry.errors import CertificateRejected, MalformedCertificate
 
 Verifier = Callable[[dict[str, Any]], str]
 _VERIFIERS: dict[str, Verifier] = {}
-_MODULES = ("proofs.verify_ti", "proofs.verify_kitt", "proofs.verify_yy", "proofs.verify_search")
+_MODULES = (
+    "proofs.verify_ti",
+    "proofs.verify_checks",
+    "proofs.verify_ti_experiments",
+    "proofs.verify_kitt",
+    "proofs.verify_kitt_lp",
+    "proofs.verify_yy",
+    "proofs.verify_search",
+)
 
 
 def verifies(claim: str) -> Callable[[Verifier], Verifier]:

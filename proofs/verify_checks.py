@@ -2,7 +2,7 @@
 ``tripoly check facet`` (claim ids ``check:*``), on the independent exact path.
 
 Only :mod:`proofs.exact`, :mod:`proofs.certificate` and the helpers of
-:mod:`proofs.verify_ti` are used.  Registered by importing :mod:`proofs.verify_ti`.
+:mod:`proofs.verify_ti` are used.  Registered when :mod:`proofs.verifier` loads its modules.
 """
 
 from __future__ import annotations

@@ -597,7 +597,3 @@ def verify_heptagon(cert: dict[str, Any]) -> str:
         require(any(x.denominator != 1 for x in v), "a listed vertex is integral")
         require(is_vertex_of(rows, v, G.N), f"{[str(x) for x in v]} is not a vertex of the cut polytope")
     return f"heptagon: {len(pts)} fractional vertices of P_rel + clique + odd-cycle + convex polygon cuts confirmed"
-
-
-# the optimization claims' verifiers register themselves there
-from proofs import verify_kitt_lp  # noqa: E402, F401

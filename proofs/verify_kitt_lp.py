@@ -3,7 +3,7 @@
 
 Only :mod:`proofs.exact`, :mod:`proofs.certificate`, :mod:`proofs.verify_lp`,
 :mod:`proofs.verify_kitt` and the standard library are used; imported (and so registered)
-by :mod:`proofs.verify_kitt`.
+by :mod:`proofs.verifier`.
 """
 
 from __future__ import annotations

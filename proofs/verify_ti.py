@@ -644,7 +644,3 @@ def _combination_equals(rows: Rows, mult: Any, target: X.Row, where: str) -> Non
             f"{where}: the combination differs at {list(s)}",
         )
     require(rhs == target[2], f"{where}: the combination has right-hand side {rhs}, not {target[2]}")
-
-
-# the other TI verifiers register themselves on import (kept in their own modules)
-from proofs import verify_checks, verify_ti_experiments  # noqa: E402, F401

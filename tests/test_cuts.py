@@ -19,6 +19,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from formulations.system import cut_row
 from geometry.configuration import PointConfiguration
 from geometry.enumeration import count_triangulations, triangulations
 from geometry.errors import InvalidConfiguration, NotInGeneralPosition
@@ -36,7 +37,6 @@ from polytopes.cuts import (
     odd_cycle_cuts,
     polygon_triangulations,
     prop2_facet_criterion,
-    separate,
     triangle_convex_polygon_cuts,
 )
 from polytopes.edge import (
@@ -50,6 +50,7 @@ from polytopes.edge import (
     triangle_graph,
 )
 from polytopes.polytope import Constraint, Polytope
+from polytopes.separation import separate
 
 F = Fraction
 HALF = F(1, 2)
@@ -118,7 +119,7 @@ def test_cut_objects() -> None:
     x = {e: F(1, 3) for e in G.labels}
     assert big.lhs(x) == 3 and big.violation(x) == 0
     assert big.violation({e: HALF for e in G.labels}) == F(3, 2)
-    row = big.to_row(G.index)
+    row = cut_row(big, G.index)
     assert row.sense == "<=" and row.rhs == 3 and len(row.coeffs) == 9
     (K,) = clique_cuts(G)
     assert K.name == "clique:(0,3),(1,4),(2,5)"

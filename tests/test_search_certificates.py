@@ -14,7 +14,7 @@ import tripoly.search.builtin as builtin
 from geometry.configuration import PointConfiguration
 from geometry.generators import generate
 from geometry.named import ellipse_points, polygon_center
-from proofs.claims_kitt import ELLIPSE_RATIO, ELLIPSE_T
+from proofs.claims_kitt_lp import ELLIPSE_RATIO, ELLIPSE_T
 from proofs.verifier import verify
 from tripoly.search.claims import get_claim
 
