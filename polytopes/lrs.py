@@ -44,7 +44,7 @@ Examples
 --------
 >>> from polytopes import Polytope
 >>> sq = Polytope.from_v("xy", [(0, 0), (1, 0), (0, 1), ("1/2", "1")]).with_backend("lrs")
->>> sq.backend, len(sq.facets)  # doctest: +SKIP
+>>> sq.backend, len(sq.facets)
 ('lrs', 4)
 >>> parse_lrs("V-representation\\nbegin\\n***** 3 rational\\n 1 1/2 0\\n 0 1 1\\nend\\n").rows
 ((Fraction(1, 1), Fraction(1, 2), Fraction(0, 1)), (Fraction(0, 1), Fraction(1, 1), Fraction(1, 1)))
@@ -265,8 +265,8 @@ def enumerate_h(p: Polytope) -> tuple[list[tuple[Fraction, ...]], list[tuple[Fra
     --------
     >>> from polytopes import Constraint, Polytope
     >>> P = Polytope.from_h("xy", [Constraint((-1, 0), 0), Constraint((0, -1), 0)])
-    >>> enumerate_h(P)  # doctest: +SKIP
-    ([(Fraction(0, 1), Fraction(0, 1))], [(Fraction(0, 1), Fraction(1, 1)), ...], [])
+    >>> enumerate_h(P)
+    ([(Fraction(0, 1), Fraction(0, 1))], [(Fraction(1, 1), Fraction(0, 1)), (Fraction(0, 1), Fraction(1, 1))], [])
     """
     from polytopes.constraint import _primitive
 
