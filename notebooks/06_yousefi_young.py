@@ -1,0 +1,89 @@
+# %% [markdown]
+# # Yousefi-Young: the MWT heuristics and the LP
+#
+# Yousefi-Young §4: edges proved to be in every minimum weight triangulation (beta-skeleton,
+# YXY subgraph, mutual nearest neighbours, maximality) get weight 1 in every optimal solution of
+# the LP (1.1) over the empty triangles, and edges proved out (diamond test, independence, LMT)
+# weight 0; when the heuristics leave only simple faces, the LP optimum is a triangulation
+# (Prop. 4.1).  §1: on the regular 13-gon with its center the LP has an integrality gap just
+# above 1 (Kirsanov).
+
+# %%
+# %matplotlib inline
+import matplotlib
+matplotlib.rcParams["figure.dpi"] = 70  # small PNGs in the saved notebook
+
+# %%
+import math
+from fractions import Fraction
+from geometry import PointConfiguration
+from geometry.named import random_uniform
+from formulations.mwt import mwt_skeleton, solve_mwt
+from formulations.objectives import linear_cost
+from proofs.claims_yy import triangle_lp
+from tripoly.plotting import plot_edge_sets, plot_fractional, plot_triangulation
+
+A = random_uniform(40, 2, seed=5)
+P, hull, sk = mwt_skeleton(A)
+E = [tuple(map(int, e)) for e in sk.edges]
+fixed = [e for e, f in zip(E, sk.fixed_in) if f]
+undecided = [e for e, a, f in zip(E, sk.alive, sk.fixed_in) if a and not f]
+out = [e for e, a in zip(E, sk.alive) if not a]
+print(f"{len(E)} candidate edges (after the diamond test): {len(fixed)} in every MWT, "
+      f"{len(out)} proved out, {len(undecided)} undecided")
+print("in, by rule:", sk.reason_in)
+print("out, by rule:", sk.reason_out)
+plot_edge_sets(A, {"in every MWT": fixed, "undecided": undecided}, labels=False,
+               title="skeleton heuristics on 40 random points")
+
+
+# %% [markdown]
+# ## The LP forces the same edges
+#
+# LP (1.2) over all empty triangles with the Yousefi-Young costs, solved by HiGHS and then
+# certified exactly (`proofs.claims_yy.triangle_lp`: the optimal basis re-solved in rationals,
+# the duals as exact combinations of the square-root lengths).  The weight of an edge is the sum
+# of $x$ over the triangles on one side of it -- exact rationals.
+
+# %%
+def edge_weights(A, tris, x):
+    side = {}
+    for t, v in zip(tris, x):
+        for a, b, c in ((t[0], t[1], t[2]), (t[0], t[2], t[1]), (t[1], t[2], t[0])):
+            key = ((a, b), A.orientation((a, b, c)))
+            side[key] = side.get(key, 0) + v
+    return lambda e: max(side.get((e, 1), 0), side.get((e, -1), 0))
+
+T = triangle_lp(A)
+x = [T.lp.x.get(j, Fraction(0)) for j in range(len(T.tris))]
+w = edge_weights(A, T.tris, x)
+print(f"{len(T.tris)} empty triangles; optimum certified: {T.lp.optimal}, integral: {T.integral}")
+print("LP weight of the fixed edges:", sorted({str(w(e)) for e in fixed}),
+      "  of the edges proved out:", sorted({str(w(e)) for e in out}))
+assert T.lp.optimal and all(w(e) == 1 for e in fixed) and all(w(e) == 0 for e in out)
+r = solve_mwt(A)
+assert set(fixed) <= {tuple(sorted(p)) for t in r["triangulation"] for p in ((t[0], t[1]), (t[0], t[2]), (t[1], t[2]))}
+assert sorted(tuple(sorted(t)) for t in r["triangulation"]) == sorted(T.support)  # Prop. 4.1
+print(f"MWT by the heuristics + dynamic programming: {len(r['triangulation'])} triangles, the LP's support")
+plot_triangulation(A, r["triangulation"], labels=False, title="the MWT = the LP optimum")
+
+# %% [markdown]
+# ## The 13-gon with its center: the LP optimum is below the MWT
+
+# %%
+pts = [(0.0, 0.0)] + [(math.cos(2 * math.pi * k / 13), math.sin(2 * math.pi * k / 13)) for k in range(13)]
+B = PointConfiguration.from_floats(pts, denominator=10**6, name="13-gon + center")
+TB = triangle_lp(B)
+ip = solve_mwt(B, formulation="plain")  # HiGHS branch and bound over the same columns
+mwt_tris = sorted(tuple(sorted(t)) for t in ip["triangulation"])
+mwt = linear_cost(B, TB.tris, "weight").total([TB.tris.index(t) for t in mwt_tris])  # exact
+print(f"LP optimum {float(TB.lp.value):.9f}  (certified: {TB.lp.optimal}, values {sorted({str(v) for v in TB.lp.x.values()})})")
+print(f"MWT weight {float(mwt):.9f}  (exact weight of HiGHS' branch-and-bound optimum)")
+print(f"integrality gap {float(mwt) / float(TB.lp.value):.6f}")
+assert TB.lp.optimal and (TB.lp.value - mwt).sign() < 0
+from matplotlib.figure import Figure
+fig = Figure(figsize=(8, 4), layout="constrained")
+plot_triangulation(B, mwt_tris, ax=fig.add_subplot(1, 2, 1), title="MWT")
+plot_fractional(B, {TB.tris[j]: v for j, v in TB.lp.x.items()}, ax=fig.add_subplot(1, 2, 2),
+                title="LP optimum: 1/2 on 26 triangles")
+fig
