@@ -5,9 +5,10 @@ VENV := .venv
 BIN := $(VENV)/bin
 APT_PACKAGES := libcdd-dev libgmp-dev libcdd-tools topcom lrslib polymake
 STAMP := $(VENV)/.installed
+DOCS_STAMP := $(VENV)/.installed-docs
 PYTEST_ARGS ?=
 
-.PHONY: demo test test-all test-slow lint format deps venv clean certificates
+.PHONY: demo test test-all test-slow lint format deps venv clean certificates docs dist-check
 
 demo: $(STAMP)
 	$(BIN)/tripoly reproduce --certificates certificates
@@ -22,11 +23,27 @@ test-slow: $(STAMP)
 	$(BIN)/pytest -m slow $(PYTEST_ARGS)
 
 lint: $(STAMP)
-	$(BIN)/ruff check geometry polytopes formulations proofs tripoly tests benchmarks tools
+	$(BIN)/ruff check geometry polytopes formulations proofs tripoly tests benchmarks tools conftest.py docs/conf.py
 	$(BIN)/mypy
 
+# The documentation site, offline, into docs/_build/html.  SPHINXOPTS=-W (as in CI) turns
+# warnings into errors.
+SPHINXOPTS ?=
+docs: $(DOCS_STAMP)
+	$(BIN)/sphinx-build -b html -q $(SPHINXOPTS) docs docs/_build/html
+	@echo "docs: docs/_build/html/index.html"
+
+$(DOCS_STAMP): pyproject.toml $(STAMP)
+	$(BIN)/python -m pip install -q -e '.[test,docs]'
+	touch $(DOCS_STAMP)
+
+# Build the wheel and the sdist, install each (not editable) into a fresh venv and run the
+# test suite against the installed copy.
+dist-check: $(STAMP)
+	tools/check_dist.sh
+
 format: $(STAMP)
-	$(BIN)/ruff format geometry polytopes formulations proofs tripoly tests benchmarks tools
+	$(BIN)/ruff format geometry polytopes formulations proofs tripoly tests benchmarks tools conftest.py docs/conf.py
 
 # System packages: cddlib + GMP headers (pycddlib's exact GMP module is compiled against
 # them), cddlib's own tools, TOPCOM and polymake (cross-checks), lrslib (second vertex
@@ -51,4 +68,4 @@ $(STAMP): pyproject.toml | deps
 venv: $(STAMP)
 
 clean:
-	rm -rf $(VENV) build *.egg-info .pytest_cache .mypy_cache .ruff_cache certificates
+	rm -rf $(VENV) build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache certificates docs/_build docs/_generated

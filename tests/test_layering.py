@@ -17,6 +17,7 @@ that no module of :mod:`formulations` imports them back, so the exception makes 
 from __future__ import annotations
 
 import ast
+import importlib.util
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,7 +25,6 @@ from pathlib import Path
 import networkx as nx
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
 LAYERS = ("geometry", "polytopes", "formulations", "proofs", "tripoly")
 RANK = {name: k for k, name in enumerate(LAYERS)}
 
@@ -46,11 +46,19 @@ class Import:
     type_only: bool
 
 
+def _package_dir(pkg: str) -> Path:
+    """Where ``pkg`` is imported from: the source tree, or an installed (non-editable) copy."""
+    spec = importlib.util.find_spec(pkg)
+    assert spec is not None and spec.origin is not None, f"{pkg} is not importable"
+    return Path(spec.origin).parent
+
+
 def _modules() -> dict[str, tuple[Path, bool]]:
     out = {}
     for pkg in LAYERS:
-        for f in sorted((ROOT / pkg).rglob("*.py")):
-            parts = list(f.relative_to(ROOT).with_suffix("").parts)
+        base = _package_dir(pkg).parent
+        for f in sorted(_package_dir(pkg).rglob("*.py")):
+            parts = list(f.relative_to(base).with_suffix("").parts)
             is_pkg = parts[-1] == "__init__"
             if is_pkg:
                 parts = parts[:-1]
