@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Check the distribution: `python -m build` makes an sdist and a wheel (the wheel built from
-# the sdist, so a file missing from the sdist breaks it); each is installed, NOT editable,
+# Check the distribution: from a fresh clone of HEAD, `python -m build` makes an sdist and a
+# wheel (the wheel built from the sdist, so a file missing from the sdist breaks it); installing
+# the sdist is what `pip install .` does in a fresh clone.  Each is installed, NOT editable,
 # into its own fresh venv, and the test suite runs against that installed copy from a
 # scratch directory that holds only tests/, conftest.py and pyproject.toml -- no source package is on the
 # path (the script checks where `geometry` is imported from).
@@ -22,10 +23,11 @@ WORK=$(mktemp -d -t tripoly-dist-XXXXXX)
 [ "${KEEP:-0}" = 1 ] || trap 'rm -rf "$WORK"' EXIT
 unset PYTHONPATH
 
-echo "== build (sdist, then the wheel from the sdist) into $WORK/dist"
+echo "== fresh clone of HEAD ($(git rev-parse --short HEAD)); build (sdist, then the wheel from the sdist)"
+git clone -q "$ROOT" "$WORK/clone"   # committed files only: nothing untracked leaks in
 $PYTHON -m venv "$WORK/build-venv"
 "$WORK/build-venv/bin/python" -m pip install -q --upgrade pip build
-"$WORK/build-venv/bin/python" -m build --outdir "$WORK/dist" "$ROOT" >"$WORK/build.log" 2>&1 \
+"$WORK/build-venv/bin/python" -m build --outdir "$WORK/dist" "$WORK/clone" >"$WORK/build.log" 2>&1 \
   || { tail -30 "$WORK/build.log"; exit 1; }
 ls -l "$WORK/dist"
 sdist=$(ls "$WORK"/dist/*.tar.gz)
@@ -72,9 +74,9 @@ check() {  # $1 = label, $2 = what to pip install, $3 = the tree whose tests/ an
 mkdir -p "$WORK/sdist-tree"
 tar xzf "$sdist" -C "$WORK/sdist-tree" --strip-components=1
 case "$WHICH" in
-  wheel) check wheel "$wheel" "$ROOT";;
+  wheel) check wheel "$wheel" "$WORK/clone";;
   sdist) check sdist "$sdist" "$WORK/sdist-tree";;
-  both) check wheel "$wheel" "$ROOT"; check sdist "$sdist" "$WORK/sdist-tree";;
+  both) check wheel "$wheel" "$WORK/clone"; check sdist "$sdist" "$WORK/sdist-tree";;
   *) echo "usage: $0 [wheel|sdist|both]"; exit 2;;
 esac
 echo "== distribution OK"
