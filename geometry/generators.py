@@ -11,18 +11,30 @@ Every generator takes ``(n, d, rng)`` with a :class:`random.Random` seeded from
 - ``convex``: points in convex position on the moment curve ``(t, t^2, ..., t^d)``;
 - ``grid-perturbed``: points of an integer grid moved by small random rationals.
 
+Each generator *guarantees* some properties (:data:`GUARANTEES`, checked by the predicates
+of :data:`PROPERTIES`): points on a circle or an ellipse are in convex and general
+position, points on the moment curve in convex and general position.  The search keeps
+these properties, and the ones its claim assumes, while it shrinks a counterexample
+(:func:`scope_violations`), so that a shrunk counterexample is still inside the search
+space (issue #14: without this, shrinking moved points onto a common line).
+
 Examples
 --------
 >>> A = generate("uniform", 6, 2, trial_seed(1, 0))
 >>> A == generate("uniform", 6, 2, trial_seed(1, 0)), A.n
 (True, 6)
+>>> C = generate("circle", 5, 2, 7)
+>>> scope_violations(C, GUARANTEES["circle"])
+[]
+>>> scope_violations(PointConfiguration([[0, 0], [1, 0], [2, 0], [0, 1]]), ["general-position"])
+['general-position']
 """
 
 from __future__ import annotations
 
 import hashlib
 import random
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from fractions import Fraction
 
 from geometry.configuration import PointConfiguration
@@ -86,6 +98,63 @@ def _grid_perturbed(n: int, d: int, rng: random.Random) -> PointConfiguration:
         [Fraction(10 * c) + Fraction(rng.randrange(-3, 4), rng.randrange(1, 8)) for c in p] for p in chosen
     ]
     return PointConfiguration(pts)
+
+
+def _convex_position(A: PointConfiguration) -> bool:
+    from geometry.hull import hull_vertices
+
+    return A.is_full_dimensional and len(hull_vertices(A)) == A.n
+
+
+def _all_on_conic(A: PointConfiguration, ratio: Fraction, skip: int = 0) -> bool:
+    """Every point from index ``skip`` on satisfies ``x^2 + (y / ratio)^2 = 1``."""
+    return A.d == 2 and all(p[0] ** 2 + (p[1] / ratio) ** 2 == 1 for p in A.points[skip:])
+
+
+def _circle_center(A: PointConfiguration) -> bool:
+    return A.n >= 1 and A.d == 2 and all(c == 0 for c in A.points[0]) and _all_on_conic(A, Fraction(1), 1)
+
+
+PROPERTIES: dict[str, Callable[[PointConfiguration], bool]] = {
+    "general-position": lambda A: A.in_general_position,
+    "convex-position": _convex_position,
+    "on-circle": lambda A: _all_on_conic(A, Fraction(1)),
+    "on-ellipse": lambda A: _all_on_conic(A, Fraction(3, 4)),
+    "circle-center": _circle_center,
+}
+"""Named properties of a configuration that a generator guarantees or a claim assumes:
+``general-position`` (no d+1 points on a hyperplane), ``convex-position`` (every point a
+vertex of the convex hull), ``on-circle`` (every point on the unit circle), ``on-ellipse``
+(on ``x^2 + (4y/3)^2 = 1``, the ``ellipse`` generator), ``circle-center`` (point 0 the
+origin, the others on the unit circle)."""
+
+GUARANTEES: dict[str, tuple[str, ...]] = {
+    "uniform": (),
+    "circle": ("on-circle", "convex-position", "general-position"),
+    "circle-center": ("circle-center",),
+    "ellipse": ("on-ellipse", "convex-position", "general-position"),
+    "convex": ("convex-position", "general-position"),
+    "grid-perturbed": (),
+}
+"""The properties of :data:`PROPERTIES` that every configuration of a generator has
+(``uniform`` draws distinct integer points, which may be degenerate)."""
+
+
+def scope_violations(A: PointConfiguration, properties: Sequence[str]) -> list[str]:
+    """The names among ``properties`` that ``A`` does not have (``[]``: all hold).
+
+    Raises
+    ------
+    InvalidConfiguration
+        For a name that is not in :data:`PROPERTIES`.
+    """
+    bad = [p for p in properties if p not in PROPERTIES]
+    if bad:
+        raise InvalidConfiguration(
+            f"unknown configuration propert{'ies' if len(bad) > 1 else 'y'} {', '.join(bad)}; "
+            f"known: {', '.join(PROPERTIES)}"
+        )
+    return [p for p in properties if not PROPERTIES[p](A)]
 
 
 GENERATORS: dict[str, Generator] = {

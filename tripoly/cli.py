@@ -13,7 +13,8 @@ rejected certificate (:class:`~geometry.errors.CertificateRejected`, with the re
 2 bad input (:class:`~geometry.errors.InvalidConfiguration`,
 :class:`~geometry.errors.MalformedCertificate`, usage errors), reported as one line
 ``tripoly: error: <message>``, never a traceback; 3 a time limit reached before an answer
-(``tripoly polytope --max-seconds``); 130 interrupted (Ctrl-C).
+(``--max-seconds`` of the long-running commands: a handler raises
+:class:`tripoly.timelimit.TimeLimitReached`, reported as one line); 130 interrupted (Ctrl-C).
 
 Adding a command from another module
 ------------------------------------
@@ -76,6 +77,7 @@ from geometry.errors import (
 from tripoly import __version__
 from tripoly.io import FORMATS, format_configuration, load_configuration, write_configuration
 from tripoly.progress import Progress, progress_bar
+from tripoly.timelimit import TimeLimitReached
 
 COMMAND_MODULES: tuple[str, ...] = (
     "tripoly.commands.polytope",  # polytope
@@ -472,6 +474,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         if isinstance(e, CertificateRejected):
             _say(f"certificate rejected: {e}")
             return 1
+        if isinstance(e, TimeLimitReached):
+            _say(f"time limit reached: {e}")
+            return 3
         if isinstance(e, SolverFailed):
             _say(f"error: solver failed: {e}")
             return 1

@@ -3,122 +3,231 @@
 from __future__ import annotations
 
 import argparse
-import json
 import os
 from typing import Any
 
 from geometry.errors import InvalidConfiguration
 
+DESCRIPTION = """\
+Search random configurations for counterexamples to a claim.  Trial i of seed S draws a
+reproducible configuration; every finished trial is committed to an SQLite store, so the
+same command resumes a search.  A counterexample is shrunk (points deleted, coordinates
+simplified) while it still fails, inside the scope: the properties the generator guarantees
+(e.g. convex position, points on the circle) and those the claim assumes (e.g. general
+position) are kept unless --allow-degenerate.  The shrunk configuration is re-checked, its
+certificate by the independent verifier, before it is stored.
+
+  tripoly search CLAIM [options]         CLAIM: a name of --list, path/to/file.py:function
+                                         or module:function (importable from the working
+                                         directory); function(A) returns True (holds),
+                                         False (counterexample), None (skipped) or an
+                                         Outcome (see docs/search.md)
+  tripoly search --list                  the built-in claims
+  tripoly search show [FILE.sqlite]      the runs of a store
+  tripoly search gap [--k K --steps N]   large integrality gaps of the MWT LP (YY §5)
+
+exit codes: 0 done (counterexamples are reported, not an error); 2 bad input;
+3 --max-seconds reached (finished trials stay in the store: rerun to resume)"""
+
 
 def register(sub: Any) -> None:
     """Add ``search`` to the ``tripoly`` parser."""
+    from tripoly.cli import add_limit_argument
+    from tripoly.timelimit import add_max_seconds_argument
+
     p = sub.add_parser(
         "search",
         help="search random configurations for counterexamples (resumable, SQLite store)",
-        description="tripoly search CLAIM [options] | tripoly search gap [options] | tripoly search show FILE.sqlite",
+        description=DESCRIPTION,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument(
-        "claim", nargs="?", default=None, help="a claim name (see --list), module:function, 'gap' or 'show'"
+        "claim",
+        nargs="?",
+        default=None,
+        help="a claim name (see --list), path/to/file.py:function, module:function, 'gap' or 'show'",
     )
     p.add_argument("file", nargs="?", help="for 'show': the store to list")
-    p.add_argument("--points", type=int, default=6)
-    p.add_argument("--dimension", type=int, default=2)
+    p.add_argument("--points", type=int, default=6, help="points per configuration (default 6)")
+    p.add_argument("--dimension", type=int, default=2, help="dimension (default 2)")
     p.add_argument(
-        "--generator", default="uniform", help="uniform|circle|circle-center|ellipse|convex|grid-perturbed"
+        "--generator",
+        default="uniform",
+        help="uniform|circle|circle-center|ellipse|convex|grid-perturbed (default uniform)",
     )
-    p.add_argument("--trials", type=int, default=100)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--trials", type=int, default=100, help="number of trials (default 100)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the search (default 0)")
     p.add_argument("--store", default=None, help="SQLite file (default: ./tripoly-search.sqlite)")
     p.add_argument(
-        "--workers", type=int, default=None, help="processes (default: the machine's cores; 1 = in-process)"
+        "--workers",
+        type=int,
+        default=1,
+        help="default 1: trials run one after the other in this process; K > 1 starts a local "
+        f"Dask cluster of K processes (the machine has {os.cpu_count() or 1} cores)",
     )
     p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler, tcp://HOST:PORT")
     p.add_argument("--no-shrink", action="store_true", help="store counterexamples without shrinking")
-    p.add_argument("--shrink-seconds", type=float, default=30.0)
+    p.add_argument(
+        "--shrink-seconds", type=float, default=30.0, help="time budget of one shrink (default 30)"
+    )
+    p.add_argument(
+        "--allow-degenerate",
+        action="store_true",
+        help="let shrinking leave the scope (general position, convex position, points on the "
+        "circle/ellipse ...); the stored info then lists the properties lost under 'degenerate'",
+    )
     p.add_argument("--k", type=int, default=13, help="for 'gap': polygon size of the k-gon+center start")
     p.add_argument("--steps", type=int, default=200, help="for 'gap': local search steps")
     p.add_argument("--list", action="store_true", help="list the built-in claims")
-    p.add_argument("--json", action="store_true")
+    add_limit_argument(p)
+    add_max_seconds_argument(p)
+    p.add_argument("--json", action="store_true", help="print the report as one line of JSON")
     p.set_defaults(func=cmd_search)
+
+
+def _list_claims(as_json: bool) -> int:
+    import textwrap
+
+    from tripoly.cli import print_json
+    from tripoly.search.claims import claims
+
+    rows: list[dict[str, Any]] = [
+        {
+            "claim": name,
+            "id": c.claim_id,
+            "assumes": list(c.assumes),
+            "description": " ".join(c.description.split()),
+        }
+        for name, c in sorted(claims().items())
+    ]
+    if as_json:
+        print_json(rows)
+        return 0
+    for r in rows:
+        head = r["claim"] + (f"  ({r['id']})" if r["id"] else "")
+        if r["assumes"]:
+            head += "  assumes " + ", ".join(r["assumes"])
+        print(head)
+        if r["description"]:
+            print(textwrap.fill(r["description"], width=92, initial_indent="    ", subsequent_indent="    "))
+    return 0
 
 
 def cmd_search(args: argparse.Namespace) -> int:
     from tripoly.cli import UsageError, print_json
-    from tripoly.search.claims import claims, get_claim
+    from tripoly.search.claims import get_claim
 
     if args.list:
-        if args.json:
-            print_json(
-                [
-                    {"claim": name, "id": c.claim_id, "description": " ".join(c.description.split())}
-                    for name, c in sorted(claims().items())
-                ]
-            )
-            return 0
-        for name, c in sorted(claims().items()):
-            print(
-                f"{name:32s} {c.claim_id or '':16s} {c.description.strip().splitlines()[0] if c.description else ''}"
-            )
-        return 0
+        return _list_claims(args.json)
     if args.claim is None:
         raise UsageError("a claim is required (tripoly search --list shows them)")
     store = args.store or os.path.join(os.getcwd(), "tripoly-search.sqlite")
     if args.claim == "show":
-        return cmd_show(args.file or store, args.json)
+        return cmd_show(args.file or store, args.json, args.limit)
+    if args.max_seconds is not None and args.max_seconds <= 0:
+        raise UsageError("--max-seconds must be positive")
     if args.claim == "gap":
         from tripoly.search.gap import gap_search
 
-        res = gap_search(
-            k=args.k, steps=args.steps, seed=args.seed, store=store, progress=None if not args.json else False
-        )
-        print(json.dumps(res, indent=1) if args.json else _fmt_gap(res))
+        def gap_work() -> dict[str, Any]:
+            return gap_search(
+                k=args.k,
+                steps=args.steps,
+                seed=args.seed,
+                store=store,
+                progress=None if not args.json else False,
+            )
+
+        res = _limited(gap_work, args.max_seconds, "search gap", "the best instance so far is in the store")
+        if args.json:
+            print_json(res)
+        else:
+            print(_fmt_gap(res))
         return 0
     if args.trials < 0 or args.points < 1 or args.dimension < 1:
         raise InvalidConfiguration("--trials, --points and --dimension must be positive")
-    if args.workers is not None and args.workers < 1:
+    if args.workers < 1:
         raise InvalidConfiguration("--workers must be at least 1")
-    from tripoly.search.engine import SearchParams, search
-
-    claim = get_claim(args.claim)
-    params = SearchParams(
-        args.claim,
-        args.points,
-        args.dimension,
-        args.generator,
-        args.seed,
-        not args.no_shrink,
-        args.shrink_seconds,
-    )
     from geometry.generators import GENERATORS
+    from tripoly.search.engine import SearchParams, search
 
     if args.generator not in GENERATORS:
         raise InvalidConfiguration(
             f"unknown generator {args.generator!r}; choose one of {', '.join(GENERATORS)}"
         )
-    rep = search(
-        params,
-        args.trials,
-        store,
+    claim = get_claim(args.claim)
+    params = SearchParams(
+        args.claim,
+        points=args.points,
+        dimension=args.dimension,
+        generator=args.generator,
+        seed=args.seed,
+        shrink=not args.no_shrink,
+        shrink_seconds=args.shrink_seconds,
+        trials=args.trials,
+        store=store,
         workers=args.workers,
         scheduler=args.scheduler,
-        claim=claim if ":" in args.claim else None,
-        progress=None if not args.json else False,
+        allow_degenerate=args.allow_degenerate,
+    )
+
+    def work() -> Any:
+        return search(
+            params, claim=claim if ":" in args.claim else None, progress=None if not args.json else False
+        )
+
+    rep = _limited(
+        work, args.max_seconds, f"search {args.claim}", "finished trials are in the store: rerun to resume"
     )
     if args.json:
-        print(json.dumps(rep.to_json(), indent=1))
-    else:
-        print(
-            f"{params.claim}: {rep.trials} trials in the store ({rep.new_trials} new), {rep.counterexamples} counterexample(s), {rep.seconds:.1f} s"
-        )
-        print("outcomes: " + ", ".join(f"{k} {v}" for k, v in sorted(rep.outcomes.items())))
-        if rep.smallest:
-            print(
-                f"smallest counterexample (trial {rep.smallest['trial']}, {len(rep.smallest['points'])} points): {rep.smallest['points']}"
-            )
+        print_json(rep.to_json())
+        return 0
+    _print_report(rep, args.limit)
     return 0
 
 
-def cmd_show(path: str, as_json: bool) -> int:
+def _limited(work: Any, seconds: float | None, what: str, hint: str) -> Any:
+    """``work()``, under ``--max-seconds`` in a child process (exit 3 with ``hint``)."""
+    if seconds is None:
+        return work()
+    from tripoly.timelimit import TimeLimitReached, run_limited
+
+    try:
+        return run_limited(work, seconds)
+    except TimeLimitReached:
+        raise TimeLimitReached(
+            f"{what} did not finish in {seconds:g} s (--max-seconds); {hint}", seconds
+        ) from None
+
+
+def _print_report(rep: Any, limit: int) -> None:
+    from tripoly.cli import print_items
+
+    print(
+        f"{rep.params.claim}: {rep.trials} trials in the store ({rep.new_trials} new), "
+        f"{rep.counterexamples} counterexample(s), {rep.seconds:.1f} s"
+    )
+    print("outcomes: " + ", ".join(f"{k} {v}" for k, v in sorted(rep.outcomes.items())))
+    for title, reasons in (("skipped", rep.skipped), ("errors", rep.errors)):
+        if reasons:
+            print(f"{title}:")
+            print_items([f"  {v:>5}  {k}" for k, v in reasons.items()], limit, "reasons")
+    sm = rep.smallest
+    if sm:
+        n0 = len(sm["original_points"])
+        print(
+            f"smallest counterexample: trial {sm['trial']}, {len(sm['points'])} points"
+            + (f" (shrunk from {n0})" if n0 != len(sm["points"]) else "")
+        )
+        print_items(["  (" + ", ".join(p) + ")" for p in sm["points"]], limit, "points")
+        check = sm["info"].get("certificate_check")
+        if check:
+            print(f"certificate: {check}")
+        print("(--json gives the certificate and the info of both configurations)")
+
+
+def cmd_show(path: str, as_json: bool, limit: int | None = None) -> int:
+    from tripoly.cli import print_items, print_json
     from tripoly.search.store import Store
 
     if not os.path.exists(path):
@@ -132,16 +241,19 @@ def cmd_show(path: str, as_json: bool) -> int:
                 {**r, **s, "smallest": (cex[0]["shrunk_points"] or cex[0]["points"]) if cex else None}
             )
     if as_json:
-        print(json.dumps(runs, indent=1))
+        print_json(runs)
         return 0
+    lines = []
     for r in runs:
         p = r["params"]
-        print(
-            f"{r['key']}  {r['claim']:24s} n={p.get('points')} d={p.get('dimension')} {p.get('generator')} seed={p.get('seed')}: "
-            f"{r['trials']} trials, {r['counterexamples']} counterexamples"
+        line = (
+            f"{r['key']}  {r['claim']:24s} n={p.get('points')} d={p.get('dimension')} {p.get('generator')} "
+            f"seed={p.get('seed')}: {r['trials']} trials, {r['counterexamples']} counterexamples"
         )
         if r["smallest"]:
-            print(f"    smallest: {r['smallest']}")
+            line += "\n    smallest: " + " ".join("(" + ", ".join(q) + ")" for q in r["smallest"])
+        lines.append(line)
+    print_items(lines, limit, "runs")
     return 0
 
 

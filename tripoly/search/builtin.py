@@ -292,7 +292,16 @@ def _edge_counterexample(A: Any, info: dict[str, Any]) -> Outcome:
     return Outcome(False, {**info, "fractional_values": frac}, cert)
 
 
-register("conjecture-1", conjecture_1, "TI-conj1", description=conjecture_1.__doc__ or "", extra_points=2)
+# TI states Formulation 2 (the cocircuit form of P2, TI §2.3) for configurations in general
+# position: the claims on P2 assume it, so shrinking never produces a degenerate result
+register(
+    "conjecture-1",
+    conjecture_1,
+    "TI-conj1",
+    general_position=True,
+    description=conjecture_1.__doc__ or "",
+    extra_points=2,
+)
 register(
     "lp-integral-mwt",
     lp_integral_mwt,
@@ -309,11 +318,19 @@ register(
     general_position=True,
     description=edge_cuts_integral.__doc__ or "",
 )
-register("p2-integral", p2_integral, "TI-pentagon", description=p2_integral.__doc__ or "", extra_points=2)
+register(
+    "p2-integral",
+    p2_integral,
+    "TI-pentagon",
+    general_position=True,
+    description=p2_integral.__doc__ or "",
+    extra_points=2,
+)
 register(
     "p2-fine-integral",
     p2_fine_integral,
     "TI-pentagon",
+    general_position=True,
     description=p2_fine_integral.__doc__ or "",
     extra_points=2,
 )

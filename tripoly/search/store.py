@@ -14,7 +14,8 @@ Schema::
                     shrunk_n, certificate JSON, UNIQUE (run_key, trial))
 
 Outcomes: ``holds`` (the claim holds on the configuration), ``counterexample``,
-``skipped`` (the generator's configuration is outside the claim's scope, e.g. degenerate),
+``skipped`` (the generator's configuration is outside the claim's scope, e.g. degenerate,
+or the claim returned ``None`` or left the trial undecided),
 ``error`` (an unexpected failure, with the message in ``info``).
 """
 
@@ -143,15 +144,20 @@ class Store:
         return {"trials": n_trials, "outcomes": outcomes, "counterexamples": len(cex)}
 
     def counterexamples(self, key: str | None = None) -> list[dict[str, Any]]:
-        """Every counterexample (optionally of one run), smallest shrunk first."""
-        where, args = ("WHERE run_key = ?", (key,)) if key else ("", ())
+        """Every counterexample (optionally of one run), smallest shrunk first.
+
+        Each entry holds the trial's ``info`` too: the claim's numbers on the original
+        configuration, and under ``shrunk_info`` those on the shrunk one.
+        """
+        where, args = ("WHERE c.run_key = ?", (key,)) if key else ("", ())
         rows = self.con.execute(
-            f"SELECT run_key, trial, n, points, shrunk_points, shrunk_n, certificate FROM counterexamples {where} "
-            "ORDER BY COALESCE(shrunk_n, n), trial",
+            "SELECT c.run_key, c.trial, c.n, c.points, c.shrunk_points, c.shrunk_n, c.certificate, t.info "
+            "FROM counterexamples c LEFT JOIN trials t ON t.run_key = c.run_key AND t.trial = c.trial "
+            f"{where} ORDER BY COALESCE(c.shrunk_n, c.n), c.trial",
             args,
         ).fetchall()
         out = []
-        for run_key, trial, n, pts, spts, sn, cert in rows:
+        for run_key, trial, n, pts, spts, sn, cert, info in rows:
             out.append(
                 {
                     "run_key": run_key,
@@ -161,9 +167,22 @@ class Store:
                     "shrunk_points": json.loads(spts) if spts else None,
                     "shrunk_n": sn,
                     "certificate": json.loads(cert) if cert else None,
+                    "info": json.loads(info) if info else {},
                 }
             )
         return out
+
+    def reasons(self, key: str, outcome: str = "skipped") -> dict[str, int]:
+        """How many trials of a run with this outcome give each reason (``info["skipped"]``,
+        ``info["undecided"]`` or ``info["error"]``), most frequent first."""
+        counts: dict[str, int] = {}
+        for (info,) in self.con.execute(
+            "SELECT info FROM trials WHERE run_key = ? AND outcome = ?", (key, outcome)
+        ):
+            d = json.loads(info) if info else {}
+            why = str(d.get("skipped") or d.get("undecided") or d.get("error") or "no reason given")
+            counts[why] = counts.get(why, 0) + 1
+        return dict(sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))
 
     def runs(self) -> list[dict[str, Any]]:
         """Every run key with its claim and parameters."""
