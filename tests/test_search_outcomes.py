@@ -62,8 +62,8 @@ def test_none_is_skipped_and_shrinking_never_enters_it(tmp_path: Path, registry:
         assert c["info"]["shrunk_n"] == 4 and c["info"]["certificate_check"].startswith("no certificate")
     # the claim on degenerate input only: every trial skipped, counted with the reason
     A = PointConfiguration([[0, 0], [1, 0], [2, 0], [0, 1], [5, 7]])
-    c = SearchClaim("t", _gp_only)
-    out = c.evaluate(A)
+    claim = SearchClaim("t", _gp_only)
+    out = claim.evaluate(A)
     assert out.holds is None and "returned None" in out.info["skipped"]
 
 
@@ -125,7 +125,7 @@ def test_p2_integral_seven_points_seed_one_stays_in_general_position() -> None:
     assert get_claim("p2-integral").evaluate(A).holds is False  # a counterexample as drawn
     rec = run_trial(SearchParams("p2-integral", 7, seed=1, shrink_seconds=20), 2)
     assert rec.outcome == "counterexample"
-    B = PointConfiguration(rec.shrunk_points)
+    B = PointConfiguration(rec.shrunk_points or [])
     assert B.in_general_position and B.n == 6
     assert rec.info["scope"] == ["general-position"] and "degenerate" not in rec.info
     assert rec.info["certificate_check"].startswith("verified: fractional vertex of P2")
@@ -138,7 +138,7 @@ def test_p2_integral_seven_points_seed_one_stays_in_general_position() -> None:
     assert rec.info["shrunk_info"]["fractional"] >= 1
     # --allow-degenerate reproduces the old, degenerate result and says what was lost
     deg = run_trial(SearchParams("p2-integral", 7, seed=1, shrink_seconds=20, allow_degenerate=True), 2)
-    D = PointConfiguration(deg.shrunk_points)
+    D = PointConfiguration(deg.shrunk_points or [])
     assert not D.in_general_position and deg.info["degenerate"] == ["general-position"]
 
 
@@ -147,7 +147,7 @@ def test_shrinking_keeps_the_generators_guarantees(generator: str, registry: Any
     register("t-always", lambda A: False, extra_points=0)
     rec = run_trial(SearchParams("t-always", 7, generator=generator, seed=5, shrink_seconds=10), 0)
     assert rec.outcome == "counterexample"
-    A, B = PointConfiguration(rec.points), PointConfiguration(rec.shrunk_points)
+    A, B = PointConfiguration(rec.points or []), PointConfiguration(rec.shrunk_points or [])
     assert B.n == 3 < A.n  # points were deleted down to d + 1
     assert scope_violations(B, GUARANTEES[generator]) == []
     assert rec.info["scope"] == list(GUARANTEES[generator])
@@ -158,7 +158,7 @@ def test_shrinking_keeps_the_generators_guarantees(generator: str, registry: Any
     deg = run_trial(
         SearchParams("t-always", 7, generator=generator, seed=5, shrink_seconds=10, allow_degenerate=True), 0
     )
-    D = PointConfiguration(deg.shrunk_points)
+    D = PointConfiguration(deg.shrunk_points or [])
     assert D.n == 3 and all(x.denominator <= 2 and abs(x) <= 1 for p in D.points for x in p)
     if generator in ("circle", "ellipse"):
         assert deg.info["degenerate"] == [f"on-{generator}"]
