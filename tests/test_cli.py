@@ -285,8 +285,11 @@ def _tri_json(capsys: pytest.CaptureFixture[str], *argv: str) -> dict[str, objec
     rc, out, err = run(capsys, "triangulations", *argv, "--json")
     assert rc == 0, err
     assert err == ""  # quiet under --json
+    assert out.count("\n") == 1  # one line
     data = json.loads(out)
     assert isinstance(data, dict)
+    seconds = data.pop("seconds")  # measured, not part of the answer
+    assert isinstance(seconds, float) and 0 <= seconds < 600
     return data
 
 
@@ -367,11 +370,12 @@ def test_triangulations_readable_output(capsys: pytest.CaptureFixture[str]) -> N
     assert rc == 0
     lines = out.splitlines()
     assert lines[0] == "pentagon-center: 6 points in R^2"
-    assert lines[1] == "11 fine triangulations (using every point)"
+    assert re.fullmatch(r"11 fine triangulations \(using every point\) in \d+\.\d\d s", lines[1])
     assert len(lines) == 2 + 11
     assert lines[2].startswith(" 1: [")
     rc, out, _ = run(capsys, "triangulations", str(DATA / "hexagon.json"), "--count")
-    assert out.splitlines() == ["hexagon: 6 points in R^2", "14 triangulations"]
+    assert out.splitlines()[0] == "hexagon: 6 points in R^2"
+    assert out.splitlines()[1].startswith("14 triangulations in ")
 
 
 def test_triangulations_of_the_3_cube(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
@@ -384,8 +388,11 @@ def test_triangulations_of_the_3_cube(capsys: pytest.CaptureFixture[str], tmp_pa
 def _info(capsys: pytest.CaptureFixture[str], path: Path | str) -> dict[str, object]:
     rc, out, err = run(capsys, "info", str(path), "--json")
     assert rc == 0, err
+    assert out.count("\n") == 1
     data = json.loads(out)
     assert isinstance(data, dict)
+    seconds = data.pop("seconds")  # measured, not part of the answer
+    assert isinstance(seconds, float) and 0 <= seconds < 600
     return data
 
 
@@ -556,7 +563,7 @@ def test_exe_triangulations() -> None:
         stdin=(DATA / "pentagon_center.topcom").read_text(),
     )
     assert p.returncode == 0, p.stderr
-    assert p.stdout.splitlines()[-1] == "11 fine triangulations (using every point)"
+    assert p.stdout.splitlines()[-1].startswith("11 fine triangulations (using every point) in ")
 
 
 # ---------------------------------------------------------------------------- TOPCOM

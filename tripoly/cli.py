@@ -210,38 +210,50 @@ def _simplex_str(s: Sequence[int]) -> str:
 
 # ---------------------------------------------------------------------------- triangulations
 def _cmd_triangulations(args: argparse.Namespace) -> int:
+    import time
+
+    from tripoly.commands._limits import bounded
+
     A = config_from_args(args)
     A.require_full_dimension("a triangulation")
     from geometry.enumeration import count_triangulations, triangulations
 
     kind = "fine triangulations" if args.fine else "triangulations"
-    tris: list[list[list[int]]] | None = None
-    with progress_for(args, desc=kind) as bar:
-        if args.count:
-            count = int(count_triangulations(A, fine=args.fine, progress=bar))
-        else:
+
+    def work() -> tuple[int, list[list[list[int]]] | None]:
+        with progress_for(args, desc=kind) as bar:
+            if args.count:
+                return int(count_triangulations(A, fine=args.fine, progress=bar)), None
             tris = sorted(
                 [[int(i) for i in s] for s in t.sorted_simplices()]
                 for t in triangulations(A, fine=args.fine, progress=bar)
             )
-            count = len(tris)
+            return len(tris), tris
+
+    t0 = time.perf_counter()
+    count, tris = bounded(work, args.max_seconds, f"enumerating the {kind}", "try --count")
+    seconds = round(time.perf_counter() - t0, 3)
     if args.json:
-        out: dict[str, Any] = {"count": count}
+        out: dict[str, Any] = {"count": count, "seconds": seconds}
         if tris is not None:
             out["triangulations"] = tris
         print_json(out)
         return 0
     label = A.name or args.config
     print(f"{label}: {A.n} points in R^{A.d}")
-    print(f"{count} {kind}" + (" (using every point)" if args.fine else ""))
+    print(f"{count} {kind}" + (" (using every point)" if args.fine else "") + f" in {seconds:.2f} s")
     if tris is not None:
         width = len(str(len(tris)))
-        for k, t in enumerate(tris, start=1):
-            print(f"{k:>{width}}: " + " ".join(_simplex_str(s) for s in t))
+        lines = [
+            f"{k:>{width}}: " + " ".join(_simplex_str(s) for s in t) for k, t in enumerate(tris, start=1)
+        ]
+        print_items(lines, args.limit, kind)
     return 0
 
 
 def _register_triangulations(sub: Any) -> None:
+    from tripoly.timelimit import add_max_seconds_argument
+
     p = sub.add_parser(
         "triangulations",
         help="enumerate or count the triangulations of a configuration",
@@ -255,8 +267,10 @@ def _register_triangulations(sub: Any) -> None:
     p.add_argument(
         "--json",
         action="store_true",
-        help='print {"count": N, "triangulations": [[[i, j, k], ...], ...]}',
+        help='print {"count": N, "seconds": S, "triangulations": [[[i, j, k], ...], ...]} on one line',
     )
+    add_limit_argument(p)
+    add_max_seconds_argument(p)
     p.set_defaults(func=_cmd_triangulations)
 
 
@@ -309,9 +323,30 @@ def configuration_info(A: PointConfiguration) -> dict[str, Any]:
     return info
 
 
+def _inline(items: Sequence[str], limit: int | None) -> str:
+    """``items`` joined by spaces, at most ``limit`` of them (``0``/``None``: all), then ``...``.
+
+    Examples
+    --------
+    >>> _inline(["[0,1]", "[1,2]", "[2,0]"], 2)
+    '[0,1] [1,2] ... (1 more; --limit 0 lists all)'
+    """
+    if not limit or len(items) <= limit:
+        return " ".join(items)
+    return " ".join(items[:limit]) + f" ... ({len(items) - limit} more; --limit 0 lists all)"
+
+
 def _cmd_info(args: argparse.Namespace) -> int:
+    import time
+
+    from tripoly.commands._limits import bounded
+
+    if args.limit < 0:
+        raise UsageError(f"--limit must be >= 0, not {args.limit}")
     A = config_from_args(args)
-    info = configuration_info(A)
+    t0 = time.perf_counter()
+    info = bounded(lambda: configuration_info(A), args.max_seconds, "tripoly info")
+    info["seconds"] = round(time.perf_counter() - t0, 3)
     if args.json:
         print_json(info)
         return 0
@@ -324,9 +359,9 @@ def _cmd_info(args: argparse.Namespace) -> int:
         pts = ", ".join(f"{i} {A.point_string(i)}" for i in w)
         print(f"general position:   no (points {pts} lie on a common hyperplane)")
     if info["full_dimensional"]:
-        facets = " ".join(_simplex_str(f) for f in info["hull_facets"])
+        facets = _inline([_simplex_str(f) for f in info["hull_facets"]], args.limit)
         verts = info["hull_vertices"]
-        print(f"hull vertices:      {len(verts)}: {_simplex_str(verts)}")
+        print(f"hull vertices:      {len(verts)}: {_inline([str(v) for v in verts], args.limit)}")
         print(f"hull facets:        {len(info['hull_facets'])}: {facets}")
         print(f"hull volume:        {info['hull_volume']} (normalized, d! vol)")
     else:
@@ -349,8 +384,12 @@ def _register_info(sub: Any) -> None:
         "a witness), hull facets and vertices, normalized hull volume, number of d-simplices "
         "and of empty ones (no other point in the closed simplex).",
     )
+    from tripoly.timelimit import add_max_seconds_argument
+
     add_config_argument(p)
-    p.add_argument("--json", action="store_true", help="print the data as JSON")
+    p.add_argument("--json", action="store_true", help="print the data as one line of JSON")
+    add_limit_argument(p)
+    add_max_seconds_argument(p)
     p.set_defaults(func=_cmd_info)
 
 

@@ -74,6 +74,9 @@ def register(subparsers: Any) -> None:
     p.add_argument(
         "--write", metavar="FILE", help="write the 0/1 program (weight objective) as FILE.lp or FILE.mps"
     )
+    from tripoly.timelimit import add_max_seconds_argument
+
+    add_max_seconds_argument(p)
     p.set_defaults(func=run_formulation)
 
     m = subparsers.add_parser(
@@ -114,14 +117,26 @@ def _at_scale_available() -> bool:
 
 def run_formulation(args: argparse.Namespace) -> int:
     """Handler of ``tripoly formulation``."""
+    import time
+
     from formulations.model import write_model
     from formulations.solve import build_model, model_cost
     from tripoly.cli import config_from_args, print_json
+    from tripoly.commands._limits import bounded
 
     A = config_from_args(args)
     fine = bool(args.fine) or args.which == "edge"
-    model = build_model(A, args.which, fine)
-    sizes = model.sizes()
+    t0 = time.perf_counter()
+
+    def work() -> tuple[Any, dict[str, int], str | None]:
+        model = build_model(A, args.which, fine)
+        written = None
+        if args.write:
+            cost = model_cost(A, model, args.which, "weight")
+            written = str(write_model(model, args.write, cost=cost.values, integer=True))
+        return model.name, model.sizes(), written
+
+    name, sizes, written = bounded(work, getattr(args, "max_seconds", None), f"formulation {args.which}")
     out: dict[str, Any] = {
         "formulation": args.which,
         "fine": fine,
@@ -129,16 +144,17 @@ def run_formulation(args: argparse.Namespace) -> int:
         "equations": sizes["equations"],
         "inequalities": sizes["inequalities"],
         "nonzeros": sizes["nonzeros"],
-        "name": model.name,
+        "name": name,
+        "seconds": round(time.perf_counter() - t0, 3),
     }
-    if args.write:
-        cost = model_cost(A, model, args.which, "weight")
-        out["written"] = str(write_model(model, args.write, cost=cost.values, integer=True))
+    if written is not None:
+        out["written"] = written
     if args.json:
         print_json(out)
     else:
         print(
-            f"{model.name}: {out['variables']} variables, {out['equations']} equations, {out['inequalities']} inequalities, {out['nonzeros']} nonzeros"
+            f"{name}: {out['variables']} variables, {out['equations']} equations, {out['inequalities']} inequalities, "
+            f"{out['nonzeros']} nonzeros ({out['seconds']:g} s)"
         )
         if args.write:
             print(f"written to {out['written']}")

@@ -30,19 +30,7 @@ def register(sub: Any) -> None:
     v.add_argument("--json", action="store_true")
     v.set_defaults(func=cmd_verify)
 
-    c = sub.add_parser("check", help="run one instance-level check on your own configuration")
-    c.add_argument("claim", help="one of: " + ", ".join(instance_checks()))
-    c.add_argument("config")
-    c.add_argument("--fine", action="store_true")
-    c.add_argument("--cuts", default="", help="cut families (for integral-with-cuts)")
-    c.add_argument(
-        "--inequality",
-        help='for \'facet\': JSON object {label: coeff} and rhs, e.g. \'{"coeffs": {"0,2": 1}, "rhs": 1}\'',
-    )
-    c.add_argument("--polytope", default="P2", help="polytope for integral-with-cuts / facet")
-    c.add_argument("--json", action="store_true")
-    c.add_argument("--certificate", metavar="FILE", help="write the certificate")
-    c.set_defaults(func=cmd_check)
+    register_check(sub)
 
 
 def instance_checks() -> list[str]:
@@ -138,24 +126,98 @@ def cmd_verify(args: argparse.Namespace) -> int:
     return status
 
 
+CHECK_DESCRIPTION = """\
+Settle one claim of the papers on your own configuration, exactly, with a certificate that
+'tripoly verify' re-checks from the points alone.
+
+  p0-equals-p1        TI Prop. 2: P0 = P1 (face-pair proof; needs general position)
+  p2-in-p0            TI Prop. 3: P2 in P0, strictly for n >= d+3 (exact LP duals)
+  convex-polygon-cut  TI Conj. 1: every convex polygon cut is valid for P2 (--fine: empty triangles)
+  integral-with-cuts  whether --polytope with the cut families --cuts is integral
+  facet               whether --inequality defines a facet of --polytope
+
+exit codes: 0 verified / holds (or inconclusive: the reason is printed); 1 refuted (a
+counterexample, in the certificate); 2 bad input (a file, an option, a configuration that
+is not full-dimensional); 3 --max-seconds reached"""
+
+
+def register_check(sub: Any) -> None:
+    """Add ``tripoly check``."""
+    from tripoly.cli import add_config_argument, add_limit_argument
+    from tripoly.timelimit import add_max_seconds_argument
+
+    c = sub.add_parser(
+        "check",
+        help="run one instance-level check on your own configuration (exit 1 when refuted)",
+        description=CHECK_DESCRIPTION,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    c.add_argument("claim", metavar="CHECK", help="one of: " + ", ".join(instance_checks()))
+    add_config_argument(c)
+    c.add_argument("--fine", action="store_true", help="empty simplices only (spanning triangulations)")
+    c.add_argument(
+        "--cuts",
+        default="",
+        help="comma-separated cut families for integral-with-cuts, e.g. clique,odd-cycle,convex-polygon",
+    )
+    c.add_argument(
+        "--inequality",
+        help='for facet: JSON {"coeffs": {"i,j": a, ...}, "rhs": b} meaning a.x <= b, '
+        'e.g. \'{"coeffs": {"0,2": 1}, "rhs": 1}\'',
+    )
+    c.add_argument(
+        "--polytope",
+        default="P2",
+        help="the polytope of integral-with-cuts and facet (default P2; P_rel, P_ind, ...)",
+    )
+    c.add_argument("--json", action="store_true", help="print the result as one line of JSON")
+    c.add_argument("--certificate", metavar="FILE", help="write the certificate to FILE (for tripoly verify)")
+    add_limit_argument(c)
+    add_max_seconds_argument(c)
+    c.set_defaults(func=cmd_check)
+
+
+def _number_lines(numbers: dict[str, Any]) -> list[str]:
+    lines = []
+    for k, v in numbers.items():
+        text = json.dumps(v, default=str) if isinstance(v, list | dict) else str(v)
+        lines.append(f"  {k}: {text if len(text) <= 200 else text[:199] + '…'}")
+    return lines
+
+
 def cmd_check(args: argparse.Namespace) -> int:
+    import time
+
     from proofs.instance import INSTANCE_CHECKS
-    from tripoly.io import load_configuration
+    from tripoly.cli import config_from_args, print_items, print_json
+    from tripoly.commands._limits import bounded
 
     if args.claim not in INSTANCE_CHECKS:
         raise InvalidConfiguration(
             f"unknown check {args.claim!r}; choose one of {', '.join(sorted(INSTANCE_CHECKS))}"
         )
-    A = load_configuration(args.config)
-    r = INSTANCE_CHECKS[args.claim](A, args)
-    if args.certificate and r.certificate:
-        write_certificate(r.certificate, args.certificate)
+    A = config_from_args(args)
+    A.require_full_dimension(f"tripoly check {args.claim}")
+    t0 = time.perf_counter()
+    r = bounded(lambda: INSTANCE_CHECKS[args.claim](A, args), args.max_seconds, f"check {args.claim}")
+    r.seconds = time.perf_counter() - t0
+    written = None
+    if args.certificate:
+        if r.certificate:
+            write_certificate(r.certificate, args.certificate)
+            written = args.certificate
+        else:
+            why = r.reason or f"the verdict is {r.verdict}"
+            print(f"tripoly: no certificate written to {args.certificate}: {why}", file=sys.stderr)
     if args.json:
-        print(json.dumps(r.to_json(), indent=1))
+        print_json({**r.to_json(), "certificate_file": written})
     else:
-        print(f"{r.claim}: {r.verdict}  {r.key_numbers(200)}")
+        print(f"{r.claim}: {r.verdict} ({r.seconds:.2f} s)")
+        print_items(_number_lines(r.numbers), args.limit, "numbers")
         if r.reason:
             print(r.reason)
+        if written:
+            print(f"certificate written to {written} (tripoly verify {written})")
     return 0 if r.verdict != "refuted" else 1
 
 

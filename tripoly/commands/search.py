@@ -7,6 +7,7 @@ import os
 from typing import Any
 
 from geometry.errors import InvalidConfiguration
+from tripoly.commands._limits import bounded
 
 DESCRIPTION = """\
 Search random configurations for counterexamples to a claim.  Trial i of seed S draws a
@@ -124,8 +125,6 @@ def cmd_search(args: argparse.Namespace) -> int:
     store = args.store or os.path.join(os.getcwd(), "tripoly-search.sqlite")
     if args.claim == "show":
         return cmd_show(args.file or store, args.json, args.limit)
-    if args.max_seconds is not None and args.max_seconds <= 0:
-        raise UsageError("--max-seconds must be positive")
     if args.claim == "gap":
         from tripoly.search.gap import gap_search
 
@@ -138,7 +137,7 @@ def cmd_search(args: argparse.Namespace) -> int:
                 progress=None if not args.json else False,
             )
 
-        res = _limited(gap_work, args.max_seconds, "search gap", "the best instance so far is in the store")
+        res = bounded(gap_work, args.max_seconds, "search gap", "the best instance so far is in the store")
         if args.json:
             print_json(res)
         else:
@@ -176,7 +175,7 @@ def cmd_search(args: argparse.Namespace) -> int:
             params, claim=claim if ":" in args.claim else None, progress=None if not args.json else False
         )
 
-    rep = _limited(
+    rep = bounded(
         work, args.max_seconds, f"search {args.claim}", "finished trials are in the store: rerun to resume"
     )
     if args.json:
@@ -184,20 +183,6 @@ def cmd_search(args: argparse.Namespace) -> int:
         return 0
     _print_report(rep, args.limit)
     return 0
-
-
-def _limited(work: Any, seconds: float | None, what: str, hint: str) -> Any:
-    """``work()``, under ``--max-seconds`` in a child process (exit 3 with ``hint``)."""
-    if seconds is None:
-        return work()
-    from tripoly.timelimit import TimeLimitReached, run_limited
-
-    try:
-        return run_limited(work, seconds)
-    except TimeLimitReached:
-        raise TimeLimitReached(
-            f"{what} did not finish in {seconds:g} s (--max-seconds); {hint}", seconds
-        ) from None
 
 
 def _print_report(rep: Any, limit: int) -> None:
