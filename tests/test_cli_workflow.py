@@ -25,7 +25,7 @@ def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
 def _parser_of(command: str) -> object:
     parser = cli.build_parser()
     sub = next(a for a in parser._actions if a.dest == "command")
-    return sub.choices[command]  # type: ignore[attr-defined]
+    return sub.choices[command]  # type: ignore[index]
 
 
 # ---------------------------------------------------------------------------- check
