@@ -4,21 +4,23 @@ Every function returns a :class:`~geometry.configuration.PointConfiguration` who
 is its canonical spec, so ``by_name(A.name) == A``.  The specs let users of the command
 line type a name instead of a file:
 
-=====================  ==========================================================
-spec                   configuration
-=====================  ==========================================================
-``pentagon-center``    the regular pentagon with its center, point 0 = center
-``convex:N``           convex N-gon, rational points on the unit circle
-``polygon-center:K``   center (point 0) and a convex K-gon (points 1..K)
-``ellipse:N``          N points on the ellipse ``x^2 + (y/r)^2 = 1``, ``r = 3/4``
-``grid:AxB``           the A x B integer grid (``grid:AxBxC`` in R^3)
-``cube[:D]``           vertices of the D-cube (default 3)
-``simplex[:D]``        vertices of the standard D-simplex (default 2)
-``cyclic:N[:D]``       N points on the moment curve in R^D (default 2)
-``random:N``           N seeded random integer points in general position in R^2
-``random3d:N``         the same in R^3
-``unit-cube:N``        N random rational points in [0, 1]^3 (Tajima-Imai §4.2)
-=====================  ==========================================================
+=========================  ==========================================================
+spec                       configuration
+=========================  ==========================================================
+``pentagon-center``        the regular pentagon with its center, point 0 = center
+``convex:N``               convex N-gon, rational points on the unit circle
+``polygon-center:K``       center (point 0) and a convex K-gon (points 1..K)
+``ellipse:N``              N points on the ellipse ``x^2 + (y/r)^2 = 1``, ``r = 3/4``
+``grid:AxB``               the A x B integer grid (``grid:AxBxC`` in R^3)
+``cube[:D]``               vertices of the D-cube (default 3)
+``simplex[:D]``            vertices of the standard D-simplex (default 2)
+``cyclic:N[:D]``           N points on the moment curve in R^D (default 2)
+``random:N``               N seeded random integer points in general position in R^2
+``random3d:N``             the same in R^3
+``unit-cube:N``            N random rational points in [0, 1]^3 (Tajima-Imai §4.2)
+``mother``                 the mother of all examples: 6 points, 18 triangulations, 16 regular
+``simplex-product:K:L``    the vertices of the product of simplices Δ_K × Δ_L
+=========================  ==========================================================
 
 Options follow as ``key=value`` fields: ``seed=`` (default 0), ``bound=``, ``d=``,
 ``gp=0`` (drop the general-position requirement; needed above 10,000 planar points or
@@ -65,12 +67,14 @@ __all__ = [
     "ellipse_points",
     "grid",
     "grid3",
+    "mother",
     "pentagon_center",
     "polygon_center",
     "random_3d",
     "random_planar",
     "random_uniform",
     "simplex",
+    "simplex_product",
     "unit_cube_random",
 ]
 
@@ -123,6 +127,44 @@ def pentagon_center() -> PointConfiguration:
     """
     pts = [(0, 0), (10, 0), (3, 9), (-8, 6), (-8, -6), (3, -9)]
     return PointConfiguration(pts, name="pentagon-center")
+
+
+def mother() -> PointConfiguration:
+    """The "mother of all examples": two nested triangles, 18 triangulations, 16 regular.
+
+    Outer triangle ``(0,0), (4,0), (0,4)`` (points 0, 1, 2) and inner triangle
+    ``(1,1), (2,1), (1,2)`` (points 3, 4, 5, each inner point near one outer vertex), the
+    smallest configuration with non-regular triangulations (De Loera-Rambau-Santos,
+    *Triangulations*, Example 2.2.5): the two "twisted" fine triangulations are not regular.
+
+    Examples
+    --------
+    >>> A = mother()
+    >>> A.n, A.name, A.in_general_position
+    (6, 'mother', True)
+    """
+    pts = [(0, 0), (4, 0), (0, 4), (1, 1), (2, 1), (1, 2)]
+    return PointConfiguration(pts, name="mother")
+
+
+def simplex_product(k: int, l: int) -> PointConfiguration:
+    """The vertices ``(u_i, v_j)`` of the product of simplices ``Δ_k × Δ_l`` in ``R^(k+l)``.
+
+    ``u_0..u_k`` are ``0, e_1, ..., e_k`` of :func:`simplex` ``(k)``, likewise ``v_j``;
+    point ``i*(l+1) + j`` is ``(u_i, v_j)``.  ``Δ2×Δ2`` has 108 triangulations, ``Δ3×Δ2``
+    4,488 (TOPCOM; ``topcom-Dnxk`` encodes the same products as vector configurations).
+
+    Examples
+    --------
+    >>> P = simplex_product(2, 1)
+    >>> P.n, P.d, P.name
+    (6, 3, 'simplex-product:2:1')
+    """
+    k = _require_int(k, "simplex-product k", 1)
+    l = _require_int(l, "simplex-product l", 1)
+    u = simplex(k).points
+    v = simplex(l).points
+    return PointConfiguration([(*a, *b) for a in u for b in v], name=f"simplex-product:{k}:{l}")
 
 
 def grid(a: int, b: int) -> PointConfiguration:
@@ -558,6 +600,8 @@ NAMED: dict[str, Callable[..., PointConfiguration]] = {
     "random": random_uniform,
     "random3d": random_3d,
     "unit-cube": unit_cube_random,
+    "mother": mother,
+    "simplex-product": simplex_product,
 }
 """The configuration families by spec name (``grid`` also covers ``grid:AxBxC``)."""
 
@@ -573,6 +617,8 @@ USAGE: dict[str, str] = {
     "random": "random:N[:seed=S][:bound=B][:d=D][:gp=0]",
     "random3d": "random3d:N[:seed=S][:bound=B][:gp=0]",
     "unit-cube": "unit-cube:N[:seed=S][:denominator=Q]",
+    "mother": "mother",
+    "simplex-product": "simplex-product:K:L",
 }
 """How to write each spec (shown in error messages and by the CLI)."""
 
@@ -596,6 +642,8 @@ _POSITIONAL: dict[str, tuple[int, int]] = {
     "random": (1, 1),
     "random3d": (1, 1),
     "unit-cube": (1, 1),
+    "mother": (0, 0),
+    "simplex-product": (2, 2),
 }
 
 
@@ -661,6 +709,8 @@ def by_name(spec: str) -> PointConfiguration:
     opts_int = {k: integer(v) for k, v in options.items() if k != "ratio"}
     if name == "pentagon-center":
         return pentagon_center()
+    if name == "mother":
+        return mother()
     if name == "grid":
         sizes = [integer(x) for x in positional[0].lower().split("x")]
         if len(sizes) == 2:

@@ -20,7 +20,13 @@ from geometry.errors import CertificateRejected, MalformedCertificate
 
 Verifier = Callable[[dict[str, Any]], str]
 _VERIFIERS: dict[str, Verifier] = {}
-_MODULES = ("proofs.verify_ti", "proofs.verify_kitt", "proofs.verify_yy", "proofs.verify_search")
+_MODULES = (
+    "proofs.verify_ti",
+    "proofs.verify_kitt",
+    "proofs.verify_yy",
+    "proofs.verify_search",
+    "proofs.verify_regularity",
+)
 
 
 def verifies(claim: str) -> Callable[[Verifier], Verifier]:

@@ -212,6 +212,8 @@ SPECS = [
     ("ellipse:8", "ellipse:8", 8, 2),
     ("ellipse:8:ratio=1/2:seed=5", "ellipse:8:ratio=1/2:seed=5", 8, 2),
     ("Convex:5", "convex:5", 5, 2),
+    ("mother", "mother", 6, 2),
+    ("simplex-product:3:2", "simplex-product:3:2", 12, 5),
 ]
 
 

@@ -82,6 +82,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "tripoly.commands.proofs",  # reproduce, verify, check
     "tripoly.commands.formulation",  # formulation, mwt
     "tripoly.commands.search",  # search
+    "tripoly.commands.triangulation_theory",  # regularity, flips
 )
 """Modules whose ``register(subparsers)`` adds commands; missing ones are skipped."""
 
@@ -212,17 +213,23 @@ def _cmd_triangulations(args: argparse.Namespace) -> int:
     A.require_full_dimension("a triangulation")
     from geometry.enumeration import count_triangulations, triangulations
 
-    kind = "fine triangulations" if args.fine else "triangulations"
+    kind = ("fine " if args.fine else "") + ("regular " if args.regular else "") + "triangulations"
     tris: list[list[list[int]]] | None = None
     with progress_for(args, desc=kind) as bar:
-        if args.count:
+        if args.count and not args.regular:
             count = int(count_triangulations(A, fine=args.fine, progress=bar))
         else:
-            tris = sorted(
-                [[int(i) for i in s] for s in t.sorted_simplices()]
-                for t in triangulations(A, fine=args.fine, progress=bar)
-            )
-            count = len(tris)
+            it = triangulations(A, fine=args.fine, progress=bar)
+            if args.regular:
+                from geometry.regularity import RegularityTester
+
+                test = RegularityTester(A)
+                it = (t for t in it if test(t).regular)
+            if args.count:
+                count = sum(1 for _ in it)
+            else:
+                tris = sorted([[int(i) for i in s] for s in t.sorted_simplices()] for t in it)
+                count = len(tris)
     if args.json:
         out: dict[str, Any] = {"count": count}
         if tris is not None:
@@ -250,6 +257,11 @@ def _register_triangulations(sub: Any) -> None:
     add_config_argument(p)
     p.add_argument("--fine", action="store_true", help="only fine triangulations")
     p.add_argument("--count", action="store_true", help="print only the number")
+    p.add_argument(
+        "--regular",
+        action="store_true",
+        help="only regular triangulations (exact LP per triangulation, geometry.regularity)",
+    )
     p.add_argument(
         "--json",
         action="store_true",
