@@ -6,7 +6,8 @@
 NAME is one of the simplex polytopes of :mod:`polytopes.builders` (``P0``, ``P1``,
 ``P1prime``, ``P2``, ``P2-chambers``, ``universal``; coordinates are d-simplices) or one of
 the edge polytopes of :mod:`polytopes.edge` (``P_rel``, ``P_ind``, ``P_max``; coordinates
-are edges, plane only).  The output gives the ambient dimension, the dimension, the number
+are edges, plane only) or ``secondary`` (the secondary polytope of :mod:`polytopes.secondary`,
+coordinates are points).  The output gives the ambient dimension, the dimension, the number
 of vertices and of integral ones, the fractional vertices, and with ``--facets`` the
 canonical facet description.
 
@@ -80,7 +81,8 @@ from tripoly.timelimit import run_limited
 
 SIMPLEX_POLYTOPES = ("P0", "P1", "P1prime", "P2", "P2-chambers", "universal")
 EDGE_POLYTOPES = ("P_rel", "P_ind", "P_max")
-ALL_POLYTOPES = SIMPLEX_POLYTOPES + EDGE_POLYTOPES
+OTHER_POLYTOPES = ("secondary",)  # coordinates are points (polytopes.secondary)
+ALL_POLYTOPES = SIMPLEX_POLYTOPES + EDGE_POLYTOPES + OTHER_POLYTOPES
 CUT_FAMILIES = ("clique", "odd-cycle", "convex-polygon", "dominance")
 
 
@@ -223,6 +225,13 @@ def build_polytope(
     form: str = "auto",
 ) -> Any:
     """The polytope ``name`` of ``A`` as the CLI builds it (see the module docstring)."""
+    if name == "secondary":
+        from geometry.errors import InvalidConfiguration
+        from polytopes.secondary import secondary_polytope
+
+        if fine or cuts:
+            raise InvalidConfiguration("the secondary polytope takes no --fine and no --cuts")
+        return secondary_polytope(A)
     if name in EDGE_POLYTOPES:
         from polytopes.edge import build as edge_build
 
@@ -339,6 +348,10 @@ def run(args: argparse.Namespace) -> int:
             return h_summary(P, args.name, args.facets), []
         info = describe(P, args.name, args.facets)
         info["backend"] = P.backend
+        if args.name == "secondary":
+            from polytopes.secondary import f_vector
+
+            info["f_vector"] = list(f_vector(P))
         return info, [_sparse(P, v) for v in P.fractional_vertices]
 
     if args.max_seconds is None:
