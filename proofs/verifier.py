@@ -28,6 +28,7 @@ _MODULES = (
     "proofs.verify_kitt_lp",
     "proofs.verify_yy",
     "proofs.verify_search",
+    "proofs.verify_regularity",
 )
 
 

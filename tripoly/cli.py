@@ -84,6 +84,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "tripoly.commands.proofs",  # reproduce, verify, check
     "tripoly.commands.formulation",  # formulation, mwt
     "tripoly.commands.search",  # search
+    "tripoly.commands.triangulation_theory",  # regularity, flips
 )
 """Modules whose ``register(subparsers)`` adds commands; missing ones are skipped."""
 
@@ -218,16 +219,21 @@ def _cmd_triangulations(args: argparse.Namespace) -> int:
     A.require_full_dimension("a triangulation")
     from geometry.enumeration import count_triangulations, triangulations
 
-    kind = "fine triangulations" if args.fine else "triangulations"
+    kind = ("fine " if args.fine else "") + ("regular " if args.regular else "") + "triangulations"
 
     def work() -> tuple[int, list[list[list[int]]] | None]:
         with progress_for(args, desc=kind) as bar:
-            if args.count:
+            if args.count and not args.regular:
                 return int(count_triangulations(A, fine=args.fine, progress=bar)), None
-            tris = sorted(
-                [[int(i) for i in s] for s in t.sorted_simplices()]
-                for t in triangulations(A, fine=args.fine, progress=bar)
-            )
+            it = triangulations(A, fine=args.fine, progress=bar)
+            if args.regular:
+                from geometry.regularity import RegularityTester
+
+                test = RegularityTester(A)
+                it = (t for t in it if test(t).regular)
+            if args.count:
+                return sum(1 for _ in it), None
+            tris = sorted([[int(i) for i in s] for s in t.sorted_simplices()] for t in it)
             return len(tris), tris
 
     t0 = time.perf_counter()
@@ -264,6 +270,11 @@ def _register_triangulations(sub: Any) -> None:
     add_config_argument(p)
     p.add_argument("--fine", action="store_true", help="only fine triangulations")
     p.add_argument("--count", action="store_true", help="print only the number")
+    p.add_argument(
+        "--regular",
+        action="store_true",
+        help="only regular triangulations (exact LP per triangulation, geometry.regularity)",
+    )
     p.add_argument(
         "--json",
         action="store_true",
