@@ -11,6 +11,8 @@ Main entry point: :func:`solve_mwt`.  Modules:
 - :mod:`~formulations.mwt.faces` -- faces of the skeleton, simple or with holes;
 - :mod:`~formulations.mwt.dp` -- the O(k^3) dynamic program for simple polygons;
 - :mod:`~formulations.mwt.lp` -- LP/IP over the empty triangles of a face (HiGHS);
+- :mod:`~formulations.mwt.relax` -- the LP relaxation, solved (``lp_only``) or labelled as
+  implied by Yousefi-Young Prop. 4.1;
 - :mod:`~formulations.mwt.branch_cut` -- branch and cut for the edge formulation
   (Kyoda-Imai-Takeuchi-Tajima §3, Nemhauser-Trotter §6);
 - :mod:`~formulations.mwt.verify` -- fast exact triangulation check;

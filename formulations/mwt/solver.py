@@ -52,6 +52,7 @@ from formulations.mwt.exact import reduced_points, sqdist
 from formulations.mwt.faces import Faces, build_faces
 from formulations.mwt.grid import Grid, spatial_order
 from formulations.mwt.lp import certify_region, solve_region
+from formulations.mwt.relax import lp_fields, lp_relaxation
 from formulations.mwt.skeleton import candidate_triangles, closure
 from formulations.mwt.verify import check_triangulation
 from formulations.mwt.walk import walk_segments
@@ -109,13 +110,28 @@ def _unscale(res: dict[str, Any], scale: int | Fraction) -> dict[str, Any]:
     for key in ("weight", "lp_value", "gap_bound"):
         if res.get(key) is not None:
             res[key] = float(res[key] / scale)
-    if res.get("weight_interval") is not None:
-        lo, hi = res["weight_interval"]
-        res["weight_interval"] = [
-            math.nextafter(float(Fraction(lo) / scale), -math.inf),
-            math.nextafter(float(Fraction(hi) / scale), math.inf),
-        ]
+    for key in ("weight_interval", "lp_value_bounds"):
+        if res.get(key) is not None:
+            lo, hi = res[key]
+            res[key] = [
+                math.nextafter(float(Fraction(lo) / scale), -math.inf),
+                math.nextafter(float(Fraction(hi) / scale), math.inf),
+            ]
+    if res.get("restricted_lp_value") is not None:
+        res["restricted_lp_value"] = float(res["restricted_lp_value"] / scale)
     return res
+
+
+def sorted_triangles(tri: np.ndarray) -> list[list[int]]:
+    """The triangles as sorted ``[i, j, k]`` lists in lexicographic order (the convention of
+    :mod:`geometry.configuration`: a simplex is the sorted tuple of its vertices, a
+    triangulation the sorted list of its simplices).
+
+    >>> sorted_triangles(np.array([[4, 1, 0], [2, 0, 1]]))
+    [[0, 1, 2], [0, 1, 4]]
+    """
+    t = np.sort(np.asarray(tri, dtype=np.int64).reshape(-1, 3), axis=1)
+    return t[np.lexsort((t[:, 2], t[:, 1], t[:, 0]))].tolist()
 
 
 def _edge_keys(tri: np.ndarray, n: int) -> np.ndarray:
@@ -174,6 +190,13 @@ def plain_mwt(A: PointConfiguration, lp_only: bool = False) -> dict[str, Any]:
         "objective": "weight",
         "lp_value": sol.lp_value + float(L),
         "lp_integral": sol.lp_integral,
+        "lp_source": "solved",
+        "lp": {
+            "formulation": "Yousefi-Young (1.2) over all empty triangles",
+            "columns": sol.columns,
+            "rows": sol.rows,
+            "certificate": "float",
+        },
         "columns": sol.columns,
         "rows": sol.rows,
         "branch_nodes": sol.mip_nodes,
@@ -186,7 +209,7 @@ def plain_mwt(A: PointConfiguration, lp_only: bool = False) -> dict[str, Any]:
         res.update(
             weight=(lo + hi) / 2,
             weight_interval=[lo, hi],
-            triangulation=sorted(sorted(map(int, t)) for t in sol.triangles.tolist()),
+            triangulation=sorted_triangles(sol.triangles),
             optimal=True,
         )
     res["seconds"] = time.perf_counter() - t0
@@ -221,7 +244,9 @@ def solve_mwt(
         (Kyoda et al. §3) for the non-simple faces; ``"plain"``: no heuristics, one LP/IP
         over all empty triangles (small ``n`` only).
     lp_only : bool
-        Solve only the LP relaxations of the non-simple faces (no branching).
+        Solve only the LP relaxation (1.2) over the empty diamond-candidate triangles
+        (:func:`formulations.mwt.relax.lp_relaxation`) and report only it: ``lp_value``,
+        its rigorous ``lp_value_bounds``, ``lp_integral``, the LP's size; no triangulation.
     progress : callable, optional
         Called with the name of each stage.
     heuristics : sequence of str
@@ -238,8 +263,11 @@ def solve_mwt(
         ``objective``, ``weight`` (float, in the units of ``A``), ``weight_interval``
         ``[lo, hi]`` (certified; lengths are computed in the scaled integer coordinates and
         divided by ``coordinate_scale``),
-        ``triangulation`` (``[i, j, k]`` lists), ``optimal``, ``lp_value``,
-        ``lp_integral``, ``seconds``, ``guarantee`` and statistics (edges fixed in/out per
+        ``triangulation`` (sorted ``[i, j, k]`` lists in lexicographic order), ``optimal``,
+        ``lp_value`` with ``lp_source`` (``"implied"`` with ``lp_theorem``, or ``"solved"``
+        with the LP's size ``lp``; see :func:`formulations.mwt.relax.lp_fields`),
+        ``lp_value_bounds`` (rigorous), ``lp_integral``, ``seconds`` (measured wall time),
+        ``guarantee`` and statistics (edges fixed in/out per
         rule, faces simple/with holes, columns, cuts, branch nodes, stage timings).
     """
     t_start = time.perf_counter()
@@ -264,6 +292,8 @@ def solve_mwt(
     if "lmt+" in heur:
         lmt = "triangle"
         heur.add("lmt")
+    if lp_only:
+        return _relaxation_only(A, t_start, c_start)
     say = progress or (lambda s: None)
     times: dict[str, float] = {}
 
@@ -362,9 +392,9 @@ def solve_mwt(
     lp_value = float(cost_dp.sum())
     lp_integral = True
     columns = 0
+    rows = 0
     nodes = 0
     cuts = 0
-    other_ok = True
     gap_faces = Fraction(0)
     face_stats: list[dict[str, Any]] = []
     if holed.size:
@@ -381,21 +411,19 @@ def solve_mwt(
             if formulation == "edge":
                 from formulations.mwt.branch_cut import solve_face_edges
 
-                r = solve_face_edges(P, F, f, T_f, bnd, lp_only=lp_only, nemhauser_trotter=nemhauser_trotter)
+                r = solve_face_edges(P, F, f, T_f, bnd, nemhauser_trotter=nemhauser_trotter)
             else:
-                r = solve_region(P, T_f, bnd, lp_only=lp_only)
+                r = solve_region(P, T_f, bnd)
             columns += r.columns
+            rows += getattr(r, "rows", 0)
             nodes += r.mip_nodes
             cuts += getattr(r, "cuts", 0)
             lp_value += r.lp_value
             lp_integral &= r.lp_integral
-            if lp_only and not r.lp_integral:
-                other_ok = False
-            else:
-                parts.append(r.triangles)
-                # rigorous: the triangle LP's rounded-dual bound against the chosen triangles
-                flb, fub = certify_region(P, T_f, bnd, r.triangles, getattr(r, "row_dual", None))
-                gap_faces += fub - flb
+            parts.append(r.triangles)
+            # rigorous: the triangle LP's rounded-dual bound against the chosen triangles
+            flb, fub = certify_region(P, T_f, bnd, r.triangles, getattr(r, "row_dual", None))
+            gap_faces += fub - flb
             face_stats.append(
                 {
                     "nt_fixed": getattr(r, "fixed_by_nt", 0),
@@ -412,8 +440,6 @@ def solve_mwt(
     out: dict[str, Any] = {
         "objective": "weight",
         "n": n,
-        "lp_value": lp_value,
-        "lp_integral": lp_integral,
         "candidate_edges": int(edges.shape[0]),
         "fixed_in": dict(S.reason_in),
         "fixed_in_total": int(S.fixed_in.sum()),
@@ -430,18 +456,6 @@ def solve_mwt(
         "candidate_stats": cstats,
     }
     res = out
-    if not other_ok:
-        res.update(
-            weight=None,
-            weight_interval=None,
-            triangulation=None,
-            optimal=False,
-            guarantee="LP relaxation only: some face LP is fractional",
-        )
-        times["total"] = round(time.perf_counter() - t_start, 4)
-        res["timings"] = times
-        res["seconds"] = times["total"]
-        return _unscale(res, scale)
     tri_all = np.concatenate([p.reshape(-1, 3) for p in parts if p.size] or [np.zeros((0, 3))])
     tri_all = tri_all.astype(np.int64)
     ok, why = check_triangulation(P, tri_all, H)
@@ -451,10 +465,13 @@ def solve_mwt(
     t = tick("verify", t)
     gap = math.nextafter(float(err_dp.sum()) + float(gap_faces), math.inf)
     proven = gap <= GAP_RTOL * max(hi, 1.0)
+    if holed.size == 0:
+        lp_value = (lo + hi) / 2  # Prop. 4.1: the LP value is the weight
+    res.update(lp_fields(int(holed.size), lp_value, lp_integral, columns, rows, (lo - gap, hi), lmt))
     res.update(
         weight=(lo + hi) / 2,
         weight_interval=[lo, hi],
-        triangulation=perm[tri_all].tolist(),
+        triangulation=sorted_triangles(perm[tri_all]),
         optimal=proven,
         gap_bound=gap,
         guarantee_level="certified-bound" if proven else "float",
@@ -485,6 +502,21 @@ def solve_mwt(
             }
             return ex
     return _unscale(res, scale)
+
+
+def _relaxation_only(A: PointConfiguration, t_start: float, c_start: float) -> dict[str, Any]:
+    """``solve_mwt(lp_only=True)``: :func:`formulations.mwt.relax.lp_relaxation`, or the exact
+    general solver's LP for coordinates beyond 53 bits (at most ``BIG_COORDINATE_MAX_N``)."""
+    try:
+        return lp_relaxation(A)
+    except InvalidConfiguration as err:
+        if A.d != 2 or A.n > BIG_COORDINATE_MAX_N:
+            raise
+        if "too large" not in str(err):
+            raise
+    res = _exact_general(A, True, t_start, c_start)
+    res.update(mode="lp-relaxation", weight=None, weight_interval=None, triangulation=None, optimal=None)
+    return res
 
 
 def _convex_position_dp(A: PointConfiguration, t_start: float, c_start: float) -> dict[str, Any] | None:
@@ -549,8 +581,15 @@ def _convex_position_dp(A: PointConfiguration, t_start: float, c_start: float) -
             "points in convex position: the DP over all diagonals is exact up to float rounding of "
             f"the lengths and sums, bounded rigorously ({gap / s:.3g}); the triangulation is checked exactly"
         ),
-        "lp_value": None,
-        "lp_integral": None,
+        "lp_value": w / s,
+        "lp_integral": True,
+        "lp_value_bounds": [
+            math.nextafter((w - gap) / s, -math.inf),
+            math.nextafter((w + gap) / s, math.inf),
+        ],
+        "lp_source": "implied",
+        "lp_theorem": "the LP (1.1) of a simple polygon is integral (Yousefi-Young §4, proof of "
+        "Prop. 4.1): for points in convex position the LP value is the MWT weight; no LP was solved",
         "faces_simple": 1,
         "faces_with_holes": 0,
         "columns": 0,
@@ -594,6 +633,16 @@ def _exact_general(
         "guarantee_level": r.guarantee,
         "lp_value": r.lp_value,
         "lp_integral": r.lp_integral,
+        "lp_source": "solved",
+        "lp": {
+            "formulation": f"{name} over all {'edges' if edge else 'empty triangles'}",
+            "columns": r.statistics.get("columns"),
+            "rows": r.statistics.get("rows"),
+            "certificate": r.lp_guarantee,
+        },
+        "lp_value_bounds": None
+        if r.lp_lower_bound is None
+        else [math.nextafter(float(r.lp_lower_bound), -math.inf), r.lp_value],
         "columns": r.statistics.get("columns"),
         "rows": r.statistics.get("rows"),
         "branch_nodes": r.statistics.get("proof_nodes", r.statistics.get("mip_nodes", 0)),
@@ -632,7 +681,7 @@ def _other_objective(A: PointConfiguration, objective: str, formulation: str | N
         return {
             "objective": "cardinality",
             "value": int(D.tri.shape[0]),
-            "triangulation": D.tri.tolist(),
+            "triangulation": sorted_triangles(D.tri),
             "optimal": True,
             "guarantee": (
                 f"every spanning triangulation of these {n} points (h = {H.size} on "

@@ -7,11 +7,19 @@ variables binary).
 
 ``tripoly mwt CONFIG [--objective ...] [--formulation 0|1|2|edge] [--lp-only] [--json]``
 solves for an optimal triangulation (:func:`formulations.solve.solve`) and reports the
-objective value, the triangulation, whether it is proven optimal and how
-(``guarantee``), the LP relaxation and statistics.  Large planar weight problems
-(``n > 40``, formulation unspecified or 2) go to the at-scale solver
-:func:`formulations.mwt.solve_mwt` (skeleton heuristics, dynamic programming, LP on the
-remaining faces) when it is installed.
+objective value, the triangulation (sorted simplices in lexicographic order), whether it
+is proven optimal and how (``guarantee``), the LP relaxation and statistics.  Large
+planar weight problems (``n > 40``, formulation unspecified or 2) go to the at-scale
+solver :func:`formulations.mwt.solve_mwt` (skeleton heuristics, dynamic programming, LP
+on the remaining faces) when it is installed.
+
+The LP value is labelled by ``lp_source``: ``"solved"`` (an LP was solved; ``lp`` gives
+its formulation, size and certificate level) or ``"implied"`` (no LP was solved;
+``lp_theorem`` names the theorem, e.g. Yousefi-Young Prop. 4.1 when the skeleton and the
+dynamic program decide everything).  ``--lp-only`` solves the relaxation and reports only
+it (no triangulation).  The text output summarizes (``--limit``); ``--json`` is one line
+with everything; ``seconds`` is the measured wall time of the solve, ``read_seconds`` that
+of reading the input.
 
 Examples
 --------
@@ -29,7 +37,9 @@ import argparse
 import importlib.util
 import json
 import sys
-from typing import Any
+import time
+from collections.abc import Sequence
+from typing import Any, overload
 
 from formulations.objectives import OBJECTIVES
 
@@ -59,7 +69,7 @@ def _positive_int(text: str) -> int:
 
 def register(subparsers: Any) -> None:
     """Add ``formulation`` and ``mwt`` to the ``tripoly`` command line."""
-    from tripoly.cli import add_config_argument
+    from tripoly.cli import add_config_argument, add_limit_argument
 
     p = subparsers.add_parser(
         "formulation",
@@ -102,6 +112,7 @@ def register(subparsers: Any) -> None:
         "--no-scale", action="store_true", help="never route to formulations.mwt (the at-scale solver)"
     )
     m.add_argument("--json", action="store_true", help="one line of JSON")
+    add_limit_argument(m)
     m.set_defaults(func=run_mwt, fine=True)
 
 
@@ -169,7 +180,11 @@ def run_mwt(args: argparse.Namespace) -> int:
     from formulations.solve import solve
     from tripoly.cli import UsageError, config_from_args, print_json, progress_for
 
+    if args.limit < 0:
+        raise UsageError(f"--limit must be >= 0, not {args.limit}")
+    t_read = time.perf_counter()
     A = config_from_args(args)
+    read_seconds = time.perf_counter() - t_read
     if args.formulation == "edge" and args.objective != "weight":
         raise UsageError("--formulation edge supports --objective weight only")
     if args.angle is not None and args.objective != "min-angle":
@@ -186,6 +201,7 @@ def run_mwt(args: argparse.Namespace) -> int:
         and args.threads is None
         and _at_scale_available()
     )
+    t_solve = time.perf_counter()
     with bar:
         if route:
             from formulations.mwt import solve_mwt
@@ -214,6 +230,9 @@ def run_mwt(args: argparse.Namespace) -> int:
             )
             out = res.to_json()
             out["solver"] = "formulations.solve.solve"
+            _label_general_lp(out, args.lp_only)
+    out["seconds"] = round(time.perf_counter() - t_solve, 4)
+    out["read_seconds"] = round(read_seconds, 4)
     out = _json_safe(out)
     # a time limit that ended the run before a proven optimum: exit code 3 (as polytope --max-seconds)
     code = 3 if args.time_limit is not None and not args.lp_only and not out.get("optimal") else 0
@@ -224,12 +243,88 @@ def run_mwt(args: argparse.Namespace) -> int:
     if args.json:
         print_json(out)
         return code
-    tri = out.get("triangulation")
-    value = out.get("weight", out.get("value"))
-    print(f"objective: {out.get('objective')}  value: {value}")
-    print(f"optimal: {out.get('optimal')}  guarantee: {out.get('guarantee')}")
-    print(f"LP relaxation: {out.get('lp_value')}  integral: {out.get('lp_integral')}")
-    if tri is not None:
-        print(f"triangulation ({len(tri)} simplices): {json.dumps(tri)}")
-    print(f"seconds: {out.get('seconds')}", file=sys.stdout)
+    _print_mwt(out, args.limit)
     return code
+
+
+def _label_general_lp(out: dict[str, Any], lp_only: bool) -> None:
+    """``lp_source`` and ``lp`` for :func:`formulations.solve.solve`'s answer; with
+    ``--lp-only`` only the relaxation is reported."""
+    st = out.get("statistics") or {}
+    if out.get("lp_value") is not None:
+        out["lp_source"] = "solved"
+        out["lp"] = {
+            "formulation": f"formulation {out.get('formulation')}",
+            "columns": st.get("columns"),
+            "rows": st.get("rows"),
+            "certificate": out.get("lp_guarantee"),
+        }
+    else:
+        out["lp_source"] = "none"
+    if lp_only:
+        out.update(
+            mode="lp-relaxation", weight=None, weight_exact=None, value=None, triangulation=None, optimal=None
+        )
+        out["guarantee"] = (
+            f"LP relaxation only (no triangulation is reported); LP value: {out.get('lp_guarantee')}"
+        )
+
+
+class _Lines(Sequence[str]):
+    """The simplices as text lines, formatted only when printed (millions of them)."""
+
+    def __init__(self, items: list[Any]) -> None:
+        self.items = items
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+    @overload
+    def __getitem__(self, i: int) -> str: ...
+    @overload
+    def __getitem__(self, i: slice) -> list[str]: ...
+    def __getitem__(self, i: int | slice) -> str | list[str]:
+        if isinstance(i, slice):
+            return [json.dumps(t) for t in self.items[i]]
+        return json.dumps(self.items[i])
+
+
+def _print_mwt(out: dict[str, Any], limit: int) -> None:
+    """The text summary of ``tripoly mwt`` (at most ``limit`` simplices listed)."""
+    from tripoly.cli import print_items
+
+    value = out.get("weight", out.get("value"))
+    if out.get("mode") == "lp-relaxation":
+        print(f"objective: {out.get('objective')}  LP relaxation only (no triangulation)")
+    else:
+        print(f"objective: {out.get('objective')}  value: {value}")
+        level = out.get("guarantee_level")
+        print(f"optimal: {out.get('optimal')}" + (f" ({level})" if level else ""))
+    print(f"guarantee: {out.get('guarantee')}")
+    lp = out.get("lp") or {}
+    src = out.get("lp_source")
+    line = f"LP relaxation: {out.get('lp_value')}  integral: {out.get('lp_integral')}"
+    if out.get("lp_value_bounds"):
+        lo, hi = out["lp_value_bounds"]
+        line += f"  in [{lo!r}, {hi!r}]"
+    print(line)
+    if src == "implied":
+        print(f"  implied, no LP solved: {out.get('lp_theorem')}")
+    elif src == "solved":
+        print(
+            f"  solved: {lp.get('formulation')}; {lp.get('columns')} columns, {lp.get('rows')} rows, "
+            f"certificate {lp.get('certificate')}"
+        )
+    elif src is not None:
+        print(f"  {src}: {out.get('lp_note', '')}".rstrip(": "))
+    if "candidate_edges" in out:
+        print(
+            f"n = {out.get('n')}: {out['candidate_edges']} candidate edges, {out.get('fixed_in_total')} fixed "
+            f"in, {out.get('undetermined_edges')} undetermined; faces: {out.get('faces_simple')} simple, "
+            f"{out.get('faces_with_holes')} with holes"
+        )
+    tri = out.get("triangulation")
+    if tri is not None:
+        print(f"triangulation ({len(tri)} simplices):")
+        print_items(_Lines(tri), limit, "simplices")
+    print(f"seconds: {out.get('seconds')} (reading {out.get('read_seconds')})")
