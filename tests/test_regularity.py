@@ -265,7 +265,8 @@ def test_random_heights_roundtrip(heights: list[int], seed: int) -> None:
 # ---------------------------------------------------------------------- command line
 def test_cli_regular_count(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["triangulations", "mother", "--regular", "--count", "--json"]) == 0
-    assert json.loads(capsys.readouterr().out) == {"count": 16}
+    out = json.loads(capsys.readouterr().out)
+    assert out["count"] == 16 and set(out) <= {"count", "seconds"}
     assert main(["triangulations", "mother", "--regular", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["count"] == 16 and len(out["triangulations"]) == 16

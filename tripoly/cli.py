@@ -38,7 +38,7 @@ code (``None`` means 0) and reports problems by raising tripoly's exceptions, wh
         print_json({...}) if args.json else print(...)
 
 Then add the module to :data:`COMMAND_MODULES` (the modules of :mod:`tripoly.commands`:
-``polytope``, ``proofs``, ``formulation``, ``search``).  Modules that do not exist yet are skipped (checked with :func:`importlib.util.find_spec`); a module
+``polytope``, ``proofs``, ``formulation``, ``search``, ``triangulation_theory``).  Modules that do not exist yet are skipped (checked with :func:`importlib.util.find_spec`); a module
 that exists but fails to import is a bug and is reported as an internal error.  Keep
 ``register`` cheap: import heavy dependencies inside the handler.  Helpers for handlers:
 :func:`add_config_argument`, :func:`config_from_args`, :func:`print_json`,
@@ -75,6 +75,7 @@ from geometry.errors import (
     TripolyError,
 )
 from tripoly import __version__
+from tripoly.errors import UsageError
 from tripoly.io import FORMATS, format_configuration, load_configuration, write_configuration
 from tripoly.progress import Progress, progress_bar
 from tripoly.timelimit import TimeLimitReached
@@ -92,10 +93,6 @@ PROG = "tripoly"
 
 #: ``tripoly info`` counts the empty d-simplices up to this many points (by dimension).
 INFO_EMPTY_MAX: dict[int, int] = {2: 1000, 3: 150}
-
-
-class UsageError(TripolyError):
-    """The command line itself is wrong (unknown option, bad combination): exit code 2."""
 
 
 class _Parser(argparse.ArgumentParser):

@@ -20,6 +20,11 @@ from geometry.errors import (
     TripolyError,
 )
 
+
+class UsageError(TripolyError):
+    """The command line itself is wrong (unknown option, bad combination): exit code 2."""
+
+
 __all__ = [
     "CertificateRejected",
     "InvalidConfiguration",
@@ -27,4 +32,5 @@ __all__ = [
     "NotInGeneralPosition",
     "SolverFailed",
     "TripolyError",
+    "UsageError",
 ]

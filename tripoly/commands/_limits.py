@@ -24,12 +24,12 @@ def bounded(work: Callable[[], T], seconds: float | None, what: str, hint: str =
     tripoly.timelimit.TimeLimitReached
         On timeout, with the message ``"<what> did not finish in S s (--max-seconds)[; hint]"``;
         :func:`tripoly.cli.main` prints it as one line and exits with code 3.
-    tripoly.cli.UsageError
+    tripoly.errors.UsageError
         For ``seconds <= 0``.
     """
     if seconds is None:
         return work()
-    from tripoly.cli import UsageError
+    from tripoly.errors import UsageError
     from tripoly.timelimit import TimeLimitReached, run_limited
 
     if not seconds > 0:
