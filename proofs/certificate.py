@@ -35,6 +35,7 @@ from typing import Any
 
 from geometry.errors import MalformedCertificate
 from proofs.exact import Point, canonical_digest, fstr, points_from_strings
+from proofs.strict import MAX_BYTES, label, load_json
 
 FORMAT = "tripoly-certificate/1"
 
@@ -103,15 +104,22 @@ def write_certificate(cert: dict[str, Any], path: str | Path) -> None:
 
 
 def read_certificate(path: str | Path) -> dict[str, Any]:
-    """Read and structurally validate a certificate file."""
+    """Read and structurally validate a certificate file (:func:`parse_certificate`)."""
     try:
-        text = Path(path).read_text()
+        size = Path(path).stat().st_size
+        if size > MAX_BYTES:
+            raise MalformedCertificate(f"{path}: {size} bytes, more than the limit of {MAX_BYTES}")
+        data = Path(path).read_bytes()
     except OSError as e:
         raise MalformedCertificate(f"cannot read {path}: {e.strerror}") from None
-    try:
-        cert = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise MalformedCertificate(f"{path}: not JSON ({e.msg} at line {e.lineno})") from None
+    return parse_certificate(data, str(path))
+
+
+def parse_certificate(text: str | bytes, where: str = "certificate") -> dict[str, Any]:
+    """Parse certificate text within the limits of :mod:`proofs.strict` and check its
+    top-level structure; every failure is a one-line :class:`MalformedCertificate`."""
+    path = where
+    cert = load_json(text, where)
     if not isinstance(cert, dict):
         raise MalformedCertificate(f"{path}: a certificate is a JSON object")
     for key in ("claim", "verdict", "witness"):
@@ -122,15 +130,20 @@ def read_certificate(path: str | Path) -> dict[str, Any]:
     return cert
 
 
-def simplex_key(s: Any, where: str = "simplex") -> tuple[int, ...]:
-    """A simplex from a JSON list of indices (sorted tuple)."""
-    if not isinstance(s, list) or not all(isinstance(i, int) and not isinstance(i, bool) for i in s):
-        raise MalformedCertificate(f"{where}: a simplex is a list of point indices, got {s!r}")
-    return tuple(sorted(s))
+def simplex_key(
+    s: Any, where: str = "simplex", n: int | None = None, size: int | None = None
+) -> tuple[int, ...]:
+    """A simplex from a JSON list of point indices, which must be canonical: strictly
+    increasing (sorted, no repeats), each ``0 <= i < n`` (``i >= 0`` when ``n`` is not
+    given), ``size`` of them when given (:func:`proofs.strict.label`)."""
+    return label(s, n, where, size)
 
 
-def vector_from(entries: Any, where: str = "point") -> dict[tuple[int, ...], Fraction]:
-    """A sparse vector ``[[simplex, "p/q"], ...]`` → dict."""
+def vector_from(
+    entries: Any, where: str = "point", n: int | None = None, size: int | None = None
+) -> dict[tuple[int, ...], Fraction]:
+    """A sparse vector ``[[simplex, "p/q"], ...]`` → dict; labels canonical
+    (:func:`simplex_key`), none repeated, no zero entries."""
     from proofs.exact import parse_rational
 
     if not isinstance(entries, list):
@@ -138,8 +151,11 @@ def vector_from(entries: Any, where: str = "point") -> dict[tuple[int, ...], Fra
     out: dict[tuple[int, ...], Fraction] = {}
     for e in entries:
         if not isinstance(e, list) or len(e) != 2:
-            raise MalformedCertificate(f"{where}: entries are [simplex, value] pairs, got {e!r}")
-        out[simplex_key(e[0], where)] = parse_rational(e[1], where)
+            raise MalformedCertificate(f"{where}: entries are [simplex, value] pairs, got {str(e)[:60]}")
+        key = simplex_key(e[0], where, n, size)
+        if key in out:
+            raise MalformedCertificate(f"{where}: the coordinate {list(key)} is given twice")
+        out[key] = parse_rational(e[1], where)
     return out
 
 

@@ -159,7 +159,7 @@ def thm1() -> ClaimResult:
             tight += best == c.rhs
         ok.append(violated == 0)
         configs.append(config_from(A))
-        ws.append({"cuts": [[list(c.support), int(c.rhs)] for c in cuts], "n_triangulations": len(tris)})
+        ws.append({"cuts": [[list(c.support), int(c.rhs)] for c in cuts]})
         per.append(
             {
                 "n": n,

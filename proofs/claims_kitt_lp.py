@@ -384,7 +384,15 @@ def prop4() -> ClaimResult:
                 )
             cases.append(case)
         configs.append(config_from(A))
-        ws.append({"cases": cases})
+        # the witness holds what the verifier checks; the counts are numbers
+        ws.append(
+            {
+                "cases": [
+                    {k: v for k, v in c.items() if k in ("U", "triangulation", "lp", "packing")}
+                    for c in cases
+                ]
+            }
+        )
         per.append(
             {
                 "n": n,

@@ -250,7 +250,6 @@ def integral_weights() -> ClaimResult:
             {
                 "kind": "weight",
                 "lp_integral": bool(r.lp_integral),
-                "guarantee": r.guarantee,
                 "triangulation": [list(s) for s in r.triangulation] if r.triangulation else None,
             }
         )

@@ -40,13 +40,11 @@ Simp = tuple[int, ...]
 
 # ---------------------------------------------------------------------- input
 def parse_rational(s: Any, where: str) -> Fraction:
-    """Parse ``"p/q"`` / ``"p"`` (or an int) strictly."""
-    if isinstance(s, bool) or not isinstance(s, str | int):
-        raise MalformedCertificate(f"{where}: expected a rational string 'p/q', got {s!r}")
-    try:
-        return Fraction(s)
-    except (ValueError, ZeroDivisionError):
-        raise MalformedCertificate(f"{where}: {s!r} is not a rational 'p/q'") from None
+    """Parse ``"p/q"`` / ``"p"`` (or an int) strictly: :func:`proofs.strict.rational`
+    (lowest terms, bounded digits, no exponent or decimal forms)."""
+    from proofs.strict import rational
+
+    return rational(s, where)
 
 
 def points_from_strings(rows: Any) -> list[Point]:
@@ -55,7 +53,7 @@ def points_from_strings(rows: Any) -> list[Point]:
         raise MalformedCertificate("configuration.points must be a non-empty list")
     pts: list[Point] = []
     for i, r in enumerate(rows):
-        if not isinstance(r, list) or not r:
+        if not isinstance(r, list) or not r or len(r) > 64:
             raise MalformedCertificate(f"configuration point {i} is not a list of coordinates")
         pts.append(tuple(parse_rational(x, f"point {i}") for x in r))
     if len({len(p) for p in pts}) != 1:

@@ -260,7 +260,6 @@ def prop3_witness(A: PointConfiguration) -> tuple[dict[str, Any], dict[str, Any]
         witness["outside"] = {
             "point": _sparse(labels, back.witness),
             "violates": key[0] if key else row.name,
-            "value": q(back.value) if back.value is not None else None,
         }
         numbers["outside_point_fractional"] = any(v.denominator != 1 for v in back.witness)
     else:
@@ -341,7 +340,7 @@ def check_p0_equals_p1(A: PointConfiguration, args: argparse.Namespace | None = 
     if bad:
         return bad
     w, nums = prop2_witness(A)
-    verdict: Verdict = "verified" if nums["holds"] else "refuted"
+    verdict: Verdict = "holds-on-instances" if nums["holds"] else "refuted"
     cert = make_certificate("TI-prop2", verdict, [config_from(A)], {"instances": [w]}, nums)
     return ClaimResult("TI-prop2", "TI §2.4.1 Prop. 2", verdict, nums, [A.name], cert)
 
@@ -354,7 +353,7 @@ def check_p2_in_p0(A: PointConfiguration, args: argparse.Namespace | None = None
     w, nums = prop3_witness(A)
     strict_expected = A.n >= A.d + 3
     ok = nums["p2_in_p0"] and (not nums["p0_in_p2"] if strict_expected else True)
-    verdict: Verdict = "verified" if ok else "refuted"
+    verdict: Verdict = "holds-on-instances" if ok else "refuted"
     cert = make_certificate("TI-prop3", verdict, [config_from(A)], {"instances": [w]}, nums)
     reason = "" if strict_expected else f"n = d+2: P0 {'=' if nums['p0_in_p2'] else '!='} P2"
     return ClaimResult("TI-prop3", "TI §2.4.1 Prop. 3", verdict, nums, [A.name], cert, reason=reason)
@@ -364,7 +363,7 @@ def check_convex_polygon_cut(A: PointConfiguration, args: argparse.Namespace | N
     """``tripoly check convex-polygon-cut``: TI Conj. 1 on ``A`` (``--fine``: empty triangles)."""
     fine = bool(getattr(args, "fine", False))
     w, nums = conj1_witness(A, fine)
-    verdict: Verdict = "refuted" if nums["violated"] else "verified"
+    verdict: Verdict = "refuted" if nums["violated"] else "holds-on-instances"
     cert = make_certificate("TI-conj1", verdict, [config_from(A)], {"instances": [w]}, nums)
     return ClaimResult("TI-conj1", "TI §2.5 Conj. 1", verdict, nums, [A.name], cert, paper="conjecture")
 
@@ -470,13 +469,14 @@ def integral_with_cuts(
         "fine": fine,
         "labels": [list(lab) for lab in P.labels],  # type: ignore[call-overload]
         "cuts": [_cut_json(c) for c in made],
-        "n_vertices": nv,
     }
     if r.fractional_vertices:
         v = min(r.fractional_vertices, key=lambda u: sum(x.denominator for x in u))
         witness["fractional_vertex"] = _sparse(P.labels, v)
         numbers["example"] = {str(lab): q(x) for lab, x in zip(P.labels, v, strict=True) if x}
-    elif nv <= MAX_LISTED_VERTICES:
+    else:  # the verifier enumerates the vertices again and compares the count
+        witness["n_vertices"] = nv
+    if not r.fractional_vertices and nv <= MAX_LISTED_VERTICES:
         witness["vertices"] = [_sparse(P.labels, v) for v in r.integral_vertices]
     reason = (
         "" if name in CERTIFIED_BASES else f"the verifier does not rebuild the rows of {name}: no certificate"

@@ -14,7 +14,8 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of, simplex_key, vector_from
-from proofs.verifier import require, verifies
+from proofs.strict import flag
+from proofs.verifier import Proved, proved, require, verifies
 from proofs.verify_ti import (
     Rows,
     _orient_pt,
@@ -134,9 +135,10 @@ def _base_system(P: list[X.Point], w: dict[str, Any]) -> tuple[list[X.Simp], Row
                 and len({o((*e, k)) for k in range(n) if k not in e} - {0}) <= 1
             )
             rows["card"] = (dict.fromkeys(labels, one), "==", Fraction(3 * n - 3 - b - hull))
+        flag(w.get("fine", False), "fine")  # no fine variant of the edge polytopes
         return labels, rows, cross
     S = X.d_simplices(P)
-    if w.get("fine"):
+    if flag(w.get("fine", False), "fine"):
         S = [s for s in S if X.is_empty(P, s)]
     cross = lambda a, b: X.improper_gp(P, chi, a, b)  # noqa: E731
     if name == "P2":
@@ -147,13 +149,15 @@ def _base_system(P: list[X.Point], w: dict[str, Any]) -> tuple[list[X.Simp], Row
 
 
 @verifies("check:integral-with-cuts")
-def verify_integral_with_cuts(cert: dict[str, Any]) -> str:
+def verify_integral_with_cuts(cert: dict[str, Any]) -> Proved:
     """Witness: ``polytope``, ``fine``, ``labels``, ``cuts`` [{family, support, coeffs,
     rhs}], ``n_vertices``, and ``fractional_vertex`` or ``vertices``.  Rebuilds the base
     rows, re-derives every cut from its family's rule, and checks the point(s) exactly."""
     P = points_of(cert["configuration"])
     w = cert["witness"]
     labels, rows, cross = _base_system(P, w)
+    want_kind = "edge" if w["polytope"] in ("P_rel", "relaxed_mwt") else "triangle"
+    require(w["kind"] == want_kind, f"{w['polytope']} is a {want_kind} polytope, the certificate says {w['kind']!r}")
     require(
         [list(s) for s in labels] == w["labels"],
         f"the coordinates of {w['polytope']} are {len(labels)} simplices, the certificate lists {len(w['labels'])}",
@@ -171,22 +175,52 @@ def verify_integral_with_cuts(cert: dict[str, Any]) -> str:
     full = [*rows.values(), *(({s: Fraction(1)}, ">=", Fraction(0)) for s in labels)]
     if "fractional_vertex" in w:
         x = vector_from(w["fractional_vertex"], "fractional_vertex")
-        require(cert["verdict"] == "refuted", "a fractional vertex refutes integrality")
         require(any(v.denominator != 1 for v in x.values()), "the vertex is integral")
         require(
             X.is_vertex(full, x, labels), "the fractional point is not a vertex of the polytope with the cuts"
         )
-        return f"{w['polytope']} with {len(w['cuts'])} valid cuts has the fractional vertex " + ", ".join(
-            f"x{list(s)}={v}" for s, v in sorted(x.items())
+        return proved(
+            "refuted",
+            f"{w['polytope']} with {len(w['cuts'])} valid cuts has the fractional vertex "
+            + ", ".join(f"x{list(s)}={v}" for s, v in sorted(x.items())),
         )
-    V = [vector_from(v, "vertex") for v in w.get("vertices", [])]
-    require(len(V) == w["n_vertices"], "the certificate does not list every vertex")
+    V = [vector_from(v, "vertex", n=len(P)) for v in w.get("vertices", [])]
     for x in V:
         require(
             all(v.denominator == 1 for v in x.values()) and X.is_vertex(full, x, labels),
             f"{sorted(x)} is not an integral vertex",
         )
-    return f"{w['polytope']} with {len(w['cuts'])} valid cuts: the {len(V)} listed vertices are integral vertices (that they are all the vertices is cddlib's enumeration, not re-checked)"
+    # that these are *all* the vertices: the verifier's own double description enumeration
+    own = _all_vertices(full, labels, w["polytope"])
+    listed = {tuple(x.get(s, Fraction(0)) for s in labels) for x in V}
+    require(
+        all(c.denominator == 1 for v in own for c in v)
+        and (own == listed or "vertices" not in w)
+        and len(own) == w["n_vertices"],
+        f"the polytope has {len(own)} vertices ({sum(1 for v in own if any(c.denominator != 1 for c in v))} "
+        f"fractional), the certificate lists {len(V)} and says {w['n_vertices']}",
+    )
+    return proved(
+        "verified",
+        f"{w['polytope']} with {len(w['cuts'])} valid cuts: all {len(V)} vertices (enumerated again) are integral",
+    )
+
+
+def _all_vertices(full: list[X.Row], labels: list[X.Simp], polytope: str) -> set[tuple[Fraction, ...]]:
+    """Every vertex of ``{x : full}`` by :func:`proofs.verify_lp.vertices_dd`, with the
+    bounds ``0 <= x <= 1`` (rows of P0 and P_rel; valid for P2 by TI Prop. 3, ``P2 ⊆ P0``,
+    whose certificate is TI-prop3's), equations as two inequalities."""
+    from proofs.verify_lp import vertices_dd
+
+    one = Fraction(1)
+    ineqs: list[tuple[tuple[Fraction, ...], Fraction]] = []
+    for coeffs, sense, b in [*full, *(({s: one}, "<=", one) for s in labels)]:
+        a = tuple(coeffs.get(s, Fraction(0)) for s in labels)
+        if sense in ("<=", "=="):
+            ineqs.append((a, b))
+        if sense in (">=", "=="):
+            ineqs.append((tuple(-c for c in a), -b))
+    return set(vertices_dd(ineqs, len(labels), Fraction(len(labels))))
 
 
 def _max_independent(
@@ -220,7 +254,7 @@ def _max_independent(
 
 
 @verifies("check:facet")
-def verify_facet(cert: dict[str, Any]) -> str:
+def verify_facet(cert: dict[str, Any]) -> Proved:
     """Witness (P_ind): ``coeffs``, ``rhs``, ``n_coordinates``, ``valid``, ``facet``, and
     ``violated_by`` or ``tight_sets`` (+ ``face_dimension``).  Validity by the verifier's own
     maximum over all non-crossing edge sets; P_ind is full-dimensional (it holds 0 and every
@@ -241,13 +275,14 @@ def verify_facet(cert: dict[str, Any]) -> str:
         f"max over the independent sets is {best}, so the inequality is {'valid' if best <= b else 'invalid'}",
     )
     if not w["valid"]:
-        S = [simplex_key(e, "violated_by") for e in w["violated_by"]]
+        require(w["facet"] is False, "an invalid inequality defines no facet")
+        S = [simplex_key(e, "violated_by", len(P), 2) for e in w["violated_by"]]
         require(
             all(not cross(e, f) for e, f in itertools.combinations(S, 2))
             and sum((c.get(e, Fraction(0)) for e in S), Fraction(0)) > b,
             "violated_by is not a violating non-crossing set",
         )
-        return f"not valid for P_ind: max {best} > {b}"
+        return proved("refuted", f"not valid for P_ind: max {best} > {b}")
     sets = [frozenset(simplex_key(e, "tight_sets") for e in T) for T in w["tight_sets"]]
     for T in sets:
         require(
@@ -259,10 +294,12 @@ def verify_facet(cert: dict[str, Any]) -> str:
         diffs = [[Fraction(int(e in T) - int(e in sets[0])) for e in labels] for T in sets[1:]]
         r = X.rank(diffs) if diffs else 0
         require(
-            r == len(labels) - 1,
+            r == len(labels) - 1 == w.get("face_dimension", r),
             f"the tight sets span a face of dimension {r}, a facet needs {len(labels) - 1}",
         )
-        return f"facet of P_ind: valid (max {best}) with {len(sets)} affinely independent tight sets"
+        return proved(
+            "verified", f"facet of P_ind: valid (max {best}) with {len(sets)} affinely independent tight sets"
+        )
     _, tight = _max_independent(labels, c, cross, target=b)
     diffs = [[Fraction(int(e in T) - int(e in tight[0])) for e in labels] for T in tight[1:]] if tight else []
     r = X.rank(diffs) if tight else -1
@@ -270,4 +307,4 @@ def verify_facet(cert: dict[str, Any]) -> str:
         r == w["face_dimension"] and r < len(labels) - 1,
         f"the tight sets span dimension {r}, the certificate says {w['face_dimension']}",
     )
-    return f"valid for P_ind but not a facet: face of dimension {r} < {len(labels) - 1}"
+    return proved("refuted", f"valid for P_ind but not a facet: face of dimension {r} < {len(labels) - 1}")

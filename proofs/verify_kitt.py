@@ -23,7 +23,7 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of
-from proofs.verifier import require, verifies
+from proofs.verifier import Proved, proved, require, verifies
 from proofs.verify_lp import (
     Ineq,
     in_general_position,
@@ -298,7 +298,7 @@ def _same(got: object, said: object, what: str) -> None:
     require(got == said, f"{what}: recomputed {got}, the certificate says {said}")
 
 
-@verifies("KITT-pmax-face")
+@verifies("KITT-pmax-face", proves="holds-on-instances")
 def verify_pmax_face(cert: dict[str, Any]) -> str:
     """Witness per instance: ``n_edges``, ``n_crossing_pairs``, ``M``,
     ``n_independent_sets``, ``n_maximum``, ``n_maximal``.
@@ -346,7 +346,7 @@ def convex_polygon_cut(G: Plane, polygon: Sequence[int]) -> tuple[int, int, set[
     return sup, 3 * len(V) - 3 - 2 * k, V
 
 
-@verifies("KITT-thm1")
+@verifies("KITT-thm1", proves="holds-on-instances")
 def verify_thm1(cert: dict[str, Any]) -> str:
     """Witness per instance: ``cuts`` (``[polygon, m]`` for every nontrivial convex
     polygon cut, polygons counter-clockwise from their least index), ``n_triangulations``
@@ -466,7 +466,7 @@ def _verify_faces(cert: dict[str, Any], convex: bool) -> tuple[int, int, int, bo
     return facets, others, mismatches, derived
 
 
-@verifies("KITT-prop2")
+@verifies("KITT-prop2", proves="holds-on-instances")
 def verify_prop2(cert: dict[str, Any]) -> str:
     """Witness per instance: ``edges`` (coordinates), ``polygons`` (every convex
     sub-polygon with >= 4 vertices: ``{polygon, facet, points | edge}``, see
@@ -477,20 +477,21 @@ def verify_prop2(cert: dict[str, Any]) -> str:
 
 
 @verifies("KITT-cor3")
-def verify_cor3(cert: dict[str, Any]) -> str:
+def verify_cor3(cert: dict[str, Any]) -> Proved:
     """As KITT-prop2 on convex n-gons (every k-subset, k >= 4), then: ``refuted`` needs a
     k-subset whose face is a facet but which is not consecutive (or conversely),
     ``holds-on-instances`` needs none.  Also recomputed: whether "facet iff the outside
     points lie in the gaps of at most two sides sharing a vertex" held everywhere."""
     f, o, bad, derived = _verify_faces(cert, convex=True)
-    if cert.get("verdict") == "refuted":
-        require(bad > 0, "the certificate says refuted but every facet is consecutive and conversely")
-        return (
+    if bad > 0:
+        return proved(
+            "refuted",
             f"Cor. 3 refuted: {bad} k-subsets where facet != consecutive ({f} facets, {o} non-facets, all "
-            f"certified); facet iff outside points in the gaps of <= 2 adjacent sides: {derived}"
+            f"certified); facet iff outside points in the gaps of <= 2 adjacent sides: {derived}",
         )
-    require(bad == 0, f"{bad} k-subsets contradict Cor. 3 but the certificate says it holds")
-    return f"Cor. 3 confirmed: {f} consecutive k-gons are facets, {o} others are not"
+    return proved(
+        "holds-on-instances", f"Cor. 3 confirmed: {f} consecutive k-gons are facets, {o} others are not"
+    )
 
 
 # ====================================================================== hexagon / heptagon
@@ -536,7 +537,7 @@ def _vec(entry: Any, N: int, where: str) -> tuple[Fraction, ...]:
     return v
 
 
-@verifies("KITT-hexagon")
+@verifies("KITT-hexagon", proves="verified")
 def verify_hexagon(cert: dict[str, Any]) -> str:
     """Witness: ``edges``, ``basic`` {``counts``, ``n_vertices``, ``fractional``} for
     P_rel + clique + odd-cycle, ``with_polygon_cuts`` {``counts``, ``n_vertices``}.
@@ -579,7 +580,7 @@ def verify_hexagon(cert: dict[str, Any]) -> str:
     )
 
 
-@verifies("KITT-heptagon")
+@verifies("KITT-heptagon", proves="verified")
 def verify_heptagon(cert: dict[str, Any]) -> str:
     """Witness: ``edges``, ``counts``, ``fractional`` (vertices found).  The system
     P_rel + clique + odd-cycle + convex polygon cuts is regenerated; each listed point is

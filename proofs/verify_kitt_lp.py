@@ -16,7 +16,8 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of
-from proofs.verifier import require, verifies
+from proofs.strict import flag
+from proofs.verifier import note_all, require, verifies
 from proofs.verify_kitt import (
     Edge,
     Plane,
@@ -153,7 +154,7 @@ def check_cut_lp_below_triangulations(
     return value, frac, len(tris), L
 
 
-@verifies("KITT-ellipse")
+@verifies("KITT-ellipse", proves="verified")
 def verify_ellipse(cert: dict[str, Any]) -> str:
     """Witness: ``ratio``, ``edges``, ``lp`` {``x``, ``duals``}, ``n_triangulations``.
 
@@ -168,9 +169,18 @@ def verify_ellipse(cert: dict[str, Any]) -> str:
     w = cert["witness"]
     ratio = X.parse_rational(w["ratio"], "ratio")
     require(
+        ratio == Fraction(3, 4), f"KITT Fig. 4's ellipse has the axis ratio 3/4, the certificate says {ratio}"
+    )
+    require(
         all(p[0] ** 2 + (p[1] / ratio) ** 2 == 1 for p in P),
         f"the points are not on the ellipse of axis ratio {ratio}",
     )
+    ts = w["t"]
+    require(isinstance(ts, list) and len(ts) == len(P), "one parameter t per point")
+    for k, (t_text, p) in enumerate(zip(ts, P, strict=True)):
+        t = X.parse_rational(t_text, f"t {k}")
+        want = ((1 - t * t) / (1 + t * t), ratio * 2 * t / (1 + t * t))
+        require(p == want, f"point {k} is not the point of parameter t = {t} on the ellipse")
     require(len(X.plane_hull(P)) == len(P) == 8, "not 8 points in convex position")
     value, frac, n_tris, L = check_cut_lp_below_triangulations(P, w)
     return (
@@ -180,7 +190,7 @@ def verify_ellipse(cert: dict[str, Any]) -> str:
 
 
 # ====================================================================== KITT-nt / KITT-prop4
-@verifies("KITT-nt")
+@verifies("KITT-nt", proves="holds-on-instances")
 def verify_nt(cert: dict[str, Any]) -> str:
     """Witness per instance: ``U``, ``edges``, ``packing`` {``x``, ``duals``} (duals on
     crossing rows), ``mwt`` (a (1.2) LP certificate, :func:`proofs.verify_yy.check_mwt`).
@@ -241,7 +251,7 @@ def verify_nt(cert: dict[str, Any]) -> str:
     return f"half-integral packing optima ({halves} halves) agree with an MWT on their integral coordinates, {len(cert['configurations'])} instances"
 
 
-@verifies("KITT-prop4")
+@verifies("KITT-prop4", proves="holds-on-instances")
 def verify_prop4(cert: dict[str, Any]) -> str:
     """Witness per instance: ``cases`` {``U``, ``triangulation``, and when true ``packing``
     (the edges the packing problem returned) and ``lp`` (a (1.2) certificate over the empty
@@ -259,8 +269,8 @@ def verify_prop4(cert: dict[str, Any]) -> str:
     n_ok = 0
     for k, (P, w) in enumerate(_instances(cert)):
         T: TriangleLP | None = None
-        for c in w["cases"]:
-            if not c["triangulation"]:
+        for j, c in enumerate(w["cases"]):
+            if not flag(c["triangulation"], "triangulation"):
                 continue
             U = X.parse_rational(c["U"], "U")
             T = T or TriangleLP(P, f"instance {k}")
@@ -288,6 +298,10 @@ def verify_prop4(cert: dict[str, Any]) -> str:
             require(
                 edges_of(support) == S,
                 f"instance {k}: the restricted MWT differs from the packing triangulation",
+            )
+            note_all(
+                f"instances.{k}.cases.{j}",
+                {"packing_edges": len(S), "restricted_triangles": len(short), "restricted_mwt_equal": True},
             )
             n_ok += 1
     require(n_ok > 0, "no case where the packing problem returned a triangulation")

@@ -26,8 +26,8 @@ def _fractional_vertex(cert: dict[str, Any]) -> str:
     return f"fractional vertex of P2{' (fine)' if w.get('fine') else ''}: {len(frac)} fractional coordinates, rank checked"
 
 
-verifies("search:p2-integral")(_fractional_vertex)
-verifies("search:p2-fine-integral")(_fractional_vertex)
+verifies("search:p2-integral", proves="refuted")(_fractional_vertex)
+verifies("search:p2-fine-integral", proves="refuted")(_fractional_vertex)
 
 
 def verify_lp_fractional(cert: dict[str, Any]) -> str:
@@ -76,12 +76,12 @@ def verify_edge_cuts(cert: dict[str, Any]) -> str:
     )
 
 
-verifies("search:lp-integral-mwt")(verify_lp_fractional)
-verifies("search:heuristics-imply-lp-integral")(verify_lp_fractional)
-verifies("search:edge-cuts-integral")(verify_edge_cuts)
+verifies("search:lp-integral-mwt", proves="refuted")(verify_lp_fractional)
+verifies("search:heuristics-imply-lp-integral", proves="refuted")(verify_lp_fractional)
+verifies("search:edge-cuts-integral", proves="refuted")(verify_edge_cuts)
 
 
-@verifies("search:p2-strictly-in-p0")
+@verifies("search:p2-strictly-in-p0", proves="refuted")
 def verify_p2_outside_p0(cert: dict[str, Any]) -> str:
     """Witness: ``point``, a point claimed to lie in P2 but not in P0 (TI Prop. 3 says
     ``P2 ⊆ P0``).  Both row sets are recomputed from the points (:func:`proofs.exact.p2_rows`,

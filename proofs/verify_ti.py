@@ -12,7 +12,7 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of, simplex_key, vector_from
-from proofs.verifier import require, verifies
+from proofs.verifier import Proved, proved, require, verifies
 
 
 def check_odd_cycle_cut(P: list[X.Point], support: list[X.Simp], rhs: Fraction) -> None:
@@ -51,7 +51,7 @@ def convex_polygon_cut_rhs(P: list[X.Point], V: list[int]) -> int:
     return 2 * len(sub) - 2 - b
 
 
-@verifies("TI-pentagon")
+@verifies("TI-pentagon", proves="verified")
 def verify_pentagon(cert: dict[str, Any]) -> str:
     """Witness: ``n_triangles``, ``n_triangulations``, ``n_fine_triangulations``,
     ``half_point`` (sparse vector), ``odd_cycle_cut`` {support, rhs},
@@ -220,7 +220,7 @@ def _require_gp(P: list[X.Point], i: int) -> None:
 
 
 # ====================================================================== TI-prop1
-@verifies("TI-prop1")
+@verifies("TI-prop1", proves="holds-on-instances")
 def verify_prop1(cert: dict[str, Any]) -> str:
     """Per instance: ``n_dsimplices``, ``n_pairs``, ``n_improper``.  Recomputes every pair
     with the circuit criterion (:func:`proofs.exact.improper_gp`) and with the face-pair
@@ -254,7 +254,7 @@ def verify_prop1(cert: dict[str, Any]) -> str:
 
 
 # ====================================================================== TI-prop2
-@verifies("TI-prop2")
+@verifies("TI-prop2", proves="holds-on-instances")
 def verify_prop2(cert: dict[str, Any]) -> str:
     """Per instance: ``n_dsimplices``, ``n_p0_rows``, ``n_p1_rows``, ``face_pairs``
     ``[[s, t, F, G], ...]``.  Recomputes the improper pairs of d-simplices (Formulation 0)
@@ -319,7 +319,7 @@ def verify_prop2(cert: dict[str, Any]) -> str:
 
 
 # ====================================================================== TI-prop3
-@verifies("TI-prop3")
+@verifies("TI-prop3", proves="holds-on-instances")
 def verify_prop3(cert: dict[str, Any]) -> str:
     """Per instance: ``n_dsimplices``, ``n_p0_pairs``, ``p2_implies_p0`` {key: multipliers}
     (one per row of Formulation 0; ``vol:max``/``vol:min`` for the volume equation), and
@@ -367,7 +367,7 @@ def verify_prop3(cert: dict[str, Any]) -> str:
 
 
 # ====================================================================== TI-lemma1
-@verifies("TI-lemma1")
+@verifies("TI-lemma1", proves="holds-on-instances")
 def verify_lemma1(cert: dict[str, Any]) -> str:
     """Per instance (d+3 points): ``n_triangulations``, ``T1``, ``T2``, ``third``."""
     out = []
@@ -431,7 +431,7 @@ def polygon_M(o: Any, V: list[int]) -> int:
 
 
 @verifies("TI-conj1")
-def verify_conj1(cert: dict[str, Any]) -> str:
+def verify_conj1(cert: dict[str, Any]) -> Proved:
     """Per instance: ``fine``, ``n_variables``, ``sets`` [{V, M, value, x, y}] for every
     admissible V.  Recomputes the admissible sets and M(V); checks that x is in P2 with
     ``sum_{t ⊆ V} x_t = value`` and that the multipliers y prove ``sum <= value``; a
@@ -452,7 +452,7 @@ def verify_conj1(cert: dict[str, Any]) -> str:
         want = admissible_sets(P, o)
         got = {frozenset(int(v) for v in e["V"]) for e in w["sets"]}
         require(
-            got == want and len(w["sets"]) == len(want),
+            got == want and len(w["sets"]) == len(want) == w["n_sets"],
             f"instance {i}: {len(want)} admissible sets V, the certificate lists {len(w['sets'])} (missing {sorted(map(sorted, want - got))[:3]})",
         )
         for e in w["sets"]:
@@ -472,21 +472,20 @@ def verify_conj1(cert: dict[str, Any]) -> str:
                 check_le(rows, c, value, e["y"], f"instance {i}, V={V}")
             else:
                 require(value == 0, f"instance {i}, V={V}: no variable lies in V, the value is 0")
-            if cert["verdict"] != "refuted":
-                require(
-                    value <= M,
-                    f"instance {i}, V={V}: max {value} > M = {M}: the conjecture fails here (certificate says it holds)",
-                )
             worst = value - M if worst is None or value - M > worst else worst
             total += 1
-    if cert["verdict"] == "refuted":
-        require(worst is not None and worst > 0, "a refuting certificate needs a V with max > M")
-        return f"Conj. 1 REFUTED: some convex polygon cut is exceeded by {worst} at a point of P2"
-    return f"{total} convex polygon cuts valid for P2 on every instance (exact maxima and duals; max - M <= {worst})"
+    if worst is not None and worst > 0:
+        return proved(
+            "refuted", f"Conj. 1 REFUTED: some convex polygon cut is exceeded by {worst} at a point of P2"
+        )
+    return proved(
+        "holds-on-instances",
+        f"{total} convex polygon cuts valid for P2 on every instance (exact maxima and duals; max - M <= {worst})",
+    )
 
 
 # ====================================================================== TI-affine
-@verifies("TI-affine")
+@verifies("TI-affine", proves="holds-on-instances")
 def verify_affine(cert: dict[str, Any]) -> str:
     """Per instance: ``n_dsimplices``, ``n_triangulations``, ``rank_equations``,
     ``dim_aff``, ``basis`` (dim+1 triangulations).  Enumerates all triangulations
@@ -561,7 +560,7 @@ def chamber_count(P: list[X.Point]) -> int:
     return E - V + 1
 
 
-@verifies("TI-chambers")
+@verifies("TI-chambers", proves="holds-on-instances")
 def verify_chambers(cert: dict[str, Any]) -> str:
     """Per instance (plane, general position): ``n_chambers``, ``chambers`` (one interior
     point each), ``chamber_from_cocircuits`` (per chamber: multipliers on the cocircuit

@@ -13,7 +13,7 @@ from typing import Any
 
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import simplex_key, vector_from
-from proofs.verifier import require, verifies
+from proofs.verifier import Proved, proved, require, verifies
 from proofs.verify_ti import _in_polytope, _neg, check_le, instances, p2_keyed
 
 # ====================================================================== TI-tables
@@ -31,7 +31,7 @@ def _empty_count(P: list[X.Point]) -> int | None:
     return sum(1 for s in S if not any(X.in_closed_simplex_o(o, p, s) for p in range(len(P)) if p not in s))
 
 
-@verifies("TI-tables")
+@verifies("TI-tables", proves="holds-on-instances")
 def verify_tables(cert: dict[str, Any]) -> str:
     """Per instance: ``n``, ``d``, ``rows`` (= C(n, d)), ``columns`` (empty d-simplices).
     The columns are re-counted (and general position checked) for the small instances
@@ -98,7 +98,7 @@ def check_fine_triangulation(P: list[X.Point], T: list[X.Simp], o: Any, chi: Any
 
 
 @verifies("TI-integral-weights")
-def verify_integral_weights(cert: dict[str, Any]) -> str:
+def verify_integral_weights(cert: dict[str, Any]) -> Proved:
     """Per instance: ``kind`` "weight" {lp_integral, guarantee, triangulation} or
     "cardinality" {value, x, y}.  Weight: the LP's integral optimum is a spanning
     triangulation (re-checked; its optimality for the irrational weights is the
@@ -133,9 +133,11 @@ def verify_integral_weights(cert: dict[str, Any]) -> str:
         check_le(rows, _neg(c), -value, w["y"], f"instance {i}, cardinality")
         require(value.denominator != 1, f"instance {i}: the cardinality LP minimum {value} is an integer")
         card = f"; cardinality LP minimum {value} (fractional, n={len(P)}, d={len(P[0])})"
-    if cert["verdict"] == "refuted":
-        require(bool(refuting), "a refuting certificate needs a fractional min-weight LP optimum")
-    return f"{checked} weight LP optima are spanning triangulations" + card + refuting
+    summary = f"{checked} weight LP optima are spanning triangulations" + card + refuting
+    # only a checked fractional unique optimum settles the claim (the integral weight LPs
+    # are not re-proved optimal here): without one the witness proves nothing
+    require(bool(refuting), "the witness holds no fractional min-weight LP optimum: it proves no verdict")
+    return proved("refuted", summary)
 
 
 def _fractional_weight(P: list[X.Point], w: dict[str, Any], i: int) -> str:
@@ -254,7 +256,7 @@ def is_delaunay(P: list[X.Point], T: list[X.Simp]) -> bool:
 
 
 @verifies("TI-figures")
-def verify_figures(cert: dict[str, Any]) -> str:
+def verify_figures(cert: dict[str, Any]) -> Proved:
     """Per instance: ``triangulations`` {D, W, C, AR} and ``counts``.  Checks the four are
     spanning triangulations, D is Delaunay (empty circumspheres), the counts, and that D
     has more tetrahedra than C (and C no more than the others).  Weights and aspect ratios
@@ -278,5 +280,8 @@ def verify_figures(cert: dict[str, Any]) -> str:
         )
         more += len(T["D"]) > len(T["C"])
         k += 1
-    require(cert["verdict"] == "refuted" or more == k, "a holding certificate needs |D| > |C| on every set")
-    return f"{k} point sets: D, W, C, AR are spanning triangulations, D is Delaunay, |D| > |C| on {more}"
+    verdict = "holds-on-instances" if more == k else "refuted"
+    return proved(
+        verdict,
+        f"{k} point sets: D, W, C, AR are spanning triangulations, D is Delaunay, |D| > |C| on {more}",
+    )

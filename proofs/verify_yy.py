@@ -99,7 +99,7 @@ def _finder(parent: list[int]) -> Any:
     return find
 
 
-@verifies("YY-forms")
+@verifies("YY-forms", proves="holds-on-instances")
 def verify_forms(cert: dict[str, Any]) -> str:
     """Witness per instance: ``samples`` (one rational point per face of the segment
     arrangement), ``n_faces``, ``n_empty_triangles``, ``separations`` ``[i, k, edge]`` for
@@ -272,7 +272,7 @@ def _polygon_dp(
     return per_lo + lo[(0, n - 1)], per_hi + hi[(0, n - 1)]
 
 
-@verifies("YY-polygon")
+@verifies("YY-polygon", proves="holds-on-instances")
 def verify_polygon(cert: dict[str, Any]) -> str:
     """Witness per instance: ``{"kind": "convex"}`` or ``{"kind": "simple", "polygon",
     "lp", "n_triangles"}``.
@@ -385,7 +385,7 @@ def star_lower_bound(T: TriangleLP, center: int, L: Lengths) -> Fraction:
     return hull + best  # type: ignore[operator]
 
 
-@verifies("YY-kirsanov")
+@verifies("YY-kirsanov", proves="verified")
 def verify_kirsanov(cert: dict[str, Any]) -> str:
     """Witness: ``center``, ``lp`` (a (1.2) certificate over all empty triangles), ``mwt``
     (a triangulation).  Checks: the other points are in convex position around the center;
@@ -465,7 +465,7 @@ def _edge_list(v: Any, where: str) -> list[Edge]:
     return out
 
 
-@verifies("YY-forced")
+@verifies("YY-forced", proves="holds-on-instances")
 def verify_forced(cert: dict[str, Any]) -> str:
     """Witness per instance: ``lp`` (a (1.2) certificate with strictly complementary
     duals), ``rule_in`` {rule: edges proved in}, ``out`` (edges proved out).
@@ -503,7 +503,7 @@ def _connected(n: int, edges: Iterable[Edge]) -> bool:
     return len({find(v) for v in range(n)}) == 1
 
 
-@verifies("YY-prop41")
+@verifies("YY-prop41", proves="holds-on-instances")
 def verify_prop41(cert: dict[str, Any]) -> str:
     """Witness per instance: ``lp``, ``skeleton`` (edges the heuristics proved in),
     ``applicable``.  For applicable instances: the skeleton edges are non-crossing, contain
@@ -525,7 +525,7 @@ def verify_prop41(cert: dict[str, Any]) -> str:
     return f"{n_app} instances solved by the heuristics: the unique LP optimum is a triangulation"
 
 
-@verifies("YY-circle")
+@verifies("YY-circle", proves="verified")
 def verify_circle(cert: dict[str, Any]) -> str:
     """Witness: ``center``, ``lp`` (unique-optimum certificate), ``skeleton`` (edges the
     heuristics proved in).  Checks: the other points lie on a circle around the center;

@@ -81,7 +81,7 @@ def test_registry_names() -> None:
 # ---------------------------------------------------------------------- Prop. 2 and 3
 def test_p0_equals_p1_pentagon() -> None:
     r = check_p0_equals_p1(pentagon_center())
-    assert r.verdict == "verified"
+    assert r.verdict == "holds-on-instances"  # one instance of a universal statement
     assert (r.numbers["dsimplices"], r.numbers["p0_rows"], r.numbers["p1_rows"]) == (20, 115, 15)
     assert "P0 = P1" in ok(r.certificate)
     # the center moved outside the pentagon: a different order type, counts no longer match
@@ -98,7 +98,7 @@ def test_p0_equals_p1_needs_general_position() -> None:
 def test_p2_in_p0(n: int, d: int, equal: bool) -> None:
     A = random_uniform(n, d, seed=4, bound=500)
     r = check_p2_in_p0(A)
-    assert r.verdict == "verified"
+    assert r.verdict == "holds-on-instances"
     assert r.numbers["p2_in_p0"] and r.numbers["p0_in_p2"] is equal
     summary = ok(r.certificate)
     assert ("P2 = P0" in summary) is equal
@@ -112,7 +112,7 @@ def test_p2_in_p0(n: int, d: int, equal: bool) -> None:
 @pytest.mark.parametrize("fine", [False, True])
 def test_convex_polygon_cut_pentagon(fine: bool) -> None:
     r = check_convex_polygon_cut(pentagon_center(), ns(fine=fine))
-    assert r.verdict == "verified"
+    assert r.verdict == "holds-on-instances"
     assert (
         r.numbers["sets"] == 31 and r.numbers["max_excess"] == "0"
     )  # 26 subsets of the pentagon + 5 with the center
@@ -139,7 +139,7 @@ def test_hexagon_cuts() -> None:
     assert "fractional vertex" in ok(frac.certificate)
     integral = integral_with_cuts(H, "P_rel", ["clique", "odd-cycle", "convex-polygon"])
     assert integral.verdict == "verified" and integral.numbers["vertices"] == 45
-    assert "45 listed vertices" in ok(integral.certificate)
+    assert "all 45 vertices (enumerated again)" in ok(integral.certificate)
     bad = copy.deepcopy(frac.certificate)
     cut = next(c for c in bad["witness"]["cuts"] if c["family"] == "odd-cycle")
     cut["rhs"] = "1"
@@ -198,7 +198,7 @@ def test_bad_requests(call: Any, match: str) -> None:
 def test_cli_check_then_verify(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "prop2.json"
     assert cli.main(["check", "p0-equals-p1", "pentagon-center", "--certificate", str(out)]) == 0
-    assert "TI-prop2: verified" in capsys.readouterr().out
+    assert "TI-prop2: holds-on-instances" in capsys.readouterr().out
     assert cli.main(["verify", str(out)]) == 0
     assert "VALID" in capsys.readouterr().out
     cert = json.loads(out.read_text())
@@ -225,4 +225,4 @@ def test_cli_facet_needs_inequality(capsys: pytest.CaptureFixture[str]) -> None:
 def test_random_p2_in_p0_cli(capsys: pytest.CaptureFixture[str]) -> None:
     assert cli.main(["check", "p2-in-p0", "random:6:seed=2:bound=1000", "--json"]) == 0
     got = json.loads(capsys.readouterr().out)
-    assert got["verdict"] == "verified" and got["numbers"]["p0_in_p2"] is False
+    assert got["verdict"] == "holds-on-instances" and got["numbers"]["p0_in_p2"] is False
