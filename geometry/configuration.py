@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from decimal import Decimal
@@ -103,11 +104,39 @@ def to_fraction(value: Any, where: str = "value") -> Fraction:
         low = s.lower()
         if low in {"nan", "+nan", "-nan", "inf", "+inf", "-inf", "infinity", "-infinity"}:
             raise InvalidConfiguration(f"{where}: {value!r} is not a finite number")
+        m = _NUMBER.fullmatch(s) if len(s) <= 3 * MAX_COORDINATE_DIGITS else None
+        if m is None:
+            raise InvalidConfiguration(f"{where}: {_short(value)} is not a number")
+        if sum(len(g or "") for g in m.group("int", "frac", "den")) > 2 * MAX_COORDINATE_DIGITS or any(
+            len(g or "") > MAX_COORDINATE_DIGITS for g in m.group("int", "frac", "den")
+        ):
+            raise InvalidConfiguration(
+                f"{where}: a number with more than {MAX_COORDINATE_DIGITS} digits refused"
+            )
+        if m.group("exp") is not None and abs(int(m.group("exp"))) > MAX_EXPONENT:
+            raise InvalidConfiguration(
+                f"{where}: exponent {m.group('exp')} refused (at most {MAX_EXPONENT} in absolute value)"
+            )
         try:
             return Fraction(s)
         except (ValueError, ZeroDivisionError):
-            raise InvalidConfiguration(f"{where}: {value!r} is not a number") from None
-    raise InvalidConfiguration(f"{where}: {value!r} is not a number")
+            raise InvalidConfiguration(f"{where}: {_short(value)} is not a number") from None
+    raise InvalidConfiguration(f"{where}: {_short(value)} is not a number")
+
+
+MAX_COORDINATE_DIGITS = 10_000
+"""Most digits of one integer part, fraction part or denominator of a coordinate string."""
+MAX_EXPONENT = 1000
+"""Largest exponent magnitude of a coordinate like ``"1e-3"`` (``"1e100000"`` would hang)."""
+_NUMBER = re.compile(
+    r"[+-]?(?P<int>[0-9]*)(?:\.(?P<frac>[0-9]*))?(?:[eE](?P<exp>[+-]?[0-9]{1,6}))?"
+    r"(?:\s*/\s*[+-]?(?P<den>[0-9]+))?"
+)
+
+
+def _short(v: Any) -> str:
+    r = repr(v)
+    return r if len(r) <= 60 else r[:57] + "..."
 
 
 def format_fraction(x: Fraction) -> str:

@@ -157,7 +157,10 @@ def verify_integral_with_cuts(cert: dict[str, Any]) -> Proved:
     w = cert["witness"]
     labels, rows, cross = _base_system(P, w)
     want_kind = "edge" if w["polytope"] in ("P_rel", "relaxed_mwt") else "triangle"
-    require(w["kind"] == want_kind, f"{w['polytope']} is a {want_kind} polytope, the certificate says {w['kind']!r}")
+    require(
+        w["kind"] == want_kind,
+        f"{w['polytope']} is a {want_kind} polytope, the certificate says {w['kind']!r}",
+    )
     require(
         [list(s) for s in labels] == w["labels"],
         f"the coordinates of {w['polytope']} are {len(labels)} simplices, the certificate lists {len(w['labels'])}",

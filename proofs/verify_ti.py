@@ -12,7 +12,7 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of, simplex_key, vector_from
-from proofs.verifier import Proved, proved, require, verifies
+from proofs.verifier import Proved, note_all, proved, require, verifies
 
 
 def check_odd_cycle_cut(P: list[X.Point], support: list[X.Simp], rhs: Fraction) -> None:
@@ -51,6 +51,25 @@ def convex_polygon_cut_rhs(P: list[X.Point], V: list[int]) -> int:
     return 2 * len(sub) - 2 - b
 
 
+def pentagon_center_order_type(P: list[X.Point]) -> tuple[list[X.Simp], list[X.Simp]]:
+    """Check that ``P`` has the order type of TI §2.5's pentagon + center: six planar points
+    in general position, five of them in convex position and the sixth inside the inner
+    pentagon of the diagonals (in no ear ``v_i v_{i+1} v_{i+2}``).  Returns the ears and the
+    triangles of the center with a diagonal (sorted labels)."""
+    require(len(P) == 6 and len(P[0]) == 2, "TI §2.5's instance is six points in the plane")
+    require(X.general_position(P), "the pentagon + center is in general position")
+    hull = X.plane_hull(P)
+    require(len(hull) == 5, f"the pentagon + center has 5 hull vertices, these points have {len(hull)}")
+    (c,) = (i for i in range(6) if i not in hull)
+    ears = [tuple(sorted(hull[(k + j) % 5] for j in range(3))) for k in range(5)]
+    require(
+        not any(X.in_closed_simplex(P, c, e) for e in ears),
+        "the center is not inside the inner pentagon of the diagonals (another order type)",
+    )
+    center_tris = [tuple(sorted((c, hull[k], hull[(k + 2) % 5]))) for k in range(5)]
+    return ears, center_tris
+
+
 @verifies("TI-pentagon", proves="verified")
 def verify_pentagon(cert: dict[str, Any]) -> str:
     """Witness: ``n_triangles``, ``n_triangulations``, ``n_fine_triangulations``,
@@ -58,6 +77,7 @@ def verify_pentagon(cert: dict[str, Any]) -> str:
     ``convex_polygon_cut`` {V, rhs}.  Everything is recomputed."""
     P = points_of(cert["configuration"])
     w = cert["witness"]
+    ears, center_tris = pentagon_center_order_type(P)
     S = X.d_simplices(P)
     require(
         len(S) == w["n_triangles"],
@@ -74,24 +94,39 @@ def verify_pentagon(cert: dict[str, Any]) -> str:
         len(TF) == w["n_fine_triangulations"],
         f"{len(TF)} fine triangulations, the certificate says {w['n_fine_triangulations']}",
     )
-    x = vector_from(w["half_point"], "half_point")
+    # the half point of TI §2.5 is computed: 1/2 on the five ears and on the five triangles
+    # of the center with a diagonal
+    x = dict.fromkeys([*ears, *center_tris], Fraction(1, 2))
+    require(
+        vector_from(w["half_point"], "half_point", len(P), 3) == x,
+        "half_point is not the half point of TI §2.5 (1/2 on the ears and on center + diagonal)",
+    )
     rows = X.p2_rows(P, S)
     bad = [r for r in rows if not X.satisfied(r, x)]
     require(not bad, f"the half point violates {len(bad)} rows of Formulation 2")
-    vertex = X.is_vertex(rows, x, S)
-    require(vertex == w["is_vertex"], f"vertex check gives {vertex}, the certificate says {w['is_vertex']}")
+    vertex = X.is_vertex(rows, x, S)  # the rank of the tight rows
+    require(vertex, "the half point is not a vertex of P2 (the tight rows have rank < 20)")
+    require(w["is_vertex"] is True, f"the half point is a vertex, the certificate says {w['is_vertex']}")
+    note_all("", {"triangles": len(S), "triangulations": len(T), "fine_triangulations": len(TF)})
+    note_all("", {"half_point_in_p2": True, "half_point_is_vertex": vertex})
     cut = w["odd_cycle_cut"]
-    support = [simplex_key(s) for s in cut["support"]]
+    support = [simplex_key(s, "odd_cycle_cut.support", len(P), 3) for s in cut["support"]]
     rhs = X.parse_rational(cut["rhs"], "odd_cycle_cut.rhs")
     check_odd_cycle_cut(P, support, rhs)
     lhs = sum((x.get(s, Fraction(0)) for s in support), Fraction(0))
     require(lhs > rhs, f"the odd-cycle cut is not violated: {lhs} <= {rhs}")
     cp = w["convex_polygon_cut"]
-    V = sorted(int(i) for i in cp["V"])
+    V = list(simplex_key(cp["V"], "convex_polygon_cut.V", len(P)))
+    require(list(range(len(P))) == V, "TI §2.5's convex polygon cut is the one of V = all six points")
     M = convex_polygon_cut_rhs(P, V)
-    require(int(cp["rhs"]) == M, f"convex polygon cut rhs should be {M}")
+    require(
+        X.parse_rational(cp["rhs"], "convex_polygon_cut.rhs") == M, f"convex polygon cut rhs should be {M}"
+    )
     lhs2 = sum((v for s, v in x.items() if set(s) <= set(V)), Fraction(0))
     require(lhs2 <= M, f"the convex polygon cut is violated: {lhs2} > {M}")
+    note_all(
+        "", {"odd_cycle_lhs": lhs, "odd_cycle_rhs": rhs, "convex_polygon_lhs": lhs2, "convex_polygon_M": M}
+    )
     return (
         f"{len(S)} triangles, {len(T)} triangulations ({len(TF)} fine); half point in P2"
         f"{' and a vertex' if vertex else ''}; odd-cycle cut {lhs} > {rhs}; convex polygon cut {lhs2} <= {M}"
@@ -375,13 +410,13 @@ def verify_lemma1(cert: dict[str, Any]) -> str:
         _require_gp(P, i)
         d, n = len(P[0]), len(P)
         require(n == d + 3, f"instance {i}: {n} points in R^{d}, Lemma 1 is about d+3 = {d + 3}")
-        T1 = {simplex_key(s, "T1") for s in w["T1"]}
-        T2 = {simplex_key(s, "T2") for s in w["T2"]}
+        T1 = {simplex_key(s, "T1", n, d + 1) for s in w["T1"]}
+        T2 = {simplex_key(s, "T2", n, d + 1) for s in w["T2"]}
         for name, T in (("T1", T1), ("T2", T2)):
             ok, why = X.is_triangulation(P, sorted(T))
             require(ok, f"instance {i}: {name} is not a triangulation: {why}")
         require(not T1 & T2, f"instance {i}: T1 and T2 share {sorted(T1 & T2)}")
-        u = simplex_key(w["third"], "third")
+        u = simplex_key(w["third"], "third", n, d + 1)
         require(
             len(u) == d + 1 and all(0 <= v < n for v in u) and X.orient(P, u) != 0,
             f"instance {i}: {list(u)} is not a d-simplex",

@@ -15,7 +15,8 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of
-from proofs.verifier import require, verifies
+from proofs.strict import label
+from proofs.verifier import note, note_all, require, verifies
 from proofs.verify_kitt import _instances, _same
 from proofs.verify_lp import (
     Lengths,
@@ -455,13 +456,13 @@ def not_in_beta_skeleton(P: Sequence[X.Point], a: int, b: int) -> bool:
     return _seen_within(P, a, b, BETA_S_LOW)
 
 
-def _edge_list(v: Any, where: str) -> list[Edge]:
-    out: list[Edge] = []
-    for e in v:
-        if not isinstance(e, list) or len(e) != 2:
-            raise MalformedCertificate(f"{where}: bad edge {e!r}")
-        a, b = sorted(int(t) for t in e)
-        out.append((a, b))
+def _edge_list(v: Any, where: str, n: int) -> list[Edge]:
+    """Canonical edges ``[a, b]`` (``0 <= a < b < n``), none repeated."""
+    if not isinstance(v, list):
+        raise MalformedCertificate(f"{where}: expected a list of edges")
+    out: list[Edge] = [label(e, n, where, 2) for e in v]  # type: ignore[misc]
+    if len(set(out)) != len(out):
+        raise MalformedCertificate(f"{where}: an edge is listed twice")
     return out
 
 
@@ -477,18 +478,27 @@ def verify_forced(cert: dict[str, Any]) -> str:
     n_in = n_out = n_beta = 0
     for k, (P, w) in enumerate(_instances(cert)):
         T = TriangleLP(P, f"instance {k}")
-        _, support = check_mwt(T, w["lp"], f"instance {k}", unique=True)
+        value, support = check_mwt(T, w["lp"], f"instance {k}", unique=True)
         E = edges_of(support)
-        for rule, es in w["rule_in"].items():
-            for e in _edge_list(es, f"instance {k} {rule}"):
+        n_out0 = n_out
+        rules = w["rule_in"]
+        for rule, es in rules.items():
+            note(f"instances.{k}.fixed_in.{rule}", len(es))
+            for e in _edge_list(es, f"instance {k} {rule}", len(P)):
                 require(e in E, f"instance {k}: edge {list(e)} proved in by {rule} has weight 0")
                 if rule == "beta":
                     require(in_beta_skeleton(P, *e), f"instance {k}: {list(e)} is not in the beta-skeleton")
                     n_beta += 1
                 n_in += 1
-        for e in _edge_list(w["out"], f"instance {k} out"):
+        for e in _edge_list(w["out"], f"instance {k} out", len(P)):
             require(e not in E, f"instance {k}: edge {list(e)} proved out has weight 1")
             n_out += 1
+        lp_value = float(form_str(value, Lengths(P), 17))
+        note_all(
+            f"instances.{k}",
+            {"n": len(P), "unique_optimum": True, "integral": True, "fixed_out": n_out - n_out0},
+        )
+        note_all(f"instances.{k}", {"in_weight_1": True, "out_weight_0": True, "lp_value": lp_value})
     return (
         f"unique integral LP optima: {n_in} edges proved in have weight 1 ({n_beta} beta-skeleton edges confirmed), "
         f"{n_out} proved out weight 0"
@@ -515,7 +525,7 @@ def verify_prop41(cert: dict[str, Any]) -> str:
         if not w["applicable"]:
             continue
         T = TriangleLP(P, f"instance {k}")
-        S = _edge_list(w["skeleton"], f"instance {k}")
+        S = _edge_list(w["skeleton"], f"instance {k}", len(P))
         require(T.hull_edges <= set(S), f"instance {k}: the skeleton misses a hull edge")
         require(_connected(len(P), S), f"instance {k}: the skeleton does not connect all points")
         _, support = check_mwt(T, w["lp"], f"instance {k}", unique=True)
@@ -542,7 +552,7 @@ def verify_circle(cert: dict[str, Any]) -> str:
     require(len(r2) == 1, "the points are not on a circle around the center")
     T = TriangleLP(P)
     _, support = check_mwt(T, w["lp"], "LP", unique=True)
-    S = _edge_list(w["skeleton"], "skeleton")
+    S = _edge_list(w["skeleton"], "skeleton", len(P))
     E = edges_of(support)
     require(set(S) <= E, "the skeleton is not in the LP's triangulation")
     require(not any(c in e for e in S), "the skeleton has an edge at the center")

@@ -103,7 +103,7 @@ def _other_rational(v: Any, rng: random.Random) -> Any:
     return str(y.numerator) if y.denominator == 1 else f"{y.numerator}/{y.denominator}"
 
 
-def mutants(cert: dict[str, Any], rng: random.Random, per_class: int) -> Iterator[Mutant]:  # noqa: C901
+def mutants(cert: dict[str, Any], rng: random.Random, per_class: int) -> Iterator[Mutant]:
     """``per_class`` seeded mutants of each class (fewer when the certificate has no target)."""
     w_nodes = list(_walk(cert["witness"], ("witness",)))
     # rational: strings p/q and non-bool integers that are values of a dict key

@@ -57,7 +57,7 @@ from fractions import Fraction
 from pathlib import Path
 from typing import IO, Any, Literal
 
-from geometry.configuration import PointConfiguration, format_fraction, to_fraction
+from geometry.configuration import MAX_COORDINATE_DIGITS, PointConfiguration, format_fraction, to_fraction
 from geometry.errors import InvalidConfiguration
 
 Format = Literal["json", "text", "topcom"]
@@ -172,15 +172,27 @@ class _JSONConstant(str):
     """``NaN``, ``Infinity`` or ``-Infinity`` in (non-standard) JSON."""
 
 
+def _json_int(s: str) -> int:
+    """A JSON integer literal, refused beyond :data:`MAX_COORDINATE_DIGITS` digits (before
+    Python's own limit turns it into a bare ValueError)."""
+    if len(s.lstrip("-")) > MAX_COORDINATE_DIGITS:
+        raise InvalidConfiguration(
+            f"an integer with {len(s.lstrip('-'))} digits refused (at most {MAX_COORDINATE_DIGITS})"
+        )
+    return int(s)
+
+
 def _parse_json(
     text: str, name: str | None, source: str, allow_floats: bool, min_points: int
 ) -> PointConfiguration:
     try:
-        data = json.loads(text, parse_float=_JSONFloat, parse_constant=_JSONConstant)
+        data = json.loads(text, parse_float=_JSONFloat, parse_constant=_JSONConstant, parse_int=_json_int)
     except json.JSONDecodeError as e:
         raise _fail(source, f"malformed JSON: {e.msg} at line {e.lineno}, column {e.colno}") from None
     except RecursionError:
         raise _fail(source, "malformed JSON: nested too deeply") from None
+    except InvalidConfiguration as e:
+        raise _fail(source, str(e)) from None
     if isinstance(data, list):
         points, file_name = data, None
     elif isinstance(data, dict):

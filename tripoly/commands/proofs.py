@@ -117,25 +117,37 @@ def format_table(results: list[ClaimResult]) -> str:
 
 
 def cmd_verify(args: argparse.Namespace) -> int:
-    from proofs.verifier import verify
+    """Verify each certificate: the verdict its witness proves, the witness parts read, the
+    ``numbers`` entries recomputed (checked) or not (unchecked).  A malformed file ends the
+    run with exit 2 (one line, via the CLI framework); a rejected one gives exit 1."""
+    from proofs.verifier import check
 
     status = 0
     report = []
     for path in args.certificate:
         cert = read_certificate(path)  # MalformedCertificate -> exit 2 via the CLI framework
         try:
-            summary = verify(cert)
-            report.append({"certificate": path, "valid": True, "summary": summary})
+            r = check(cert)
+            report.append({"certificate": path, "valid": True, **r.to_json()})
             if not args.json:
-                print(f"{path}: VALID -- {summary}")
+                print(f"{path}: VALID ({r.verdict}) -- {r.summary}")
+                print(
+                    f"  witness: {len(r.witness_checked)} parts checked; numbers: "
+                    f"{len(r.numbers_checked)} recomputed and equal, {len(r.numbers_unchecked)} unchecked"
+                    + (f" ({_few(r.numbers_unchecked)})" if r.numbers_unchecked else "")
+                )
         except CertificateRejected as e:
             status = 1
             report.append({"certificate": path, "valid": False, "reason": str(e)})
             if not args.json:
                 print(f"{path}: REJECTED -- {e}")
     if args.json:
-        print(json.dumps(report, indent=1))
+        print(json.dumps(report, separators=(",", ":")))
     return status
+
+
+def _few(items: list[str], k: int = 4) -> str:
+    return ", ".join(items[:k]) + (f", ... {len(items) - k} more" if len(items) > k else "")
 
 
 def cmd_check(args: argparse.Namespace) -> int:
