@@ -99,7 +99,7 @@ def to_fraction(value: Any, where: str = "value") -> Fraction:
         s = value.strip()
         if "/" in s:
             den = s.partition("/")[2].strip()
-            if den.lstrip("+-").isdigit() and int(den) == 0:
+            if den.lstrip("+-").isdigit() and len(den) <= MAX_COORDINATE_DIGITS and int(den) == 0:
                 raise InvalidConfiguration(f"{where}: zero denominator in {value!r}")
         low = s.lower()
         if low in {"nan", "+nan", "-nan", "inf", "+inf", "-inf", "infinity", "-infinity"}:
@@ -124,7 +124,7 @@ def to_fraction(value: Any, where: str = "value") -> Fraction:
     raise InvalidConfiguration(f"{where}: {_short(value)} is not a number")
 
 
-MAX_COORDINATE_DIGITS = 10_000
+MAX_COORDINATE_DIGITS = 4000
 """Most digits of one integer part, fraction part or denominator of a coordinate string."""
 MAX_EXPONENT = 1000
 """Largest exponent magnitude of a coordinate like ``"1e-3"`` (``"1e100000"`` would hang)."""

@@ -326,3 +326,48 @@ def outcome(text: str, seconds: int = 30) -> tuple[str, Any]:
     finally:
         signal.alarm(0)
         signal.signal(signal.SIGALRM, old)
+
+
+def chirotope_of(cert: dict[str, Any], block: Path) -> list[int]:
+    """The order type of a configuration block, by the main code path (geometry)."""
+    from geometry.configuration import PointConfiguration
+
+    A = PointConfiguration(get(cert, block)["points"])
+    from itertools import combinations
+
+    return [A.orientation(s) for s in combinations(range(len(A)), A.d + 1)]
+
+
+PROOF_PARTS = {"duals", "y"}
+"""Witness parts that are proofs of a statement fixed elsewhere in the witness (LP duals,
+Farkas multipliers): changing them changes the proof, never the statement."""
+
+
+def still_true(m: Mutant, report: Any, original: dict[str, Any]) -> str | None:
+    """Why an *accepted* mutant leaves the stated claim true, recomputed; None if it does not.
+
+    * a ``numbers`` entry the verifier reports as unchecked: numbers are informational and
+      the report says that this one was not vouched for;
+    * a rational rewritten to an equal value;
+    * a moved point that keeps the order type (recomputed with :mod:`geometry`) -- the
+      verifier re-derived every count and row from the new coordinates, and a claim about
+      the order type holds for every realization of it.
+    """
+    if m.cls == "numbers":
+        parts = [str(k) for k in m.path[1:]]
+        unchecked = set(getattr(report, "numbers_unchecked", []))
+        prefixes = {".".join(parts[:k]) for k in range(1, len(parts) + 1)}
+        return "an unchecked number" if prefixes & unchecked else None
+    if m.cls in ("rational", "deletion", "index") and set(m.path) & PROOF_PARTS:
+        # only the proof changed (another dual solution / Farkas combination that the
+        # verifier's exact check accepted); the statement -- configuration, primal point,
+        # verdict -- is the original's, which the original certificate proved
+        return "the original statement with another valid dual proof"
+    if m.cls == "rational" and m.old is not None:
+        return "the same value" if Fraction(m.old) == Fraction(m.new) else None
+    if m.cls == "coordinate":
+        mutant = json.loads(m.text)
+        if chirotope_of(mutant, m.path) == chirotope_of(original, m.path):
+            return "the same order type"
+        return None
+    return None
