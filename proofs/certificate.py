@@ -9,7 +9,8 @@ Schema (every rational is a string ``"p/q"`` or ``"p"``)::
       "configuration": {"name": ..., "points": [["0", "0"], ...], "sha256": ...},
         -- or "configurations": [{...}, ...] for claims checked on several instances
       "witness": {...}          -- claim specific, documented by each verifier function
-      "numbers": {...}          -- informational only; the verifier never trusts them
+      "numbers": {...}          -- compared where the verifier recomputes them, else
+                                   reported as unchecked; never trusted
     }
 
 ``sha256`` is the digest of the canonical point list (:func:`proofs.exact.canonical_digest`).
@@ -17,6 +18,47 @@ It is an integrity check only -- a certificate whose points were edited is rejec
 anything else -- while every verifier also recomputes from the points all it uses and
 compares the configuration-dependent numbers the witness states (counts of simplices,
 pairs, triangulations...), so a changed configuration fails even with a matching digest.
+
+The contract of a certificate type
+----------------------------------
+Every certificate type -- the catalog's, ``tripoly check``'s, the search's, and the new
+ones (orbit-wise facets, regularity heights and Farkas certificates, MWT gap records) --
+follows these rules (issue #15).  :mod:`tests.test_certificate_fuzz` holds each type to
+them by tampering.
+
+1. **The witness decides the verdict.**  Register the verifier function with
+   ``@verifies(claim_id, proves=VERDICT)`` when its witness can prove only one verdict, or
+   return :func:`proofs.verifier.proved` ``(verdict, summary)`` when the witness decides.
+   ``verified`` needs a proof of the (existential or instance-level) statement itself,
+   ``holds-on-instances`` the list of instances a universal statement was checked on,
+   ``refuted`` a checked counterexample.  Never read ``cert["verdict"]``:
+   :func:`proofs.verifier.check` compares and rejects a different stated verdict.
+2. **Parse with** :mod:`proofs.strict` **only.**  Rationals by
+   :func:`proofs.strict.rational` (integers and ``"p/q"`` in lowest terms, bounded digits;
+   no exponent, decimal or float forms); point indices by :func:`proofs.strict.index`
+   (``0 <= i < n``, no negative wrap-around); simplex and edge labels by
+   :func:`simplex_key` / :func:`proofs.strict.label` with ``n`` and the size of the
+   dimension (strictly increasing: sorted, no repeats); ordered point lists (polygons,
+   cycles) by :func:`proofs.strict.indices`; labels written as text (``"0,2,5"``) by
+   :func:`proofs.strict.label_text`; integers and flags by :func:`proofs.strict.integer`,
+   :func:`proofs.strict.count`, :func:`proofs.strict.flag`; sparse vectors by
+   :func:`vector_from` (no repeated coordinate).  Never ``int(v)``, ``Fraction(v)``,
+   ``sorted(...)`` on witness data: they accept ``"1e5"``, ``True``, ``3.7`` and aliases.
+   Constraint names are looked up in the verifier's own canonically keyed rows, so a
+   non-canonical or invented name is no row.
+3. **Every witness part is read.**  :func:`proofs.verifier.check` tracks the keys the
+   verifier reads; an unread part is malformed (nothing vouches for it).  Informational
+   values belong in ``numbers``.
+4. **Recompute, never read, what the claim states.**  Counts, values, vertex-ness (the
+   rank of the tight rows), facet-ness (affinely independent tight points or the
+   verifier's own maximum) and the instance itself: a claim about a named instance checks
+   it (order type of the pentagon + center, convexity of a polygon, the axis ratio of the
+   ellipse).  Record each recomputed ``numbers`` entry with
+   :func:`proofs.verifier.note` (dotted path, ``"instances.2.fixed_out"``): it is then
+   compared; the others are listed as unchecked by ``tripoly verify``.
+5. **Hostile input is malformed, fast.**  Files go through :func:`parse_certificate`
+   (:func:`proofs.strict.load_json`: size, nesting depth, list and string lengths, digits);
+   a verifier that loops over witness data should bound it by the recomputed sizes.
 
 Examples
 --------

@@ -266,6 +266,19 @@ def label_text(text: Any, n: int | None, where: str, size: int | None = None) ->
     return _canonical(out, where, size)
 
 
+def indices(v: Any, n: int, where: str, size: int | None = None) -> tuple[int, ...]:
+    """Distinct point indices in ``0..n-1`` in a meaningful order (a polygon, a cycle):
+    no repeats, ``size`` of them when given."""
+    if not isinstance(v, list | tuple):
+        raise MalformedCertificate(f"{where}: expected a list of point indices, got {_short(v)}")
+    out = tuple(index(i, n, where) for i in v)
+    if len(set(out)) != len(out):
+        raise MalformedCertificate(f"{where}: {list(out)} repeats a point")
+    if size is not None and len(out) != size:
+        raise MalformedCertificate(f"{where}: {list(out)} has {len(out)} indices, expected {size}")
+    return out
+
+
 def _canonical(out: tuple[int, ...], where: str, size: int | None) -> tuple[int, ...]:
     if any(a >= b for a, b in itertools.pairwise(out)):
         raise MalformedCertificate(

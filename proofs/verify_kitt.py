@@ -23,6 +23,7 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of
+from proofs.strict import flag, indices, integer, label
 from proofs.verifier import Proved, proved, require, verifies
 from proofs.verify_lp import (
     Ineq,
@@ -88,7 +89,7 @@ class Plane:
         """Bit mask of a list of edges (each must be a coordinate)."""
         m = 0
         for e in edges:
-            key = tuple(sorted(int(v) for v in e))
+            key = label(list(e), self.n, where, 2)
             require(key in self.index, f"{where}: {list(key)} is not an edge coordinate")
             m |= 1 << self.index[key]  # type: ignore[index]
         return m
@@ -103,7 +104,9 @@ class Plane:
 
     def check_edges(self, listed: Any, where: str = "witness") -> None:
         """The certificate's edge list is the verifier's own coordinate list."""
-        got = [tuple(int(v) for v in e) for e in listed]
+        if not isinstance(listed, list):
+            raise MalformedCertificate(f"{where}: the edge coordinates are a list")
+        got = [label(e, self.n, where, 2) for e in listed]
         require(got == self.edges, f"{where}: the edge coordinates differ from the recomputed ones")
 
 
@@ -366,7 +369,8 @@ def verify_thm1(cert: dict[str, Any]) -> str:
             sup, m, _ = convex_polygon_cut(G, poly)
             if sup.bit_count() > m:
                 mine.append((poly, m, sup))
-        said = sorted((tuple(int(v) for v in c[0]), int(c[1])) for c in w["cuts"])
+        said = sorted((indices(c[0], len(P), "cut"), integer(c[1], "cut rhs")) for c in w["cuts"])
+        require(len(set(said)) == len(said), f"instance {k}: a cut is listed twice")
         require(
             said == sorted((p, m) for p, m, _ in mine),
             f"instance {k}: the list of nontrivial convex polygon cuts differs from the recomputed one",
@@ -396,7 +400,7 @@ def polygon_face_check(G: Plane, item: dict[str, Any], where: str) -> bool:
     way the criterion of Prop. 2 is evaluated for every outside edge, so the facet
     decision and the criterion are both confirmed.
     """
-    poly = tuple(int(v) for v in item["polygon"])
+    poly = indices(item["polygon"], G.n, where)
     m = len(poly)
     require(m >= 4, f"{where}: a polygon face needs m >= 4")
     diags = polygon_diagonals(poly)
@@ -408,13 +412,13 @@ def polygon_face_check(G: Plane, item: dict[str, Any], where: str) -> bool:
     tris = independent_sets(G.cross, dm, m - 3)
     outside = [j for j in range(G.N) if not dm >> j & 1]
     blockers = [j for j in outside if all(G.cross[j] & T for T in tris)]
-    facet = bool(item["facet"])
+    facet = flag(item["facet"], where)
     require(
         facet == (not blockers),
         f"{where}: Prop. 2's criterion says {'facet' if not blockers else 'no facet'} (edge(s) crossing every triangulation: {[list(G.edges[j]) for j in blockers]})",
     )
     if facet:
-        pts = [int(v) for v in item["points"]]
+        pts = [integer(v, where, 0, (1 << G.N) - 1) for v in item["points"]]
         require(len(pts) == G.N, f"{where}: a facet needs {G.N} affinely independent points, got {len(pts)}")
         for p in pts:
             require(G.is_independent(p), f"{where}: a facet point is not a non-crossing edge set")
@@ -450,12 +454,12 @@ def _verify_faces(cert: dict[str, Any], convex: bool) -> tuple[int, int, int, bo
         if convex:
             require(len(G.hull) == G.n, f"instance {k} is not in convex position")
         mine = sorted(convex_position_subsets(P, 4))
-        listed = sorted(tuple(int(v) for v in it["polygon"]) for it in w["polygons"])
+        listed = sorted(indices(it["polygon"], len(P), f"instance {k}") for it in w["polygons"])
         require(listed == mine, f"instance {k}: the polygons listed are not all convex sub-polygons (k >= 4)")
         for it in w["polygons"]:
             f = polygon_face_check(G, it, f"instance {k}, polygon {it['polygon']}")
             if convex:
-                sides = _gap_sides([G.hull.index(int(v)) for v in it["polygon"]], G.n)
+                sides = _gap_sides([G.hull.index(v) for v in indices(it["polygon"], G.n, "polygon")], G.n)
                 kk = len(it["polygon"])
                 consecutive = len(sides) <= 1
                 adjacent = consecutive or (len(sides) == 2 and (sides[1] - sides[0]) % kk in (1, kk - 1))

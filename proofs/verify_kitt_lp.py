@@ -16,7 +16,7 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of
-from proofs.strict import flag
+from proofs.strict import flag, indices, label
 from proofs.verifier import note_all, require, verifies
 from proofs.verify_kitt import (
     Edge,
@@ -40,7 +40,7 @@ _ONE = Fraction(1)
 def _edge_key(v: Any, where: str) -> Edge:
     if not isinstance(v, list) or len(v) != 2:
         raise MalformedCertificate(f"{where}: an edge is a pair [i, j], got {v!r}")
-    a, b = sorted(int(t) for t in v)
+    a, b = label(v, None, where, 2)
     return (a, b)
 
 
@@ -75,7 +75,7 @@ def edge_lp_row(G: Plane, key: Any, where: str) -> tuple[tuple[Any, ...], LPRow]
             rhs = Fraction((len(es) - 1) // 2)
         return (kind, tuple(sorted(es))), ({e: _ONE for e in es}, "<=", rhs)
     if kind == "polygon":
-        poly = [int(v) for v in key[1]]
+        poly = list(indices(key[1], len(G.P), where))
         sub = [G.P[i] for i in poly]
         h = X.plane_hull(sub)
         require(len(h) == len(poly) >= 3, f"{where}: {poly} is not in convex position")

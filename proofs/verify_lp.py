@@ -25,6 +25,7 @@ from typing import Any
 
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
+from proofs.strict import label
 from proofs.verifier import require
 
 Tri = tuple[int, ...]
@@ -147,8 +148,10 @@ def parse_form(entries: Any, where: str) -> Form:
     for e in entries:
         if not isinstance(e, list) or len(e) != 2 or not isinstance(e[0], list) or len(e[0]) not in (0, 2):
             raise MalformedCertificate(f"{where}: bad form term {e!r}")
-        s = tuple(sorted(int(v) for v in e[0]))
-        out[s] = out.get(s, _ZERO) + X.parse_rational(e[1], where)
+        s = label(e[0], None, where)
+        if s in out:
+            raise MalformedCertificate(f"{where}: the term {list(s)} is given twice")
+        out[s] = X.parse_rational(e[1], where)
     return {s: c for s, c in out.items() if c}
 
 
@@ -421,14 +424,14 @@ class TriangleLP:
 def _tri_key(v: Any, where: str) -> Tri:
     if not isinstance(v, list) or len(v) != 3:
         raise MalformedCertificate(f"{where}: a triangle is [i, j, k], got {v!r}")
-    a, b, c = sorted(int(t) for t in v)
+    a, b, c = label(v, None, where, 3)
     return (a, b, c)
 
 
 def _row_key(v: Any, where: str) -> Any:
     if not isinstance(v, list) or len(v) != 3 or v[0] != "edge":
         raise MalformedCertificate(f"{where}: a (1.2) row key is ['edge', i, j], got {v!r}")
-    a, b = sorted(int(t) for t in v[1:])
+    a, b = label(v[1:], None, where, 2)
     return ("edge", a, b)
 
 

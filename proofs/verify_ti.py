@@ -12,6 +12,7 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of, simplex_key, vector_from
+from proofs.strict import integer, label_text
 from proofs.verifier import Proved, note_all, proved, require, verifies
 
 
@@ -142,10 +143,7 @@ def _sstr(s: tuple[int, ...]) -> str:
 
 
 def _parse_simplex(text: str, where: str) -> X.Simp:
-    try:
-        return tuple(sorted(int(v) for v in text.split(",")))
-    except ValueError:
-        raise MalformedCertificate(f"{where}: bad simplex {text!r}") from None
+    return label_text(text, None, where)
 
 
 def instances(cert: dict[str, Any]) -> list[tuple[list[X.Point], dict[str, Any]]]:
@@ -485,15 +483,15 @@ def verify_conj1(cert: dict[str, Any]) -> Proved:
         rows = p2_keyed(P, S)
         o = X.orienter(P)
         want = admissible_sets(P, o)
-        got = {frozenset(int(v) for v in e["V"]) for e in w["sets"]}
+        got = {frozenset(simplex_key(e["V"], "V", len(P))) for e in w["sets"]}
         require(
             got == want and len(w["sets"]) == len(want) == w["n_sets"],
             f"instance {i}: {len(want)} admissible sets V, the certificate lists {len(w['sets'])} (missing {sorted(map(sorted, want - got))[:3]})",
         )
         for e in w["sets"]:
-            V = sorted(int(v) for v in e["V"])
+            V = list(simplex_key(e["V"], "V", len(P)))
             M = polygon_M(o, V)
-            require(int(e["M"]) == M, f"instance {i}, V={V}: M = {M}, the certificate says {e['M']}")
+            require(integer(e["M"], "M") == M, f"instance {i}, V={V}: M = {M}, the certificate says {e['M']}")
             c = {s: Fraction(1) for s in S if set(s) <= set(V)}
             value = X.parse_rational(e["value"], "value")
             x = vector_from(e["x"], "x")

@@ -15,7 +15,7 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of
-from proofs.strict import label
+from proofs.strict import index, indices, integer, label
 from proofs.verifier import note, note_all, require, verifies
 from proofs.verify_kitt import _instances, _same
 from proofs.verify_lp import (
@@ -138,14 +138,14 @@ def verify_forms(cert: dict[str, Any]) -> str:
         require(len(S) == F, f"instance {k}: {len(S)} samples for {F} faces")
 
         C = [_cover(P, tris, p) for p in S]
-        seps = {(min(int(a), int(b)), max(int(a), int(b))): e for a, b, e in w["separations"]}
+        seps = {label([a, b], len(S), "separations", 2): e for a, b, e in w["separations"]}
         for i, j in itertools.combinations(range(len(S)), 2):
             if C[i] == C[j]:
                 e = seps.get((i, j))
                 require(
                     e is not None, f"instance {k}: samples {i}, {j} have the same coverage and no separation"
                 )
-                a, b = (int(v) for v in e)  # type: ignore[union-attr]
+                a, b = label(e, len(P), "separation", 2)
                 require(
                     _meet(S[i], S[j], P[a], P[b]),
                     f"instance {k}: segment {[a, b]} does not separate samples {i}, {j}",
@@ -155,8 +155,9 @@ def verify_forms(cert: dict[str, Any]) -> str:
         find = _finder(parent)
         roots = set()
         for i, j, e, sgn in w["pairs"]:
-            i, j, sgn = int(i), int(j), int(sgn)
-            key = ("edge", *sorted(int(v) for v in e))
+            i, j = index(i, len(S), "pairs"), integer(j, "pairs", -1, len(S) - 1)
+            sgn = integer(sgn, "pairs", -1, 1)
+            key = ("edge", *label(e, len(P), "pairs", 2))
             require(key in rows, f"instance {k}: {e} is not a (1.2) row")
             co, _, rhs = rows[key]
             if j < 0:
@@ -300,7 +301,7 @@ def verify_polygon(cert: dict[str, Any]) -> str:
             _convex_structure(T)
             n_convex += 1
             continue
-        order = [int(v) for v in w["polygon"]]
+        order = list(indices(w["polygon"], len(P), f"instance {k}: polygon"))
         n = len(order)
         require(
             sorted(order) == list(range(len(P))), f"instance {k}: the polygon does not use every point once"
@@ -395,7 +396,7 @@ def verify_kirsanov(cert: dict[str, Any]) -> str:
     ``V_LP < B`` strictly (rigorous intervals)."""
     P = points_of(cert["configuration"])
     w = cert["witness"]
-    c = int(w["center"])
+    c = index(w["center"], len(P), "center")
     T = TriangleLP(P)
     require(
         len(T.hull) == len(P) - 1 and c not in T.hull,
@@ -547,7 +548,7 @@ def verify_circle(cert: dict[str, Any]) -> str:
     main code's (it is not re-run here)."""
     P = points_of(cert["configuration"])
     w = cert["witness"]
-    c = int(w["center"])
+    c = index(w["center"], len(P), "center")
     r2 = {X.sq_dist(P, c, i) for i in range(len(P)) if i != c}
     require(len(r2) == 1, "the points are not on a circle around the center")
     T = TriangleLP(P)
