@@ -24,7 +24,7 @@ from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of
 from proofs.strict import flag, indices, integer, label
-from proofs.verifier import Proved, proved, require, verifies
+from proofs.verifier import Proved, note_all, proved, require, verifies
 from proofs.verify_lp import (
     Ineq,
     in_general_position,
@@ -578,6 +578,18 @@ def verify_hexagon(cert: dict[str, Any]) -> str:
     ind = independent_sets(G.cross, (1 << N) - 1)
     as_vec = sorted(tuple(Fraction(m >> j & 1) for j in range(N)) for m in ind)
     require(sorted(V2) == as_vec, "the integral vertices are not exactly the independent sets")
+    note_all(
+        "",
+        {
+            "basic_vertices": len(V1),
+            "basic_fractional": len(frac),
+            "fractional_values": [str(v) for v in sorted({x for v in frac for x in v if x.denominator != 1})],
+            "with_polygon_cuts_vertices": len(V2),
+            "with_polygon_cuts_integral": True,
+            "equals_P_ind": True,
+            "P_ind_vertices": len(ind),
+        },
+    )
     return (
         f"hexagon: P_rel + clique + odd-cycle has {len(V1)} vertices, {len(frac)} fractional; "
         f"with convex polygon cuts {len(V2)} vertices, all integral = the {len(ind)} independent sets (P_ind)"

@@ -13,7 +13,7 @@ from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of, simplex_key, vector_from
 from proofs.strict import integer, label_text
-from proofs.verifier import Proved, note_all, proved, require, verifies
+from proofs.verifier import Proved, note, note_all, proved, require, verifies
 
 
 def check_odd_cycle_cut(P: list[X.Point], support: list[X.Simp], rhs: Fraction) -> None:
@@ -259,6 +259,7 @@ def verify_prop1(cert: dict[str, Any]) -> str:
     with the circuit criterion (:func:`proofs.exact.improper_gp`) and with the face-pair
     test (:func:`proofs.exact.prop1_face_pair`) and requires them to agree."""
     out = []
+    total_pairs = 0
     for i, (P, w) in enumerate(instances(cert)):
         _require_gp(P, i)
         S = X.d_simplices(P)
@@ -278,11 +279,15 @@ def verify_prop1(cert: dict[str, Any]) -> str:
                 f"instance {i}: {list(s)}, {list(t)}: circuit criterion says {'improper' if a else 'proper'}, face pairs say {'improper' if b else 'proper'}",
             )
             improper += a
+        note_all(f"instances.{i}", {"n": len(P), "d": len(P[0]), "pairs": pairs, "improper": improper})
+        note(f"instances.{i}.disagreements", 0)
+        total_pairs += pairs
         require(
             pairs == w["n_pairs"] and improper == w["n_improper"],
             f"instance {i}: {improper} improper of {pairs} pairs, the certificate says {w['n_improper']} of {w['n_pairs']}",
         )
         out.append(f"d={len(P[0])}: {improper}/{pairs}")
+    note_all("", {"pairs": total_pairs, "disagreements": 0})
     return "Prop. 1 face-pair test = circuit criterion on every pair (" + "; ".join(out) + ")"
 
 
@@ -295,6 +300,7 @@ def verify_prop2(cert: dict[str, Any]) -> str:
     Formulation 1 row and a Formulation 1 face pair inside every Formulation 0 row.  With
     the common bounds, lattice rows and volume row this proves ``P0 = P1``."""
     out = []
+    tot0 = tot1 = 0
     for i, (P, w) in enumerate(instances(cert)):
         _require_gp(P, i)
         d, n = len(P[0]), len(P)
@@ -347,7 +353,20 @@ def verify_prop2(cert: dict[str, Any]) -> str:
             )
             seen.add((s, t))
         require(seen == pairs0, f"instance {i}: {len(pairs0 - seen)} rows of Formulation 0 lack a face pair")
+        note_all(
+            f"instances.{i}",
+            {
+                "d": d,
+                "n": n,
+                "dsimplices": len(S),
+                "p0_rows": len(pairs0),
+                "p1_rows": len(rows1),
+                "holds": True,
+            },
+        )
+        tot0, tot1 = tot0 + len(pairs0), tot1 + len(rows1)
         out.append(f"n={n}, d={d}: {len(pairs0)} P0 rows, {len(rows1)} P1' rows")
+    note_all("", {"p0_rows": tot0, "p1_rows": tot1})
     return "P0 = P1 (max-lift and Prop. 1 face pairs) on every instance: " + "; ".join(out)
 
 
@@ -425,6 +444,7 @@ def verify_lemma1(cert: dict[str, Any]) -> str:
             nt == w["n_triangulations"],
             f"instance {i}: {nt} triangulations, the certificate says {w['n_triangulations']}",
         )
+        note_all(f"instances.{i}", {"d": d, "n": n, "triangulations": nt, "sizes": [len(T1), len(T2)]})
         out.append(f"d={d}: {len(T1)}+{len(T2)} simplices, {nt} triangulations")
     return "two disjoint triangulations and a third simplex on every instance: " + "; ".join(out)
 
@@ -526,6 +546,7 @@ def verify_affine(cert: dict[str, Any]) -> str:
     equations, the rank of the equations, and that the basis is affinely independent of
     size ``#variables - rank + 1``: so the affine hull is the solution space."""
     out = []
+    n_tri = 0
     for i, (P, w) in enumerate(instances(cert)):
         _require_gp(P, i)
         S = X.d_simplices(P)
@@ -560,7 +581,22 @@ def verify_affine(cert: dict[str, Any]) -> str:
             dim == len(basis) - 1 == len(S) - rk == w["dim_aff"],
             f"instance {i}: affine basis of dimension {dim}, equations leave {len(S) - rk}, the certificate says {w['dim_aff']}",
         )
+        note_all(
+            f"instances.{i}",
+            {
+                "n": len(P),
+                "d": len(P[0]),
+                "variables": len(S),
+                "triangulations": len(Ts),
+                "rank": rk,
+                "dim_aff": dim,
+                "codim_matches": True,
+                "all_satisfy": True,
+            },
+        )
+        n_tri += len(Ts)
         out.append(f"n={len(P)}, d={len(P[0])}: {len(Ts)} triangulations, dim {dim} = {len(S)} - {rk}")
+    note("triangulations", n_tri)
     return "cocircuit equations = affine hull of the triangulations: " + "; ".join(out)
 
 

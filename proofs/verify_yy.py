@@ -398,12 +398,13 @@ def verify_kirsanov(cert: dict[str, Any]) -> str:
     w = cert["witness"]
     c = index(w["center"], len(P), "center")
     T = TriangleLP(P)
+    require(len(P) == 14, f"Kirsanov's instance is a 13-gon and its center, not {len(P)} points")
     require(
         len(T.hull) == len(P) - 1 and c not in T.hull,
         "the other points are not in convex position around the center",
     )
     tris = T.empty_triangles()
-    value, _ = check_triangle_lp(T, tris, T.hull_edges, T.hull, w["lp"], False, "LP")
+    value, support = check_triangle_lp(T, tris, T.hull_edges, T.hull, w["lp"], False, "LP")
     L = Lengths(P)
     mwt = [_tri_key(t, "mwt") for t in w["mwt"]]
     require(T.is_triangulation_of(mwt, T.hull), "the MWT given is not a triangulation")
@@ -413,6 +414,19 @@ def verify_kirsanov(cert: dict[str, Any]) -> str:
     vlo, vhi = L.form_interval(value)
     require(vhi < lb, f"the LP value {float(vhi)} is not below the MWT lower bound {float(lb)}")
     frac = sorted({str(X.parse_rational(v, "x")) for _, v in w["lp"]["x"]})
+    fractional = sorted({X.parse_rational(v, "x") for _, v in w["lp"]["x"]} - {Fraction(0), Fraction(1)})
+    note_all(
+        "",
+        {
+            "empty_triangles": len(tris),
+            "lp_support": len(support),
+            "lp_fractional": bool(fractional),
+            "lp_values": [str(v) for v in fractional],
+            "lp_value": float((vlo + vhi) / 2),
+            "mwt_weight": float(ub),
+            "ratio": float(ub / vhi),
+        },
+    )
     return (
         f"LP = {float(vlo):.12g} (values {', '.join(frac)}) < MWT in [{float(lb):.12g}, {float(ub):.12g}]; "
         f"ratio >= {float(lb / vhi):.6f}"
