@@ -23,7 +23,7 @@ The contract of a certificate type
 ----------------------------------
 Every certificate type -- the catalog's, ``tripoly check``'s, the search's, and the new
 ones (orbit-wise facets, regularity heights and Farkas certificates, MWT gap records) --
-follows these rules (issue #15).  :mod:`tests.test_certificate_fuzz` holds each type to
+follows these rules (issue #15).  ``tests/test_certificate_fuzz.py`` holds each type to
 them by tampering.
 
 1. **The witness decides the verdict.**  Register the verifier function with

@@ -306,12 +306,24 @@ def parse_lp(
 ) -> tuple[dict[Any, Fraction], dict[Any, Form]]:
     """``x`` and ``duals`` of an LP witness, with the keys normalized by ``col``/``row``."""
     x: dict[Any, Fraction] = {}
-    for k, v in w["x"]:
-        x[col(k)] = X.parse_rational(v, f"{where}: x")
+    for k, v in _pairs(w["x"], f"{where}: x"):
+        key = col(k)
+        if key in x:
+            raise MalformedCertificate(f"{where}: x gives the column {k} twice")
+        x[key] = X.parse_rational(v, f"{where}: x")
     duals: dict[Any, Form] = {}
-    for k, f in w["duals"]:
-        duals[row(k)] = parse_form(f, f"{where}: dual")
+    for k, f in _pairs(w["duals"], f"{where}: duals"):
+        key = row(k)
+        if key in duals:
+            raise MalformedCertificate(f"{where}: the dual of row {k} is given twice")
+        duals[key] = parse_form(f, f"{where}: dual")
     return x, duals
+
+
+def _pairs(v: Any, where: str) -> list[list[Any]]:
+    if not isinstance(v, list) or not all(isinstance(e, list) and len(e) == 2 for e in v):
+        raise MalformedCertificate(f"{where}: expected a list of [key, value] pairs")
+    return v
 
 
 def form_str(form: Form, L: Lengths, digits: int = 12) -> str:

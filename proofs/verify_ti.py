@@ -212,10 +212,14 @@ def check_le(rows: Rows, c: dict[X.Simp, Fraction], bound: Fraction, mult: Any, 
         raise MalformedCertificate(f"{where}: multipliers must be a list of [key, value] pairs")
     combo: dict[X.Simp, Fraction] = {}
     rhs = Fraction(0)
+    used: set[str] = set()
     for entry in mult:
         if not isinstance(entry, list) or len(entry) != 2 or not isinstance(entry[0], str):
-            raise MalformedCertificate(f"{where}: bad multiplier entry {entry!r}")
+            raise MalformedCertificate(f"{where}: bad multiplier entry {str(entry)[:60]}")
         key, y = entry[0], X.parse_rational(entry[1], where)
+        if key in used:
+            raise MalformedCertificate(f"{where}: two multipliers on the row {key[:60]!r}")
+        used.add(key)
         require(key in rows, f"{where}: multiplier on {key!r}, which is not a row of the system")
         coeffs, sense, b = rows[key]
         require(sense == "==" or y >= 0, f"{where}: negative multiplier {y} on the inequality {key}")
@@ -697,10 +701,14 @@ def _combination_equals(rows: Rows, mult: Any, target: X.Row, where: str) -> Non
         raise MalformedCertificate(f"{where}: no linear combination given")
     combo: dict[X.Simp, Fraction] = {}
     rhs = Fraction(0)
+    used: set[str] = set()
     for entry in mult:
-        if not isinstance(entry, list) or len(entry) != 2:
-            raise MalformedCertificate(f"{where}: bad multiplier entry {entry!r}")
+        if not isinstance(entry, list) or len(entry) != 2 or not isinstance(entry[0], str | int):
+            raise MalformedCertificate(f"{where}: bad multiplier entry {str(entry)[:60]}")
         key, y = str(entry[0]), X.parse_rational(entry[1], where)
+        if key in used:
+            raise MalformedCertificate(f"{where}: two multipliers on the row {key[:60]!r}")
+        used.add(key)
         require(key in rows, f"{where}: {key!r} is not a row")
         for s, a in rows[key][0].items():
             combo[s] = combo.get(s, Fraction(0)) + y * a
