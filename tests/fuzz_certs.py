@@ -346,14 +346,14 @@ Farkas multipliers): changing them changes the proof, never the statement."""
 def still_true(m: Mutant, report: Any, original: dict[str, Any]) -> str | None:
     """Why an *accepted* mutant leaves the stated claim true, recomputed; None if it does not.
 
-    * a ``numbers`` entry the verifier reports as unchecked: numbers are informational and
-      the report says that this one was not vouched for;
+    * a ``numbers`` entry (changed or replaced by garbage) that the verifier reports as
+      unchecked: numbers are informational and the report says this one was not vouched for;
     * a rational rewritten to an equal value;
     * a moved point that keeps the order type (recomputed with :mod:`geometry`) -- the
       verifier re-derived every count and row from the new coordinates, and a claim about
       the order type holds for every realization of it.
     """
-    if m.cls == "numbers":
+    if m.cls == "numbers" or (m.cls == "garbage" and m.path[:1] == ("numbers",)):
         parts = [str(k) for k in m.path[1:]]
         unchecked = set(getattr(report, "numbers_unchecked", []))
         prefixes = {".".join(parts[:k]) for k in range(1, len(parts) + 1)}
