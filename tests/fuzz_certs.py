@@ -338,6 +338,20 @@ def chirotope_of(cert: dict[str, Any], block: Path) -> list[int]:
     return [A.orientation(s) for s in combinations(range(len(A)), A.d + 1)]
 
 
+METRIC = (
+    "YY-",
+    "KITT-ellipse",
+    "KITT-nt",
+    "KITT-prop4",
+    "TI-figures",
+    "TI-integral-weights",
+    "TI-tables",
+    "search:lp",
+    "search:heuristics",
+    "search:edge",
+)
+"""Claims whose statements involve lengths or weights: the order type does not decide them,
+so a moved point must be rejected."""
 PROOF_PARTS = {"duals", "y"}
 """Witness parts that are proofs of a statement fixed elsewhere in the witness (LP duals,
 Farkas multipliers): changing them changes the proof, never the statement."""
@@ -365,7 +379,7 @@ def still_true(m: Mutant, report: Any, original: dict[str, Any]) -> str | None:
         return "the original statement with another valid dual proof"
     if m.cls == "rational" and m.old is not None:
         return "the same value" if Fraction(m.old) == Fraction(m.new) else None
-    if m.cls == "coordinate":
+    if m.cls == "coordinate" and not original["claim"].startswith(METRIC):
         mutant = json.loads(m.text)
         if chirotope_of(mutant, m.path) == chirotope_of(original, m.path):
             return "the same order type"
