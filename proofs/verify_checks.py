@@ -14,7 +14,7 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of, simplex_key, vector_from
-from proofs.strict import flag
+from proofs.strict import flag, indices
 from proofs.verifier import Proved, proved, require, verifies
 from proofs.verify_ti import (
     Rows,
@@ -68,6 +68,9 @@ def _region(P: list[X.Point], o: Any, polygon: list[int]) -> list[int]:
     )
 
 
+_POLYGON_FAMILIES = ("polygon-face", "convex-polygon", "triangle-convex-polygon")
+
+
 def _cut_terms(
     P: list[X.Point], o: Any, fam: str, sup: list[X.Simp] | list[int], labels: list[X.Simp], crossing: Any
 ) -> tuple[dict[X.Simp, Fraction], Fraction]:
@@ -90,7 +93,7 @@ def _cut_terms(
         terms = {f: -one for f in labels if f != e and crossing(e, f)}
         terms[e] = -one  # type: ignore[index]
         return terms, -one
-    polygon = [int(v) for v in sup]  # type: ignore[arg-type]
+    polygon: list[int] = [int(v) for v in sup]  # type: ignore[arg-type]  # validated by indices()
     if fam == "polygon-face":
         _region(P, o, polygon)
         k = len(polygon)
@@ -167,7 +170,15 @@ def verify_integral_with_cuts(cert: dict[str, Any]) -> Proved:
     )
     o = X.orienter(P)
     for k, c in enumerate(w["cuts"]):
-        sup = [s if isinstance(s, int) else tuple(s) for s in c["support"]]
+        if not isinstance(c["support"], list):
+            raise MalformedCertificate(f"cut {k}: the support is a list")
+        if c["family"] in _POLYGON_FAMILIES:
+            sup: list[Any] = list(indices(c["support"], len(P), f"cut {k} support"))
+        else:
+            sup = [
+                simplex_key(s, f"cut {k} support", len(P), len(labels[0]) if labels else None)
+                for s in c["support"]
+            ]
         terms, rhs = _cut_terms(P, o, c["family"], sup, labels, cross)  # type: ignore[arg-type]
         given = vector_from(c["coeffs"], f"cut {k}")
         require(
