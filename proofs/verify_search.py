@@ -6,7 +6,7 @@ from typing import Any
 
 from proofs import exact as X  # noqa: N812
 from proofs.certificate import points_of, vector_from
-from proofs.verifier import require, verifies
+from proofs.verifier import note_all, require, verifies
 from proofs.verify_lp import Lengths
 
 
@@ -50,6 +50,8 @@ def verify_lp_fractional(cert: dict[str, Any]) -> str:
         {str(v) for _, v in cert["witness"]["lp"]["x"] if X.parse_rational(v, "x").denominator != 1}
     )
     require(bool(frac), "the LP optimum is integral")
+    lo, hi = Lengths(P).form_interval(value)
+    note_all("", {"lp_value": float((lo + hi) / 2), "lp_values": frac, "lp_support": len(support)})
     return (
         f"unique fractional optimum of the (1.2) LP (values {', '.join(frac)}, support {len(support)}), "
         f"value {form_str(value, Lengths(P))}: no integral optimum"
@@ -70,6 +72,8 @@ def verify_edge_cuts(cert: dict[str, Any]) -> str:
 
     P = points_of(cert["configuration"])
     value, frac, n_tris, L = check_cut_lp_below_triangulations(P, cert["witness"])
+    lo, hi = L.form_interval(value)
+    note_all("", {"lp_value": float((lo + hi) / 2), "fractional_values": list(frac)})
     return (
         f"fractional optimum (values {', '.join(frac)}) of the LP with all cuts, value {form_str(value, L)}, "
         f"strictly below all {n_tris} triangulations"
