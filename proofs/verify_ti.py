@@ -52,6 +52,27 @@ def convex_polygon_cut_rhs(P: list[X.Point], V: list[int]) -> int:
     return 2 * len(sub) - 2 - b
 
 
+def p2_vertices(P: list[X.Point], S: list[X.Simp]) -> list[tuple[Fraction, ...]]:
+    """Every vertex of P2 (general position) by :func:`proofs.verify_lp.vertices_dd`.
+
+    The start simplex ``{x >= 0, sum x <= s}`` needs ``sum x <= s`` implied: the volume
+    equation ``sum vol(t) x_t = vol(conv A)`` is checked to lie in the span of the
+    cocircuit equations (equal ranks), so with ``x >= 0``, ``sum x <= vol(conv A) / min vol``.
+    """
+    from proofs.verify_lp import vertices_dd
+
+    rows = [r for r in X.p2_rows(P, S) if r[1] == "=="]
+    vol = [X.volume(P, s) for s in S]
+    hull = X.hull_volume(P)
+    eq = [[r[0].get(s, Fraction(0)) for s in S] + [r[2]] for r in rows]
+    require(X.rank(eq) == X.rank([*eq, [*vol, hull]]), "the volume equation is not implied by P2's equations")
+    ineqs: list[tuple[tuple[Fraction, ...], Fraction]] = []
+    for coeffs, _, b in rows:
+        a = tuple(coeffs.get(s, Fraction(0)) for s in S)
+        ineqs += [(a, b), (tuple(-c for c in a), -b)]
+    return vertices_dd(ineqs, len(S), hull / min(vol))
+
+
 def pentagon_center_order_type(P: list[X.Point]) -> tuple[list[X.Simp], list[X.Simp]]:
     """Check that ``P`` has the order type of TI §2.5's pentagon + center: six planar points
     in general position, five of them in convex position and the sixth inside the inner
@@ -110,6 +131,14 @@ def verify_pentagon(cert: dict[str, Any]) -> str:
     require(w["is_vertex"] is True, f"the half point is a vertex, the certificate says {w['is_vertex']}")
     note_all("", {"triangles": len(S), "triangulations": len(T), "fine_triangulations": len(TF)})
     note_all("", {"half_point_in_p2": True, "half_point_is_vertex": vertex})
+    verts = p2_vertices(P, S)
+    note_all(
+        "",
+        {
+            "p2_vertices": len(verts),
+            "p2_integral_vertices": sum(all(c.denominator == 1 for c in v) for v in verts),
+        },
+    )
     cut = w["odd_cycle_cut"]
     support = [simplex_key(s, "odd_cycle_cut.support", len(P), 3) for s in cut["support"]]
     rhs = X.parse_rational(cut["rhs"], "odd_cycle_cut.rhs")

@@ -101,13 +101,19 @@ def test_numbers_are_recomputed_or_listed_unchecked(
     assert {"triangles", "triangulations", "fine_triangulations", "half_point_is_vertex"} <= set(
         r.numbers_checked
     )
-    assert set(r.numbers_unchecked) == {"p2_vertices", "p2_integral_vertices"}
+    assert {"p2_vertices", "p2_integral_vertices"} <= set(r.numbers_checked) and not r.numbers_unchecked
     bad = copy.deepcopy(cert)
     bad["numbers"]["triangulations"] = 17
     assert "numbers.triangulations" in (rejection(bad) or "")
     bad = copy.deepcopy(cert)
     bad["numbers"]["half_point_is_vertex"] = False
     assert rejection(bad)
+    bad = copy.deepcopy(cert)
+    bad["numbers"]["p2_vertices"] = 16  # 17 by the verifier's own vertex enumeration
+    assert "numbers.p2_vertices" in (rejection(bad) or "")
+    ycert = copy.deepcopy(cert)
+    ycert["numbers"]["note"] = "made by hand"  # an entry nothing recomputes: listed as unchecked
+    assert check(ycert).numbers_unchecked == ["note"]
     f = tmp_path / "p.json"
     f.write_text(json.dumps(cert))
     assert cli.main(["verify", str(f), "--json"]) == 0
