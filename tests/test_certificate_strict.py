@@ -120,10 +120,8 @@ def test_numbers_are_recomputed_or_listed_unchecked(
     out = capsys.readouterr().out
     assert out.count("\n") == 1
     (got,) = json.loads(out)
-    assert got["verdict"] == "verified" and got["numbers"]["unchecked"] == [
-        "p2_vertices",
-        "p2_integral_vertices",
-    ]
+    assert got["verdict"] == "verified" and got["numbers"]["unchecked"] == []
+    assert "p2_vertices" in got["numbers"]["checked"]
     assert "witness.half_point" in got["witness"]["checked"]
 
 
