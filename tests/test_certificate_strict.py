@@ -146,3 +146,25 @@ def test_configuration_file_with_huge_integer(tmp_path: Path, capsys: pytest.Cap
     f.write_text('{"points": [[' + "9" * 20_000 + ", 0], [1, 0], [0, 1]]}")
     assert cli.main(["info", str(f)]) == 2
     assert "digits" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("[" + ",".join(["0"] * 1_000_001) + "]", "entries"),
+        ('["' + "a" * 100_001 + '"]', "characters"),
+        ("[" + "9" * 1001 + "]", "digits"),
+        ("[1e999999]", "overflows"),
+        ("[0." + "1" * 50 + "]", "float literal"),
+        ("[NaN]", "not a number"),
+        ('{"a": [1, 2}', "not JSON"),
+        (b"\xff\xfe", "UTF-8"),
+    ],
+)
+def test_load_json_limits(text: str | bytes, message: str) -> None:
+    from proofs.strict import load_json
+
+    t = time.perf_counter()
+    with pytest.raises(MalformedCertificate, match=message):
+        load_json(text, "f")
+    assert time.perf_counter() - t < 5
