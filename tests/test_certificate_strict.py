@@ -168,3 +168,13 @@ def test_load_json_limits(text: str | bytes, message: str) -> None:
     with pytest.raises(MalformedCertificate, match=message):
         load_json(text, "f")
     assert time.perf_counter() - t < 5
+
+
+def test_file_size_limit(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import proofs.certificate as C
+
+    f = tmp_path / "big.json"
+    f.write_text(json.dumps(roundtrip(result("TI-pentagon").certificate)))
+    monkeypatch.setattr(C, "MAX_BYTES", 100)
+    with pytest.raises(MalformedCertificate, match="more than the limit"):
+        C.read_certificate(f)
