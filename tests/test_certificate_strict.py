@@ -171,10 +171,10 @@ def test_load_json_limits(text: str | bytes, message: str) -> None:
 
 
 def test_file_size_limit(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    import proofs.certificate as C
+    import proofs.certificate as cmod
 
     f = tmp_path / "big.json"
     f.write_text(json.dumps(roundtrip(result("TI-pentagon").certificate)))
-    monkeypatch.setattr(C, "MAX_BYTES", 100)
+    monkeypatch.setattr(cmod, "MAX_BYTES", 100)
     with pytest.raises(MalformedCertificate, match="more than the limit"):
-        C.read_certificate(f)
+        cmod.read_certificate(f)
