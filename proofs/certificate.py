@@ -9,7 +9,8 @@ Schema (every rational is a string ``"p/q"`` or ``"p"``)::
       "configuration": {"name": ..., "points": [["0", "0"], ...], "sha256": ...},
         -- or "configurations": [{...}, ...] for claims checked on several instances
       "witness": {...}          -- claim specific, documented by each verifier function
-      "numbers": {...}          -- informational only; the verifier never trusts them
+      "numbers": {...}          -- compared where the verifier recomputes them, else
+                                   reported as unchecked; never trusted
     }
 
 ``sha256`` is the digest of the canonical point list (:func:`proofs.exact.canonical_digest`).
@@ -17,6 +18,47 @@ It is an integrity check only -- a certificate whose points were edited is rejec
 anything else -- while every verifier also recomputes from the points all it uses and
 compares the configuration-dependent numbers the witness states (counts of simplices,
 pairs, triangulations...), so a changed configuration fails even with a matching digest.
+
+The contract of a certificate type
+----------------------------------
+Every certificate type -- the catalog's, ``tripoly check``'s, the search's, and the new
+ones (orbit-wise facets, regularity heights and Farkas certificates, MWT gap records) --
+follows these rules (issue #15).  ``tests/test_certificate_fuzz.py`` holds each type to
+them by tampering.
+
+1. **The witness decides the verdict.**  Register the verifier function with
+   ``@verifies(claim_id, proves=VERDICT)`` when its witness can prove only one verdict, or
+   return :func:`proofs.verifier.proved` ``(verdict, summary)`` when the witness decides.
+   ``verified`` needs a proof of the (existential or instance-level) statement itself,
+   ``holds-on-instances`` the list of instances a universal statement was checked on,
+   ``refuted`` a checked counterexample.  Never read ``cert["verdict"]``:
+   :func:`proofs.verifier.check` compares and rejects a different stated verdict.
+2. **Parse with** :mod:`proofs.strict` **only.**  Rationals by
+   :func:`proofs.strict.rational` (integers and ``"p/q"`` in lowest terms, bounded digits;
+   no exponent, decimal or float forms); point indices by :func:`proofs.strict.index`
+   (``0 <= i < n``, no negative wrap-around); simplex and edge labels by
+   :func:`simplex_key` / :func:`proofs.strict.label` with ``n`` and the size of the
+   dimension (strictly increasing: sorted, no repeats); ordered point lists (polygons,
+   cycles) by :func:`proofs.strict.indices`; labels written as text (``"0,2,5"``) by
+   :func:`proofs.strict.label_text`; integers and flags by :func:`proofs.strict.integer`,
+   :func:`proofs.strict.count`, :func:`proofs.strict.flag`; sparse vectors by
+   :func:`vector_from` (no repeated coordinate).  Never ``int(v)``, ``Fraction(v)``,
+   ``sorted(...)`` on witness data: they accept ``"1e5"``, ``True``, ``3.7`` and aliases.
+   Constraint names are looked up in the verifier's own canonically keyed rows, so a
+   non-canonical or invented name is no row.
+3. **Every witness part is read.**  :func:`proofs.verifier.check` tracks the keys the
+   verifier reads; an unread part is malformed (nothing vouches for it).  Informational
+   values belong in ``numbers``.
+4. **Recompute, never read, what the claim states.**  Counts, values, vertex-ness (the
+   rank of the tight rows), facet-ness (affinely independent tight points or the
+   verifier's own maximum) and the instance itself: a claim about a named instance checks
+   it (order type of the pentagon + center, convexity of a polygon, the axis ratio of the
+   ellipse).  Record each recomputed ``numbers`` entry with
+   :func:`proofs.verifier.note` (dotted path, ``"instances.2.fixed_out"``): it is then
+   compared; the others are listed as unchecked by ``tripoly verify``.
+5. **Hostile input is malformed, fast.**  Files go through :func:`parse_certificate`
+   (:func:`proofs.strict.load_json`: size, nesting depth, list and string lengths, digits);
+   a verifier that loops over witness data should bound it by the recomputed sizes.
 
 Examples
 --------
@@ -35,6 +77,7 @@ from typing import Any
 
 from geometry.errors import MalformedCertificate
 from proofs.exact import Point, canonical_digest, fstr, points_from_strings
+from proofs.strict import MAX_BYTES, label, load_json
 
 FORMAT = "tripoly-certificate/1"
 
@@ -103,15 +146,22 @@ def write_certificate(cert: dict[str, Any], path: str | Path) -> None:
 
 
 def read_certificate(path: str | Path) -> dict[str, Any]:
-    """Read and structurally validate a certificate file."""
+    """Read and structurally validate a certificate file (:func:`parse_certificate`)."""
     try:
-        text = Path(path).read_text()
+        size = Path(path).stat().st_size
+        if size > MAX_BYTES:
+            raise MalformedCertificate(f"{path}: {size} bytes, more than the limit of {MAX_BYTES}")
+        data = Path(path).read_bytes()
     except OSError as e:
         raise MalformedCertificate(f"cannot read {path}: {e.strerror}") from None
-    try:
-        cert = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise MalformedCertificate(f"{path}: not JSON ({e.msg} at line {e.lineno})") from None
+    return parse_certificate(data, str(path))
+
+
+def parse_certificate(text: str | bytes, where: str = "certificate") -> dict[str, Any]:
+    """Parse certificate text within the limits of :mod:`proofs.strict` and check its
+    top-level structure; every failure is a one-line :class:`MalformedCertificate`."""
+    path = where
+    cert = load_json(text, where)
     if not isinstance(cert, dict):
         raise MalformedCertificate(f"{path}: a certificate is a JSON object")
     for key in ("claim", "verdict", "witness"):
@@ -122,15 +172,20 @@ def read_certificate(path: str | Path) -> dict[str, Any]:
     return cert
 
 
-def simplex_key(s: Any, where: str = "simplex") -> tuple[int, ...]:
-    """A simplex from a JSON list of indices (sorted tuple)."""
-    if not isinstance(s, list) or not all(isinstance(i, int) and not isinstance(i, bool) for i in s):
-        raise MalformedCertificate(f"{where}: a simplex is a list of point indices, got {s!r}")
-    return tuple(sorted(s))
+def simplex_key(
+    s: Any, where: str = "simplex", n: int | None = None, size: int | None = None
+) -> tuple[int, ...]:
+    """A simplex from a JSON list of point indices, which must be canonical: strictly
+    increasing (sorted, no repeats), each ``0 <= i < n`` (``i >= 0`` when ``n`` is not
+    given), ``size`` of them when given (:func:`proofs.strict.label`)."""
+    return label(s, n, where, size)
 
 
-def vector_from(entries: Any, where: str = "point") -> dict[tuple[int, ...], Fraction]:
-    """A sparse vector ``[[simplex, "p/q"], ...]`` → dict."""
+def vector_from(
+    entries: Any, where: str = "point", n: int | None = None, size: int | None = None
+) -> dict[tuple[int, ...], Fraction]:
+    """A sparse vector ``[[simplex, "p/q"], ...]`` → dict; labels canonical
+    (:func:`simplex_key`), none repeated, no zero entries."""
     from proofs.exact import parse_rational
 
     if not isinstance(entries, list):
@@ -138,8 +193,11 @@ def vector_from(entries: Any, where: str = "point") -> dict[tuple[int, ...], Fra
     out: dict[tuple[int, ...], Fraction] = {}
     for e in entries:
         if not isinstance(e, list) or len(e) != 2:
-            raise MalformedCertificate(f"{where}: entries are [simplex, value] pairs, got {e!r}")
-        out[simplex_key(e[0], where)] = parse_rational(e[1], where)
+            raise MalformedCertificate(f"{where}: entries are [simplex, value] pairs, got {str(e)[:60]}")
+        key = simplex_key(e[0], where, n, size)
+        if key in out:
+            raise MalformedCertificate(f"{where}: the coordinate {list(key)} is given twice")
+        out[key] = parse_rational(e[1], where)
     return out
 
 

@@ -48,7 +48,7 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812
 from proofs.certificate import make_certificate, points_of, q
-from proofs.verifier import require, verifies
+from proofs.verifier import Proved, require, verifies
 
 CLAIM = "regularity"
 Point = X.Point
@@ -118,7 +118,7 @@ def _triangulation(w: dict[str, Any], n: int, d: int) -> list[tuple[int, ...]]:
     return S
 
 
-def verify_regularity(cert: dict[str, Any]) -> str:
+def verify_regularity(cert: dict[str, Any]) -> Proved:
     """Check a ``regularity`` certificate (see the module docstring); returns a summary."""
     P = points_of(cert["configuration"])
     n, d = len(P), len(P[0])
@@ -136,7 +136,6 @@ def verify_regularity(cert: dict[str, Any]) -> str:
     for s in S:
         require(X.orient(P, s) != 0, f"simplex {list(s)} is not full-dimensional")
     if "heights" in w:
-        require(cert["verdict"] == "verified", "heights prove regularity: the verdict must be 'verified'")
         hs = w["heights"]
         if not isinstance(hs, list) or len(hs) != n:
             raise MalformedCertificate(f"regularity: heights must be a list of {n} rationals")
@@ -155,11 +154,9 @@ def verify_regularity(cert: dict[str, Any]) -> str:
         vol = sum((X.volume(P, s) for s in S), Fraction(0))
         hull = X.hull_volume(P)
         require(vol == hull, f"the simplices cover volume {vol} of conv(A)'s {hull}: not all lower facets")
-        return f"regular triangulation: {len(S)} simplices are the lower facets of the given heights"
-    require(
-        cert["verdict"] == "refuted",
-        "a Farkas combination disproves regularity: the verdict must be 'refuted'",
-    )
+        return Proved(
+            "verified", f"regular triangulation: {len(S)} simplices are the lower facets of the given heights"
+        )
     rows = w["farkas"]
     if not isinstance(rows, list) or not rows:
         raise MalformedCertificate("regularity: farkas must be a non-empty list of [simplex, point, y]")
@@ -183,7 +180,7 @@ def verify_regularity(cert: dict[str, Any]) -> str:
     require(not nonzero, f"the combination of folding inequalities is not zero (at points {nonzero[:5]})")
     ok, why = X.is_triangulation(P, S)
     require(ok, f"not a triangulation: {why}")
-    return f"non-regular triangulation: {len(rows)} folding inequalities combine to 0 > 0"
+    return Proved("refuted", f"non-regular triangulation: {len(rows)} folding inequalities combine to 0 > 0")
 
 
 verifies(CLAIM)(verify_regularity)

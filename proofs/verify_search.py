@@ -6,7 +6,7 @@ from typing import Any
 
 from proofs import exact as X  # noqa: N812
 from proofs.certificate import points_of, vector_from
-from proofs.verifier import require, verifies
+from proofs.verifier import note_all, require, verifies
 from proofs.verify_lp import Lengths
 
 
@@ -26,8 +26,8 @@ def _fractional_vertex(cert: dict[str, Any]) -> str:
     return f"fractional vertex of P2{' (fine)' if w.get('fine') else ''}: {len(frac)} fractional coordinates, rank checked"
 
 
-verifies("search:p2-integral")(_fractional_vertex)
-verifies("search:p2-fine-integral")(_fractional_vertex)
+verifies("search:p2-integral", proves="refuted")(_fractional_vertex)
+verifies("search:p2-fine-integral", proves="refuted")(_fractional_vertex)
 
 
 def verify_lp_fractional(cert: dict[str, Any]) -> str:
@@ -50,6 +50,8 @@ def verify_lp_fractional(cert: dict[str, Any]) -> str:
         {str(v) for _, v in cert["witness"]["lp"]["x"] if X.parse_rational(v, "x").denominator != 1}
     )
     require(bool(frac), "the LP optimum is integral")
+    lo, hi = Lengths(P).form_interval(value)
+    note_all("", {"lp_value": float((lo + hi) / 2), "lp_values": frac, "lp_support": len(support)})
     return (
         f"unique fractional optimum of the (1.2) LP (values {', '.join(frac)}, support {len(support)}), "
         f"value {form_str(value, Lengths(P))}: no integral optimum"
@@ -70,18 +72,20 @@ def verify_edge_cuts(cert: dict[str, Any]) -> str:
 
     P = points_of(cert["configuration"])
     value, frac, n_tris, L = check_cut_lp_below_triangulations(P, cert["witness"])
+    lo, hi = L.form_interval(value)
+    note_all("", {"lp_value": float((lo + hi) / 2), "fractional_values": list(frac)})
     return (
         f"fractional optimum (values {', '.join(frac)}) of the LP with all cuts, value {form_str(value, L)}, "
         f"strictly below all {n_tris} triangulations"
     )
 
 
-verifies("search:lp-integral-mwt")(verify_lp_fractional)
-verifies("search:heuristics-imply-lp-integral")(verify_lp_fractional)
-verifies("search:edge-cuts-integral")(verify_edge_cuts)
+verifies("search:lp-integral-mwt", proves="refuted")(verify_lp_fractional)
+verifies("search:heuristics-imply-lp-integral", proves="refuted")(verify_lp_fractional)
+verifies("search:edge-cuts-integral", proves="refuted")(verify_edge_cuts)
 
 
-@verifies("search:p2-strictly-in-p0")
+@verifies("search:p2-strictly-in-p0", proves="refuted")
 def verify_p2_outside_p0(cert: dict[str, Any]) -> str:
     """Witness: ``point``, a point claimed to lie in P2 but not in P0 (TI Prop. 3 says
     ``P2 ⊆ P0``).  Both row sets are recomputed from the points (:func:`proofs.exact.p2_rows`,

@@ -12,7 +12,8 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of, simplex_key, vector_from
-from proofs.verifier import require, verifies
+from proofs.strict import integer, label_text
+from proofs.verifier import Proved, note, note_all, proved, require, verifies
 
 
 def check_odd_cycle_cut(P: list[X.Point], support: list[X.Simp], rhs: Fraction) -> None:
@@ -51,13 +52,54 @@ def convex_polygon_cut_rhs(P: list[X.Point], V: list[int]) -> int:
     return 2 * len(sub) - 2 - b
 
 
-@verifies("TI-pentagon")
+def p2_vertices(P: list[X.Point], S: list[X.Simp]) -> list[tuple[Fraction, ...]]:
+    """Every vertex of P2 (general position) by :func:`proofs.verify_lp.vertices_dd`.
+
+    The start simplex ``{x >= 0, sum x <= s}`` needs ``sum x <= s`` implied: the volume
+    equation ``sum vol(t) x_t = vol(conv A)`` is checked to lie in the span of the
+    cocircuit equations (equal ranks), so with ``x >= 0``, ``sum x <= vol(conv A) / min vol``.
+    """
+    from proofs.verify_lp import vertices_dd
+
+    rows = [r for r in X.p2_rows(P, S) if r[1] == "=="]
+    vol = [X.volume(P, s) for s in S]
+    hull = X.hull_volume(P)
+    eq = [[r[0].get(s, Fraction(0)) for s in S] + [r[2]] for r in rows]
+    require(X.rank(eq) == X.rank([*eq, [*vol, hull]]), "the volume equation is not implied by P2's equations")
+    ineqs: list[tuple[tuple[Fraction, ...], Fraction]] = []
+    for coeffs, _, b in rows:
+        a = tuple(coeffs.get(s, Fraction(0)) for s in S)
+        ineqs += [(a, b), (tuple(-c for c in a), -b)]
+    return vertices_dd(ineqs, len(S), hull / min(vol))
+
+
+def pentagon_center_order_type(P: list[X.Point]) -> tuple[list[X.Simp], list[X.Simp]]:
+    """Check that ``P`` has the order type of TI §2.5's pentagon + center: six planar points
+    in general position, five of them in convex position and the sixth inside the inner
+    pentagon of the diagonals (in no ear ``v_i v_{i+1} v_{i+2}``).  Returns the ears and the
+    triangles of the center with a diagonal (sorted labels)."""
+    require(len(P) == 6 and len(P[0]) == 2, "TI §2.5's instance is six points in the plane")
+    require(X.general_position(P), "the pentagon + center is in general position")
+    hull = X.plane_hull(P)
+    require(len(hull) == 5, f"the pentagon + center has 5 hull vertices, these points have {len(hull)}")
+    (c,) = (i for i in range(6) if i not in hull)
+    ears = [tuple(sorted(hull[(k + j) % 5] for j in range(3))) for k in range(5)]
+    require(
+        not any(X.in_closed_simplex(P, c, e) for e in ears),
+        "the center is not inside the inner pentagon of the diagonals (another order type)",
+    )
+    center_tris = [tuple(sorted((c, hull[k], hull[(k + 2) % 5]))) for k in range(5)]
+    return ears, center_tris
+
+
+@verifies("TI-pentagon", proves="verified")
 def verify_pentagon(cert: dict[str, Any]) -> str:
     """Witness: ``n_triangles``, ``n_triangulations``, ``n_fine_triangulations``,
     ``half_point`` (sparse vector), ``odd_cycle_cut`` {support, rhs},
     ``convex_polygon_cut`` {V, rhs}.  Everything is recomputed."""
     P = points_of(cert["configuration"])
     w = cert["witness"]
+    ears, center_tris = pentagon_center_order_type(P)
     S = X.d_simplices(P)
     require(
         len(S) == w["n_triangles"],
@@ -74,24 +116,47 @@ def verify_pentagon(cert: dict[str, Any]) -> str:
         len(TF) == w["n_fine_triangulations"],
         f"{len(TF)} fine triangulations, the certificate says {w['n_fine_triangulations']}",
     )
-    x = vector_from(w["half_point"], "half_point")
+    # the half point of TI §2.5 is computed: 1/2 on the five ears and on the five triangles
+    # of the center with a diagonal
+    x = dict.fromkeys([*ears, *center_tris], Fraction(1, 2))
+    require(
+        vector_from(w["half_point"], "half_point", len(P), 3) == x,
+        "half_point is not the half point of TI §2.5 (1/2 on the ears and on center + diagonal)",
+    )
     rows = X.p2_rows(P, S)
     bad = [r for r in rows if not X.satisfied(r, x)]
     require(not bad, f"the half point violates {len(bad)} rows of Formulation 2")
-    vertex = X.is_vertex(rows, x, S)
-    require(vertex == w["is_vertex"], f"vertex check gives {vertex}, the certificate says {w['is_vertex']}")
+    vertex = X.is_vertex(rows, x, S)  # the rank of the tight rows
+    require(vertex, "the half point is not a vertex of P2 (the tight rows have rank < 20)")
+    require(w["is_vertex"] is True, f"the half point is a vertex, the certificate says {w['is_vertex']}")
+    note_all("", {"triangles": len(S), "triangulations": len(T), "fine_triangulations": len(TF)})
+    note_all("", {"half_point_in_p2": True, "half_point_is_vertex": vertex})
+    verts = p2_vertices(P, S)
+    note_all(
+        "",
+        {
+            "p2_vertices": len(verts),
+            "p2_integral_vertices": sum(all(c.denominator == 1 for c in v) for v in verts),
+        },
+    )
     cut = w["odd_cycle_cut"]
-    support = [simplex_key(s) for s in cut["support"]]
+    support = [simplex_key(s, "odd_cycle_cut.support", len(P), 3) for s in cut["support"]]
     rhs = X.parse_rational(cut["rhs"], "odd_cycle_cut.rhs")
     check_odd_cycle_cut(P, support, rhs)
     lhs = sum((x.get(s, Fraction(0)) for s in support), Fraction(0))
     require(lhs > rhs, f"the odd-cycle cut is not violated: {lhs} <= {rhs}")
     cp = w["convex_polygon_cut"]
-    V = sorted(int(i) for i in cp["V"])
+    V = list(simplex_key(cp["V"], "convex_polygon_cut.V", len(P)))
+    require(list(range(len(P))) == V, "TI §2.5's convex polygon cut is the one of V = all six points")
     M = convex_polygon_cut_rhs(P, V)
-    require(int(cp["rhs"]) == M, f"convex polygon cut rhs should be {M}")
+    require(
+        X.parse_rational(cp["rhs"], "convex_polygon_cut.rhs") == M, f"convex polygon cut rhs should be {M}"
+    )
     lhs2 = sum((v for s, v in x.items() if set(s) <= set(V)), Fraction(0))
     require(lhs2 <= M, f"the convex polygon cut is violated: {lhs2} > {M}")
+    note_all(
+        "", {"odd_cycle_lhs": lhs, "odd_cycle_rhs": rhs, "convex_polygon_lhs": lhs2, "convex_polygon_M": M}
+    )
     return (
         f"{len(S)} triangles, {len(T)} triangulations ({len(TF)} fine); half point in P2"
         f"{' and a vertex' if vertex else ''}; odd-cycle cut {lhs} > {rhs}; convex polygon cut {lhs2} <= {M}"
@@ -107,10 +172,7 @@ def _sstr(s: tuple[int, ...]) -> str:
 
 
 def _parse_simplex(text: str, where: str) -> X.Simp:
-    try:
-        return tuple(sorted(int(v) for v in text.split(",")))
-    except ValueError:
-        raise MalformedCertificate(f"{where}: bad simplex {text!r}") from None
+    return label_text(text, None, where)
 
 
 def instances(cert: dict[str, Any]) -> list[tuple[list[X.Point], dict[str, Any]]]:
@@ -179,10 +241,14 @@ def check_le(rows: Rows, c: dict[X.Simp, Fraction], bound: Fraction, mult: Any, 
         raise MalformedCertificate(f"{where}: multipliers must be a list of [key, value] pairs")
     combo: dict[X.Simp, Fraction] = {}
     rhs = Fraction(0)
+    used: set[str] = set()
     for entry in mult:
         if not isinstance(entry, list) or len(entry) != 2 or not isinstance(entry[0], str):
-            raise MalformedCertificate(f"{where}: bad multiplier entry {entry!r}")
+            raise MalformedCertificate(f"{where}: bad multiplier entry {str(entry)[:60]}")
         key, y = entry[0], X.parse_rational(entry[1], where)
+        if key in used:
+            raise MalformedCertificate(f"{where}: two multipliers on the row {key[:60]!r}")
+        used.add(key)
         require(key in rows, f"{where}: multiplier on {key!r}, which is not a row of the system")
         coeffs, sense, b = rows[key]
         require(sense == "==" or y >= 0, f"{where}: negative multiplier {y} on the inequality {key}")
@@ -220,12 +286,13 @@ def _require_gp(P: list[X.Point], i: int) -> None:
 
 
 # ====================================================================== TI-prop1
-@verifies("TI-prop1")
+@verifies("TI-prop1", proves="holds-on-instances")
 def verify_prop1(cert: dict[str, Any]) -> str:
     """Per instance: ``n_dsimplices``, ``n_pairs``, ``n_improper``.  Recomputes every pair
     with the circuit criterion (:func:`proofs.exact.improper_gp`) and with the face-pair
     test (:func:`proofs.exact.prop1_face_pair`) and requires them to agree."""
     out = []
+    total_pairs = 0
     for i, (P, w) in enumerate(instances(cert)):
         _require_gp(P, i)
         S = X.d_simplices(P)
@@ -245,16 +312,20 @@ def verify_prop1(cert: dict[str, Any]) -> str:
                 f"instance {i}: {list(s)}, {list(t)}: circuit criterion says {'improper' if a else 'proper'}, face pairs say {'improper' if b else 'proper'}",
             )
             improper += a
+        note_all(f"instances.{i}", {"n": len(P), "d": len(P[0]), "pairs": pairs, "improper": improper})
+        note(f"instances.{i}.disagreements", 0)
+        total_pairs += pairs
         require(
             pairs == w["n_pairs"] and improper == w["n_improper"],
             f"instance {i}: {improper} improper of {pairs} pairs, the certificate says {w['n_improper']} of {w['n_pairs']}",
         )
         out.append(f"d={len(P[0])}: {improper}/{pairs}")
+    note_all("", {"pairs": total_pairs, "disagreements": 0})
     return "Prop. 1 face-pair test = circuit criterion on every pair (" + "; ".join(out) + ")"
 
 
 # ====================================================================== TI-prop2
-@verifies("TI-prop2")
+@verifies("TI-prop2", proves="holds-on-instances")
 def verify_prop2(cert: dict[str, Any]) -> str:
     """Per instance: ``n_dsimplices``, ``n_p0_rows``, ``n_p1_rows``, ``face_pairs``
     ``[[s, t, F, G], ...]``.  Recomputes the improper pairs of d-simplices (Formulation 0)
@@ -262,6 +333,7 @@ def verify_prop2(cert: dict[str, Any]) -> str:
     Formulation 1 row and a Formulation 1 face pair inside every Formulation 0 row.  With
     the common bounds, lattice rows and volume row this proves ``P0 = P1``."""
     out = []
+    tot0 = tot1 = 0
     for i, (P, w) in enumerate(instances(cert)):
         _require_gp(P, i)
         d, n = len(P[0]), len(P)
@@ -314,12 +386,25 @@ def verify_prop2(cert: dict[str, Any]) -> str:
             )
             seen.add((s, t))
         require(seen == pairs0, f"instance {i}: {len(pairs0 - seen)} rows of Formulation 0 lack a face pair")
+        note_all(
+            f"instances.{i}",
+            {
+                "d": d,
+                "n": n,
+                "dsimplices": len(S),
+                "p0_rows": len(pairs0),
+                "p1_rows": len(rows1),
+                "holds": True,
+            },
+        )
+        tot0, tot1 = tot0 + len(pairs0), tot1 + len(rows1)
         out.append(f"n={n}, d={d}: {len(pairs0)} P0 rows, {len(rows1)} P1' rows")
+    note_all("", {"p0_rows": tot0, "p1_rows": tot1})
     return "P0 = P1 (max-lift and Prop. 1 face pairs) on every instance: " + "; ".join(out)
 
 
 # ====================================================================== TI-prop3
-@verifies("TI-prop3")
+@verifies("TI-prop3", proves="holds-on-instances")
 def verify_prop3(cert: dict[str, Any]) -> str:
     """Per instance: ``n_dsimplices``, ``n_p0_pairs``, ``p2_implies_p0`` {key: multipliers}
     (one per row of Formulation 0; ``vol:max``/``vol:min`` for the volume equation), and
@@ -367,7 +452,7 @@ def verify_prop3(cert: dict[str, Any]) -> str:
 
 
 # ====================================================================== TI-lemma1
-@verifies("TI-lemma1")
+@verifies("TI-lemma1", proves="holds-on-instances")
 def verify_lemma1(cert: dict[str, Any]) -> str:
     """Per instance (d+3 points): ``n_triangulations``, ``T1``, ``T2``, ``third``."""
     out = []
@@ -375,13 +460,13 @@ def verify_lemma1(cert: dict[str, Any]) -> str:
         _require_gp(P, i)
         d, n = len(P[0]), len(P)
         require(n == d + 3, f"instance {i}: {n} points in R^{d}, Lemma 1 is about d+3 = {d + 3}")
-        T1 = {simplex_key(s, "T1") for s in w["T1"]}
-        T2 = {simplex_key(s, "T2") for s in w["T2"]}
+        T1 = {simplex_key(s, "T1", n, d + 1) for s in w["T1"]}
+        T2 = {simplex_key(s, "T2", n, d + 1) for s in w["T2"]}
         for name, T in (("T1", T1), ("T2", T2)):
             ok, why = X.is_triangulation(P, sorted(T))
             require(ok, f"instance {i}: {name} is not a triangulation: {why}")
         require(not T1 & T2, f"instance {i}: T1 and T2 share {sorted(T1 & T2)}")
-        u = simplex_key(w["third"], "third")
+        u = simplex_key(w["third"], "third", n, d + 1)
         require(
             len(u) == d + 1 and all(0 <= v < n for v in u) and X.orient(P, u) != 0,
             f"instance {i}: {list(u)} is not a d-simplex",
@@ -392,6 +477,7 @@ def verify_lemma1(cert: dict[str, Any]) -> str:
             nt == w["n_triangulations"],
             f"instance {i}: {nt} triangulations, the certificate says {w['n_triangulations']}",
         )
+        note_all(f"instances.{i}", {"d": d, "n": n, "triangulations": nt, "sizes": [len(T1), len(T2)]})
         out.append(f"d={d}: {len(T1)}+{len(T2)} simplices, {nt} triangulations")
     return "two disjoint triangulations and a third simplex on every instance: " + "; ".join(out)
 
@@ -431,7 +517,7 @@ def polygon_M(o: Any, V: list[int]) -> int:
 
 
 @verifies("TI-conj1")
-def verify_conj1(cert: dict[str, Any]) -> str:
+def verify_conj1(cert: dict[str, Any]) -> Proved:
     """Per instance: ``fine``, ``n_variables``, ``sets`` [{V, M, value, x, y}] for every
     admissible V.  Recomputes the admissible sets and M(V); checks that x is in P2 with
     ``sum_{t ⊆ V} x_t = value`` and that the multipliers y prove ``sum <= value``; a
@@ -450,15 +536,15 @@ def verify_conj1(cert: dict[str, Any]) -> str:
         rows = p2_keyed(P, S)
         o = X.orienter(P)
         want = admissible_sets(P, o)
-        got = {frozenset(int(v) for v in e["V"]) for e in w["sets"]}
+        got = {frozenset(simplex_key(e["V"], "V", len(P))) for e in w["sets"]}
         require(
-            got == want and len(w["sets"]) == len(want),
+            got == want and len(w["sets"]) == len(want) == w["n_sets"],
             f"instance {i}: {len(want)} admissible sets V, the certificate lists {len(w['sets'])} (missing {sorted(map(sorted, want - got))[:3]})",
         )
         for e in w["sets"]:
-            V = sorted(int(v) for v in e["V"])
+            V = list(simplex_key(e["V"], "V", len(P)))
             M = polygon_M(o, V)
-            require(int(e["M"]) == M, f"instance {i}, V={V}: M = {M}, the certificate says {e['M']}")
+            require(integer(e["M"], "M") == M, f"instance {i}, V={V}: M = {M}, the certificate says {e['M']}")
             c = {s: Fraction(1) for s in S if set(s) <= set(V)}
             value = X.parse_rational(e["value"], "value")
             x = vector_from(e["x"], "x")
@@ -472,21 +558,20 @@ def verify_conj1(cert: dict[str, Any]) -> str:
                 check_le(rows, c, value, e["y"], f"instance {i}, V={V}")
             else:
                 require(value == 0, f"instance {i}, V={V}: no variable lies in V, the value is 0")
-            if cert["verdict"] != "refuted":
-                require(
-                    value <= M,
-                    f"instance {i}, V={V}: max {value} > M = {M}: the conjecture fails here (certificate says it holds)",
-                )
             worst = value - M if worst is None or value - M > worst else worst
             total += 1
-    if cert["verdict"] == "refuted":
-        require(worst is not None and worst > 0, "a refuting certificate needs a V with max > M")
-        return f"Conj. 1 REFUTED: some convex polygon cut is exceeded by {worst} at a point of P2"
-    return f"{total} convex polygon cuts valid for P2 on every instance (exact maxima and duals; max - M <= {worst})"
+    if worst is not None and worst > 0:
+        return proved(
+            "refuted", f"Conj. 1 REFUTED: some convex polygon cut is exceeded by {worst} at a point of P2"
+        )
+    return proved(
+        "holds-on-instances",
+        f"{total} convex polygon cuts valid for P2 on every instance (exact maxima and duals; max - M <= {worst})",
+    )
 
 
 # ====================================================================== TI-affine
-@verifies("TI-affine")
+@verifies("TI-affine", proves="holds-on-instances")
 def verify_affine(cert: dict[str, Any]) -> str:
     """Per instance: ``n_dsimplices``, ``n_triangulations``, ``rank_equations``,
     ``dim_aff``, ``basis`` (dim+1 triangulations).  Enumerates all triangulations
@@ -494,6 +579,7 @@ def verify_affine(cert: dict[str, Any]) -> str:
     equations, the rank of the equations, and that the basis is affinely independent of
     size ``#variables - rank + 1``: so the affine hull is the solution space."""
     out = []
+    n_tri = 0
     for i, (P, w) in enumerate(instances(cert)):
         _require_gp(P, i)
         S = X.d_simplices(P)
@@ -528,7 +614,22 @@ def verify_affine(cert: dict[str, Any]) -> str:
             dim == len(basis) - 1 == len(S) - rk == w["dim_aff"],
             f"instance {i}: affine basis of dimension {dim}, equations leave {len(S) - rk}, the certificate says {w['dim_aff']}",
         )
+        note_all(
+            f"instances.{i}",
+            {
+                "n": len(P),
+                "d": len(P[0]),
+                "variables": len(S),
+                "triangulations": len(Ts),
+                "rank": rk,
+                "dim_aff": dim,
+                "codim_matches": True,
+                "all_satisfy": True,
+            },
+        )
+        n_tri += len(Ts)
         out.append(f"n={len(P)}, d={len(P[0])}: {len(Ts)} triangulations, dim {dim} = {len(S)} - {rk}")
+    note("triangulations", n_tri)
     return "cocircuit equations = affine hull of the triangulations: " + "; ".join(out)
 
 
@@ -561,7 +662,7 @@ def chamber_count(P: list[X.Point]) -> int:
     return E - V + 1
 
 
-@verifies("TI-chambers")
+@verifies("TI-chambers", proves="holds-on-instances")
 def verify_chambers(cert: dict[str, Any]) -> str:
     """Per instance (plane, general position): ``n_chambers``, ``chambers`` (one interior
     point each), ``chamber_from_cocircuits`` (per chamber: multipliers on the cocircuit
@@ -629,10 +730,14 @@ def _combination_equals(rows: Rows, mult: Any, target: X.Row, where: str) -> Non
         raise MalformedCertificate(f"{where}: no linear combination given")
     combo: dict[X.Simp, Fraction] = {}
     rhs = Fraction(0)
+    used: set[str] = set()
     for entry in mult:
-        if not isinstance(entry, list) or len(entry) != 2:
-            raise MalformedCertificate(f"{where}: bad multiplier entry {entry!r}")
+        if not isinstance(entry, list) or len(entry) != 2 or not isinstance(entry[0], str | int):
+            raise MalformedCertificate(f"{where}: bad multiplier entry {str(entry)[:60]}")
         key, y = str(entry[0]), X.parse_rational(entry[1], where)
+        if key in used:
+            raise MalformedCertificate(f"{where}: two multipliers on the row {key[:60]!r}")
+        used.add(key)
         require(key in rows, f"{where}: {key!r} is not a row")
         for s, a in rows[key][0].items():
             combo[s] = combo.get(s, Fraction(0)) + y * a

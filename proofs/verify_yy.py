@@ -15,7 +15,8 @@ from typing import Any
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
 from proofs.certificate import points_of
-from proofs.verifier import require, verifies
+from proofs.strict import index, indices, integer, label
+from proofs.verifier import note, note_all, require, verifies
 from proofs.verify_kitt import _instances, _same
 from proofs.verify_lp import (
     Lengths,
@@ -99,7 +100,7 @@ def _finder(parent: list[int]) -> Any:
     return find
 
 
-@verifies("YY-forms")
+@verifies("YY-forms", proves="holds-on-instances")
 def verify_forms(cert: dict[str, Any]) -> str:
     """Witness per instance: ``samples`` (one rational point per face of the segment
     arrangement), ``n_faces``, ``n_empty_triangles``, ``separations`` ``[i, k, edge]`` for
@@ -137,14 +138,14 @@ def verify_forms(cert: dict[str, Any]) -> str:
         require(len(S) == F, f"instance {k}: {len(S)} samples for {F} faces")
 
         C = [_cover(P, tris, p) for p in S]
-        seps = {(min(int(a), int(b)), max(int(a), int(b))): e for a, b, e in w["separations"]}
+        seps = {label([a, b], len(S), "separations", 2): e for a, b, e in w["separations"]}
         for i, j in itertools.combinations(range(len(S)), 2):
             if C[i] == C[j]:
                 e = seps.get((i, j))
                 require(
                     e is not None, f"instance {k}: samples {i}, {j} have the same coverage and no separation"
                 )
-                a, b = (int(v) for v in e)  # type: ignore[union-attr]
+                a, b = label(e, len(P), "separation", 2)
                 require(
                     _meet(S[i], S[j], P[a], P[b]),
                     f"instance {k}: segment {[a, b]} does not separate samples {i}, {j}",
@@ -154,8 +155,9 @@ def verify_forms(cert: dict[str, Any]) -> str:
         find = _finder(parent)
         roots = set()
         for i, j, e, sgn in w["pairs"]:
-            i, j, sgn = int(i), int(j), int(sgn)
-            key = ("edge", *sorted(int(v) for v in e))
+            i, j = index(i, len(S), "pairs"), integer(j, "pairs", -1, len(S) - 1)
+            sgn = integer(sgn, "pairs", -1, 1)
+            key = ("edge", *label(e, len(P), "pairs", 2))
             require(key in rows, f"instance {k}: {e} is not a (1.2) row")
             co, _, rhs = rows[key]
             if j < 0:
@@ -272,7 +274,7 @@ def _polygon_dp(
     return per_lo + lo[(0, n - 1)], per_hi + hi[(0, n - 1)]
 
 
-@verifies("YY-polygon")
+@verifies("YY-polygon", proves="holds-on-instances")
 def verify_polygon(cert: dict[str, Any]) -> str:
     """Witness per instance: ``{"kind": "convex"}`` or ``{"kind": "simple", "polygon",
     "lp", "n_triangles"}``.
@@ -299,7 +301,7 @@ def verify_polygon(cert: dict[str, Any]) -> str:
             _convex_structure(T)
             n_convex += 1
             continue
-        order = [int(v) for v in w["polygon"]]
+        order = list(indices(w["polygon"], len(P), f"instance {k}: polygon"))
         n = len(order)
         require(
             sorted(order) == list(range(len(P))), f"instance {k}: the polygon does not use every point once"
@@ -385,7 +387,7 @@ def star_lower_bound(T: TriangleLP, center: int, L: Lengths) -> Fraction:
     return hull + best  # type: ignore[operator]
 
 
-@verifies("YY-kirsanov")
+@verifies("YY-kirsanov", proves="verified")
 def verify_kirsanov(cert: dict[str, Any]) -> str:
     """Witness: ``center``, ``lp`` (a (1.2) certificate over all empty triangles), ``mwt``
     (a triangulation).  Checks: the other points are in convex position around the center;
@@ -394,14 +396,15 @@ def verify_kirsanov(cert: dict[str, Any]) -> str:
     ``V_LP < B`` strictly (rigorous intervals)."""
     P = points_of(cert["configuration"])
     w = cert["witness"]
-    c = int(w["center"])
+    c = index(w["center"], len(P), "center")
     T = TriangleLP(P)
+    require(len(P) == 14, f"Kirsanov's instance is a 13-gon and its center, not {len(P)} points")
     require(
         len(T.hull) == len(P) - 1 and c not in T.hull,
         "the other points are not in convex position around the center",
     )
     tris = T.empty_triangles()
-    value, _ = check_triangle_lp(T, tris, T.hull_edges, T.hull, w["lp"], False, "LP")
+    value, support = check_triangle_lp(T, tris, T.hull_edges, T.hull, w["lp"], False, "LP")
     L = Lengths(P)
     mwt = [_tri_key(t, "mwt") for t in w["mwt"]]
     require(T.is_triangulation_of(mwt, T.hull), "the MWT given is not a triangulation")
@@ -411,6 +414,19 @@ def verify_kirsanov(cert: dict[str, Any]) -> str:
     vlo, vhi = L.form_interval(value)
     require(vhi < lb, f"the LP value {float(vhi)} is not below the MWT lower bound {float(lb)}")
     frac = sorted({str(X.parse_rational(v, "x")) for _, v in w["lp"]["x"]})
+    fractional = sorted({X.parse_rational(v, "x") for _, v in w["lp"]["x"]} - {Fraction(0), Fraction(1)})
+    note_all(
+        "",
+        {
+            "empty_triangles": len(tris),
+            "lp_support": len(support),
+            "lp_fractional": bool(fractional),
+            "lp_values": [str(v) for v in fractional],
+            "lp_value": float((vlo + vhi) / 2),
+            "mwt_weight": float(ub),
+            "ratio": float(ub / vhi),
+        },
+    )
     return (
         f"LP = {float(vlo):.12g} (values {', '.join(frac)}) < MWT in [{float(lb):.12g}, {float(ub):.12g}]; "
         f"ratio >= {float(lb / vhi):.6f}"
@@ -455,17 +471,17 @@ def not_in_beta_skeleton(P: Sequence[X.Point], a: int, b: int) -> bool:
     return _seen_within(P, a, b, BETA_S_LOW)
 
 
-def _edge_list(v: Any, where: str) -> list[Edge]:
-    out: list[Edge] = []
-    for e in v:
-        if not isinstance(e, list) or len(e) != 2:
-            raise MalformedCertificate(f"{where}: bad edge {e!r}")
-        a, b = sorted(int(t) for t in e)
-        out.append((a, b))
+def _edge_list(v: Any, where: str, n: int) -> list[Edge]:
+    """Canonical edges ``[a, b]`` (``0 <= a < b < n``), none repeated."""
+    if not isinstance(v, list):
+        raise MalformedCertificate(f"{where}: expected a list of edges")
+    out: list[Edge] = [label(e, n, where, 2) for e in v]  # type: ignore[misc]
+    if len(set(out)) != len(out):
+        raise MalformedCertificate(f"{where}: an edge is listed twice")
     return out
 
 
-@verifies("YY-forced")
+@verifies("YY-forced", proves="holds-on-instances")
 def verify_forced(cert: dict[str, Any]) -> str:
     """Witness per instance: ``lp`` (a (1.2) certificate with strictly complementary
     duals), ``rule_in`` {rule: edges proved in}, ``out`` (edges proved out).
@@ -477,18 +493,27 @@ def verify_forced(cert: dict[str, Any]) -> str:
     n_in = n_out = n_beta = 0
     for k, (P, w) in enumerate(_instances(cert)):
         T = TriangleLP(P, f"instance {k}")
-        _, support = check_mwt(T, w["lp"], f"instance {k}", unique=True)
+        value, support = check_mwt(T, w["lp"], f"instance {k}", unique=True)
         E = edges_of(support)
-        for rule, es in w["rule_in"].items():
-            for e in _edge_list(es, f"instance {k} {rule}"):
+        n_out0 = n_out
+        rules = w["rule_in"]
+        for rule, es in rules.items():
+            note(f"instances.{k}.fixed_in.{rule}", len(es))
+            for e in _edge_list(es, f"instance {k} {rule}", len(P)):
                 require(e in E, f"instance {k}: edge {list(e)} proved in by {rule} has weight 0")
                 if rule == "beta":
                     require(in_beta_skeleton(P, *e), f"instance {k}: {list(e)} is not in the beta-skeleton")
                     n_beta += 1
                 n_in += 1
-        for e in _edge_list(w["out"], f"instance {k} out"):
+        for e in _edge_list(w["out"], f"instance {k} out", len(P)):
             require(e not in E, f"instance {k}: edge {list(e)} proved out has weight 1")
             n_out += 1
+        lp_value = float(form_str(value, Lengths(P), 17))
+        note_all(
+            f"instances.{k}",
+            {"n": len(P), "unique_optimum": True, "integral": True, "fixed_out": n_out - n_out0},
+        )
+        note_all(f"instances.{k}", {"in_weight_1": True, "out_weight_0": True, "lp_value": lp_value})
     return (
         f"unique integral LP optima: {n_in} edges proved in have weight 1 ({n_beta} beta-skeleton edges confirmed), "
         f"{n_out} proved out weight 0"
@@ -503,7 +528,7 @@ def _connected(n: int, edges: Iterable[Edge]) -> bool:
     return len({find(v) for v in range(n)}) == 1
 
 
-@verifies("YY-prop41")
+@verifies("YY-prop41", proves="holds-on-instances")
 def verify_prop41(cert: dict[str, Any]) -> str:
     """Witness per instance: ``lp``, ``skeleton`` (edges the heuristics proved in),
     ``applicable``.  For applicable instances: the skeleton edges are non-crossing, contain
@@ -515,7 +540,7 @@ def verify_prop41(cert: dict[str, Any]) -> str:
         if not w["applicable"]:
             continue
         T = TriangleLP(P, f"instance {k}")
-        S = _edge_list(w["skeleton"], f"instance {k}")
+        S = _edge_list(w["skeleton"], f"instance {k}", len(P))
         require(T.hull_edges <= set(S), f"instance {k}: the skeleton misses a hull edge")
         require(_connected(len(P), S), f"instance {k}: the skeleton does not connect all points")
         _, support = check_mwt(T, w["lp"], f"instance {k}", unique=True)
@@ -525,7 +550,7 @@ def verify_prop41(cert: dict[str, Any]) -> str:
     return f"{n_app} instances solved by the heuristics: the unique LP optimum is a triangulation"
 
 
-@verifies("YY-circle")
+@verifies("YY-circle", proves="verified")
 def verify_circle(cert: dict[str, Any]) -> str:
     """Witness: ``center``, ``lp`` (unique-optimum certificate), ``skeleton`` (edges the
     heuristics proved in).  Checks: the other points lie on a circle around the center;
@@ -537,12 +562,12 @@ def verify_circle(cert: dict[str, Any]) -> str:
     main code's (it is not re-run here)."""
     P = points_of(cert["configuration"])
     w = cert["witness"]
-    c = int(w["center"])
+    c = index(w["center"], len(P), "center")
     r2 = {X.sq_dist(P, c, i) for i in range(len(P)) if i != c}
     require(len(r2) == 1, "the points are not on a circle around the center")
     T = TriangleLP(P)
     _, support = check_mwt(T, w["lp"], "LP", unique=True)
-    S = _edge_list(w["skeleton"], "skeleton")
+    S = _edge_list(w["skeleton"], "skeleton", len(P))
     E = edges_of(support)
     require(set(S) <= E, "the skeleton is not in the LP's triangulation")
     require(not any(c in e for e in S), "the skeleton has an edge at the center")
