@@ -197,7 +197,7 @@ def test_tampered_certificates_are_rejected() -> None:
         verify(c)
     c = copy.deepcopy(good)
     c["verdict"] = "refuted"
-    with pytest.raises(CertificateRejected, match="must be 'verified'"):
+    with pytest.raises(CertificateRejected, match="states the verdict 'refuted', but its witness proves 'verified'"):
         verify(c)
     c = copy.deepcopy(good)
     c["witness"]["triangulation"] = c["witness"]["triangulation"][:-1]
@@ -217,7 +217,7 @@ def test_tampered_certificates_are_rejected() -> None:
         verify(c)
     c = copy.deepcopy(bad)
     c["verdict"] = "verified"
-    with pytest.raises(CertificateRejected, match="must be 'refuted'"):
+    with pytest.raises(CertificateRejected, match="states the verdict 'verified', but its witness proves 'refuted'"):
         verify(c)
 
 
