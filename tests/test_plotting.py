@@ -203,7 +203,7 @@ def test_support_small_multiples(A, tmp_path):
     png(fig, tmp_path)
     assert len(fig.axes) == 10
     assert all(ax.get_title().endswith("= 1/2") for ax in fig.axes)
-    assert fig.axes[0].get_title() == "x013 = 1/2"
+    assert fig.axes[0].get_title() == "x[0,1,3] = 1/2"
 
 
 # ------------------------------------------------------------------ graphs and cuts

@@ -38,7 +38,7 @@ code (``None`` means 0) and reports problems by raising tripoly's exceptions, wh
         print_json({...}) if args.json else print(...)
 
 Then add the module to :data:`COMMAND_MODULES` (the modules of :mod:`tripoly.commands`:
-``polytope``, ``proofs``, ``formulation``, ``search``).  Modules that do not exist yet are skipped (checked with :func:`importlib.util.find_spec`); a module
+``polytope``, ``proofs``, ``formulation``, ``search``, ``plot``).  Modules that do not exist yet are skipped (checked with :func:`importlib.util.find_spec`); a module
 that exists but fails to import is a bug and is reported as an internal error.  Keep
 ``register`` cheap: import heavy dependencies inside the handler.  Helpers for handlers:
 :func:`add_config_argument`, :func:`config_from_args`, :func:`print_json`,
@@ -84,6 +84,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "tripoly.commands.proofs",  # reproduce, verify, check
     "tripoly.commands.formulation",  # formulation, mwt
     "tripoly.commands.search",  # search
+    "tripoly.commands.plot",  # plot
 )
 """Modules whose ``register(subparsers)`` adds commands; missing ones are skipped."""
 

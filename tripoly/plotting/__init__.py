@@ -6,6 +6,11 @@ given -- and returns the Figure.  It works headless; save with ``fig.savefig(pat
 let a notebook display the returned Figure.  Coordinates are converted to floats only
 here, for drawing; values (weights, cut sides) stay exact and are printed as ``"p/q"``.
 
+Figures scale: point indices are written up to 50 points (``labels=None``, the
+default), marker size and line width shrink with the number of points unless
+``point_size`` / ``line_width`` are given (:func:`auto_style`), and simplices are named
+``[0,1,4]`` / coordinates ``x[0,1,4]`` (:func:`simplex_name`), never ``x014``.
+
 Artists carry a ``gid`` naming what they draw (``"edges"``, ``"triangles"``,
 ``"weighted-edges"``, ``"value"``, ``"nodes"``, ``"graph-edges"``, ``"cut-terms"``,
 ``"faces"``...), one segment or polygon per distinct object, so a figure can be inspected
@@ -35,7 +40,7 @@ Examples
 (1, 6)
 """
 
-from tripoly.plotting._base import artist, artists, format_value
+from tripoly.plotting._base import LABELS_MAX_POINTS, artist, artists, auto_style, format_value, simplex_name
 from tripoly.plotting.charts import plot_experiment, plot_table
 from tripoly.plotting.graphs import plot_cut, plot_intersection_graph
 from tripoly.plotting.planar import (
@@ -49,8 +54,10 @@ from tripoly.plotting.planar import (
 from tripoly.plotting.space import plot_tetrahedralization
 
 __all__ = [
+    "LABELS_MAX_POINTS",
     "artist",
     "artists",
+    "auto_style",
     "format_value",
     "plot_configuration",
     "plot_cut",
@@ -63,4 +70,5 @@ __all__ = [
     "plot_tetrahedralization",
     "plot_triangulation",
     "plot_triangulations",
+    "simplex_name",
 ]

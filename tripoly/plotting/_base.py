@@ -125,10 +125,42 @@ def _is_integral(value: Number) -> bool:
     return abs(float(value) - round(float(value))) < 1e-9
 
 
+LABELS_MAX_POINTS = 50
+"""Point indices are written by default up to this many points (beyond: unreadable)."""
+
+
+def auto_style(
+    n: int, labels: bool | None = None, point_size: float | None = None, line_width: float | None = None
+) -> tuple[bool, float, float]:
+    """``(labels, point_size, line_width)`` for ``n`` points: given values win, ``None`` is automatic.
+
+    Automatic: labels up to :data:`LABELS_MAX_POINTS` points; marker area 22 pt^2 and line
+    width 1.3 pt up to 50 points, shrinking beyond so that 2,000 points stay a readable
+    mesh (marker area about 1.4 pt^2, lines about 0.2 pt).
+
+    Examples
+    --------
+    >>> auto_style(6)
+    (True, 22.0, 1.3)
+    >>> labels, size, width = auto_style(2000)
+    >>> labels, round(size, 2), round(width, 2)
+    (False, 1.38, 0.21)
+    >>> auto_style(2000, labels=True, point_size=5, line_width=0.5)
+    (True, 5.0, 0.5)
+    """
+    ratio = min(1.0, LABELS_MAX_POINTS / max(n, 1))
+    lab = n <= LABELS_MAX_POINTS if labels is None else bool(labels)
+    size = 22.0 * ratio**0.75 if point_size is None else float(point_size)
+    width = max(0.15, 1.3 * ratio**0.5) if line_width is None else float(line_width)
+    if size < 0 or width < 0:
+        raise InvalidConfiguration(f"point size and line width must be >= 0, got {size:g} and {width:g}")
+    return lab, size, width
+
+
 def _finish(ax: Axes, A: PointConfiguration, xy: np.ndarray, labels: bool, title: str | None,
             fontsize: float = 9, marker: float = 22) -> None:  # fmt: skip
     """Points on top, their indices, equal aspect, no ticks, a title."""
-    pts = ax.scatter(xy[:, 0], xy[:, 1], s=marker, color="black", zorder=6)
+    pts = ax.scatter(xy[:, 0], xy[:, 1], s=marker, color="black", zorder=6, linewidths=0)
     pts.set_gid("points")
     if labels:
         off = 0.025 * _span(xy)
@@ -154,8 +186,8 @@ def _hull_segments(A: PointConfiguration, xy: np.ndarray) -> list[list[tuple[flo
     return segs
 
 
-def _draw_hull(ax: Axes, A: PointConfiguration, xy: np.ndarray) -> None:
-    lc = LineCollection(_hull_segments(A, xy), colors="0.5", linestyles="--", lw=1, zorder=1)
+def _draw_hull(ax: Axes, A: PointConfiguration, xy: np.ndarray, lw: float = 1.0) -> None:
+    lc = LineCollection(_hull_segments(A, xy), colors="0.5", linestyles="--", lw=lw, zorder=1)
     lc.set_gid("hull")
     ax.add_collection(lc)
 
@@ -167,7 +199,21 @@ def _line_collection(ax: Axes, xy: np.ndarray, edges: Sequence[Edge], gid: str, 
     return lc
 
 
+def simplex_name(s: Sequence[int], prefix: str = "") -> str:
+    """The unambiguous name of a simplex or coordinate: ``[0,1,4]``, ``x[0,1,4]``, ``x[2,11,13]``.
+
+    (Names like ``x014`` are ambiguous from 11 points on: ``x1113`` is ``[1,11,3]`` or
+    ``[11,1,3]``.)
+
+    Examples
+    --------
+    >>> simplex_name((0, 1, 4), "x"), simplex_name([2, 11, 13])
+    ('x[0,1,4]', '[2,11,13]')
+    """
+    return prefix + "[" + ",".join(str(int(i)) for i in s) + "]"
+
+
 def _node_name(v: Any) -> str:
-    if isinstance(v, tuple) and all(isinstance(i, int) for i in v):
-        return "".join(map(str, v)) if all(0 <= i < 10 for i in v) else ",".join(map(str, v))
+    if isinstance(v, tuple) and all(isinstance(i, int | np.integer) for i in v):
+        return simplex_name(v)
     return str(v)

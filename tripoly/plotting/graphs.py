@@ -26,6 +26,7 @@ from tripoly.plotting._base import (
     _planar,
     _simplex,
     _span,
+    auto_style,
     format_value,
 )
 from tripoly.plotting.planar import plot_fractional
@@ -90,7 +91,11 @@ def plot_intersection_graph(
         Nodes are one scatter (gid ``"nodes"``), graph edges one line collection (gid
         ``"graph-edges"``), names gid ``"node-label"``.
     """
-    G = getattr(graph, "graph", graph)
+    import networkx as nx
+
+    # an IntersectionGraph holds its networkx graph in .graph (a networkx graph's .graph is
+    # its attribute dict)
+    G = graph if isinstance(graph, nx.Graph) else getattr(graph, "graph", graph)
     A = getattr(graph, "A", None)
     if nodes is not None:
         keep = [tuple(v) if isinstance(v, list) else v for v in nodes]
@@ -184,7 +189,7 @@ def plot_cut(
         ax.add_collection(pc)
     if title is None:
         title = getattr(cut, "name", "cut") if is_cut else "cut support"
-    _finish(ax, A, xy, True, title)
+    _finish(ax, A, xy, auto_style(A.n)[0], title, marker=auto_style(A.n)[1])
     if is_cut and x is not None:
         lhs, rhs = cut.lhs(x), cut.rhs
         status = "violated" if lhs > rhs else ("satisfied, tight" if lhs == rhs else "satisfied")

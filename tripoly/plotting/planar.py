@@ -33,14 +33,17 @@ from tripoly.plotting._base import (
     _planar,
     _simplex,
     _span,
+    auto_style,
     format_value,
+    simplex_name,
 )
 
 
 # ------------------------------------------------------------------------- configurations
 def plot_configuration(
-    A: PointConfiguration, ax: Axes | None = None, labels: bool = True, title: str | None = None,
-    hull: bool = False, highlight: Iterable[int] = (),
+    A: PointConfiguration, ax: Axes | None = None, labels: bool | None = None, title: str | None = None,
+    hull: bool = False, highlight: Iterable[int] = (), point_size: float | None = None,
+    line_width: float | None = None,
 ) -> Figure:  # fmt: skip
     """The points of a planar configuration with their indices.
 
@@ -50,8 +53,11 @@ def plot_configuration(
         In the plane.
     ax : Axes, optional
         Draw here instead of a new figure.
-    labels : bool
-        Write each point's index next to it.
+    labels : bool, optional
+        Write each point's index next to it; default (``None``): only up to 50 points.
+    point_size, line_width : float, optional
+        Marker area (pt^2) and line width (pt); default: automatic, smaller for many
+        points (:func:`tripoly.plotting.auto_style`).
     title : str, optional
         Default: the configuration's name.
     hull : bool
@@ -65,19 +71,21 @@ def plot_configuration(
     """
     fig, ax = _new(ax)
     xy = _planar(A, "plot_configuration")
+    labels, point_size, line_width = auto_style(A.n, labels, point_size, line_width)
     if hull:
-        _draw_hull(ax, A, xy)
+        _draw_hull(ax, A, xy, line_width)
     hl = sorted({_simplex(A, [i], 1, "highlighted point")[0] for i in highlight})
     if hl:
         ring = ax.scatter(xy[hl, 0], xy[hl, 1], s=120, facecolors="none", edgecolors="red", lw=1.5, zorder=5)
         ring.set_gid("highlight")
-    _finish(ax, A, xy, labels, title)
+    _finish(ax, A, xy, labels, title, marker=point_size)
     return fig
 
 
 def plot_triangulation(
     A: PointConfiguration, simplices: Iterable[Sequence[int]], ax: Axes | None = None,
-    title: str | None = None, labels: bool = True, color: str = _EDGE_COLOR, fill: bool = True,
+    title: str | None = None, labels: bool | None = None, color: str = _EDGE_COLOR, fill: bool = True,
+    point_size: float | None = None, line_width: float | None = None,
 ) -> Figure:  # fmt: skip
     """A planar triangulation: each distinct edge drawn once, triangles filled lightly.
 
@@ -86,8 +94,8 @@ def plot_triangulation(
     A : PointConfiguration
     simplices : iterable of triangles
         A :class:`~geometry.triangulation.Triangulation` or any iterable of index triples.
-    ax, title, labels
-        As in :func:`plot_configuration`.
+    ax, title, labels, point_size, line_width
+        As in :func:`plot_configuration` (labels only up to 50 points by default).
     color : str
         Edge and fill colour.
     fill : bool
@@ -108,6 +116,7 @@ def plot_triangulation(
     """
     fig, ax = _new(ax)
     xy = _planar(A, "plot_triangulation")
+    labels, point_size, line_width = auto_style(A.n, labels, point_size, line_width)
     tris = [_simplex(A, s, 3, "triangle") for s in simplices]
     if fill and tris:
         pc = PolyCollection(
@@ -115,15 +124,16 @@ def plot_triangulation(
         )
         pc.set_gid("triangles")
         ax.add_collection(pc)
-    _line_collection(ax, xy, _edges_of(tris), "edges", colors=color, lw=1.3, zorder=2)
-    _finish(ax, A, xy, labels, title)
+    _line_collection(ax, xy, _edges_of(tris), "edges", colors=color, lw=line_width, zorder=2)
+    _finish(ax, A, xy, labels, title, marker=point_size)
     return fig
 
 
 def plot_triangulations(
     A: PointConfiguration, triangulations: Iterable[Iterable[Sequence[int]]], ncols: int = 4,
     titles: Sequence[str] | None = None, size: float = 2.0, suptitle: str | None = None,
-    labels: bool = True, color: str = _EDGE_COLOR,
+    labels: bool | None = None, color: str = _EDGE_COLOR, point_size: float | None = None,
+    line_width: float | None = None,
 ) -> Figure:  # fmt: skip
     """Small multiples: one panel per triangulation (e.g. the 16 of pentagon+center).
 
@@ -151,7 +161,8 @@ def plot_triangulations(
     fig, axes = _grid(len(Ts), ncols, size)
     for k, (T, ax) in enumerate(zip(Ts, axes, strict=True)):
         name = titles[k] if titles is not None else f"T{k + 1}"
-        plot_triangulation(A, T, ax=ax, title=name, labels=labels, color=color)
+        plot_triangulation(A, T, ax=ax, title=name, labels=labels, color=color, point_size=point_size,
+                           line_width=line_width)  # fmt: skip
         for t in ax.texts:
             t.set_fontsize(6)
         ax.title.set_fontsize(8)
@@ -162,7 +173,8 @@ def plot_triangulations(
 
 def plot_edge_sets(
     A: PointConfiguration, sets: Mapping[str, Iterable[Sequence[int]]], ax: Axes | None = None,
-    title: str | None = None, labels: bool = True, styles: Mapping[str, Mapping[str, Any]] | None = None,
+    title: str | None = None, labels: bool | None = None, styles: Mapping[str, Mapping[str, Any]] | None = None,
+    point_size: float | None = None, line_width: float | None = None,
 ) -> Figure:  # fmt: skip
     """Several named edge sets drawn on one configuration, with a legend.
 
@@ -184,16 +196,17 @@ def plot_edge_sets(
     """
     fig, ax = _new(ax)
     xy = _planar(A, "plot_edge_sets")
+    labels, point_size, line_width = auto_style(A.n, labels, point_size, line_width)
     for k, (name, items) in enumerate(sets.items()):
         simp = [_simplex(A, s, None, f"member of {name!r}") for s in items]
         edges = _edges_of(simp)
         kw: dict[str, Any] = {"colors": _SET_COLORS[k % len(_SET_COLORS)],
-                              "lw": max(0.8, 2.4 - 0.6 * k), "linestyles": "-" if k == 0 else "--",
+                              "lw": line_width * max(0.6, 1.8 - 0.45 * k), "linestyles": "-" if k == 0 else "--",
                               "zorder": 3 + k}  # fmt: skip
         if styles and name in styles:
             kw.update(styles[name])
         _line_collection(ax, xy, edges, name, label=f"{name} ({len(edges)})", **kw)
-    _finish(ax, A, xy, labels, title)
+    _finish(ax, A, xy, labels, title, marker=point_size)
     if sets:
         ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(0, -0.01), frameon=False)
     return fig
@@ -249,7 +262,8 @@ def _label_positions(xy: np.ndarray, edges: Sequence[Edge], sep: float) -> list[
 def plot_fractional(
     A: PointConfiguration, x: Mapping[Any, Number], ax: Axes | None = None, title: str | None = None,
     value_labels: bool = True, triangle_labels: bool = False, label_integral: bool = False,
-    color: str = _WEIGHT_COLOR, labels: bool = True, hull: bool = False,
+    color: str = _WEIGHT_COLOR, labels: bool | None = None, hull: bool = False,
+    point_size: float | None = None, line_width: float | None = None,
 ) -> Figure:  # fmt: skip
     """A fractional triangulation or fractional edge vector, as in the papers' figures.
 
@@ -277,6 +291,9 @@ def plot_fractional(
     hull : bool
         Draw the boundary of conv(A) dashed (gid ``"hull"``) -- for edge vectors without
         the hull edges as coordinates (they are 1 in every triangulation).
+    labels, point_size, line_width
+        As in :func:`plot_configuration`; an edge of weight ``w`` is drawn
+        ``line_width * (0.55 + 2 w)`` wide.
 
     Returns
     -------
@@ -294,9 +311,10 @@ def plot_fractional(
     """
     fig, ax = _new(ax)
     xy = _planar(A, "plot_fractional")
+    labels, point_size, line_width = auto_style(A.n, labels, point_size, line_width)
     k, support, w = _weights(A, x)
     if hull:
-        _draw_hull(ax, A, xy)
+        _draw_hull(ax, A, xy, line_width)
     if k == 3 and support:
         tris = sorted(support)
         pc = PolyCollection([xy[list(t)] for t in tris], zorder=1,
@@ -314,7 +332,7 @@ def plot_fractional(
     if edges:
         ws = [min(float(w[e]), 1.0) for e in edges]
         _line_collection(ax, xy, edges, "weighted-edges", zorder=2,
-                         linewidths=[0.7 + 2.6 * v for v in ws],
+                         linewidths=[line_width * (0.55 + 2.0 * v) for v in ws],
                          colors=[to_rgba(color, 0.3 + 0.7 * v) for v in ws])  # fmt: skip
     if value_labels:
         shown = [e for e in edges if label_integral or not _is_integral(w[e])]
@@ -323,7 +341,8 @@ def plot_fractional(
                           va="center", zorder=5,
                           bbox={"boxstyle": "round,pad=0.12", "fc": "white", "ec": "none", "alpha": 0.85})  # fmt: skip
             lab.set_gid("value")
-    _finish(ax, A, xy, labels, title if title is not None else f"{A.name or 'x'}: fractional point")
+    _finish(ax, A, xy, labels, title if title is not None else f"{A.name or 'x'}: fractional point",
+            marker=point_size)  # fmt: skip
     return fig
 
 
@@ -349,8 +368,8 @@ def plot_support(
             poly = Polygon(xy[list(lab)], closed=True, fc=to_rgba(color, 0.3), ec="none", zorder=1)
             poly.set_gid("triangles")
             ax.add_patch(poly)
-        _finish(ax, A, xy, False, f"x{''.join(map(str, lab)) if A.n <= 10 else lab} = {format_value(support[lab])}",
-                fontsize=7, marker=8)  # fmt: skip
+        _finish(ax, A, xy, False, f"{simplex_name(lab, 'x')} = {format_value(support[lab])}", fontsize=7,
+                marker=min(8.0, auto_style(A.n)[1]))  # fmt: skip
     if suptitle:
         fig.suptitle(suptitle)
     return fig

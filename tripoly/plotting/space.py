@@ -19,14 +19,15 @@ from tripoly.plotting._base import (
     _figure_of,
     _node_name,
     _simplex,
+    auto_style,
 )
 
 
 # ------------------------------------------------------------------------- 3D
 def plot_tetrahedralization(
     A: PointConfiguration, simplices: Iterable[Sequence[int]], interactive: bool = False,
-    title: str | None = None, explode: float = 0.0, ax: Axes | None = None, labels: bool = True,
-    axes: bool = False,
+    title: str | None = None, explode: float = 0.0, ax: Axes | None = None, labels: bool | None = None,
+    axes: bool = False, point_size: float | None = None, line_width: float | None = None,
 ) -> Any:  # fmt: skip
     """A 3D triangulation, drawn with matplotlib 3D or (``interactive=True``) plotly.
 
@@ -45,8 +46,10 @@ def plot_tetrahedralization(
         ``"tetra-label"``) -- the tetrahedra become visible one by one.
     ax : 3D Axes, optional
         Draw here (``fig.add_subplot(projection="3d")``).
-    labels : bool
-        Point indices (or, exploded, the tetrahedra's vertex lists).
+    labels : bool, optional
+        Point indices (or, exploded, the tetrahedra's vertex lists); default: up to 50 points.
+    point_size, line_width : float, optional
+        Marker area and edge width; default: automatic (:func:`tripoly.plotting.auto_style`).
     axes : bool
         Show the 3D axes, ticks and panes (off by default: the shape reads better).
 
@@ -58,6 +61,7 @@ def plot_tetrahedralization(
         d = A.d if isinstance(A, PointConfiguration) else "?"
         raise InvalidConfiguration(f"tetrahedralizations live in R^3; the configuration lives in R^{d}")
     P = np.array([[float(c) for c in p] for p in A.points], dtype=float)
+    labels, point_size, line_width = auto_style(A.n, labels, point_size, line_width)
     tets = [_simplex(A, s, 4, "tetrahedron") for s in simplices]
     center = P.mean(axis=0)
     if explode > 0:
@@ -103,10 +107,10 @@ def plot_tetrahedralization(
     pc.set_gid("faces")
     ax3.add_collection3d(pc)
     if explode <= 0:
-        lc = Line3DCollection([[P[i], P[j]] for i, j in edges], colors=_EDGE_COLOR, lw=0.9)
+        lc = Line3DCollection([[P[i], P[j]] for i, j in edges], colors=_EDGE_COLOR, lw=0.7 * line_width)
         lc.set_gid("edges")
         ax3.add_collection3d(lc)
-        pts = ax3.scatter(P[:, 0], P[:, 1], P[:, 2], color="black", s=12)
+        pts = ax3.scatter(P[:, 0], P[:, 1], P[:, 2], color="black", s=0.55 * point_size)
         pts.set_gid("points")
         if labels:
             for n, p in enumerate(P):
