@@ -69,7 +69,9 @@ def test_fractional_edge_widths_follow_line_width() -> None:
 
 
 def test_simplex_names_are_unambiguous() -> None:
-    assert simplex_name((1, 11, 3)) != simplex_name((11, 1, 3)) and simplex_name((1, 11, 3), "x") == "x[1,11,3]"
+    assert (
+        simplex_name((1, 11, 3)) != simplex_name((11, 1, 3)) and simplex_name((1, 11, 3), "x") == "x[1,11,3]"
+    )
     A = PointConfiguration([[i, i * i] for i in range(12)])  # 12 points in convex position
     fig = plot_support(A, {(1, 3, 11): Fraction(1, 2), (0, 1, 2): Fraction(1, 2)})
     assert sorted(ax.get_title() for ax in fig.axes) == ["x[0,1,2] = 1/2", "x[1,3,11] = 1/2"]
@@ -112,7 +114,9 @@ def test_plot_command_triangulation_vertex_and_configuration(
     # a sparse vector, keys as "i,j,k"
     vec = tmp_path / "x.json"
     vec.write_text(json.dumps({"0,1,2": "1/2", "[0, 2, 3]": "1/2"}))
-    rc, text, _ = run(capsys, "plot", "pentagon-center", "--vertex", str(vec), "-o", str(tmp_path / "x.pdf"), "--json")
+    rc, text, _ = run(
+        capsys, "plot", "pentagon-center", "--vertex", str(vec), "-o", str(tmp_path / "x.pdf"), "--json"
+    )
     assert rc == 0 and json.loads(text)["support"] == 2 and (tmp_path / "x.pdf").read_bytes()[:4] == b"%PDF"
     # the points alone, many of them: labels off, and the text says how to force them
     rc, text, _ = run(capsys, "plot", "random:300:seed=2", "-o", str(tmp_path / "c.png"))
@@ -128,11 +132,27 @@ def test_plot_command_bad_input(capsys: pytest.CaptureFixture[str], tmp_path: Pa
     cases = [
         (["plot", "pentagon-center", "-o", str(tmp_path / "x.gif")], ".png, .svg or .pdf"),
         (["plot", "pentagon-center", "-o", str(tmp_path / "no" / "x.png")], "no directory"),
-        (["plot", "pentagon-center", "--triangulation", str(tri), "-o", str(tmp_path / "a.png")], "uses point 9"),
-        (["plot", "pentagon-center", "--triangulation", str(tmp_path / "missing.json"), "-o", str(tmp_path / "a.png")], "No such file"),  # fmt: skip
-        (["plot", "pentagon-center", "--vertex", str(tri), "--triangulation", str(tri), "-o", "a.png"], "not allowed with"),  # fmt: skip
+        (
+            ["plot", "pentagon-center", "--triangulation", str(tri), "-o", str(tmp_path / "a.png")],
+            "uses point 9",
+        ),
+        (
+            [
+                "plot",
+                "pentagon-center",
+                "--triangulation",
+                str(tmp_path / "missing.json"),
+                "-o",
+                str(tmp_path / "a.png"),
+            ],
+            "No such file",
+        ),
+        (
+            ["plot", "pentagon-center", "--vertex", str(tri), "--triangulation", str(tri), "-o", "a.png"],
+            "not allowed with",
+        ),
         (["plot", "pentagon-center", "--point-size", "-1", "-o", str(tmp_path / "a.png")], "must be >= 0"),
     ]
     for argv, msg in cases:
-        rc, out, err = run(capsys, *argv)
+        rc, _out, err = run(capsys, *argv)
         assert rc == 2 and msg in err and err.count("\n") == 1 and "Traceback" not in err, (argv, err)
