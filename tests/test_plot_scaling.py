@@ -78,7 +78,7 @@ def test_simplex_names_are_unambiguous() -> None:
     import networkx as nx
 
     G = nx.Graph([((0, 1, 11), (1, 2, 3))])
-    names = sorted(t.get_text() for t in artists(plot_intersection_graph(G).axes[0], "node-label"))
+    names = sorted(t.get_text() for t in artists(plot_intersection_graph(G).axes[0], "node-label"))  # type: ignore[attr-defined]
     assert names == ["[0,1,11]", "[1,2,3]"]
 
 
