@@ -560,6 +560,9 @@ def _edge_of(order: Sequence[int], s: int, t: int) -> tuple[int, int]:
 def generate(family: str, G: IntersectionGraph, **options: Any) -> Iterator[Cut]:
     """All cuts of one family on G's coordinates (options go to the family's generator).
 
+    Argument order as in :func:`~polytopes.separation.separate`: the family, then the
+    graph (``separate(families, G, x)`` adds the point).
+
     Examples
     --------
     >>> from geometry.configuration import PointConfiguration

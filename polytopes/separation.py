@@ -257,9 +257,9 @@ def _sep_polygons(
 
 
 def separate(
-    x: Mapping[Label, Any] | Sequence[Any],
     families: Iterable[str],
     A: PointConfiguration | IntersectionGraph,
+    x: Mapping[Label, Any] | Sequence[Any],
     *,
     hull_edges: bool = False,
     fine: bool | None = None,
@@ -272,17 +272,20 @@ def separate(
 ) -> list[Cut]:
     """The cuts of the given families violated by ``x``, most violated first (exact).
 
+    The arguments come in the order of :func:`polytopes.cuts.generate` (``generate(family,
+    G)``): the families, then the configuration or graph, then the point.
+
     Parameters
     ----------
-    x : mapping ``{label: value}`` or sequence in the graph's label order
-        A point, normally of ``P_rel`` (or of P2 for triangle families).  Values are exact
-        (int, Fraction, rational string).  With an :class:`EdgeGraph` without hull edges,
-        values given for hull edges are ignored.
     families : iterable of str
         From :data:`EDGE_FAMILIES` or from :data:`TRIANGLE_FAMILIES` (not both).
     A : PointConfiguration or IntersectionGraph
         The configuration (the graph is then built and cached with ``hull_edges``/``fine``;
         ``fine`` defaults to True for edges, False for triangles) or the graph itself.
+    x : mapping ``{label: value}`` or sequence in the graph's label order
+        A point, normally of ``P_rel`` (or of P2 for triangle families).  Values are exact
+        (int, Fraction, rational string).  With an :class:`EdgeGraph` without hull edges,
+        values given for hull edges are ignored.
     max_cuts : int, optional
         Keep only the most violated ones.
     odd_cycle_max_length : int, optional

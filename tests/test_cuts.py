@@ -172,12 +172,12 @@ def test_ti_pentagon_center() -> None:
     assert cut.rhs == 2 and cut.lhs(TI_HALF_POINT) == F(5, 2)
     polygon = next(c for c in generate("triangle-convex-polygon", T) if len(c.support) == 5)
     assert polygon.rhs == 5 and polygon.lhs(TI_HALF_POINT) == 5  # satisfied, tight
-    found = separate(TI_HALF_POINT, ["triangle-odd-cycle", "triangle-convex-polygon"], A)
+    found = separate(["triangle-odd-cycle", "triangle-convex-polygon"], A, TI_HALF_POINT)
     assert cut.name in {c.name for c in found}
     assert all(c.family == "triangle-odd-cycle" for c in found)
     assert found[0].violation(TI_HALF_POINT) == HALF
     # the same on the empty triangles only (spanning triangulations, TI §2.4.2)
-    found_fine = separate(TI_HALF_POINT, ["triangle-odd-cycle"], A, fine=True)
+    found_fine = separate(["triangle-odd-cycle"], A, TI_HALF_POINT, fine=True)
     assert cut.name in {c.name for c in found_fine}
 
 
@@ -322,7 +322,7 @@ def _assert_separation_exact(x: dict, G: IntersectionGraph, families: tuple[str,
     supp = {lab for lab, v in x.items() if v}
     found = 0
     for f in families:
-        got = separate(x, [f], G, odd_cycle_method="enumerate")
+        got = separate([f], G, x, odd_cycle_method="enumerate")
         assert all(c.violation(x) > 0 and c.family == f for c in got)
         viol = [c.violation(x) for c in got]
         assert viol == sorted(viol, reverse=True)
@@ -380,8 +380,8 @@ def test_shortest_path_odd_cycles() -> None:
     checked = 0
     for A, x in points:
         G = edge_graph(A)
-        exact = separate(x, ["odd-cycle"], G, odd_cycle_method="enumerate")
-        gls = separate(x, ["odd-cycle"], G, odd_cycle_method="shortest-path")
+        exact = separate(["odd-cycle"], G, x, odd_cycle_method="enumerate")
+        gls = separate(["odd-cycle"], G, x, odd_cycle_method="shortest-path")
         names = {c.name for c in exact}
         assert {c.name for c in gls} <= names
         if exact:
@@ -393,21 +393,21 @@ def test_shortest_path_odd_cycles() -> None:
 def test_separation_errors() -> None:
     A = convex_polygon(6)
     with pytest.raises(InvalidConfiguration, match="unknown cut family 'cliques'"):
-        separate({}, ["cliques"], A)
+        separate(["cliques"], A, {})
     with pytest.raises(InvalidConfiguration, match="separate edge and triangle families"):
-        separate({}, ["clique", "triangle-clique"], A)
+        separate(["clique", "triangle-clique"], A, {})
     with pytest.raises(InvalidConfiguration, match=r"\(0, 1, 2\), which is not a coordinate"):
-        separate({(0, 1, 2): 1}, ["clique"], A)
+        separate(["clique"], A, {(0, 1, 2): 1})
     with pytest.raises(InvalidConfiguration, match="float"):
-        separate({(0, 2): 0.5}, ["clique"], A)
+        separate(["clique"], A, {(0, 2): 0.5})
     with pytest.raises(InvalidConfiguration, match="need a triangle graph"):
-        separate({}, ["triangle-clique"], edge_graph(A))
+        separate(["triangle-clique"], edge_graph(A), {})
     with pytest.raises(InvalidConfiguration, match="live on triangle coordinates"):
         list(generate("triangle-clique", edge_graph(A)))
     with pytest.raises(InvalidConfiguration, match="unknown cut family"):
         list(generate("nope", edge_graph(A)))
     # hull edges given in x are ignored (they are in every triangulation)
-    assert separate({(0, 1): 1}, ["dominance"], A) != []
+    assert separate(["dominance"], A, {(0, 1): 1}) != []
 
 
 def test_separation_speed_thousand_edges() -> None:
@@ -427,7 +427,7 @@ def test_separation_speed_thousand_edges() -> None:
             x[e] = x.get(e, 0) + HALF
     assert sum(x.values()) == G.M
     t0 = time.perf_counter()
-    cuts = separate(x, ["clique", "odd-cycle", "dominance", "convex-polygon", "polygon-face"], G)
+    cuts = separate(["clique", "odd-cycle", "dominance", "convex-polygon", "polygon-face"], G, x)
     elapsed = time.perf_counter() - t0
     assert cuts == []
     assert elapsed < 20 and build_time < 20, (build_time, elapsed)

@@ -139,7 +139,7 @@ print(len(polygon_cuts), "convex polygon cuts; the largest:", whole.name,
       " lhs =", whole.lhs(half), " rhs =", whole.rhs)
 assert whole.lhs(half) == whole.rhs == 5
 assert max(c.violation(half) for c in polygon_cuts) <= 0
-violated = separate(half, ["triangle-odd-cycle", "triangle-convex-polygon"], G)
+violated = separate(["triangle-odd-cycle", "triangle-convex-polygon"], G, half)
 print("violated by the half point:", {f: sum(c.family == f for c in violated)
                                       for f in ("triangle-odd-cycle", "triangle-convex-polygon")})
 plot_cut(A, whole, x=half, title="convex polygon cut, V = all points")
