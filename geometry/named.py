@@ -112,7 +112,7 @@ def pentagon_center() -> PointConfiguration:
     """The order type of the regular pentagon 1..5 with its center 0 (Tajima-Imai §2.5).
 
     Exactly ``(0,0), (10,0), (3,9), (-8,6), (-8,-6), (3,-9)``, point 0 the center and
-    points 1..5 counterclockwise (the instance of CLAIMS.md).  It has 20 triangles and 16
+    points 1..5 counterclockwise (the instance of ``docs/claims.md``).  It has 20 triangles and 16
     triangulations.
 
     Examples

@@ -1,4 +1,6 @@
-"""The claim catalog: one check per id of ``shared/CLAIMS.md``.
+"""The claim catalog: one check per claim id.
+
+The claims are stated in full in :mod:`proofs.statements` and ``docs/claims.md``.
 
 Each check is a function ``() -> ClaimResult`` registered with :func:`claim`, in the
 modules :mod:`proofs.claims_ti`, :mod:`proofs.claims_kitt` and :mod:`proofs.claims_yy`.

@@ -1,4 +1,4 @@
-"""The Kyoda-Imai-Takeuchi-Tajima claims of ``shared/CLAIMS.md`` (ids ``KITT-*``).
+"""The Kyoda-Imai-Takeuchi-Tajima claims (ids ``KITT-*``, stated in ``docs/claims.md``).
 
 Every check settles its claim with the main code -- :mod:`polytopes.edge` (edge graph,
 ``P_rel``, ``P_ind``, ``P_max``), :mod:`polytopes.cuts` (clique, odd-cycle and convex

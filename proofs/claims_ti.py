@@ -1,4 +1,4 @@
-"""The Tajima-Imai claims of ``shared/CLAIMS.md`` (ids ``TI-*``), checked with the main code.
+"""The Tajima-Imai claims (ids ``TI-*``, stated in ``docs/claims.md``), checked with the main code.
 
 Every check settles its claim with :mod:`geometry`, :mod:`formulations` and
 :mod:`polytopes` and returns a :class:`~proofs.result.ClaimResult` whose certificate the

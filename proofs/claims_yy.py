@@ -1,4 +1,4 @@
-"""The Yousefi-Young claims of ``shared/CLAIMS.md`` (ids ``YY-*``).
+"""The Yousefi-Young claims (ids ``YY-*``, stated in ``docs/claims.md``).
 
 Each check settles its claim with the main code -- :mod:`formulations.formulation2` (the
 cocircuit rows are YY's (1.2)), :mod:`formulations.chambers` (the covering form (1.1)),

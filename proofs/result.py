@@ -38,7 +38,7 @@ class ClaimResult:
     Attributes
     ----------
     claim : str
-        The id from ``shared/CLAIMS.md`` (e.g. ``"TI-prop2"``).
+        The claim id (e.g. ``"TI-prop2"``; see ``docs/claims.md``).
     source : str
         Paper and section.
     verdict : str

@@ -2,7 +2,7 @@
 
 Reference values: dissections of the convex n-gon (little Schröder numbers 3, 11, 45, 197
 for n = 4..7) are the independent sets of the diagonal crossing graph; triangulations are
-Catalan numbers; KITT-hexagon / KITT-heptagon / KITT-pmax-face from shared/CLAIMS.md.
+Catalan numbers; KITT-hexagon / KITT-heptagon / KITT-pmax-face of docs/claims.md.
 """
 
 from __future__ import annotations

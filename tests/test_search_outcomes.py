@@ -245,3 +245,16 @@ def test_search_help_list_and_max_seconds(tmp_path: Path, capsys: pytest.Capture
     rc = cli.main(["search", "conjecture-1", "--points", "8", "--trials", "50", "--store", str(store), "--max-seconds", "1.5"])  # fmt: skip
     err = capsys.readouterr().err
     assert rc == 3 and "time limit reached" in err and "rerun to resume" in err and err.count("\n") == 1
+
+
+@pytest.mark.slow
+def test_claim_from_a_file_runs_on_a_local_dask_cluster(tmp_path: Path) -> None:
+    # a function loaded from a file is not importable on the workers: it travels by value
+    _write_claim(tmp_path)
+    r = subprocess.run(
+        [str(BIN / "tripoly"), "search", "./myconj.py:small", "--points", "5", "--trials", "6",
+         "--workers", "2", "--json", "--store", "d.sqlite"],
+        capture_output=True, text=True, cwd=tmp_path, timeout=600,
+    )  # fmt: skip
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert json.loads(r.stdout)["outcomes"] == {"holds": 6}

@@ -336,7 +336,7 @@ For a convex $k$-gon inside the point set, $\\sum_{e \\in E_k} x_e \\le k - 3$ o
 diagonals is a face of $P_{ind}$; Prop. 2: a facet iff no edge outside $E_k$ crosses every
 triangulation of the $k$-gon.  Below, on the convex 7-gon, the exact face of $P_{ind}$ (its
 dimension from the tight vertices) against Prop. 2's criterion and against "the $k$ points
-are consecutive" (Cor. 3 as read in `CLAIMS.md`, claim KITT-cor3).  The criterion and the
+are consecutive" (Cor. 3 as stated in `docs/claims.md`, claim KITT-cor3).  The criterion and the
 exact computation agree everywhere; the facets are not only the consecutive polygons: a
 quadrilateral is a facet unless two opposite sides of it both skip a point of the 7-gon
 (then an edge joining two skipped points crosses both diagonals, as drawn in red).

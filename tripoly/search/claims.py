@@ -254,13 +254,12 @@ def load_function(spec: str) -> Callable[[Any], Any]:
                 raise InvalidConfiguration(f"cannot load predicate {spec!r}: {where} is not a Python file")
             module = importlib.util.module_from_spec(mod_spec)
             sys.modules[modname] = module
-            mod_spec.loader.exec_module(module)
             try:
-                import cloudpickle
-
-                cloudpickle.register_pickle_by_value(module)
-            except (ImportError, ValueError):  # pragma: no cover - cloudpickle comes with dask
-                pass
+                mod_spec.loader.exec_module(module)
+            finally:
+                # not importable elsewhere: out of sys.modules, pickle refuses the function by
+                # reference and Dask falls back to cloudpickle, which sends it by value
+                sys.modules.pop(modname, None)
         else:
             cwd = os.getcwd()
             if cwd not in sys.path and "" not in sys.path:
