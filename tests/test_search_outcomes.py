@@ -258,3 +258,22 @@ def test_claim_from_a_file_runs_on_a_local_dask_cluster(tmp_path: Path) -> None:
     )  # fmt: skip
     assert r.returncode == 0, r.stderr[-2000:]
     assert json.loads(r.stdout)["outcomes"] == {"holds": 6}
+
+
+def test_search_text_output_summarizes(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], registry: Any
+) -> None:
+    from tripoly import cli
+
+    register("t-never", lambda A: False)
+    store = str(tmp_path / "t.sqlite")
+    assert cli.main(["search", "t-never", "--points", "60", "--trials", "2", "--no-shrink", "--store", store, "--limit", "5"]) == 0  # fmt: skip
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].startswith("t-never: 2 trials in the store (2 new), 2 counterexample(s), ")
+    assert lines[1] == "outcomes: counterexample 2"
+    assert lines[2] == "smallest counterexample: trial 0, 60 points"
+    assert len([ln for ln in lines if ln.startswith("  (")]) == 5
+    assert "... 55 more points not shown (--limit 0 lists all, --json gives everything)" in lines
+    assert cli.main(["search", "show", store, "--json"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("\n") == 1 and json.loads(out)[0]["counterexamples"] == 2
