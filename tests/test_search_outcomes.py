@@ -277,3 +277,17 @@ def test_search_text_output_summarizes(
     assert cli.main(["search", "show", store, "--json"]) == 0
     out = capsys.readouterr().out
     assert out.count("\n") == 1 and json.loads(out)[0]["counterexamples"] == 2
+
+
+@pytest.mark.slow
+def test_max_seconds_with_dask_workers(tmp_path: Path) -> None:
+    # Dask cannot start in the time-limit child: the driver stops the workers at the limit
+    t0 = __import__("time").monotonic()
+    r = subprocess.run(
+        [str(BIN / "tripoly"), "search", "conjecture-1", "--points", "8", "--trials", "40", "--workers", "2",
+         "--store", str(tmp_path / "e.sqlite"), "--max-seconds", "15"],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert r.returncode == 3, r.stderr[-2000:]
+    assert "did not finish in 15 s (--max-seconds); finished trials are in the store" in r.stderr
+    assert __import__("time").monotonic() - t0 < 120

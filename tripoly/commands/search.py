@@ -143,6 +143,8 @@ def cmd_search(args: argparse.Namespace) -> int:
         else:
             print(_fmt_gap(res))
         return 0
+    if args.max_seconds is not None and not args.max_seconds > 0:
+        raise UsageError(f"--max-seconds must be positive, not {args.max_seconds:g}")
     if args.trials < 0 or args.points < 1 or args.dimension < 1:
         raise InvalidConfiguration("--trials, --points and --dimension must be positive")
     if args.workers < 1:
@@ -170,14 +172,25 @@ def cmd_search(args: argparse.Namespace) -> int:
         allow_degenerate=args.allow_degenerate,
     )
 
-    def work() -> Any:
-        return search(
-            params, claim=claim if ":" in args.claim else None, progress=None if not args.json else False
-        )
+    hint = "finished trials are in the store: rerun to resume"
+    custom = claim if ":" in args.claim else None
+    quiet = None if not args.json else False
+    if args.workers > 1 or args.scheduler:
+        # Dask workers cannot start inside the time-limit child process: the driver watches the clock
+        from tripoly.timelimit import TimeLimitReached
 
-    rep = bounded(
-        work, args.max_seconds, f"search {args.claim}", "finished trials are in the store: rerun to resume"
-    )
+        try:
+            rep = search(params, claim=custom, progress=quiet, max_seconds=args.max_seconds)
+        except TimeLimitReached as e:
+            msg = f"search {args.claim} did not finish in {e.seconds:g} s (--max-seconds); {hint}"
+            raise TimeLimitReached(msg, e.seconds) from None
+    else:
+        rep = bounded(
+            lambda: search(params, claim=custom, progress=quiet),
+            args.max_seconds,
+            f"search {args.claim}",
+            hint,
+        )
     if args.json:
         print_json(rep.to_json())
         return 0

@@ -268,10 +268,19 @@ class SearchReport:
         }
 
 
+def _time_up(deadline: float | None, seconds: float | None) -> None:
+    if deadline is not None and time.monotonic() >= deadline:
+        from tripoly.timelimit import TimeLimitReached
+
+        raise TimeLimitReached(f"the search did not finish in {seconds:g} s", seconds or 0.0)
+
+
 def _results_inprocess(
-    params: SearchParams, todo: list[int], claim: SearchClaim | None
-) -> Iterator[TrialRecord]:
+    params: SearchParams, todo: list[int], claim: SearchClaim | None, deadline: float | None = None,
+    seconds: float | None = None,
+) -> Iterator[TrialRecord]:  # fmt: skip
     for i in todo:
+        _time_up(deadline, seconds)
         yield run_trial(params, i, claim)
 
 
@@ -281,9 +290,10 @@ def run_batch(params: SearchParams, trials: list[int], claim: SearchClaim | None
 
 
 def _results_dask(
-    params: SearchParams, todo: list[int], claim: SearchClaim | None, workers: int, scheduler: str | None
-) -> Iterator[TrialRecord]:
-    from dask.distributed import Client, LocalCluster, as_completed
+    params: SearchParams, todo: list[int], claim: SearchClaim | None, workers: int, scheduler: str | None,
+    deadline: float | None = None, seconds: float | None = None,
+) -> Iterator[TrialRecord]:  # fmt: skip
+    from dask.distributed import Client, LocalCluster, wait
 
     cluster = None
     if scheduler:
@@ -305,17 +315,26 @@ def _results_dask(
         batches = [todo[k : k + size] for k in range(0, len(todo), size)]
         window = 3 * nworkers  # bounded number of tasks in flight keeps memory flat
         it = iter(batches)
-        futures = as_completed()
+        pending = set()
         for b in it:
-            futures.add(client.submit(run_batch, params, b, claim, pure=False))
-            if futures.count() >= window:
+            pending.add(client.submit(run_batch, params, b, claim, pure=False))
+            if len(pending) >= window:
                 break
-        for fut in futures:
-            recs = fut.result()
-            nxt = next(it, None)
-            if nxt is not None:
-                futures.add(client.submit(run_batch, params, nxt, claim, pure=False))
-            yield from recs
+        while pending:
+            timeout = None if deadline is None else max(0.01, deadline - time.monotonic())
+            try:
+                done, pending = wait(pending, timeout=timeout, return_when="FIRST_COMPLETED")
+            except TimeoutError:
+                done = set()
+            if not done:
+                client.cancel(list(pending))
+                _time_up(deadline, seconds)
+            for fut in done:
+                recs = fut.result()
+                nxt = next(it, None)
+                if nxt is not None:
+                    pending.add(client.submit(run_batch, params, nxt, claim, pure=False))
+                yield from recs
     finally:
         client.close()
         if cluster is not None:
@@ -331,6 +350,7 @@ def search(
     claim: SearchClaim | None = None,
     progress: bool | None = None,
     on_record: Callable[[TrialRecord], None] | None = None,
+    max_seconds: float | None = None,
 ) -> SearchReport:
     """Run (or resume) a search; every trial is committed to the store as it arrives.
 
@@ -345,6 +365,12 @@ def search(
         ``None`` (default) shows a bar on an interactive stderr, ``False`` never.
     on_record : callable, optional
         Called with each new :class:`~tripoly.search.store.TrialRecord`.
+    max_seconds : float, optional
+        Stop with :class:`tripoly.timelimit.TimeLimitReached` once this much wall time has
+        passed: checked between trials in this process (a running trial finishes), and
+        while waiting for the Dask workers (pending trials are cancelled).  Finished
+        trials stay in the store.  ``tripoly search --max-seconds`` with one worker runs
+        the whole search in a child process instead, stopped exactly at the limit.
 
     Returns
     -------
@@ -370,10 +396,11 @@ def search(
         todo = [i for i in range(trials) if i not in done]
         new = 0
         if todo:
+            deadline = None if max_seconds is None else time.monotonic() + max_seconds
             source = (
-                _results_inprocess(params, todo, claim)
+                _results_inprocess(params, todo, claim, deadline, max_seconds)
                 if workers <= 1 and not scheduler
-                else _results_dask(params, todo, claim, workers, scheduler)
+                else _results_dask(params, todo, claim, workers, scheduler, deadline, max_seconds)
             )
             with progress_bar(
                 total=len(todo), desc=f"search {c.name}", enabled=progress, unit="trial"
