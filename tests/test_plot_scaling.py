@@ -156,3 +156,30 @@ def test_plot_command_bad_input(capsys: pytest.CaptureFixture[str], tmp_path: Pa
     for argv, msg in cases:
         rc, _out, err = run(capsys, *argv)
         assert rc == 2 and msg in err and err.count("\n") == 1 and "Traceback" not in err, (argv, err)
+
+
+def test_plot_command_3d_and_certificates(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    assert cli.main(["triangulations", "cube", "--json"]) == 0
+    tri = tmp_path / "cube.json"
+    tri.write_text(capsys.readouterr().out)
+    listed = json.loads(tri.read_text())
+    assert listed["count"] == 74  # the 3-cube has 74 triangulations (De Loera et al.)
+    rc, out, _ = run(capsys, "plot", "cube", "--triangulation", str(tri), "--index", "74", "-o", str(tmp_path / "c.png"), "--json")  # fmt: skip
+    assert rc == 0 and json.loads(out)["simplices"] == len(listed["triangulations"][73])
+    rc, _, err = run(
+        capsys, "plot", "cube", "--triangulation", str(tri), "--index", "75", "-o", str(tmp_path / "c.png")
+    )
+    assert rc == 2 and "the file holds 74 triangulations (1..74)" in err
+    cert = tmp_path / "cert.json"
+    assert (
+        cli.main(
+            ["check", "integral-with-cuts", "convex:6", "--polytope", "P_rel", "--certificate", str(cert)]
+        )
+        == 1
+    )
+    capsys.readouterr()
+    frac = json.loads(cert.read_text())["witness"]["fractional_vertex"]
+    rc, out, _ = run(
+        capsys, "plot", "convex:6", "--vertex", str(cert), "-o", str(tmp_path / "v.png"), "--json"
+    )
+    assert rc == 0 and json.loads(out)["support"] == len([v for _, v in frac if v != "0"])

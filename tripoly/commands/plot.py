@@ -39,6 +39,20 @@ from geometry.errors import InvalidConfiguration
 
 FORMATS = ("png", "svg", "pdf")
 
+DESCRIPTION = """\
+Draw a configuration (no FILE), a triangulation (--triangulation FILE; planar, or in R^3)
+or a fractional point (--vertex FILE) to OUT.png, OUT.svg or OUT.pdf.
+
+--triangulation FILE: JSON, a list of simplices [[0, 1, 2], ...], or the output of
+  'tripoly mwt --json' or of 'tripoly triangulations --json' (--index K picks the K-th).
+--vertex FILE: JSON, {"0,1,4": "1/2", ...}, a list of pairs [[[0, 1, 4], "1/2"], ...], a
+  certificate (its witness' vertex or point), or the output of 'tripoly polytope --json'
+  (its fractional vertices, --index K).
+
+Point indices are written up to 50 points (--labels / --no-labels to choose); point size
+and line width shrink with the number of points unless --point-size / --line-width.
+Exit codes: 0 written; 2 bad input (file, option, index); 3 --max-seconds reached."""
+
 
 def register(sub: Any) -> None:
     """Add ``tripoly plot``."""
@@ -48,7 +62,7 @@ def register(sub: Any) -> None:
     p = sub.add_parser(
         "plot",
         help="draw a configuration, a triangulation or a fractional point to PNG/SVG/PDF",
-        description=__doc__.split("Examples")[0] if __doc__ else None,
+        description=DESCRIPTION,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     add_config_argument(p)
