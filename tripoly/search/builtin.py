@@ -292,8 +292,10 @@ def _edge_counterexample(A: Any, info: dict[str, Any]) -> Outcome:
     return Outcome(False, {**info, "fractional_values": frac}, cert)
 
 
-# TI states Formulation 2 (the cocircuit form of P2, TI §2.3) for configurations in general
-# position: the claims on P2 assume it, so shrinking never produces a degenerate result
+# TI §2: "We assume that A is a configuration in general position (no d + 1 points lie on the
+# same hyperplane)" -- the claims on TI's formulations assume it, so a degenerate
+# configuration is skipped and shrinking never produces one (issue #14: p2-integral shrank
+# to three collinear points)
 register(
     "conjecture-1",
     conjecture_1,
