@@ -245,3 +245,49 @@ def test_search_help_list_and_max_seconds(tmp_path: Path, capsys: pytest.Capture
     rc = cli.main(["search", "conjecture-1", "--points", "8", "--trials", "50", "--store", str(store), "--max-seconds", "1.5"])  # fmt: skip
     err = capsys.readouterr().err
     assert rc == 3 and "time limit reached" in err and "rerun to resume" in err and err.count("\n") == 1
+
+
+@pytest.mark.slow
+def test_claim_from_a_file_runs_on_a_local_dask_cluster(tmp_path: Path) -> None:
+    # a function loaded from a file is not importable on the workers: it travels by value
+    _write_claim(tmp_path)
+    r = subprocess.run(
+        [str(BIN / "tripoly"), "search", "./myconj.py:small", "--points", "5", "--trials", "6",
+         "--workers", "2", "--json", "--store", "d.sqlite"],
+        capture_output=True, text=True, cwd=tmp_path, timeout=600,
+    )  # fmt: skip
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert json.loads(r.stdout)["outcomes"] == {"holds": 6}
+
+
+def test_search_text_output_summarizes(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], registry: Any
+) -> None:
+    from tripoly import cli
+
+    register("t-never", lambda A: False)
+    store = str(tmp_path / "t.sqlite")
+    assert cli.main(["search", "t-never", "--points", "60", "--trials", "2", "--no-shrink", "--store", store, "--limit", "5"]) == 0  # fmt: skip
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].startswith("t-never: 2 trials in the store (2 new), 2 counterexample(s), ")
+    assert lines[1] == "outcomes: counterexample 2"
+    assert lines[2] == "smallest counterexample: trial 0, 60 points"
+    assert len([ln for ln in lines if ln.startswith("  (")]) == 5
+    assert "... 55 more points not shown (--limit 0 lists all, --json gives everything)" in lines
+    assert cli.main(["search", "show", store, "--json"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("\n") == 1 and json.loads(out)[0]["counterexamples"] == 2
+
+
+@pytest.mark.slow
+def test_max_seconds_with_dask_workers(tmp_path: Path) -> None:
+    # Dask cannot start in the time-limit child: the driver stops the workers at the limit
+    t0 = __import__("time").monotonic()
+    r = subprocess.run(
+        [str(BIN / "tripoly"), "search", "conjecture-1", "--points", "8", "--trials", "40", "--workers", "2",
+         "--store", str(tmp_path / "e.sqlite"), "--max-seconds", "15"],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert r.returncode == 3, r.stderr[-2000:]
+    assert "did not finish in 15 s (--max-seconds); finished trials are in the store" in r.stderr
+    assert __import__("time").monotonic() - t0 < 120
