@@ -47,6 +47,7 @@ Examples
 
 from __future__ import annotations
 
+import math
 import random
 import sys
 from collections.abc import Callable, Iterator
@@ -58,9 +59,10 @@ from typing import Any
 import numpy as np
 
 from geometry.configuration import PointConfiguration, Simplex
+from geometry.counting import FrontSystem, count_fronts
 from geometry.empty import empty_simplices
 from geometry.errors import InvalidConfiguration
-from geometry.hull import is_boundary_face
+from geometry.hull import is_boundary_face, placing_triangulation
 from geometry.intersection import incompatibility_masks
 from geometry.predicates import combinations_array, determinants, orientations
 from geometry.simplices import simplices as all_simplices
@@ -172,8 +174,42 @@ def _sweep_key(A: PointConfiguration) -> list[Fraction]:
     return [p[0] + sum(eps[c - 1] * p[c] for c in range(1, d)) for p in A.points]
 
 
-@lru_cache(maxsize=32)
-def _problem(A: PointConfiguration, fine: bool) -> _Problem:
+@dataclass
+class _Fronts:
+    """The front structure of the search (everything but pairwise compatibility)."""
+
+    simplices: list[Simplex]
+    facets: list[Simplex]  # interior facets of the candidates, numbered along the sweep
+    own: list[int]
+    opp: list[int]
+    cands: dict[int, list[int]]
+    starts: list[int]
+    even: int
+    volumes: list[int]  # volumes of the simplices, in units of their gcd
+    unit: int  # that gcd (a determinant in the configuration's integer coordinates)
+
+
+def _diagonal_key(A: PointConfiguration) -> Callable[[Simplex], tuple[Any, ...]]:
+    """Facets by the sum of all coordinates of their vertices, then by the sums of the
+    last, second-last, ... coordinate (a sweep along the main diagonal).
+
+    Measured on grids, this order reaches about 10x fewer fronts than the lexicographic
+    one (grid:6x6, fine: 2.05 M against 19.9 M), see docs/performance.md.
+    """
+    P = A.points
+    d = A.d
+
+    def key(f: Simplex) -> tuple[Any, ...]:
+        total = sum((sum(P[v], Fraction(0)) for v in f), Fraction(0))
+        return (total, *(sum((P[v][c] for v in f), Fraction(0)) for c in range(d - 1, 0, -1)), f)
+
+    return key
+
+
+@lru_cache(maxsize=64)
+def _fronts(A: PointConfiguration, fine: bool, order: str = "lex") -> _Fronts:
+    """The front structure; ``order`` numbers the facets: ``lex`` (listing) or
+    ``diagonal`` (counting, :func:`_diagonal_key`)."""
     A.require_full_dimension("a triangulation")
     d = A.d
     S = list(empty_simplices(A) if fine else all_simplices(A, d))
@@ -185,9 +221,12 @@ def _problem(A: PointConfiguration, fine: bool) -> _Problem:
     for s in S:
         for i in range(d + 1):
             facet_set.add(s[:i] + s[i + 1 :])
-    h = _sweep_key(A)
     interior = [f for f in facet_set if not is_boundary_face(A, f)]
-    interior.sort(key=lambda f: (sorted(h[v] for v in f), f))
+    if order == "diagonal":
+        interior.sort(key=_diagonal_key(A))
+    else:
+        h = _sweep_key(A)
+        interior.sort(key=lambda f: (sorted(h[v] for v in f), f))
     fid = {f: k for k, f in enumerate(interior)}
     own = [0] * m
     opp = [0] * m
@@ -207,6 +246,8 @@ def _problem(A: PointConfiguration, fine: bool) -> _Problem:
     q = generic_interior_point(A)
     B = PointConfiguration([*A.points, q])
     starts = []
+    volumes: list[int] = []
+    g = 1
     if m:
         inside = np.ones(m, dtype=bool)
         for i in range(d + 1):
@@ -214,9 +255,43 @@ def _problem(A: PointConfiguration, fine: bool) -> _Problem:
             idx[:, i] = A.n
             inside &= orientations(B, idx) == np.array(chi, dtype=np.int8)
         starts = [int(j) for j in np.flatnonzero(inside)]
-    incompat = incompatibility_masks(A, S)
+        volumes = [abs(int(v)) for v in determinants(A, Sarr)]
+        g = math.gcd(*volumes)
+        volumes = [v // g for v in volumes]
     even = int("01" * len(interior), 2) if interior else 0
-    return _Problem(A, S, incompat, own, opp, cands, starts, even)
+    return _Fronts(S, interior, own, opp, cands, starts, even, volumes, g)
+
+
+@lru_cache(maxsize=32)
+def _problem(A: PointConfiguration, fine: bool) -> _Problem:
+    F = _fronts(A, fine)
+    incompat = incompatibility_masks(A, F.simplices)
+    return _Problem(A, F.simplices, incompat, F.own, F.opp, F.cands, F.starts, F.even)
+
+
+@lru_cache(maxsize=32)
+def _front_system(A: PointConfiguration, fine: bool, order: str = "diagonal") -> FrontSystem:
+    """The data of the forward sweep of :func:`geometry.counting.count_fronts`.
+
+    Besides the front bits, each simplex gets the interior facets it intersects
+    improperly, from one batch of :func:`geometry.intersection.incompatibility_masks`
+    over the simplices and the facets together.
+    """
+    F = _fronts(A, fine, order)
+    S, m = F.simplices, len(F.simplices)
+    masks = incompatibility_masks(A, [*S, *F.facets]) if m else []
+    blocked = [tuple(_bit_positions(masks[j] >> m)) for j in range(m)]
+    own = [tuple(_bit_positions(x)) for x in F.own]
+    return FrontSystem(len(F.facets), own, blocked, F.volumes, F.starts)
+
+
+def _bit_positions(x: int) -> list[int]:
+    out = []
+    while x:
+        low = x & -x
+        out.append(low.bit_length() - 1)
+        x ^= low
+    return out
 
 
 class _Memo:
@@ -285,8 +360,9 @@ def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Pr
     fine : bool
         Count only fine (spanning) triangulations, which use every point.
     progress : callable or tqdm-like, optional
-        Receives ``update(1)`` (or ``progress(1)``) per start simplex finished; its
-        ``total`` is set to the number of start simplices.
+        Follows the sweep: its ``total`` is set to the volume of ``conv(A)`` (in units
+        of the smallest candidate simplex's volume) and it receives ``update(k)`` (or
+        ``progress(k)``) as the covered volume grows by ``k``.
 
     Returns
     -------
@@ -298,6 +374,13 @@ def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Pr
     InvalidConfiguration
         If ``A`` is not full-dimensional.
 
+    Notes
+    -----
+    The fronts are swept forwards in order of covered volume
+    (:func:`geometry.counting.count_fronts`): each front carries the number of partial
+    triangulations reaching it and is dropped once passed on, so only about one simplex
+    volume's worth of fronts is alive at a time; large sweeps run in numba kernels.
+
     Examples
     --------
     >>> from geometry.configuration import PointConfiguration
@@ -305,7 +388,24 @@ def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Pr
     >>> count_triangulations(grid), count_triangulations(grid, fine=True)
     (387, 64)
     """
-    return _solved(A, bool(fine), _Reporter(progress))[2]
+    system = _front_system(A, bool(fine))
+    rep = _Reporter(progress)
+    if progress is None:
+        return count_fronts(system)
+    total = sum(
+        abs(int(v)) for v in determinants(A, np.array(sorted(placing_triangulation(A)), dtype=np.intp))
+    )
+    unit = _fronts(A, bool(fine), "diagonal").unit
+    rep.total(total // unit)
+    seen = [0]
+
+    def advance(k: int) -> None:
+        seen[0] += k
+        rep.advance(k)
+
+    result = count_fronts(system, advance)
+    rep.advance(total // unit - seen[0])
+    return result
 
 
 def triangulations(

@@ -1,0 +1,396 @@
+"""Counting triangulations by a forward sweep over fronts (the dynamic program of
+:mod:`geometry.enumeration`, run layer by layer).
+
+The advancing-front search of :mod:`geometry.enumeration` extends a partial complex at
+the smallest open facet of its front, and the number of completions depends on the
+front only.  Here the same graph of fronts is walked *forwards*: every front carries the
+number of partial complexes (built in the canonical order) that reach it, and a front
+passes its number on to each child.  The covered volume grows strictly along every
+step, so the fronts are processed in order of covered volume (normalized volumes are
+integers): when a front is taken, all its predecessors are done, and it is dropped
+right after.  Only the fronts whose covered volume lies within one simplex volume of the
+sweep are alive at any time -- for the fine triangulations of a grid, two layers --
+instead of every front ever met (Alvarez-Seidel, "A simple aggregative algorithm for
+counting triangulations of planar point sets", 2013, count along a sweep in the same
+way; here the sweep is over fronts of any dimension).
+
+Compatibility is tested against the front alone: a simplex on the uncovered side of a
+front facet is compatible with the partial complex iff it intersects every front facet
+properly and covers none of them from the covered side (the covered region meets the
+uncovered one only in the closed front facets).  So a front needs no representative
+complex.
+
+Two engines run the same sweep:
+
+- Python, fronts as integer bitmasks in dictionaries (small instances: no start-up cost);
+- numba (:mod:`geometry.front_kernels`), fronts as sorted rows of ``uint16`` front bits
+  in open-addressing hash tables, counts as exact multi-limb integers; the Python
+  engine hands over as soon as the live fronts exceed a threshold.
+
+Counts are exact: Python ints, or limbs that are widened and recomputed on overflow.
+
+Examples
+--------
+The unit square: facet 0 is the diagonal ``12``, facet 1 the diagonal ``03``; the triangles
+``012`` and ``123`` cover facet 0 from either side and cross facet 1, the triangles
+``013`` and ``023`` the other way round; the generic point lies in ``012`` and ``013``:
+
+>>> square = FrontSystem(
+...     n_facets=2, own=[(0,), (1,), (2,), (3,)], blocked=[(1,), (1,), (0,), (0,)],
+...     volumes=[1, 1, 1, 1], starts=[0, 2])
+>>> count_fronts(square)
+2
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+__all__ = ["FrontSystem", "count_fronts"]
+
+SWITCH_FRONTS = 40_000
+"""Live fronts above which the Python engine hands over to the numba kernels."""
+
+_CHUNK_ROWS = 1 << 20
+
+LAST_SWEEP: dict[str, Any] = {}
+"""Statistics of the last sweep: ``engine``, ``fronts`` (all fronts processed),
+``max_layer`` (largest layer), ``width`` (numba row width), ``limbs``."""
+"""Rows of children produced per kernel call (bounds the output buffer)."""
+
+
+@dataclass
+class FrontSystem:
+    """The fronts' combinatorics, abstracted from the geometry.
+
+    Attributes
+    ----------
+    n_facets : int
+        Interior facets, numbered along the sweep; front bit ``2 k + s`` is facet ``k``
+        covered from side ``s``.
+    own : list of tuple of int
+        Per simplex, the front bits of its interior facets (each from the side the simplex
+        lies on), sorted.
+    blocked : list of tuple of int
+        Per simplex, the facets it intersects improperly.
+    volumes : list of int
+        Per simplex, its normalized volume (positive integers).
+    starts : list of int
+        The simplices containing the generic point (the first choice).
+    """
+
+    n_facets: int
+    own: list[tuple[int, ...]]
+    blocked: list[tuple[int, ...]]
+    volumes: list[int]
+    starts: list[int]
+    cands: list[list[int]] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        cands: list[list[int]] = [[] for _ in range(2 * self.n_facets)]
+        for j, bits in enumerate(self.own):
+            for b in bits:
+                cands[b ^ 1].append(j)
+        self.cands = cands
+
+
+class _Volume:
+    """Progress in covered volume (``advance`` gets the increments)."""
+
+    def __init__(self, advance: Callable[[int], Any] | None) -> None:
+        self.advance = advance
+        self.at = 0
+
+    def to(self, v: int) -> None:
+        if self.advance is not None and v > self.at:
+            self.advance(v - self.at)
+        self.at = max(self.at, v)
+
+
+def count_fronts(
+    system: FrontSystem,
+    advance: Callable[[int], Any] | None = None,
+    engine: str = "auto",
+    switch: int = SWITCH_FRONTS,
+) -> int:
+    """The number of front sequences from a start simplex to the empty front.
+
+    Parameters
+    ----------
+    system : FrontSystem
+    advance : callable, optional
+        Called with the increments of the covered volume as the sweep proceeds.
+    engine : {"auto", "python", "numba"}
+        ``auto`` starts in Python and hands over to numba above ``switch`` live fronts.
+    switch : int
+        The hand-over threshold of ``auto``.
+
+    Returns
+    -------
+    int
+        The exact count.
+
+    Examples
+    --------
+    >>> s = FrontSystem(1, [(0,), (1,)], [(), ()], [1, 1], [0])
+    >>> count_fronts(s), count_fronts(s, engine="numba")
+    (1, 1)
+    """
+    if engine not in ("auto", "python", "numba"):
+        raise ValueError(f"unknown engine {engine!r}")
+    prog = _Volume(advance)
+    S = system
+    own = [sum(1 << b for b in bits) for bits in S.own]
+    opp = [sum(1 << (b ^ 1) for b in bits) for bits in S.own]
+    bad = [sum(3 << (2 * f) for f in fs) for fs in S.blocked]
+    even = int("01" * S.n_facets, 2) if S.n_facets else 0
+    vol = S.volumes
+    layers: dict[int, dict[int, int]] = {}
+    heap: list[int] = []
+    done = 0
+    for j in S.starts:
+        if own[j] == 0:
+            done += 1
+            continue
+        layer = layers.get(vol[j])
+        if layer is None:
+            layer = layers[vol[j]] = {}
+            heapq.heappush(heap, vol[j])
+        layer[own[j]] = layer.get(own[j], 0) + 1
+    live = sum(len(x) for x in layers.values())
+    cands = S.cands
+    LAST_SWEEP.clear()
+    LAST_SWEEP.update(engine="python", fronts=0, max_layer=0)
+    while heap:
+        if engine == "numba" or (engine == "auto" and live > switch):
+            return done + _numba_sweep(S, layers, prog)
+        V = heapq.heappop(heap)
+        layer = layers.pop(V)
+        prog.to(V)
+        live -= len(layer)
+        LAST_SWEEP["fronts"] += len(layer)
+        LAST_SWEEP["max_layer"] = max(LAST_SWEEP["max_layer"], len(layer))
+        for front, c in layer.items():
+            b = (front & -front).bit_length() - 1
+            for j in cands[b]:
+                if (own[j] | bad[j]) & front:
+                    continue
+                closing = front & opp[j]
+                partner = ((closing & even) << 1) | ((closing >> 1) & even)
+                nf = (front ^ closing) | (own[j] & ~partner)
+                if nf == 0:
+                    done += c
+                    continue
+                w = V + vol[j]
+                target = layers.get(w)
+                if target is None:
+                    target = layers[w] = {}
+                    heapq.heappush(heap, w)
+                old = target.get(nf)
+                if old is None:
+                    target[nf] = c
+                    live += 1
+                else:
+                    target[nf] = old + c
+    return done
+
+
+# ---------------------------------------------------------------------- numba engine
+class _Table:
+    """One layer of fronts: an open-addressing hash table of rows."""
+
+    def __init__(self, width: int, limbs: int, dtype: Any, sent: int, cap: int = 1 << 12) -> None:
+        self.keys = np.full((cap, width), sent, dtype=dtype)
+        self.hashes = np.zeros(cap, dtype=np.uint64)
+        self.counts = np.zeros((cap, limbs), dtype=np.uint64)
+        self.size = 0
+        self.sent = sent
+
+    def limit(self) -> int:
+        """Entries allowed before the table grows (load 5/8)."""
+        return (self.hashes.shape[0] * 5) // 8
+
+    def grow(self) -> None:
+        """Double the capacity (rehash)."""
+        from geometry.front_kernels import insert
+
+        cap = 2 * self.hashes.shape[0]
+        used = np.flatnonzero(self.hashes)
+        old_keys, old_counts = self.keys, self.counts
+        self.keys = np.full((cap, old_keys.shape[1]), self.sent, dtype=old_keys.dtype)
+        self.hashes = np.zeros(cap, dtype=np.uint64)
+        self.counts = np.zeros((cap, old_counts.shape[1]), dtype=np.uint64)
+        self.size, _, _ = insert(
+            self.keys, self.hashes, self.counts, old_keys, old_counts, used, 0, 0, cap, self.sent
+        )
+
+    def add(self, rows: np.ndarray, counts: np.ndarray, sel: np.ndarray) -> None:
+        """Insert ``rows[sel]`` with their counts, growing as needed."""
+        from geometry.front_kernels import insert
+
+        q = 0
+        while True:
+            self.size, q, status = insert(
+                self.keys, self.hashes, self.counts, rows, counts, sel, q, self.size,
+                self.limit(), self.sent,
+            )  # fmt: skip
+            if status == -1:
+                raise _Overflow
+            if status == 0:
+                return
+            self.grow()
+
+    def widen(self, width: int) -> None:
+        pad = np.full((self.keys.shape[0], width - self.keys.shape[1]), self.sent, self.keys.dtype)
+        self.keys = np.concatenate([self.keys, pad], axis=1)
+
+    def entries(self) -> tuple[np.ndarray, np.ndarray]:
+        used = np.flatnonzero(self.hashes)
+        return self.keys[used], self.counts[used]
+
+
+class _Overflow(Exception):
+    """A count outgrew its limbs (the sweep is redone with more)."""
+
+
+def _limbs_to_int(limbs: np.ndarray) -> int:
+    return sum(int(x) << (64 * k) for k, x in enumerate(limbs))
+
+
+def _int_to_limbs(x: int, limbs: int) -> list[int]:
+    if x >> (64 * limbs):
+        raise _Overflow
+    return [(x >> (64 * k)) & ((1 << 64) - 1) for k in range(limbs)]
+
+
+def _bits(x: int) -> list[int]:
+    out = []
+    while x:
+        low = x & -x
+        out.append(low.bit_length() - 1)
+        x ^= low
+    return out
+
+
+def _numba_sweep(S: FrontSystem, layers: dict[int, dict[int, int]], prog: _Volume) -> int:
+    """Finish the sweep from the Python layers with the numba kernels."""
+    limbs = 2
+    while True:
+        try:
+            return _numba_run(S, layers, prog, limbs)
+        except _Overflow:
+            limbs *= 2
+
+
+def _numba_run(S: FrontSystem, py_layers: dict[int, dict[int, int]], prog: _Volume, limbs: int) -> int:
+    from geometry.front_kernels import expand
+
+    nbits = 2 * S.n_facets
+    dtype: Any = np.uint16 if nbits < 0xFFFF else np.int32
+    sent = int(np.iinfo(dtype).max)
+    m = len(S.own)
+    own_ptr = np.zeros(m + 1, dtype=np.int64)
+    own_ptr[1:] = np.cumsum([len(b) for b in S.own])
+    own_bits = np.array([b for bits in S.own for b in bits], dtype=np.int64)
+    cand_ptr = np.zeros(nbits + 1, dtype=np.int64)
+    cand_ptr[1:] = np.cumsum([len(c) for c in S.cands])
+    cand_idx = np.array([j for c in S.cands for j in c], dtype=np.int64)
+    words = max(1, (S.n_facets + 63) // 64)
+    bad = np.zeros((m, words), dtype=np.uint64)
+    for j, fs in enumerate(S.blocked):
+        for f in fs:
+            bad[j, f >> 6] |= np.uint64(1 << (f & 63))
+    vols = sorted(set(S.volumes))
+    vol_of = {v: i for i, v in enumerate(vols)}
+    vol_idx = np.array([vol_of[v] for v in S.volumes], dtype=np.int64)
+    max_cands = max((len(c) for c in S.cands), default=1) or 1
+
+    width = 8
+    for layer in py_layers.values():
+        for front in layer:
+            width = max(width, front.bit_count())
+    width = 1 << (width - 1).bit_length()
+    tables: dict[int, _Table] = {}
+    heap: list[int] = []
+    for V, layer in py_layers.items():
+        T = _Table(width, limbs, dtype, sent)
+        rows = np.full((len(layer), width), sent, dtype=dtype)
+        cnts = np.zeros((len(layer), limbs), dtype=np.uint64)
+        for r, (front, c) in enumerate(layer.items()):
+            bits = _bits(front)
+            rows[r, : len(bits)] = bits
+            cnts[r] = _int_to_limbs(c, limbs)
+        T.add(rows, cnts, np.arange(len(layer), dtype=np.int64))
+        tables[V] = T
+        heapq.heappush(heap, V)
+    done = np.zeros(limbs, dtype=np.uint64)
+    chunk = max(1, _CHUNK_ROWS // max_cands)
+    out_keys = np.empty((chunk * max_cands, width), dtype=dtype)
+    out_counts = np.empty((chunk * max_cands, limbs), dtype=np.uint64)
+    out_vol = np.empty(chunk * max_cands, dtype=np.int64)
+    while heap:
+        V = heapq.heappop(heap)
+        prog.to(V)
+        keys, counts = tables.pop(V).entries()
+        LAST_SWEEP["fronts"] += keys.shape[0]
+        LAST_SWEEP["max_layer"] = max(LAST_SWEEP["max_layer"], keys.shape[0])
+        if keys.shape[1] < width:
+            keys = np.concatenate(
+                [keys, np.full((keys.shape[0], width - keys.shape[1]), sent, dtype)], axis=1
+            )
+        r, n = 0, keys.shape[0]
+        while r < n:
+            stop = min(n, r + chunk)
+            n_out, r, status = expand(
+                keys, counts, r, stop, cand_ptr, cand_idx, own_ptr, own_bits, bad, vol_idx,
+                out_keys, out_counts, out_vol, done, sent,
+            )  # fmt: skip
+            if status == -1:
+                raise _Overflow
+            _distribute(
+                tables, heap, V, vols, out_keys, out_counts, out_vol, n_out, width, limbs, dtype, sent
+            )
+            if status == -2:
+                width *= 2
+                for T in tables.values():
+                    T.widen(width)
+                keys = np.concatenate([keys, np.full((n, width // 2), sent, dtype)], axis=1)
+                out_keys = np.empty((chunk * max_cands, width), dtype=dtype)
+        del keys, counts
+    LAST_SWEEP.update(engine="numba", width=width, limbs=limbs)
+    return _limbs_to_int(done)
+
+
+def _distribute(
+    tables: dict[int, _Table],
+    heap: list[int],
+    V: int,
+    vols: Sequence[int],
+    out_keys: np.ndarray,
+    out_counts: np.ndarray,
+    out_vol: np.ndarray,
+    n_out: int,
+    width: int,
+    limbs: int,
+    dtype: Any,
+    sent: int,
+) -> None:
+    if n_out == 0:
+        return
+    ov = out_vol[:n_out]
+    first = int(ov[0])
+    groups = [(first, np.arange(n_out, dtype=np.int64))] if (ov == first).all() else [
+        (int(i), np.flatnonzero(ov == i).astype(np.int64)) for i in np.unique(ov)
+    ]  # fmt: skip
+    for i, sel in groups:
+        w = V + vols[i]
+        T = tables.get(w)
+        if T is None:
+            T = tables[w] = _Table(width, limbs, dtype, sent)
+            heapq.heappush(heap, w)
+        T.add(out_keys, out_counts, sel)
