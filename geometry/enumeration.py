@@ -62,7 +62,7 @@ from geometry.configuration import PointConfiguration, Simplex
 from geometry.counting import FrontSystem, count_fronts
 from geometry.empty import empty_simplices
 from geometry.errors import InvalidConfiguration
-from geometry.hull import is_boundary_face, placing_triangulation
+from geometry.hull import placing_triangulation
 from geometry.intersection import incompatibility_masks
 from geometry.predicates import combinations_array, determinants, orientations
 from geometry.simplices import simplices as all_simplices
@@ -119,6 +119,17 @@ def generic_interior_point(A: PointConfiguration, seed: int = 0) -> tuple[Fracti
     >>> all(0 < x < 2 for x in q) and q[0] != q[1] and q[0] + q[1] != 2
     True
     """
+    base, w = _generic_weights(A, seed)
+    tot = sum(w)
+    return tuple(
+        sum((Fraction(wi) * A.points[b][c] for wi, b in zip(w, base, strict=True)), Fraction(0)) / tot
+        for c in range(A.d)
+    )
+
+
+@lru_cache(maxsize=64)
+def _generic_weights(A: PointConfiguration, seed: int = 0) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    """``(base, w)``: the generic point is ``sum_b w_b A[b] / sum_b w_b``."""
     A.require_full_dimension("a generic interior point")
     d, n = A.d, A.n
     base: list[int] = []
@@ -127,29 +138,70 @@ def generic_interior_point(A: PointConfiguration, seed: int = 0) -> tuple[Fracti
             base.append(i)
     rng = random.Random(seed)
     for _ in range(200):
-        w = [Fraction(rng.randint(1, 10**6)) for _ in base]
-        tot = sum(w, Fraction(0))
-        q = tuple(
-            sum((wi * A.points[b][c] for wi, b in zip(w, base, strict=True)), Fraction(0)) / tot
-            for c in range(d)
-        )
-        if _is_generic(A, q):
-            return q
+        w = tuple(rng.randint(1, 10**6) for _ in base)
+        if _is_generic(A, tuple(base), w):
+            return tuple(base), w
     raise ArithmeticError("no generic interior point found")  # pragma: no cover
 
 
-def _is_generic(A: PointConfiguration, q: tuple[Fraction, ...]) -> bool:
+def _point_signs(
+    A: PointConfiguration, rows: np.ndarray, slot: int, base: tuple[int, ...], w: tuple[int, ...]
+) -> np.ndarray:
+    """``sign det`` of each row of ``rows`` (``d + 1`` point indices) with column ``slot``
+    replaced by the generic point ``q = sum_b w_b A[b] / W``, exactly.
+
+    ``det`` is affine in each point and the weights sum to ``W > 0``, so
+    ``W det(.., q, ..) = sum_b w_b det(.., A[b], ..)``: small integer determinants of ``A``
+    (int64 when they provably fit) instead of determinants over ``q``'s denominators.
+    """
+    acc: Any = None
+    for b, wb in zip(base, w, strict=True):
+        idx = rows.copy()
+        idx[:, slot] = b
+        det = determinants(A, idx)
+        if det.dtype == np.int64 and int(np.abs(det).max(initial=0)) < 2**62 // (len(w) * 10**6 + 1):
+            term = det * wb
+        else:
+            term = det.astype(object) * wb
+        acc = term if acc is None else acc + term
+    assert acc is not None
+    return np.sign(acc).astype(np.int8)
+
+
+def _is_generic(A: PointConfiguration, base: tuple[int, ...], w: tuple[int, ...]) -> bool:
+    n, d = A.n, A.d
+    tot = sum(w)
+    q = tuple(
+        sum(Fraction(wi * A.points[b][c]) for wi, b in zip(w, base, strict=True)) / tot for c in range(d)
+    )
     if q in set(A.points):
         return False
-    B = PointConfiguration([*A.points, q])
-    n, d = A.n, A.d
     for block in combinations_array(n, d):
-        idx = np.concatenate([block, np.full((block.shape[0], 1), n, dtype=np.intp)], axis=1)
-        det = determinants(B, idx)
-        for r in np.flatnonzero(det == 0):
-            if A.is_independent(tuple(int(x) for x in block[r])):
-                return False
+        idx = np.concatenate([block, np.zeros((block.shape[0], 1), dtype=np.intp)], axis=1)
+        zero = np.flatnonzero(_point_signs(A, idx, d, base, w) == 0)
+        if zero.size and _spanning(A, block[zero]).any():
+            return False
     return True
+
+
+def _spanning(A: PointConfiguration, blocks: np.ndarray) -> np.ndarray:
+    """Which ``d``-subsets (rows) are affinely independent: some point of the
+    (full-dimensional) configuration lies off their affine hull."""
+    return (_side_signs(A, blocks) != 0).any(axis=1)
+
+
+def _side_signs(A: PointConfiguration, blocks: np.ndarray) -> np.ndarray:
+    """``sign det(block, p)`` for every row of ``blocks`` (``d`` points) and every point ``p``."""
+    n, d = A.n, A.d
+    out = np.empty((blocks.shape[0], n), dtype=np.int8)
+    step = max(1, 200_000 // max(n, 1))
+    for a in range(0, blocks.shape[0], step):
+        b = blocks[a : a + step]
+        idx = np.empty((b.shape[0] * n, d + 1), dtype=np.intp)
+        idx[:, :d] = np.repeat(b, n, axis=0)
+        idx[:, d] = np.tile(np.arange(n), b.shape[0])
+        out[a : a + b.shape[0]] = np.sign(determinants(A, idx)).astype(np.int8).reshape(b.shape[0], n)
+    return out
 
 
 # ---------------------------------------------------------------------- the search problem
@@ -196,12 +248,11 @@ def _diagonal_key(A: PointConfiguration) -> Callable[[Simplex], tuple[Any, ...]]
     Measured on grids, this order reaches about 10x fewer fronts than the lexicographic
     one (grid:6x6, fine: 2.05 M against 19.9 M), see docs/performance.md.
     """
-    P = A.points
-    d = A.d
+    P = A.int_array  # the points scaled by a positive integer: the same order
+    W = [P.sum(axis=1).tolist(), *(P[:, c].tolist() for c in range(A.d - 1, 0, -1))]
 
     def key(f: Simplex) -> tuple[Any, ...]:
-        total = sum((sum(P[v], Fraction(0)) for v in f), Fraction(0))
-        return (total, *(sum((P[v][c] for v in f), Fraction(0)) for c in range(d - 1, 0, -1)), f)
+        return (*(sum(col[v] for v in f) for col in W), f)
 
     return key
 
@@ -221,7 +272,12 @@ def _fronts(A: PointConfiguration, fine: bool, order: str = "lex") -> _Fronts:
     for s in S:
         for i in range(d + 1):
             facet_set.add(s[:i] + s[i + 1 :])
-    interior = [f for f in facet_set if not is_boundary_face(A, f)]
+    candidates = sorted(facet_set)
+    interior: list[Simplex] = []
+    if candidates:
+        sg = _side_signs(A, np.array(candidates, dtype=np.intp).reshape(len(candidates), d))
+        inner = (sg > 0).any(axis=1) & (sg < 0).any(axis=1)  # points on both sides
+        interior = [f for f, keep in zip(candidates, inner.tolist(), strict=True) if keep]
     if order == "diagonal":
         interior.sort(key=_diagonal_key(A))
     else:
@@ -243,17 +299,14 @@ def _fronts(A: PointConfiguration, fine: bool, order: str = "lex") -> _Fronts:
             opp[j] |= 1 << (bit ^ 1)
             by_own.setdefault(bit, []).append(j)
     cands = {b ^ 1: js for b, js in by_own.items()}
-    q = generic_interior_point(A)
-    B = PointConfiguration([*A.points, q])
+    base, w = _generic_weights(A)
     starts = []
     volumes: list[int] = []
     g = 1
     if m:
         inside = np.ones(m, dtype=bool)
         for i in range(d + 1):
-            idx = Sarr.copy()
-            idx[:, i] = A.n
-            inside &= orientations(B, idx) == np.array(chi, dtype=np.int8)
+            inside &= _point_signs(A, Sarr, i, base, w) == np.array(chi, dtype=np.int8)
         starts = [int(j) for j in np.flatnonzero(inside)]
         volumes = [abs(int(v)) for v in determinants(A, Sarr)]
         g = math.gcd(*volumes)
@@ -286,11 +339,11 @@ def _front_system(A: PointConfiguration, fine: bool, order: str = "diagonal") ->
 
 
 def _bit_positions(x: int) -> list[int]:
-    out = []
-    while x:
-        low = x & -x
-        out.append(low.bit_length() - 1)
-        x ^= low
+    """The positions of the set bits of ``x >= 0``, ascending."""
+    if not x:
+        return []
+    raw = np.frombuffer(x.to_bytes((x.bit_length() + 7) // 8, "little"), dtype=np.uint8)
+    out: list[int] = np.flatnonzero(np.unpackbits(raw, bitorder="little")).tolist()
     return out
 
 

@@ -59,10 +59,58 @@ def determinants(config: PointConfiguration, index: np.ndarray) -> np.ndarray:
             - a[:, 1] * (b[:, 0] * c[:, 2] - b[:, 2] * c[:, 0])
             + a[:, 2] * (b[:, 0] * c[:, 1] - b[:, 1] * c[:, 0])
         )
+    if P.dtype == np.int64 and _bareiss_fits(V, d):
+        return _bareiss_int64(np.stack(V, axis=1))
     out = np.empty(index.shape[0], dtype=object)
     for r in range(index.shape[0]):
         out[r] = det_int([[int(x) for x in V[k][r]] for k in range(d)])
     return out
+
+
+def _bareiss_fits(V: list[np.ndarray], d: int) -> bool:
+    """Whether fraction-free elimination of these ``d x d`` matrices stays in int64.
+
+    Every intermediate of Bareiss' algorithm is a minor, bounded by Hadamard's bound
+    ``(d a^2)^(d/2)`` (``a`` the largest entry); the products of two stay below ``2^62``.
+    """
+    a = max(int(np.abs(v).max()) for v in V)
+    return (d * a * a) ** d < 2**62
+
+
+def _bareiss_int64(M: np.ndarray) -> np.ndarray:
+    """Exact determinants of int64 matrices ``M`` (shape ``(m, d, d)``) by Bareiss'
+    fraction-free elimination with row pivoting, vectorized over the matrices; the caller
+    guarantees that no minor overflows (:func:`_bareiss_fits`)."""
+    M = M.astype(np.int64, copy=True)
+    m, d, _ = M.shape
+    sign = np.ones(m, dtype=np.int64)
+    zero = np.zeros(m, dtype=bool)
+    prev = np.ones(m, dtype=np.int64)
+    rows = np.arange(m)
+    for k in range(d - 1):
+        bad = M[:, k, k] == 0
+        if bad.any():
+            sub = np.flatnonzero(bad)
+            col = M[sub, k:, k] != 0
+            has = col.any(axis=1)
+            zero[sub[~has]] = True
+            M[sub[~has]] = np.eye(d, dtype=np.int64)
+            sw = sub[has]
+            r = k + np.argmax(col[has], axis=1)
+            tmp = M[sw, k, :].copy()
+            M[sw, k, :] = M[sw, r, :]
+            M[sw, r, :] = tmp
+            sign[sw] = -sign[sw]
+            prev[sub[~has]] = 1
+        piv = M[:, k, k]
+        M[:, k + 1 :, k + 1 :] = (
+            M[:, k + 1 :, k + 1 :] * piv[:, None, None] - M[:, k + 1 :, k, None] * M[:, k, None, k + 1 :]
+        ) // prev[:, None, None]
+        prev = piv.copy()
+        prev[zero] = 1
+    det = sign * M[rows, d - 1, d - 1]
+    det[zero] = 0
+    return det
 
 
 def orientations(config: PointConfiguration, index: np.ndarray) -> np.ndarray:
