@@ -1,103 +1,176 @@
 """Benchmark: counting and listing all / fine triangulations, tripoly against TOPCOM.
 
-Run ``.venv/bin/python benchmarks/bench_triangulations.py [--repeat K]``.  For each
-configuration the script times, cold (every cache of tripoly cleared before each run;
-TOPCOM's time is the wall time of the subprocess, start-up included), the best of
-``K`` runs of
+Run ``.venv/bin/python benchmarks/bench_triangulations.py [--repeat K] [--only NAME]
+[--big] [--topcom-timeout S]``.  Every measurement runs in a fresh process (so every
+in-memory cache of tripoly is cold; numba's compiled kernels come from its disk cache,
+as in any second run), timed inside the process for tripoly and as the wall time of the
+subprocess for TOPCOM (start-up included).  The peak memory of each process (its maximum
+resident set size, from ``os.wait4``) is recorded next to the time.  Best of ``K`` runs
+for the time, largest peak.
 
 - counting: ``count_triangulations(A)`` vs ``topcom-points2nalltriangs``, and the fine
   variants vs ``topcom-points2nallfinetriangs``;
 - listing: ``list(triangulations(A))`` (``Triangulation`` objects) vs
-  ``topcom-points2alltriangs`` (which prints every triangulation),
+  ``topcom-points2alltriangs`` (which prints every triangulation).
 
-checks that the numbers agree, and prints the ratio tripoly / TOPCOM (goal: <= 3).
+The numbers must agree.  The script prints the ratio tripoly / TOPCOM per row (goal:
+<= 1 for counting, <= 3 for listing) and the load average before and after: the
+machine may be shared.  ``--big`` adds the fine triangulations of the 6x6 and 7x7 grids
+(tripoly only; TOPCOM would list 10^14 and more triangulations one by one).
 """
 
 from __future__ import annotations
 
 import argparse
-import gc
+import itertools
+import json
+import os
 import random
+import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests"))
 
-from topcom import available, count, run  # tests/topcom.py
+from topcom import available, homogeneous  # noqa: E402  (tests/topcom.py)
 
-import geometry.circuits
-import geometry.empty
-import geometry.enumeration
-import geometry.hull
-import geometry.simplices
-from geometry.configuration import PointConfiguration
-from geometry.enumeration import count_triangulations, triangulations
+from geometry.configuration import PointConfiguration  # noqa: E402
 
 
-def configurations() -> list[tuple[str, PointConfiguration]]:
+def grid(*sizes: int) -> PointConfiguration:
+    """The grid of ``sizes[0] x sizes[1] x ...`` points."""
+    return PointConfiguration([list(p) for p in itertools.product(*(range(k) for k in sizes))])
+
+
+def simplex_product(a: int, b: int) -> PointConfiguration:
+    """``Δa × Δb``: the points ``(e_i, f_j)`` in ``R^(a+b)`` (``e_0 = f_0 = 0``)."""
+    pts = []
+    for i in range(a + 1):
+        for j in range(b + 1):
+            v = [0] * (a + b)
+            if i:
+                v[i - 1] = 1
+            if j:
+                v[a + j - 1] = 1
+            pts.append(v)
+    return PointConfiguration(pts)
+
+
+def _random_planar() -> PointConfiguration:
     rng = random.Random(1)
-    planar12 = PointConfiguration([[rng.randint(0, 1000), rng.randint(0, 1000)] for _ in range(12)])
+    return PointConfiguration([[rng.randint(0, 1000), rng.randint(0, 1000)] for _ in range(12)])
+
+
+def _random_spatial() -> PointConfiguration:
     rng = random.Random(1)
-    spatial10 = PointConfiguration([[rng.randint(0, 1000) for _ in range(3)] for _ in range(10)])
-    grid34 = PointConfiguration([[x, y] for x in range(3) for y in range(4)])
-    grid44 = PointConfiguration([[x, y] for x in range(4) for y in range(4)])
-    grid223 = PointConfiguration([[x, y, z] for x in range(3) for y in range(2) for z in range(2)])
-    return [
-        ("12 random planar points", planar12),
-        ("3x4 grid", grid34),
-        ("10 random points in R^3", spatial10),
-        ("3x2x2 grid (R^3)", grid223),
-        ("4x4 grid (count only)", grid44),
-    ]
+    return PointConfiguration([[rng.randint(0, 1000) for _ in range(3)] for _ in range(10)])
 
 
-def clear_caches() -> None:
-    """Forget every per-configuration cache of tripoly (lru caches in the geometry modules)."""
-    for module in (
-        geometry.circuits,
-        geometry.empty,
-        geometry.enumeration,
-        geometry.hull,
-        geometry.simplices,
-    ):
-        for obj in vars(module).values():
-            clear = getattr(obj, "cache_clear", None)
-            if callable(clear):
-                clear()
+# name -> (builder, tasks); tasks among "all", "fine", "list"
+CONFIGURATIONS: dict[str, tuple[Callable[[], PointConfiguration], tuple[str, ...]]] = {
+    "12 random planar points": (_random_planar, ("all", "fine", "list")),
+    "3x4 grid": (lambda: grid(3, 4), ("all", "fine", "list")),
+    "10 random points in R^3": (_random_spatial, ("all", "fine", "list")),
+    "3x2x2 grid (R^3)": (lambda: grid(3, 2, 2), ("all", "list")),
+    "4x4 grid": (lambda: grid(4, 4), ("all", "fine")),
+    "Δ2×Δ2": (lambda: simplex_product(2, 2), ("all", "list")),
+    "Δ3×Δ2": (lambda: simplex_product(3, 2), ("all",)),
+    "Δ4×Δ2": (lambda: simplex_product(4, 2), ("all",)),
+    "Δ3×Δ3": (lambda: simplex_product(3, 3), ("all",)),
+    "4-cube": (lambda: grid(2, 2, 2, 2), ("all",)),
+}
+BIG: dict[str, tuple[Callable[[], PointConfiguration], tuple[str, ...]]] = {
+    "6x6 grid": (lambda: grid(6, 6), ("fine",)),
+    "7x7 grid": (lambda: grid(7, 7), ("fine",)),
+}
+PROGRAMS = {
+    "all": "topcom-points2nalltriangs",
+    "fine": "topcom-points2nallfinetriangs",
+    "list": "topcom-points2alltriangs",
+}
 
 
-def fresh(A: PointConfiguration) -> PointConfiguration:
-    """An equal configuration without its cached properties."""
-    return PointConfiguration(A.points, name=A.name)
+def child(name: str, task: str) -> None:
+    """Run one tripoly measurement and print ``{"value", "seconds"}`` (JSON)."""
+    from geometry.enumeration import count_triangulations, triangulations
+
+    builder, _ = {**CONFIGURATIONS, **BIG}[name]
+    A = builder()
+    t0 = time.perf_counter()
+    if task == "list":
+        value = sum(1 for _ in triangulations(A))
+    else:
+        value = count_triangulations(A, fine=task == "fine")
+    print(json.dumps({"value": value, "seconds": time.perf_counter() - t0}))
 
 
-def best(f: Callable[[], Any], repeat: int) -> tuple[float, Any]:
-    times, value = [], None
-    for _ in range(repeat):
-        clear_caches()
-        gc.collect()
-        t0 = time.perf_counter()
-        value = f()
-        times.append(time.perf_counter() - t0)
-    return min(times), value
+def _popen(cmd: list[str], **kw: object) -> tuple[subprocess.Popen[bytes], Path]:
+    """Start ``cmd`` under GNU time (``-f %M``, peak RSS in kB, written to a file).
+
+    A process forked from this Python process would report at least this process's own
+    size (Linux keeps the pre-``exec`` peak), so the measured program is the grandchild of
+    the small ``time`` process; ``time`` reports the peak of its waited-for descendants.
+    """
+    fd, name = tempfile.mkstemp(suffix=".rss")
+    os.close(fd)
+    full = ["/usr/bin/time", "-f", "%M", "-o", name, *cmd]
+    return subprocess.Popen(full, **kw), Path(name)  # type: ignore[call-overload]
 
 
-def topcom_best(program: str, A: PointConfiguration, repeat: int, listing: bool = False) -> tuple[float, int]:
-    times, value = [], 0
-    for _ in range(repeat):
-        if listing:
-            out, t = run(program, A)
-            value = sum(1 for line in out.splitlines() if ":=" in line)
-        else:
-            t0 = time.perf_counter()
-            value = count(program, A)
-            t = time.perf_counter() - t0
-        times.append(t)
-    return min(times), value
+def _wait(proc: subprocess.Popen[bytes], rss: Path) -> tuple[int, float]:
+    """Reap ``proc``: ``(exit code, peak RSS in MB)``."""
+    code = proc.wait()
+    text = rss.read_text().strip().splitlines()
+    rss.unlink()
+    peak = float(text[-1]) / 1024 if text and text[-1].isdigit() else float("nan")
+    return code, peak
+
+
+def run_tripoly(name: str, task: str, timeout: float) -> tuple[int | None, float, float]:
+    """``(value, seconds, peak MB)`` of one tripoly run in a fresh process."""
+    cmd = ["timeout", str(timeout), sys.executable, __file__, "--child", name, task]
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    proc, rss = _popen(cmd, stdout=subprocess.PIPE, env=env)
+    assert proc.stdout is not None
+    out = proc.stdout.read()
+    code, peak = _wait(proc, rss)
+    if code != 0:
+        return None, float("inf"), peak
+    result = json.loads(out.decode().strip().splitlines()[-1])
+    return int(result["value"]), float(result["seconds"]), peak
+
+
+def run_topcom(A: PointConfiguration, task: str, timeout: float) -> tuple[int | None, float, float]:
+    """``(value, wall seconds, peak MB)`` of one TOPCOM run (``None`` on timeout)."""
+    t0 = time.perf_counter()
+    proc, rss = _popen(
+        ["timeout", str(timeout), PROGRAMS[task]],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.DEVNULL,
+    )
+    assert proc.stdin is not None and proc.stdout is not None
+    proc.stdin.write(homogeneous(A).encode())
+    proc.stdin.close()
+    if task == "list":
+        lines = 0
+        for line in proc.stdout:
+            lines += b":=" in line
+        value: int | None = lines
+    else:
+        out = proc.stdout.read()
+        digits = [ln.strip() for ln in out.decode().splitlines() if ln.strip().isdigit()]
+        value = int(digits[-1]) if digits else None
+    code, peak = _wait(proc, rss)
+    seconds = time.perf_counter() - t0
+    if code != 0:
+        return None, seconds, peak
+    return value, seconds, peak
 
 
 def main() -> None:
@@ -105,47 +178,72 @@ def main() -> None:
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     parser.add_argument("--repeat", type=int, default=3, help="runs per measurement (best is kept)")
+    parser.add_argument("--only", action="append", help="run only these configurations (repeatable)")
+    parser.add_argument("--big", action="store_true", help="add the 6x6 and 7x7 grids (tripoly only)")
+    parser.add_argument("--topcom-timeout", type=float, default=600.0, help="seconds per TOPCOM run")
+    parser.add_argument("--timeout", type=float, default=900.0, help="seconds per tripoly run")
+    parser.add_argument("--json", help="also write the rows to this file")
+    parser.add_argument("--child", nargs=2, help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.child:
+        child(*args.child)
+        return
     if not available():
         raise SystemExit("TOPCOM (topcom-points2nalltriangs) is not installed")
-    rows = []
-    for name, A in configurations():
-        tasks = [
-            (
-                "count all",
-                lambda A=A: count_triangulations(fresh(A)),
-                "topcom-points2nalltriangs",
-                False,
-            ),
-            (
-                "count fine",
-                lambda A=A: count_triangulations(fresh(A), fine=True),
-                "topcom-points2nallfinetriangs",
-                False,
-            ),
-        ]
-        if "count only" not in name:
-            tasks.append(
-                (
-                    "list all",
-                    lambda A=A: len(list(triangulations(fresh(A)))),
-                    "topcom-points2alltriangs",
-                    True,
-                )
-            )
-        for task, ours, program, listing in tasks:
-            t_ours, n_ours = best(ours, args.repeat)
-            t_theirs, n_theirs = topcom_best(program, A, args.repeat, listing)
-            if n_ours != n_theirs:
+    table = {**CONFIGURATIONS, **(BIG if args.big else {})}
+    names = [n for n in table if not args.only or n in args.only]
+    load0 = os.getloadavg()
+    print(f"load average at start: {load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f}", flush=True)
+    rows: list[dict[str, object]] = []
+    ratios: list[tuple[float, str]] = []
+    for name in names:
+        builder, tasks = table[name]
+        A = builder()
+        for task in tasks:
+            ours = [run_tripoly(name, task, args.timeout) for _ in range(args.repeat)]
+            n_ours = ours[0][0]
+            t_ours = min(r[1] for r in ours)
+            m_ours = max(r[2] for r in ours)
+            if name in BIG:
+                theirs: list[tuple[int | None, float, float]] = []
+            else:
+                theirs = [run_topcom(A, task, args.topcom_timeout) for _ in range(args.repeat)]
+            n_theirs = theirs[0][0] if theirs else None
+            if theirs and n_theirs is not None and n_ours != n_theirs:
                 raise SystemExit(f"{name}, {task}: tripoly {n_ours} != TOPCOM {n_theirs}")
-            rows.append((name, task, n_ours, t_ours, t_theirs))
+            t_theirs = min(r[1] for r in theirs) if theirs and n_theirs is not None else None
+            m_theirs = max(r[2] for r in theirs) if theirs and n_theirs is not None else None
+            rows.append(
+                {
+                    "configuration": name,
+                    "task": task,
+                    "count": n_ours,
+                    "tripoly_s": t_ours,
+                    "tripoly_MB": m_ours,
+                    "topcom_s": t_theirs,
+                    "topcom_MB": m_theirs,
+                }
+            )
+            if t_theirs is None:
+                other = "TOPCOM not run" if not theirs else f"TOPCOM > {args.topcom_timeout:.0f} s"
+                ratio = ""
+            else:
+                other = f"TOPCOM {t_theirs:8.3f} s {m_theirs:7.1f} MB"
+                ratio = f"ratio {t_ours / t_theirs:5.2f}"
+                if task != "list":
+                    ratios.append((t_ours / t_theirs, name))
             print(
-                f"{name:26s} {task:10s} {n_ours:>9d}   tripoly {t_ours:7.3f} s   "
-                f"TOPCOM {t_theirs:7.3f} s   ratio {t_ours / t_theirs:5.2f}",
+                f"{name:24s} {task:5s} {n_ours!s:>22s}   tripoly {t_ours:8.3f} s {m_ours:7.1f} MB   "
+                f"{other}   {ratio}",
                 flush=True,
             )
-    worst = max(r[3] / r[4] for r in rows)
-    print(f"\nworst ratio tripoly / TOPCOM: {worst:.2f} (goal <= 3)")
+    load1 = os.getloadavg()
+    print(f"load average at end: {load1[0]:.2f} {load1[1]:.2f} {load1[2]:.2f}")
+    if ratios:
+        worst, where = max(ratios)
+        print(f"worst counting ratio tripoly / TOPCOM: {worst:.2f} ({where}, goal <= 1)")
+    if args.json:
+        Path(args.json).write_text(json.dumps({"load": [load0, load1], "rows": rows}) + "\n")
 
 
 if __name__ == "__main__":

@@ -60,7 +60,8 @@ _CHUNK_ROWS = 1 << 20
 
 LAST_SWEEP: dict[str, Any] = {}
 """Statistics of the last sweep: ``engine``, ``fronts`` (all fronts processed),
-``max_layer`` (largest layer), ``width`` (numba row width), ``limbs``."""
+``max_layer`` (largest layer), ``width`` (numba row width), ``longest`` (longest front
+seen by numba), ``limbs``."""
 """Rows of children produced per kernel call (bounds the output buffer)."""
 
 
@@ -202,32 +203,33 @@ def count_fronts(
 
 # ---------------------------------------------------------------------- numba engine
 class _Table:
-    """One layer of fronts: an open-addressing hash table of rows."""
+    """One layer of fronts: dense entries and a hash index (:func:`front_kernels.insert`)."""
 
     def __init__(self, width: int, limbs: int, dtype: Any, sent: int, cap: int = 1 << 12) -> None:
-        self.keys = np.full((cap, width), sent, dtype=dtype)
-        self.hashes = np.zeros(cap, dtype=np.uint64)
-        self.counts = np.zeros((cap, limbs), dtype=np.uint64)
+        self.slots = np.zeros(2 * cap, dtype=np.int64 if cap >= 1 << 30 else np.int32)
+        self.hashes = np.empty(cap, dtype=np.uint64)
+        self.keys = np.empty((cap, width), dtype=dtype)
+        self.counts = np.empty((cap, limbs), dtype=np.uint64)
         self.size = 0
         self.sent = sent
 
-    def limit(self) -> int:
-        """Entries allowed before the table grows (load 5/8)."""
-        return (self.hashes.shape[0] * 5) // 8
-
     def grow(self) -> None:
-        """Double the capacity (rehash)."""
-        from geometry.front_kernels import insert
+        """Make room: more entries (x 1.5) and, when the index is 3/4 full, twice the index."""
+        from geometry.front_kernels import reindex
 
-        cap = 2 * self.hashes.shape[0]
-        used = np.flatnonzero(self.hashes)
-        old_keys, old_counts = self.keys, self.counts
-        self.keys = np.full((cap, old_keys.shape[1]), self.sent, dtype=old_keys.dtype)
-        self.hashes = np.zeros(cap, dtype=np.uint64)
-        self.counts = np.zeros((cap, old_counts.shape[1]), dtype=np.uint64)
-        self.size, _, _ = insert(
-            self.keys, self.hashes, self.counts, old_keys, old_counts, used, 0, 0, cap, self.sent
-        )
+        n = self.size
+        if n >= self.keys.shape[0]:
+            cap = self.keys.shape[0] + self.keys.shape[0] // 2 + 1
+            for name in ("hashes", "keys", "counts"):
+                old = getattr(self, name)
+                new = np.empty((cap, *old.shape[1:]), dtype=old.dtype)
+                new[:n] = old[:n]
+                setattr(self, name, new)
+                del old, new
+        if 4 * n >= 3 * self.slots.shape[0]:
+            size = 2 * self.slots.shape[0]
+            self.slots = np.zeros(size, dtype=np.int64 if size >= 1 << 31 else np.int32)
+            reindex(self.slots, self.hashes, n)
 
     def add(self, rows: np.ndarray, counts: np.ndarray, sel: np.ndarray) -> None:
         """Insert ``rows[sel]`` with their counts, growing as needed."""
@@ -236,9 +238,8 @@ class _Table:
         q = 0
         while True:
             self.size, q, status = insert(
-                self.keys, self.hashes, self.counts, rows, counts, sel, q, self.size,
-                self.limit(), self.sent,
-            )  # fmt: skip
+                self.slots, self.hashes, self.keys, self.counts, self.size, rows, counts, sel, q, self.sent
+            )
             if status == -1:
                 raise _Overflow
             if status == 0:
@@ -250,8 +251,9 @@ class _Table:
         self.keys = np.concatenate([self.keys, pad], axis=1)
 
     def entries(self) -> tuple[np.ndarray, np.ndarray]:
-        used = np.flatnonzero(self.hashes)
-        return self.keys[used], self.counts[used]
+        """The fronts and their counts (the index is dropped)."""
+        self.slots = np.zeros(0, dtype=np.int32)
+        return self.keys[: self.size], self.counts[: self.size]
 
 
 class _Overflow(Exception):
@@ -288,7 +290,7 @@ def _numba_sweep(S: FrontSystem, layers: dict[int, dict[int, int]], prog: _Volum
 
 
 def _numba_run(S: FrontSystem, py_layers: dict[int, dict[int, int]], prog: _Volume, limbs: int) -> int:
-    from geometry.front_kernels import expand
+    from geometry.front_kernels import expand, longest
 
     nbits = 2 * S.n_facets
     dtype: Any = np.uint16 if nbits < 0xFFFF else np.int32
@@ -314,7 +316,7 @@ def _numba_run(S: FrontSystem, py_layers: dict[int, dict[int, int]], prog: _Volu
     for layer in py_layers.values():
         for front in layer:
             width = max(width, front.bit_count())
-    width = 1 << (width - 1).bit_length()
+    width = 4 * ((width + 3) // 4)
     tables: dict[int, _Table] = {}
     heap: list[int] = []
     for V, layer in py_layers.items():
@@ -339,6 +341,7 @@ def _numba_run(S: FrontSystem, py_layers: dict[int, dict[int, int]], prog: _Volu
         keys, counts = tables.pop(V).entries()
         LAST_SWEEP["fronts"] += keys.shape[0]
         LAST_SWEEP["max_layer"] = max(LAST_SWEEP["max_layer"], keys.shape[0])
+        LAST_SWEEP["longest"] = max(LAST_SWEEP.get("longest", 0), longest(keys, keys.shape[0], sent))
         if keys.shape[1] < width:
             keys = np.concatenate(
                 [keys, np.full((keys.shape[0], width - keys.shape[1]), sent, dtype)], axis=1
@@ -356,10 +359,10 @@ def _numba_run(S: FrontSystem, py_layers: dict[int, dict[int, int]], prog: _Volu
                 tables, heap, V, vols, out_keys, out_counts, out_vol, n_out, width, limbs, dtype, sent
             )
             if status == -2:
-                width *= 2
+                width += 8
                 for T in tables.values():
                     T.widen(width)
-                keys = np.concatenate([keys, np.full((n, width // 2), sent, dtype)], axis=1)
+                keys = np.concatenate([keys, np.full((n, 8), sent, dtype)], axis=1)
                 out_keys = np.empty((chunk * max_cands, width), dtype=dtype)
         del keys, counts
     LAST_SWEEP.update(engine="numba", width=width, limbs=limbs)

@@ -277,7 +277,7 @@ def _fronts(A: PointConfiguration, fine: bool, order: str = "lex") -> _Fronts:
     if candidates:
         sg = _side_signs(A, np.array(candidates, dtype=np.intp).reshape(len(candidates), d))
         inner = (sg > 0).any(axis=1) & (sg < 0).any(axis=1)  # points on both sides
-        interior = [f for f, keep in zip(candidates, inner.tolist(), strict=True) if keep]
+        interior = [candidates[int(k)] for k in np.flatnonzero(inner)]
     if order == "diagonal":
         interior.sort(key=_diagonal_key(A))
     else:

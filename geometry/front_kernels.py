@@ -6,9 +6,9 @@ unsigned integers of ``K`` 64-bit limbs (little-endian); every addition checks f
 overflow, and the caller retries with more limbs if one occurs, so no count is ever
 reduced modulo anything.
 
-Layers of fronts live in open-addressing hash tables (linear probing): ``keys`` (rows),
-``hashes`` (``0`` = empty slot) and ``counts``.  Hashes stop at the sentinel, so widening
-the rows (more sentinel columns) keeps every hash.
+Layers of fronts live in hash tables: dense entries (``hashes``, ``keys``, ``counts``)
+and an open-addressing index over them (linear probing).  Hashes stop at the sentinel,
+so widening the rows (more sentinel columns) keeps every hash.
 
 Examples
 --------
@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["add_limbs", "expand", "insert", "row_hash"]
+__all__ = ["add_limbs", "expand", "insert", "longest", "reindex", "row_hash"]
 
 _FNV_OFFSET = np.uint64(0xCBF29CE484222325)
 _FNV_PRIME = np.uint64(0x100000001B3)
@@ -65,25 +65,28 @@ def row_hash(row: np.ndarray, sent: int) -> np.uint64:
 
 @njit(cache=True)
 def insert(
-    tkeys: np.ndarray,
-    thash: np.ndarray,
-    tcounts: np.ndarray,
+    slots: np.ndarray,
+    hashes: np.ndarray,
+    keys: np.ndarray,
+    counts: np.ndarray,
+    size: int,
     rows: np.ndarray,
     rcounts: np.ndarray,
     sel: np.ndarray,
     start: int,
-    size: int,
-    limit: int,
     sent: int,
 ) -> tuple[int, int, int]:
     """Add the rows ``sel[start:]`` (with their counts) to a table of ``size`` entries.
 
-    Returns ``(size, next, status)``: status ``0`` when all rows are in, ``1`` when the
-    table reached ``limit`` entries (``next`` is the first row not inserted; grow and call
-    again), ``-1`` when a count overflowed its limbs.  ``limit`` must stay below the
-    capacity (a power of two).
+    The table is dense (``hashes``, ``keys``, ``counts``: one entry per front, in order of
+    insertion) with an index of ``slots`` (entry + 1, ``0`` = empty; a power of two, linear
+    probing).  Returns ``(size, next, status)``: status ``0`` when all rows are in, ``1``
+    when the entries or the index are full (``next`` is the first row not inserted: grow
+    and call again), ``-1`` when a count overflowed its limbs.
     """
-    mask = np.uint64(thash.shape[0] - 1)
+    cap = slots.shape[0]
+    mask = np.uint64(cap - 1)
+    limit = min(keys.shape[0], (cap * 3) // 4)
     L = rows.shape[1]
     for q in range(start, sel.shape[0]):
         if size >= limit:
@@ -93,29 +96,56 @@ def insert(
         h = row_hash(row, sent)
         i = h & mask
         while True:
-            hh = thash[i]
-            if hh == np.uint64(0):
-                thash[i] = h
+            e = slots[i]
+            if e == 0:
+                slots[i] = size + 1
+                hashes[size] = h
                 for t in range(L):
-                    tkeys[i, t] = row[t]
-                for k in range(tcounts.shape[1]):
-                    tcounts[i, k] = rcounts[r, k]
+                    keys[size, t] = row[t]
+                for k in range(counts.shape[1]):
+                    counts[size, k] = rcounts[r, k]
                 size += 1
                 break
-            if hh == h:
+            e -= 1
+            if hashes[e] == h:
                 same = True
                 for t in range(L):
-                    if tkeys[i, t] != row[t]:
+                    if keys[e, t] != row[t]:
                         same = False
                         break
                     if row[t] == sent:
                         break
                 if same:
-                    if add_limbs(tcounts[i], rcounts[r]):
+                    if add_limbs(counts[e], rcounts[r]):
                         return size, q, -1
                     break
             i = (i + np.uint64(1)) & mask
     return size, sel.shape[0], 0
+
+
+@njit(cache=True)
+def reindex(slots: np.ndarray, hashes: np.ndarray, size: int) -> None:
+    """Rebuild the index ``slots`` (all zero on entry) of the first ``size`` entries."""
+    mask = np.uint64(slots.shape[0] - 1)
+    for e in range(size):
+        i = hashes[e] & mask
+        while slots[i] != 0:
+            i = (i + np.uint64(1)) & mask
+        slots[i] = e + 1
+
+
+@njit(cache=True)
+def longest(keys: np.ndarray, size: int, sent: int) -> int:
+    """The largest number of elements before the sentinel among the first ``size`` rows."""
+    best = 0
+    L = keys.shape[1]
+    for r in range(size):
+        n = 0
+        while n < L and keys[r, n] != sent:
+            n += 1
+        if n > best:
+            best = n
+    return best
 
 
 @njit(cache=True)
