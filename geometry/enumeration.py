@@ -50,7 +50,7 @@ from __future__ import annotations
 import math
 import random
 import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
@@ -64,7 +64,7 @@ from geometry.empty import empty_simplices
 from geometry.errors import InvalidConfiguration
 from geometry.hull import placing_triangulation
 from geometry.intersection import incompatibility_masks
-from geometry.predicates import combinations_array, determinants, orientations
+from geometry.predicates import combinations_array, determinants
 from geometry.simplices import simplices as all_simplices
 from geometry.triangulation import Triangulation
 
@@ -145,26 +145,26 @@ def _generic_weights(A: PointConfiguration, seed: int = 0) -> tuple[tuple[int, .
 
 
 def _point_signs(
-    A: PointConfiguration, rows: np.ndarray, slot: int, base: tuple[int, ...], w: tuple[int, ...]
+    A: PointConfiguration, rows: np.ndarray, slots: Sequence[int], base: tuple[int, ...], w: tuple[int, ...]
 ) -> np.ndarray:
     """``sign det`` of each row of ``rows`` (``d + 1`` point indices) with column ``slot``
-    replaced by the generic point ``q = sum_b w_b A[b] / W``, exactly.
+    replaced by the generic point ``q = sum_b w_b A[b] / W``, exactly; one row of the
+    result per slot.
 
     ``det`` is affine in each point and the weights sum to ``W > 0``, so
     ``W det(.., q, ..) = sum_b w_b det(.., A[b], ..)``: small integer determinants of ``A``
-    (int64 when they provably fit) instead of determinants over ``q``'s denominators.
+    (int64 when they provably fit), all in one batch, instead of determinants over
+    ``q``'s denominators.
     """
-    acc: Any = None
-    for b, wb in zip(base, w, strict=True):
-        idx = rows.copy()
-        idx[:, slot] = b
-        det = determinants(A, idx)
-        if det.dtype == np.int64 and int(np.abs(det).max(initial=0)) < 2**62 // (len(w) * 10**6 + 1):
-            term = det * wb
-        else:
-            term = det.astype(object) * wb
-        acc = term if acc is None else acc + term
-    assert acc is not None
+    m, k = rows.shape[0], len(base)
+    idx = np.repeat(rows[None, None, :, :], len(slots), axis=0).repeat(k, axis=1)
+    for a, slot in enumerate(slots):
+        idx[a, :, :, slot] = np.asarray(base, dtype=np.intp)[:, None]
+    det = determinants(A, idx.reshape(-1, rows.shape[1])).reshape(len(slots), k, m)
+    if det.dtype == np.int64 and int(np.abs(det).max(initial=0)) < 2**62 // (k * 10**6 + 1):
+        acc = (det * np.asarray(w, dtype=np.int64)[None, :, None]).sum(axis=1)
+    else:
+        acc = (det.astype(object) * np.asarray(w, dtype=object)[None, :, None]).sum(axis=1)
     return np.sign(acc).astype(np.int8)
 
 
@@ -178,7 +178,7 @@ def _is_generic(A: PointConfiguration, base: tuple[int, ...], w: tuple[int, ...]
         return False
     for block in combinations_array(n, d):
         idx = np.concatenate([block, np.zeros((block.shape[0], 1), dtype=np.intp)], axis=1)
-        zero = np.flatnonzero(_point_signs(A, idx, d, base, w) == 0)
+        zero = np.flatnonzero(_point_signs(A, idx, [d], base, w)[0] == 0)
         if zero.size and _spanning(A, block[zero]).any():
             return False
     return True
@@ -266,7 +266,8 @@ def _fronts(A: PointConfiguration, fine: bool, order: str = "lex") -> _Fronts:
     S = list(empty_simplices(A) if fine else all_simplices(A, d))
     m = len(S)
     Sarr = np.array(S, dtype=np.intp).reshape(m, d + 1)
-    chi = orientations(A, Sarr).tolist() if m else []
+    dets = determinants(A, Sarr) if m else np.zeros(0, dtype=np.int64)
+    chi = np.sign(dets).astype(np.int8).tolist()
     # facets of the candidates, interior ones numbered along a sweep
     facet_set: set[Simplex] = set()
     for s in S:
@@ -304,11 +305,10 @@ def _fronts(A: PointConfiguration, fine: bool, order: str = "lex") -> _Fronts:
     volumes: list[int] = []
     g = 1
     if m:
-        inside = np.ones(m, dtype=bool)
-        for i in range(d + 1):
-            inside &= _point_signs(A, Sarr, i, base, w) == np.array(chi, dtype=np.int8)
+        signs = _point_signs(A, Sarr, range(d + 1), base, w)
+        inside = (signs == np.array(chi, dtype=np.int8)[None, :]).all(axis=0)
         starts = [int(j) for j in np.flatnonzero(inside)]
-        volumes = [abs(int(v)) for v in determinants(A, Sarr)]
+        volumes = [abs(int(v)) for v in dets]
         g = math.gcd(*volumes)
         volumes = [v // g for v in volumes]
     even = int("01" * len(interior), 2) if interior else 0

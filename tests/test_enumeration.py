@@ -13,6 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from geometry.configuration import PointConfiguration, Simplex
+from geometry.counting import LAST_SWEEP, FrontSystem, count_fronts
 from geometry.delaunay import delaunay_triangulation
 from geometry.enumeration import count_triangulations, generic_interior_point, triangulations
 from geometry.errors import InvalidConfiguration
@@ -253,3 +254,166 @@ def test_generic_interior_point_avoids_every_hyperplane() -> None:
         from geometry.simplices import locate
 
         assert any(locate(A, q, s) == "interior" for s in Triangulation.placing(A).simplices)
+
+
+# ---------------------------------------------------------------------------- counting at scale
+def grid(*sizes: int) -> PointConfiguration:
+    return PointConfiguration([list(p) for p in itertools.product(*(range(k) for k in sizes))])
+
+
+def simplex_product(a: int, b: int) -> PointConfiguration:
+    """Δa × Δb as the points (e_i, f_j) of R^(a+b), e_0 = f_0 = 0 (TOPCOM's Dnxk up to an
+    affine map: every count is affinely invariant)."""
+    pts = []
+    for i in range(a + 1):
+        for j in range(b + 1):
+            v = [0] * (a + b)
+            if i:
+                v[i - 1] = 1
+            if j:
+                v[a + j - 1] = 1
+            pts.append(v)
+    return PointConfiguration(pts)
+
+
+def monotone_path_count(nx: int, ny: int) -> int:
+    """Unimodular triangulations of the ``nx x ny`` grid of points by an independent
+    algorithm: Alvarez-Seidel's sweep of x-monotone paths ("A simple aggregative algorithm
+    for counting triangulations of planar point sets", 2013).
+
+    A path advances by its leftmost advancing triangle -- one edge replaced by two through
+    an apex above it and between its ends, or two consecutive edges replaced by the third
+    edge of the triangle above them -- and a mark forces the next advance to touch an edge
+    at or right of the first new one, which makes the sequence of advances unique.
+    """
+    pts = sorted(itertools.product(range(nx), range(ny)))  # x, then y: a generic sweep
+
+    def orient(a: int, b: int, c: int) -> int:
+        (ax, ay), (bx, by), (cx, cy) = pts[a], pts[b], pts[c]
+        return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+
+    tri = {t for t in itertools.combinations(range(len(pts)), 3) if abs(orient(*t)) == 1}
+    above: dict[tuple[int, int], list[int]] = {}
+    for a, b, c in tri:
+        if orient(a, c, b) > 0:
+            above.setdefault((a, c), []).append(b)
+    start = tuple(i for i, (x, y) in enumerate(pts) if y == 0 or x == nx - 1)
+    goal = tuple(i for i, (x, y) in enumerate(pts) if x == 0 or y == ny - 1)
+    layer: dict[tuple[tuple[int, ...], int], int] = {(start, 0): 1}
+    total = 0
+    while layer:
+        nxt: dict[tuple[tuple[int, ...], int], int] = {}
+        for (path, mark), c in layer.items():
+            if path == goal:
+                total += c
+                continue
+            for i in range(max(mark - 1, 0), len(path) - 1):
+                if i >= mark:
+                    for w in above.get((path[i], path[i + 1]), ()):
+                        key = ((*path[: i + 1], w, *path[i + 1 :]), i)
+                        nxt[key] = nxt.get(key, 0) + c
+                if (
+                    i + 2 < len(path)
+                    and (path[i], path[i + 1], path[i + 2]) in tri
+                    and orient(path[i], path[i + 2], path[i + 1]) < 0
+                ):
+                    key = ((*path[: i + 1], *path[i + 2 :]), i)
+                    nxt[key] = nxt.get(key, 0) + c
+        layer = nxt
+    return total
+
+
+def test_monotone_path_reference_agrees_with_known_values() -> None:
+    """The reference itself: Kaibel-Ziegler's 64 and 46456, and C(2n, n) for a 2 x (n+1)
+    strip (a unimodular triangulation of a 1 x n strip is a lattice path)."""
+    assert monotone_path_count(3, 3) == 64
+    assert monotone_path_count(4, 4) == 46456
+    assert [monotone_path_count(2, n + 1) for n in range(1, 6)] == [math.comb(2 * n, n) for n in range(1, 6)]
+
+
+@pytest.mark.parametrize("sizes", [(2, 7), (3, 5), (4, 5), (5, 5)], ids=lambda s: f"{s[0]}x{s[1]}")
+def test_grid_counts_equal_monotone_path_sweep(sizes: tuple[int, int]) -> None:
+    """Fine triangulations of grids (OEIS A082640 on the diagonal: 5x5 -> 736,983,568)
+    against the independent monotone-path count, in both orientations of the grid."""
+    a, b = sizes
+    expected = monotone_path_count(a, b)
+    assert count_triangulations(grid(a, b), fine=True) == expected
+    assert count_triangulations(grid(b, a), fine=True) == expected
+
+
+@pytest.mark.slow
+def test_grid_5x6_and_6x6() -> None:
+    """5 x 6 points against the monotone-path sweep; 6 x 6 points: 260,420,548,144,996
+    (OEIS A082640, the 5 x 5 square; the earlier top-down search of this module found the
+    same number)."""
+    assert count_triangulations(grid(5, 6), fine=True) == monotone_path_count(6, 5)
+    assert count_triangulations(grid(6, 6), fine=True) == 260420548144996
+
+
+@pytest.mark.parametrize(
+    ("a", "b", "expected"),
+    [(1, 1, 2), (2, 1, 6), (3, 1, 24), (2, 2, 108), (3, 2, 4488)],
+    ids=["D1xD1", "D2xD1", "D3xD1", "D2xD2", "D3xD2"],
+)
+def test_products_of_simplices(a: int, b: int, expected: int) -> None:
+    """Δn×Δ1 has (n+1)! triangulations (the staircases); Δ2×Δ2 108 and Δ3×Δ2 4488
+    (De Loera-Rambau-Santos, Triangulations, §6.2; TOPCOM).  Products of simplices are
+    totally unimodular: every triangulation is fine."""
+    A = simplex_product(a, b)
+    assert count_triangulations(A) == expected
+    assert count_triangulations(A, fine=True) == expected
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("A", "expected"),
+    [(simplex_product(4, 2), 376200), (simplex_product(3, 3), 4533408), (grid(2, 2, 2, 2), 92487256)],
+    ids=["D4xD2", "D3xD3", "4-cube"],
+)
+def test_large_counts(A: PointConfiguration, expected: int) -> None:
+    """TOPCOM's points2nalltriangs: Δ4×Δ2 376,200 and Δ3×Δ3 4,533,408; the 4-cube's
+    92,487,256 triangulations (Huggins-Sturmfels-Yu-Yuster; De Loera-Rambau-Santos)."""
+    assert count_triangulations(A) == expected
+
+
+def test_numba_engine_equals_python_engine() -> None:
+    """Both engines of the sweep (and the hand-over between them) give the same counts."""
+    from geometry.enumeration import _front_system
+
+    for A in (
+        grid(4, 4),
+        grid(3, 2, 2),
+        random_points(9, 2, 11),
+        random_points(8, 3, 12),
+        simplex_product(2, 2),
+    ):
+        for fine in (False, True):
+            system = _front_system(A, fine)
+            counts = {
+                count_fronts(system, engine="python"),
+                count_fronts(system, engine="numba"),
+                count_fronts(system, engine="auto", switch=3),
+            }
+            assert counts == {count_triangulations(A, fine=fine)}
+
+
+def chain_system(steps: int, choices: int) -> FrontSystem:
+    """An abstract front system with ``choices ** steps`` sequences: a chain of facets
+    ``0 .. steps-1``, each closed by ``choices`` parallel simplices that also open the next
+    chain facet and a dangling facet ``steps + k``; the dangling facets (larger, so taken
+    last) are closed one by one at the end.  The fronts grow to ``steps`` facets."""
+    own: list[tuple[int, ...]] = [(0,)]
+    for k in range(steps):
+        nxt = (2 * (k + 1),) if k + 1 < steps else ()
+        own += [(2 * k + 1, *nxt, 2 * (steps + k))] * choices
+    own += [(2 * (steps + k) + 1,) for k in range(steps)]
+    return FrontSystem(2 * steps, own, [()] * len(own), [1] * len(own), [0])
+
+
+def test_numba_engine_widens_counts_and_rows() -> None:
+    """2^180 sequences (beyond the first 128-bit limbs: the sweep is redone with 256) on
+    fronts of 20 facets (beyond the first row width of 8): still exact."""
+    system = chain_system(20, 2**9)
+    assert count_fronts(system, engine="python") == 2**180
+    assert count_fronts(system, engine="numba") == 2**180
+    assert LAST_SWEEP["limbs"] == 4 and LAST_SWEEP["longest"] == 20
