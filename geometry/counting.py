@@ -36,7 +36,7 @@ The unit square: facet 0 is the diagonal ``12``, facet 1 the diagonal ``03``; th
 ``013`` and ``023`` the other way round; the generic point lies in ``012`` and ``013``:
 
 >>> square = FrontSystem(
-...     n_facets=2, own=[(0,), (1,), (2,), (3,)], blocked=[(1,), (1,), (0,), (0,)],
+...     n_facets=2, own=[(0,), (1,), (2,), (3,)], blocked=[0b10, 0b10, 0b01, 0b01],
 ...     volumes=[1, 1, 1, 1], starts=[0, 2])
 >>> count_fronts(square)
 2
@@ -53,7 +53,7 @@ import numpy as np
 
 __all__ = ["FrontSystem", "count_fronts"]
 
-SWITCH_FRONTS = 40_000
+SWITCH_FRONTS = 10_000
 """Live fronts above which the Python engine hands over to the numba kernels."""
 
 _CHUNK_ROWS = 1 << 20
@@ -77,8 +77,8 @@ class FrontSystem:
     own : list of tuple of int
         Per simplex, the front bits of its interior facets (each from the side the simplex
         lies on), sorted.
-    blocked : list of tuple of int
-        Per simplex, the facets it intersects improperly.
+    blocked : list of int
+        Per simplex, the facets it intersects improperly, as a bitmask over facets.
     volumes : list of int
         Per simplex, its normalized volume (positive integers).
     starts : list of int
@@ -87,7 +87,7 @@ class FrontSystem:
 
     n_facets: int
     own: list[tuple[int, ...]]
-    blocked: list[tuple[int, ...]]
+    blocked: list[int]
     volumes: list[int]
     starts: list[int]
     cands: list[list[int]] = field(init=False, repr=False)
@@ -138,7 +138,7 @@ def count_fronts(
 
     Examples
     --------
-    >>> s = FrontSystem(1, [(0,), (1,)], [(), ()], [1, 1], [0])
+    >>> s = FrontSystem(1, [(0,), (1,)], [0, 0], [1, 1], [0])
     >>> count_fronts(s), count_fronts(s, engine="numba")
     (1, 1)
     """
@@ -148,7 +148,7 @@ def count_fronts(
     S = system
     own = [sum(1 << b for b in bits) for bits in S.own]
     opp = [sum(1 << (b ^ 1) for b in bits) for bits in S.own]
-    bad = [sum(3 << (2 * f) for f in fs) for fs in S.blocked]
+    bad = [_mask(fs, S.n_facets) for fs in S.blocked]
     even = int("01" * S.n_facets, 2) if S.n_facets else 0
     vol = S.volumes
     layers: dict[int, dict[int, int]] = {}
@@ -270,6 +270,20 @@ def _int_to_limbs(x: int, limbs: int) -> list[int]:
     return [(x >> (64 * k)) & ((1 << 64) - 1) for k in range(limbs)]
 
 
+def _mask(facets: int, n_facets: int) -> int:
+    """Both sides of the facets in the bitmask ``facets``: bits ``2 f`` and ``2 f + 1``."""
+    if not facets:
+        return 0
+    raw = np.frombuffer(facets.to_bytes((n_facets + 7) // 8, "little"), dtype=np.uint8)
+    flags = np.repeat(np.unpackbits(raw, bitorder="little"), 2)
+    return int.from_bytes(np.packbits(flags, bitorder="little").tobytes(), "little")
+
+
+def _words(mask: int, words: int) -> np.ndarray:
+    """A bitmask as ``words`` little-endian uint64 words."""
+    return np.frombuffer(mask.to_bytes(8 * words, "little"), dtype="<u8").astype(np.uint64)
+
+
 def _bits(x: int) -> list[int]:
     out = []
     while x:
@@ -305,8 +319,8 @@ def _numba_run(S: FrontSystem, py_layers: dict[int, dict[int, int]], prog: _Volu
     words = max(1, (S.n_facets + 63) // 64)
     bad = np.zeros((m, words), dtype=np.uint64)
     for j, fs in enumerate(S.blocked):
-        for f in fs:
-            bad[j, f >> 6] |= np.uint64(1 << (f & 63))
+        if fs:
+            bad[j] = _words(fs, words)
     vols = sorted(set(S.volumes))
     vol_of = {v: i for i, v in enumerate(vols)}
     vol_idx = np.array([vol_of[v] for v in S.volumes], dtype=np.int64)

@@ -21,9 +21,12 @@ facet, "``σ`` is compatible with ``K``" is equivalent to "``σ`` intersects eve
 facet properly": the part of ``conv(A)`` covered by ``K`` meets the uncovered part only
 in the closed front facets, and a simplex entering the covered region would have to
 cross a front facet through its interior.  Hence the completions of ``K`` depend only on
-its (oriented) front, and the number of completions is cached per front -- a dynamic
-program over fronts instead of a search over complexes.  Listing walks the same memo
-(the DAG of live fronts), so no dead end is ever entered twice.
+its (oriented) front -- a dynamic program over fronts instead of a search over
+complexes.  Listing memoizes the number of completions per front and walks that memo
+(the DAG of live fronts), so no dead end is ever entered twice.  Counting runs the same
+program forwards, in order of covered volume, keeping only the fronts within one simplex
+volume of the sweep (:mod:`geometry.counting`), with the facets numbered along the main
+diagonal, which meets far fewer fronts.
 
 Compatibility of simplices is precomputed as bitmasks from the circuits of ``A``
 (:func:`geometry.intersection.incompatibility_masks`); fine triangulations are the
@@ -333,7 +336,7 @@ def _front_system(A: PointConfiguration, fine: bool, order: str = "diagonal") ->
     F = _fronts(A, fine, order)
     S, m = F.simplices, len(F.simplices)
     masks = incompatibility_masks(A, [*S, *F.facets]) if m else []
-    blocked = [tuple(_bit_positions(masks[j] >> m)) for j in range(m)]
+    blocked = [masks[j] >> m for j in range(m)]
     own = [tuple(_bit_positions(x)) for x in F.own]
     return FrontSystem(len(F.facets), own, blocked, F.volumes, F.starts)
 

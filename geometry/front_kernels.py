@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["add_limbs", "expand", "insert", "longest", "reindex", "row_hash"]
+__all__ = ["add_limbs", "bareiss_determinants", "expand", "insert", "longest", "reindex", "row_hash"]
 
 _FNV_OFFSET = np.uint64(0xCBF29CE484222325)
 _FNV_PRIME = np.uint64(0x100000001B3)
@@ -200,18 +200,27 @@ def expand(
                 st[k] = 0
             ok = True
             for t in range(ln):
-                e = row[t]
-                f = e >> 1
+                f = row[t] >> 1
                 if (bad[j, f >> 6] >> np.uint64(f & 63)) & np.uint64(1):
                     ok = False
                     break
-                for k in range(nown):
-                    o = own_bits[o0 + k]
-                    if e == o:
+            if not ok:
+                continue
+            # own bits against the row, both sorted: a facet covered from the same side is
+            # a conflict, from the other side it closes (st = 1)
+            t = 0
+            for k in range(nown):
+                o = own_bits[o0 + k]
+                lo = o & ~1
+                while t < ln and row[t] < lo:
+                    t += 1
+                tt = t
+                while tt < ln and row[tt] <= (lo | 1):
+                    if row[tt] == o:
                         ok = False
-                        break
-                    if e == (o ^ 1):
+                    else:
                         st[k] = 1
+                    tt += 1
                 if not ok:
                     break
             if not ok:
@@ -257,3 +266,44 @@ def expand(
         if add_limbs(done, acc):
             return n_out, r + 1, -1
     return n_out, stop, 0
+
+
+@njit(cache=True)
+def bareiss_determinants(M: np.ndarray) -> np.ndarray:
+    """Exact determinants of int64 matrices ``M`` (``(m, d, d)``) by Bareiss' fraction-free
+    elimination with row pivoting; the caller guarantees that no minor overflows
+    (:func:`geometry.predicates._bareiss_fits`).  Used by
+    :func:`geometry.predicates.determinants` for large batches in ``d >= 4``."""
+    m, d, _ = M.shape
+    out = np.zeros(m, dtype=np.int64)
+    A = np.empty((d, d), dtype=np.int64)
+    for r in range(m):
+        for i in range(d):
+            for j in range(d):
+                A[i, j] = M[r, i, j]
+        sign = 1
+        prev = 1
+        singular = False
+        for k in range(d - 1):
+            if A[k, k] == 0:
+                p = -1
+                for i in range(k + 1, d):
+                    if A[i, k] != 0:
+                        p = i
+                        break
+                if p < 0:
+                    singular = True
+                    break
+                for j in range(d):
+                    tmp = A[k, j]
+                    A[k, j] = A[p, j]
+                    A[p, j] = tmp
+                sign = -sign
+            piv = A[k, k]
+            for i in range(k + 1, d):
+                for j in range(k + 1, d):
+                    A[i, j] = (A[i, j] * piv - A[i, k] * A[k, j]) // prev
+            prev = piv
+        if not singular:
+            out[r] = sign * A[d - 1, d - 1]
+    return out

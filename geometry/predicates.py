@@ -60,7 +60,12 @@ def determinants(config: PointConfiguration, index: np.ndarray) -> np.ndarray:
             + a[:, 2] * (b[:, 0] * c[:, 1] - b[:, 1] * c[:, 0])
         )
     if P.dtype == np.int64 and _bareiss_fits(V, d):
-        return _bareiss_int64(np.stack(V, axis=1))
+        M = np.stack(V, axis=1)
+        if M.shape[0] >= 20_000:  # amortizes loading the compiled kernel
+            from geometry.front_kernels import bareiss_determinants
+
+            return bareiss_determinants(np.ascontiguousarray(M, dtype=np.int64))
+        return _bareiss_int64(M)
     out = np.empty(index.shape[0], dtype=object)
     for r in range(index.shape[0]):
         out[r] = det_int([[int(x) for x in V[k][r]] for k in range(d)])

@@ -407,7 +407,7 @@ def chain_system(steps: int, choices: int) -> FrontSystem:
         nxt = (2 * (k + 1),) if k + 1 < steps else ()
         own += [(2 * k + 1, *nxt, 2 * (steps + k))] * choices
     own += [(2 * (steps + k) + 1,) for k in range(steps)]
-    return FrontSystem(2 * steps, own, [()] * len(own), [1] * len(own), [0])
+    return FrontSystem(2 * steps, own, [0] * len(own), [1] * len(own), [0])
 
 
 def test_numba_engine_widens_counts_and_rows() -> None:
