@@ -173,10 +173,12 @@ def _sweep_key(A: PointConfiguration) -> list[Fraction]:
 
 
 @lru_cache(maxsize=32)
-def _problem(A: PointConfiguration, fine: bool) -> _Problem:
+def _problem(A: PointConfiguration, fine: bool, star: int | None = None) -> _Problem:
     A.require_full_dimension("a triangulation")
     d = A.d
     S = list(empty_simplices(A) if fine else all_simplices(A, d))
+    if star is not None:  # star triangulations: only simplices with the star point as a vertex
+        S = [s for s in S if star in s]
     m = len(S)
     Sarr = np.array(S, dtype=np.intp).reshape(m, d + 1)
     chi = orientations(A, Sarr).tolist() if m else []
@@ -255,8 +257,18 @@ class _Memo:
         return total
 
 
-def _solved(A: PointConfiguration, fine: bool, progress: _Reporter) -> tuple[_Problem, _Memo, int]:
-    P = _problem(A, fine)
+def _check_star(A: PointConfiguration, star: int | None) -> int | None:
+    if star is None:
+        return None
+    if isinstance(star, bool) or not isinstance(star, int | np.integer) or not 0 <= int(star) < A.n:
+        raise InvalidConfiguration(f"star point {star!r} is not a point index in 0..{A.n - 1}")
+    return int(star)
+
+
+def _solved(
+    A: PointConfiguration, fine: bool, progress: _Reporter, star: int | None = None
+) -> tuple[_Problem, _Memo, int]:
+    P = _problem(A, fine, _check_star(A, star))
     memo = _Memo(P)
     progress.total(len(P.starts))
     total = 0
@@ -275,7 +287,9 @@ def _solved(A: PointConfiguration, fine: bool, progress: _Reporter) -> tuple[_Pr
 
 
 # ---------------------------------------------------------------------- public API
-def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Progress | None = None) -> int:
+def count_triangulations(
+    A: PointConfiguration, fine: bool = False, progress: Progress | None = None, star: int | None = None
+) -> int:
     """The number of triangulations of ``A`` (all, or fine ones with ``fine=True``).
 
     Parameters
@@ -287,6 +301,9 @@ def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Pr
     progress : callable or tqdm-like, optional
         Receives ``update(1)`` (or ``progress(1)``) per start simplex finished; its
         ``total`` is set to the number of start simplices.
+    star : int, optional
+        Count only star triangulations with respect to this point: every simplex has it as
+        a vertex (the restriction CYTools uses for reflexive polytopes).
 
     Returns
     -------
@@ -305,11 +322,11 @@ def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Pr
     >>> count_triangulations(grid), count_triangulations(grid, fine=True)
     (387, 64)
     """
-    return _solved(A, bool(fine), _Reporter(progress))[2]
+    return _solved(A, bool(fine), _Reporter(progress), star)[2]
 
 
 def triangulations(
-    A: PointConfiguration, fine: bool = False, progress: Progress | None = None
+    A: PointConfiguration, fine: bool = False, progress: Progress | None = None, star: int | None = None
 ) -> Iterator[Triangulation]:
     """All triangulations of ``A`` (or all fine ones), each exactly once.
 
@@ -325,6 +342,8 @@ def triangulations(
     progress : callable or tqdm-like, optional
         Its ``total`` is set to the number of triangulations; receives ``update(k)`` as
         they are produced (in batches of 1000).
+    star : int, optional
+        Only star triangulations with respect to this point (a vertex of every simplex).
 
     Yields
     ------
@@ -338,7 +357,7 @@ def triangulations(
     [[[0, 1, 2], [1, 2, 3]], [[0, 1, 3], [0, 2, 3]]]
     """
     rep = _Reporter(progress)
-    P, memo, total = _solved(A, bool(fine), _Reporter(None))
+    P, memo, total = _solved(A, bool(fine), _Reporter(None), star)
     rep.total(total)
     return _walk(P, memo, rep)
 

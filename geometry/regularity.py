@@ -64,7 +64,10 @@ __all__ = [
     "RegularityTester",
     "dependence",
     "folding_rows",
+    "full_order",
     "is_regular",
+    "placing",
+    "pulling",
     "regular_triangulation",
     "regularity",
 ]
@@ -374,3 +377,83 @@ def regular_triangulation(A: PointConfiguration, heights: Sequence[int | Fractio
             "the heights are not generic: the regular subdivision is not a triangulation"
         )
     return Triangulation._trusted(A, frozenset(lower))
+
+
+# ---------------------------------------------------------------------- placing and pulling
+def full_order(A: PointConfiguration, order: Sequence[int] | None) -> list[int]:
+    """``order`` (a sequence of distinct indices) followed by the other points in index order."""
+    given = [] if order is None else list(order)
+    for i in given:
+        if isinstance(i, bool) or not isinstance(i, int) or not 0 <= i < A.n:
+            raise InvalidConfiguration(f"order: {i!r} is not a point index in 0..{A.n - 1}")
+    if len(set(given)) != len(given):
+        raise InvalidConfiguration(f"order: a point is repeated in {given}")
+    return given + [i for i in range(A.n) if i not in set(given)]
+
+
+def _lexicographic(A: PointConfiguration, order: Sequence[int] | None, pull: bool) -> Triangulation:
+    """The regular triangulation of the heights ``∓M^k`` for ``M`` large, decided exactly.
+
+    Pulling: point ``order[k]`` gets height ``-M^(n-1-k)``; the sign of ``λ(σ, x).h`` is that
+    of ``-λ_i`` for the earliest point ``i`` of the support.  Placing: height ``M^k``; the
+    sign is that of ``λ_i`` for the latest point.  No ``M`` is ever formed.
+    """
+    A.require_full_dimension("a placing or pulling triangulation")
+    rank = {p: k for k, p in enumerate(full_order(A, order))}
+    deps = _Deps(A)
+    cells = []
+    for s in all_simplices(A, A.d):
+        ok = True
+        for x in range(A.n):
+            if x in s:
+                continue
+            lam = deps(s, x)
+            if pull:
+                i = min(lam, key=rank.__getitem__)
+                ok = lam[i] < 0
+            else:
+                i = max(lam, key=rank.__getitem__)
+                ok = lam[i] > 0
+            if not ok:
+                break
+        if ok:
+            cells.append(s)
+    T = Triangulation._trusted(A, frozenset(cells))
+    if sum((A.normalized_volume(s) for s in cells), Fraction(0)) != hull_volume(A):  # pragma: no cover
+        raise ArithmeticError("lexicographic heights gave no triangulation")
+    return T
+
+
+def pulling(A: PointConfiguration, order: Sequence[int] | None = None) -> Triangulation:
+    """The pulling triangulation for a point order (default index order).
+
+    Pulling the points one after the other (De Loera-Rambau-Santos §4.3): the first point
+    is a vertex of every simplex (a star triangulation), the cone from it over the pulling
+    triangulations of the facets of ``conv(A)`` not containing it; points in none of those
+    facets are not used.  Regular by construction; ``order`` may list only some points, the others follow in
+    index order.
+
+    Examples
+    --------
+    >>> sq = PointConfiguration([[0, 0], [2, 0], [0, 2], [2, 2], [1, 1]])
+    >>> pulling(sq, [3]).sorted_simplices()
+    [[0, 1, 3], [0, 2, 3]]
+    >>> pulling(sq, [4]).sorted_simplices()
+    [[0, 1, 4], [0, 2, 4], [1, 3, 4], [2, 3, 4]]
+    """
+    return _lexicographic(A, order, pull=True)
+
+
+def placing(A: PointConfiguration, order: Sequence[int] | None = None) -> Triangulation:
+    """The placing triangulation for a point order, by lexicographic heights.
+
+    Equal to :meth:`geometry.triangulation.Triangulation.placing` (which places the points
+    one by one); points inside the hull of the earlier ones are not used.
+
+    Examples
+    --------
+    >>> sq = PointConfiguration([[0, 0], [2, 0], [0, 2], [2, 2], [1, 1]])
+    >>> placing(sq, [0, 1, 2, 3, 4]).sorted_simplices()
+    [[0, 1, 2], [1, 2, 3]]
+    """
+    return _lexicographic(A, order, pull=False)

@@ -277,6 +277,7 @@ def test_the_planned_command_modules_are_listed() -> None:
         "tripoly.commands.proofs",
         "tripoly.commands.formulation",
         "tripoly.commands.search",
+        "tripoly.commands.triangulation_theory",
     )
 
 

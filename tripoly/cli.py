@@ -37,7 +37,7 @@ code (``None`` means 0) and reports problems by raising tripoly's exceptions, wh
         print_json({...}) if args.json else print(...)
 
 Then add the module to :data:`COMMAND_MODULES` (the modules of :mod:`tripoly.commands`:
-``polytope``, ``proofs``, ``formulation``, ``search``).  Modules that do not exist yet are skipped (checked with :func:`importlib.util.find_spec`); a module
+``polytope``, ``proofs``, ``formulation``, ``search``, ``triangulation_theory``).  Modules that do not exist yet are skipped (checked with :func:`importlib.util.find_spec`); a module
 that exists but fails to import is a bug and is reported as an internal error.  Keep
 ``register`` cheap: import heavy dependencies inside the handler.  Helpers for handlers:
 :func:`add_config_argument`, :func:`config_from_args`, :func:`print_json`,
@@ -208,37 +208,98 @@ def _simplex_str(s: Sequence[int]) -> str:
 
 
 # ---------------------------------------------------------------------------- triangulations
+def star_point(A: PointConfiguration, text: str) -> int:
+    """The point named by ``--star``: an index, or coordinates such as ``"1,1"`` / ``"1/2 0"``.
+
+    Raises
+    ------
+    InvalidConfiguration
+        If it is not one of the points (a star point must be a vertex of every simplex).
+
+    Examples
+    --------
+    >>> from geometry.named import mother
+    >>> star_point(mother(), "3"), star_point(mother(), "2,1")
+    (3, 4)
+    >>> star_point(mother(), "3,3")
+    Traceback (most recent call last):
+    ...
+    geometry.errors.InvalidConfiguration: star point (3, 3) is not a point of the configuration, so it cannot be a vertex of every simplex
+    """
+    from geometry.configuration import to_fraction
+
+    t = text.strip()
+    parts = [x for x in t.replace(",", " ").split() if x]
+    if len(parts) == 1 and "," not in t:
+        try:
+            i = int(parts[0])
+        except ValueError:
+            raise InvalidConfiguration(f"--star: {text!r} is neither a point index nor coordinates") from None
+        if not 0 <= i < A.n:
+            raise InvalidConfiguration(f"--star: point index {i} is not in 0..{A.n - 1}")
+        return i
+    if len(parts) != A.d:
+        raise InvalidConfiguration(f"--star: {text!r} has {len(parts)} coordinates, the points have {A.d}")
+    p = tuple(to_fraction(x, "--star") for x in parts)
+    for i, q in enumerate(A.points):
+        if q == p:
+            return i
+    shown = "(" + ", ".join(format_fraction(x) for x in p) + ")"
+    raise InvalidConfiguration(
+        f"star point {shown} is not a point of the configuration, so it cannot be a vertex of every simplex"
+    )
+
+
 def _cmd_triangulations(args: argparse.Namespace) -> int:
     A = config_from_args(args)
     A.require_full_dimension("a triangulation")
     from geometry.enumeration import count_triangulations, triangulations
 
+    star = None if args.star is None else star_point(A, args.star)
     kind = ("fine " if args.fine else "") + ("regular " if args.regular else "") + "triangulations"
+    if star is not None:
+        kind = f"star {kind} (star point {star})"
     tris: list[list[list[int]]] | None = None
+    symmetry: dict[str, int] = {}
     with progress_for(args, desc=kind) as bar:
-        if args.count and not args.regular:
-            count = int(count_triangulations(A, fine=args.fine, progress=bar))
+        if args.count and not args.regular and not args.up_to_symmetry:
+            count = int(count_triangulations(A, fine=args.fine, progress=bar, star=star))
         else:
-            it = triangulations(A, fine=args.fine, progress=bar)
+            it = triangulations(A, fine=args.fine, progress=bar, star=star)
             if args.regular:
                 from geometry.regularity import RegularityTester
 
                 test = RegularityTester(A)
                 it = (t for t in it if test(t).regular)
+            if args.up_to_symmetry:
+                from geometry.symmetry import affine_symmetries, triangulation_classes
+
+                G = affine_symmetries(A)
+                if star is not None:  # star triangulations are permuted by the stabilizer only
+                    G = G.stabilizer(star)
+                classes = triangulation_classes(it, G)
+                symmetry = {"total": sum(size for _, size in classes), "group_order": G.order}
+                it = iter([t for t, _ in classes])
             if args.count:
                 count = sum(1 for _ in it)
             else:
                 tris = sorted([[int(i) for i in s] for s in t.sorted_simplices()] for t in it)
                 count = len(tris)
     if args.json:
-        out: dict[str, Any] = {"count": count}
+        out: dict[str, Any] = {"count": count, **symmetry}
         if tris is not None:
             out["triangulations"] = tris
         print_json(out)
         return 0
     label = A.name or args.config
     print(f"{label}: {A.n} points in R^{A.d}")
-    print(f"{count} {kind}" + (" (using every point)" if args.fine else ""))
+    if symmetry:
+        print(
+            f"{count} classes of {kind} up to symmetry ({symmetry['total']} in all, symmetry group "
+            f"of order {symmetry['group_order']})" + (" (using every point)" if args.fine else "")
+        )
+    else:
+        print(f"{count} {kind}" + (" (using every point)" if args.fine else ""))
     if tris is not None:
         width = len(str(len(tris)))
         for k, t in enumerate(tris, start=1):
@@ -261,6 +322,19 @@ def _register_triangulations(sub: Any) -> None:
         "--regular",
         action="store_true",
         help="only regular triangulations (exact LP per triangulation, geometry.regularity)",
+    )
+    p.add_argument(
+        "--star",
+        metavar="POINT",
+        default=None,
+        help="only star triangulations: POINT (an index, or coordinates such as '1,1') is a vertex "
+        "of every simplex",
+    )
+    p.add_argument(
+        "--up-to-symmetry",
+        action="store_true",
+        help="classes under the affine symmetry group (nauty; the stabilizer of the --star "
+        'point): JSON {"count": classes, "total": all, "group_order": g}',
     )
     p.add_argument(
         "--json",

@@ -11,6 +11,11 @@
     The flip graph of all (fine, regular) triangulations (:mod:`geometry.flips`):
     ``{"triangulations": N, "flips": E, "components": c}``.
 
+``tripoly triangulate CONFIG --placing|--pulling [--order 3,0,1,...] [--json]``
+    The placing or pulling triangulation for a point order (the given indices first, then
+    the others in index order): ``{"method": ..., "order": [...], "simplices": [...]}``.
+    A pulling triangulation is a star triangulation of its first point.
+
 A triangulation that is not one of CONFIG (an index out of range, overlapping or missing
 simplices) exits with status 2 and one line saying why.
 
@@ -97,6 +102,20 @@ def register(subparsers: Any) -> None:
     )
     f.set_defaults(func=cmd_flips)
 
+    t = subparsers.add_parser(
+        "triangulate",
+        help="the placing or pulling triangulation for a point order",
+        description="Placing (points added one by one) or pulling (each point coned over the "
+        "faces not containing it) triangulation, exactly, for any point order.",
+    )
+    add_config_argument(t)
+    how = t.add_mutually_exclusive_group(required=True)
+    how.add_argument("--placing", action="store_true", help="the placing triangulation")
+    how.add_argument("--pulling", action="store_true", help="the pulling triangulation")
+    t.add_argument("--order", default=None, help="comma-separated point indices (default: index order)")
+    t.add_argument("--json", action="store_true", help="print the result as one line of JSON")
+    t.set_defaults(func=cmd_triangulate)
+
 
 def cmd_regularity(args: argparse.Namespace) -> int:
     """Handler of ``tripoly regularity``."""
@@ -159,4 +178,36 @@ def cmd_flips(args: argparse.Namespace) -> int:
     print(
         f"{out['triangulations']} {kind}triangulations, {out['flips']} flips, {out['components']} connected component(s)"
     )
+    return 0
+
+
+def parse_order(text: str | None) -> list[int] | None:
+    """``"3,0,1"`` -> ``[3, 0, 1]`` (``None`` stays ``None``); bad entries exit 2."""
+    if text is None:
+        return None
+    try:
+        return [int(x) for x in text.replace(" ", "").split(",") if x]
+    except ValueError:
+        raise InvalidConfiguration(
+            f"--order: {text!r} is not a comma-separated list of point indices"
+        ) from None
+
+
+def cmd_triangulate(args: argparse.Namespace) -> int:
+    """Handler of ``tripoly triangulate``."""
+    from geometry.regularity import full_order, placing, pulling
+    from tripoly.cli import config_from_args, print_json
+
+    A = config_from_args(args)
+    A.require_full_dimension("a triangulation")
+    order = full_order(A, parse_order(args.order))
+    method = "placing" if args.placing else "pulling"
+    T = placing(A, order) if args.placing else pulling(A, order)
+    simplices = T.sorted_simplices()
+    out: dict[str, Any] = {"method": method, "order": order, "simplices": simplices}
+    if args.json:
+        print_json(out)
+        return 0
+    print(f"{method} triangulation of {A.name or args.config} for the order {','.join(map(str, order))}:")
+    print(f"{len(T)} simplices: " + " ".join("[" + ",".join(map(str, s)) + "]" for s in simplices))
     return 0
