@@ -7,7 +7,7 @@ APT_PACKAGES := libcdd-dev libgmp-dev libcdd-tools topcom lrslib polymake
 STAMP := $(VENV)/.installed
 PYTEST_ARGS ?=
 
-.PHONY: demo test test-all test-slow lint format deps venv clean certificates
+.PHONY: demo test test-all test-slow lint format deps venv clean certificates sage-venv
 
 demo: $(STAMP)
 	$(BIN)/tripoly reproduce --certificates certificates
@@ -49,6 +49,11 @@ $(STAMP): pyproject.toml | deps
 	touch $(STAMP)
 
 venv: $(STAMP)
+
+# Sage (passagemath wheels, ~700 MB, ~75 s) in its own venv for the `sage` reference tests
+sage-venv:
+	test -x .venv-sage/bin/python || $(PYTHON) -m venv .venv-sage
+	.venv-sage/bin/python -m pip install -q --only-binary=:all: 'passagemath-polyhedra>=10.8'
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .mypy_cache .ruff_cache certificates

@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import json
+import os
+import subprocess
 from fractions import Fraction
+from pathlib import Path
 
 import networkx as nx
 import pytest
@@ -111,3 +114,65 @@ def test_cli_secondary(capsys: pytest.CaptureFixture[str]) -> None:
     out = json.loads(capsys.readouterr().out)
     assert (out["dimension"], out["n_vertices"], out["f_vector"]) == (3, 16, [16, 24, 10])
     assert main(["polytope", "secondary", "mother", "--cuts", "clique"]) == 2
+
+
+# ---------------------------------------------------------------------- Sage (passagemath) as a reference
+def sage_python() -> str | None:
+    """The Python with passagemath: ``$TRIPOLY_SAGE_PYTHON`` or ``.venv-sage/bin/python``."""
+    env = os.environ.get("TRIPOLY_SAGE_PYTHON")
+    if env:
+        return env
+    local = Path(__file__).resolve().parent.parent / ".venv-sage" / "bin" / "python"
+    return str(local) if local.exists() else None
+
+
+requires_sage = pytest.mark.skipif(
+    sage_python() is None, reason="no Sage: set TRIPOLY_SAGE_PYTHON or run `make sage-venv`"
+)
+
+
+def run_sage(A: object) -> dict:  # type: ignore[type-arg]
+    script = Path(__file__).resolve().parent / "sage_reference.py"
+    payload = json.dumps({"points": A.to_strings()})  # type: ignore[attr-defined]
+    python = sage_python()
+    assert python is not None
+    out = subprocess.run(
+        [python, str(script)], input=payload, capture_output=True, text=True, timeout=900, check=False
+    )
+    if out.returncode != 0:
+        pytest.fail(f"Sage failed: {out.stderr[-800:]}")
+    return json.loads(out.stdout)  # type: ignore[no-any-return]
+
+
+SAGE_SPECS = [
+    "mother",
+    pytest.param("random:7:d=3:seed=4:bound=3:gp=0", marks=pytest.mark.slow),
+    pytest.param("random:7:seed=5:bound=4:gp=0", marks=pytest.mark.slow),
+    pytest.param("random:7:seed=1", marks=pytest.mark.slow),
+    pytest.param("cube", marks=pytest.mark.slow),
+    pytest.param("random:8:d=3:seed=3:bound=4:gp=0", marks=pytest.mark.slow),
+]
+
+
+@pytest.mark.sage
+@requires_sage
+@pytest.mark.parametrize("spec", SAGE_SPECS)
+def test_against_sage(spec: str) -> None:
+    A = by_name(spec)
+    sage = run_sage(A)
+    tris = list(triangulations(A))
+    assert sorted(T.sorted_simplices() for T in tris) == sorted(sage["triangulations"])
+    theirs = {
+        json.dumps(t): (g, r)
+        for t, g, r in zip(sage["triangulations"], sage["gkz"], sage["regular"], strict=True)
+    }
+    test = RegularityTester(A)
+    for T in tris:
+        g, r = theirs[json.dumps(T.sorted_simplices())]
+        assert [Fraction(x) for x in g] == list(gkz_vector(T))
+        assert test(T).regular == r
+    S = secondary_polytope(A, tris)
+    assert sorted([str(x) for x in v] for v in S.vertices) == sage["secondary"]["vertices"]
+    assert S.dimension == sage["secondary"]["dimension"]
+    assert list(f_vector(S)) == sage["secondary"]["f_vector"]
+    assert sum(sage["regular"]) == len(S.vertices)
