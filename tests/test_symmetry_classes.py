@@ -162,3 +162,16 @@ def test_cli_triangulate(capsys: pytest.CaptureFixture[str]) -> None:
     assert out["simplices"] == [[0, 1, 3], [0, 2, 3], [1, 2, 3]]
     assert main(["triangulate", "mother", "--placing", "--order", "1,1"]) == 2
     assert main(["triangulate", "mother", "--placing", "--order", "7"]) == 2
+
+
+def test_cli_refuses_to_hold_too_many(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from tripoly import cli
+
+    monkeypatch.setattr(cli, "MAX_HELD_TRIANGULATIONS", 10)
+    assert main(["triangulations", "mother", "--up-to-symmetry", "--count"]) == 2
+    assert "holds every triangulation" in capsys.readouterr().err
+    assert main(["flips", "mother"]) == 2
+    assert main(["triangulations", "mother", "--count", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"count": 18}

@@ -250,6 +250,25 @@ def star_point(A: PointConfiguration, text: str) -> int:
     )
 
 
+#: ``--up-to-symmetry``, ``--regular`` and ``tripoly flips`` hold every triangulation in
+#: memory (about 1-2 KB each); above this many they refuse with exit code 2.
+MAX_HELD_TRIANGULATIONS = 2_000_000
+
+
+def require_holdable(A: PointConfiguration, what: str, fine: bool = False, star: int | None = None) -> int:
+    """Count first (fast, :func:`geometry.enumeration.count_triangulations`) and refuse with
+    a :class:`UsageError` when ``what`` would hold more than :data:`MAX_HELD_TRIANGULATIONS`."""
+    from geometry.enumeration import count_triangulations
+
+    n = int(count_triangulations(A, fine=fine, star=star))
+    if n > MAX_HELD_TRIANGULATIONS:
+        raise UsageError(
+            f"{what} holds every triangulation in memory and {A.name or 'this configuration'} has {n:,} "
+            f"(limit {MAX_HELD_TRIANGULATIONS:,}); --count without it counts them"
+        )
+    return n
+
+
 def _cmd_triangulations(args: argparse.Namespace) -> int:
     A = config_from_args(args)
     A.require_full_dimension("a triangulation")
@@ -274,6 +293,7 @@ def _cmd_triangulations(args: argparse.Namespace) -> int:
             if args.up_to_symmetry:
                 from geometry.symmetry import affine_symmetries, triangulation_classes
 
+                require_holdable(A, "--up-to-symmetry", args.fine, star)
                 G = affine_symmetries(A)
                 if star is not None:  # star triangulations are permuted by the stabilizer only
                     G = G.stabilizer(star)

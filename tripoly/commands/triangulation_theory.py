@@ -157,10 +157,11 @@ def cmd_regularity(args: argparse.Namespace) -> int:
 def cmd_flips(args: argparse.Namespace) -> int:
     """Handler of ``tripoly flips``."""
     from geometry.flips import flip_graph
-    from tripoly.cli import config_from_args, print_json, progress_for
+    from tripoly.cli import config_from_args, print_json, progress_for, require_holdable
 
     A = config_from_args(args)
     A.require_full_dimension("a triangulation")
+    require_holdable(A, "tripoly flips", args.fine)
     with progress_for(args, desc="flips") as bar:
         G = flip_graph(A, fine=args.fine, regular=args.regular, progress=bar)
     import networkx as nx
