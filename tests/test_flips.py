@@ -7,13 +7,13 @@ import subprocess
 
 import networkx as nx
 import pytest
+from topcom import available, homogeneous
 
 from geometry.configuration import PointConfiguration
 from geometry.enumeration import count_triangulations, triangulations
 from geometry.flips import flip_graph, flips
 from geometry.named import by_name, random_uniform
 from geometry.triangulation import Triangulation
-from tests.topcom import available, homogeneous
 from tripoly.cli import main
 
 

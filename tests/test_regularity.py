@@ -9,6 +9,7 @@ import subprocess
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from topcom import available, homogeneous, run
 
 from geometry.configuration import PointConfiguration
 from geometry.enumeration import triangulations
@@ -24,7 +25,6 @@ from geometry.regularity import (
 from geometry.triangulation import Triangulation
 from proofs.verifier import verify
 from proofs.verify_regularity import regularity_certificate
-from tests.topcom import available, homogeneous, run
 from tripoly.cli import main
 
 NONREGULAR_MOTHER = [[0, 1, 4], [0, 2, 3], [0, 3, 4], [1, 2, 5], [1, 4, 5], [2, 3, 5], [3, 4, 5]]
