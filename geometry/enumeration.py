@@ -261,12 +261,15 @@ def _diagonal_key(A: PointConfiguration) -> Callable[[Simplex], tuple[Any, ...]]
 
 
 @lru_cache(maxsize=64)
-def _fronts(A: PointConfiguration, fine: bool, order: str = "lex") -> _Fronts:
+def _fronts(A: PointConfiguration, fine: bool, order: str = "lex", star: int | None = None) -> _Fronts:
     """The front structure; ``order`` numbers the facets: ``lex`` (listing) or
-    ``diagonal`` (counting, :func:`_diagonal_key`)."""
+    ``diagonal`` (counting, :func:`_diagonal_key`); ``star`` keeps only the simplices with
+    that point as a vertex (star triangulations)."""
     A.require_full_dimension("a triangulation")
     d = A.d
     S = list(empty_simplices(A) if fine else all_simplices(A, d))
+    if star is not None:  # star triangulations: only simplices with the star point as a vertex
+        S = [s for s in S if star in s]
     m = len(S)
     Sarr = np.array(S, dtype=np.intp).reshape(m, d + 1)
     dets = determinants(A, Sarr) if m else np.zeros(0, dtype=np.int64)
@@ -319,21 +322,23 @@ def _fronts(A: PointConfiguration, fine: bool, order: str = "lex") -> _Fronts:
 
 
 @lru_cache(maxsize=32)
-def _problem(A: PointConfiguration, fine: bool) -> _Problem:
-    F = _fronts(A, fine)
+def _problem(A: PointConfiguration, fine: bool, star: int | None = None) -> _Problem:
+    F = _fronts(A, fine, "lex", star)
     incompat = incompatibility_masks(A, F.simplices)
     return _Problem(A, F.simplices, incompat, F.own, F.opp, F.cands, F.starts, F.even)
 
 
 @lru_cache(maxsize=32)
-def _front_system(A: PointConfiguration, fine: bool, order: str = "diagonal") -> FrontSystem:
+def _front_system(
+    A: PointConfiguration, fine: bool, order: str = "diagonal", star: int | None = None
+) -> FrontSystem:
     """The data of the forward sweep of :func:`geometry.counting.count_fronts`.
 
     Besides the front bits, each simplex gets the interior facets it intersects
     improperly, from one batch of :func:`geometry.intersection.incompatibility_masks`
     over the simplices and the facets together.
     """
-    F = _fronts(A, fine, order)
+    F = _fronts(A, fine, order, star)
     S, m = F.simplices, len(F.simplices)
     masks = incompatibility_masks(A, [*S, *F.facets]) if m else []
     blocked = [masks[j] >> m for j in range(m)]
@@ -386,8 +391,18 @@ class _Memo:
         return total
 
 
-def _solved(A: PointConfiguration, fine: bool, progress: _Reporter) -> tuple[_Problem, _Memo, int]:
-    P = _problem(A, fine)
+def _check_star(A: PointConfiguration, star: int | None) -> int | None:
+    if star is None:
+        return None
+    if isinstance(star, bool) or not isinstance(star, int | np.integer) or not 0 <= int(star) < A.n:
+        raise InvalidConfiguration(f"star point {star!r} is not a point index in 0..{A.n - 1}")
+    return int(star)
+
+
+def _solved(
+    A: PointConfiguration, fine: bool, progress: _Reporter, star: int | None = None
+) -> tuple[_Problem, _Memo, int]:
+    P = _problem(A, fine, _check_star(A, star))
     memo = _Memo(P)
     progress.total(len(P.starts))
     total = 0
@@ -406,7 +421,9 @@ def _solved(A: PointConfiguration, fine: bool, progress: _Reporter) -> tuple[_Pr
 
 
 # ---------------------------------------------------------------------- public API
-def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Progress | None = None) -> int:
+def count_triangulations(
+    A: PointConfiguration, fine: bool = False, progress: Progress | None = None, star: int | None = None
+) -> int:
     """The number of triangulations of ``A`` (all, or fine ones with ``fine=True``).
 
     Parameters
@@ -419,6 +436,9 @@ def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Pr
         Follows the sweep: its ``total`` is set to the volume of ``conv(A)`` (in units
         of the smallest candidate simplex's volume) and it receives ``update(k)`` (or
         ``progress(k)``) as the covered volume grows by ``k``.
+    star : int, optional
+        Count only star triangulations with respect to this point: every simplex has it as
+        a vertex (the restriction CYTools uses for reflexive polytopes).
 
     Returns
     -------
@@ -444,14 +464,15 @@ def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Pr
     >>> count_triangulations(grid), count_triangulations(grid, fine=True)
     (387, 64)
     """
-    system = _front_system(A, bool(fine))
+    star = _check_star(A, star)
+    system = _front_system(A, bool(fine), "diagonal", star)
     rep = _Reporter(progress)
     if progress is None:
         return count_fronts(system)
     total = sum(
         abs(int(v)) for v in determinants(A, np.array(sorted(placing_triangulation(A)), dtype=np.intp))
     )
-    unit = _fronts(A, bool(fine), "diagonal").unit
+    unit = _fronts(A, bool(fine), "diagonal", star).unit
     rep.total(total // unit)
     seen = [0]
 
@@ -465,7 +486,7 @@ def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Pr
 
 
 def triangulations(
-    A: PointConfiguration, fine: bool = False, progress: Progress | None = None
+    A: PointConfiguration, fine: bool = False, progress: Progress | None = None, star: int | None = None
 ) -> Iterator[Triangulation]:
     """All triangulations of ``A`` (or all fine ones), each exactly once.
 
@@ -481,6 +502,8 @@ def triangulations(
     progress : callable or tqdm-like, optional
         Its ``total`` is set to the number of triangulations; receives ``update(k)`` as
         they are produced (in batches of 1000).
+    star : int, optional
+        Only star triangulations with respect to this point (a vertex of every simplex).
 
     Yields
     ------
@@ -494,7 +517,7 @@ def triangulations(
     [[[0, 1, 2], [1, 2, 3]], [[0, 1, 3], [0, 2, 3]]]
     """
     rep = _Reporter(progress)
-    P, memo, total = _solved(A, bool(fine), _Reporter(None))
+    P, memo, total = _solved(A, bool(fine), _Reporter(None), star)
     rep.total(total)
     return _walk(P, memo, rep)
 
