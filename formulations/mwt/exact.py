@@ -37,6 +37,7 @@ __all__ = [
     "exact_points",
     "fits",
     "orient",
+    "reduced_array",
     "reduced_points",
     "scaled_less",
     "sqdist",
@@ -97,6 +98,50 @@ def reduced_points(A: PointConfiguration) -> tuple[np.ndarray, int]:
             "use a coarser common denominator"
         )
     return np.asarray([x // g for p in A.integer_points for x in p], dtype=_I64).reshape(A.n, 2), g
+
+
+def reduced_array(X: np.ndarray) -> tuple[np.ndarray, int]:
+    """:func:`formulations.mwt.exact.reduced_points` for an ``(n, 2)`` integer array: the
+    points translated to be ``>= 0`` and divided by the gcd ``g`` of all coordinates,
+    ``(P, g)`` (exact, in ``int64``; no Python number per coordinate).
+
+    Raises
+    ------
+    InvalidConfiguration
+        Not an ``(n >= 3, 2)`` integer array, two equal points, or a reduced spread
+        ``>= 2^53`` (the message says "too large", as :func:`reduced_points`).
+
+    >>> P, g = reduced_array(np.array([[-6, 3], [0, 9], [6, -3]]))
+    >>> P.tolist(), g
+    ([[0, 1], [1, 2], [2, 0]], 6)
+    """
+    X = np.asarray(X)
+    if X.ndim != 2 or X.shape[1] != 2 or X.dtype.kind not in "iu":
+        raise InvalidConfiguration(
+            f"expected an (n, 2) integer array of planar points, got {X.dtype} {X.shape}"
+        )
+    if X.shape[0] < 3:
+        raise InvalidConfiguration(f"at least 3 points are needed, got {X.shape[0]}")
+    lo = [int(v) for v in X.min(axis=0)]
+    spread = max(int(X[:, k].max()) - lo[k] for k in range(2))
+    if spread >= 2**62:
+        raise InvalidConfiguration(f"coordinates too large for the planar MWT pipeline: spread {spread}")
+    P = X.astype(np.int64) - np.array(lo, dtype=np.int64)
+    g = int(np.gcd.reduce(P.ravel())) or 1
+    if g > 1:
+        P //= g
+    if spread // g >= 2**53:
+        raise InvalidConfiguration(
+            "coordinates too large for the planar MWT pipeline: the reduced integer coordinates "
+            f"span {(spread // g).bit_length()} bits (at most 53 are supported)"
+        )
+    o = np.lexsort((P[:, 1], P[:, 0]))
+    same = (P[o[1:]] == P[o[:-1]]).all(axis=1)
+    if same.any():
+        k = int(np.flatnonzero(same)[0])
+        a, b = sorted((int(o[k]), int(o[k + 1])))
+        raise InvalidConfiguration(f"points {a} and {b} are equal: {X[a].tolist()}")
+    return P, g
 
 
 def fits(bits: int, *arrays: np.ndarray) -> bool:

@@ -37,7 +37,7 @@ from typing import Any
 import numpy as np
 
 from formulations.mwt.candidates import diamond_candidates, hull_polygon
-from formulations.mwt.exact import reduced_points, sqdist
+from formulations.mwt.exact import reduced_array, reduced_points, sqdist
 from formulations.mwt.grid import Grid
 from formulations.mwt.lp import certify_region, solve_region
 from formulations.mwt.skeleton import candidate_triangles
@@ -86,7 +86,7 @@ def _scaled(x: float | Fraction, scale: Fraction, down: bool) -> float:
     return math.nextafter(float(Fraction(x) / scale), -math.inf if down else math.inf)
 
 
-def lp_relaxation(A: PointConfiguration) -> dict[str, Any]:
+def lp_relaxation(A: PointConfiguration | np.ndarray) -> dict[str, Any]:
     """Solve the LP relaxation (1.2) of the MWT over the empty diamond-candidate triangles.
 
     Returns a dict with ``lp_value`` (HiGHS), ``lp_value_bounds`` ``[lo, hi]`` (``lo``
@@ -99,8 +99,12 @@ def lp_relaxation(A: PointConfiguration) -> dict[str, Any]:
     """
     t0 = time.perf_counter()
     c0 = time.process_time()
-    P, g = reduced_points(A)
-    scale = Fraction(A.scale, g)
+    if isinstance(A, np.ndarray):
+        P, g = reduced_array(A)
+        scale = Fraction(1, g)
+    else:
+        P, g = reduced_points(A)
+        scale = Fraction(A.scale, g)
     Pf = P.astype(float)
     H = hull_polygon(P, Pf)
     grid = Grid(P)

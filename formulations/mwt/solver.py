@@ -48,7 +48,7 @@ import numpy as np
 
 from formulations.mwt.candidates import delaunay, diamond_candidates, hull_polygon
 from formulations.mwt.dp import triangulate_polygons_csr
-from formulations.mwt.exact import reduced_points, sqdist
+from formulations.mwt.exact import reduced_array, reduced_points, sqdist
 from formulations.mwt.faces import Faces, build_faces
 from formulations.mwt.grid import Grid, spatial_order
 from formulations.mwt.lp import certify_region, solve_region
@@ -122,16 +122,27 @@ def _unscale(res: dict[str, Any], scale: int | Fraction) -> dict[str, Any]:
     return res
 
 
+def sorted_triangle_array(tri: np.ndarray) -> np.ndarray:
+    """The triangles with sorted rows in lexicographic order, as an ``int32`` array (the
+    convention of :mod:`geometry.configuration`: a simplex is the sorted tuple of its
+    vertices, a triangulation the sorted list of its simplices).
+
+    >>> sorted_triangle_array(np.array([[4, 1, 0], [2, 0, 1]])).tolist()
+    [[0, 1, 2], [0, 1, 4]]
+    """
+    t = np.sort(np.asarray(tri).reshape(-1, 3), axis=1).astype(
+        np.int32 if tri.size and tri.max() < 2**31 else np.int64
+    )
+    return t[np.lexsort((t[:, 2], t[:, 1], t[:, 0]))]
+
+
 def sorted_triangles(tri: np.ndarray) -> list[list[int]]:
-    """The triangles as sorted ``[i, j, k]`` lists in lexicographic order (the convention of
-    :mod:`geometry.configuration`: a simplex is the sorted tuple of its vertices, a
-    triangulation the sorted list of its simplices).
+    """:func:`sorted_triangle_array` as a list of ``[i, j, k]`` lists.
 
     >>> sorted_triangles(np.array([[4, 1, 0], [2, 0, 1]]))
     [[0, 1, 2], [0, 1, 4]]
     """
-    t = np.sort(np.asarray(tri, dtype=np.int64).reshape(-1, 3), axis=1)
-    return t[np.lexsort((t[:, 2], t[:, 1], t[:, 0]))].tolist()
+    return sorted_triangle_array(tri).tolist()
 
 
 def _edge_keys(tri: np.ndarray, n: int) -> np.ndarray:
@@ -218,7 +229,7 @@ def plain_mwt(A: PointConfiguration, lp_only: bool = False) -> dict[str, Any]:
 
 
 def solve_mwt(
-    A: PointConfiguration,
+    A: PointConfiguration | np.ndarray,
     objective: str = "weight",
     formulation: str | None = None,
     lp_only: bool = False,
@@ -226,13 +237,17 @@ def solve_mwt(
     heuristics: Sequence[str] = HEURISTICS,
     nemhauser_trotter: bool = False,
     lmt: str = "edge",
+    triangles: str = "list",
 ) -> dict[str, Any]:
     """Exact minimum weight (spanning) triangulation of a planar point configuration.
 
     Parameters
     ----------
-    A : PointConfiguration
-        Planar, no three points collinear (checked where the predicates meet them).
+    A : PointConfiguration or (n, 2) integer array
+        Planar, no three points collinear (checked where the predicates meet them).  An
+        integer array (e.g. from :func:`formulations.mwt.points_io.read_integer_points`)
+        is used as it is, without a Python number per coordinate; it is turned into a
+        :class:`PointConfiguration` only for the exact fallbacks of small instances.
     objective : str
         ``"weight"`` (total edge length).  ``"cardinality"``: every spanning triangulation
         of ``n`` points with ``h`` on the hull has ``2n - h - 2`` triangles, so any one is
@@ -256,6 +271,9 @@ def solve_mwt(
     nemhauser_trotter : bool
         With ``formulation="edge"``: fix the integral coordinates of the vertex-packing LP
         (Kyoda et al. §6) before branch and cut.
+    triangles : {"list", "array"}
+        ``"array"``: ``triangulation`` is a sorted ``(t, 3)`` ``int32`` array instead of
+        a list of lists (no Python object per triangle; the CLI streams it out).
 
     Returns
     -------
@@ -270,8 +288,25 @@ def solve_mwt(
         ``guarantee`` and statistics (edges fixed in/out per
         rule, faces simple/with holes, columns, cuts, branch nodes, stage timings).
     """
-    t_start = time.perf_counter()
-    c_start = time.process_time()
+    if isinstance(A, np.ndarray):
+        arr: np.ndarray | None = A
+        try:
+            reduced_array(A)  # validate now: shape, dtype, duplicates
+        except InvalidConfiguration as err:
+            if "too large" not in str(err) or A.shape[0] > BIG_COORDINATE_MAX_N:
+                raise
+            A = PointConfiguration(A.tolist())
+            arr = None
+        if arr is not None and (objective != "weight" or formulation == "plain" or arr.shape[0] <= 3):
+            A = PointConfiguration(arr.tolist())
+            arr = None
+    else:
+        arr = None
+    if arr is not None:
+        return _pipeline(
+            arr, arr, formulation, lp_only, progress, heuristics, nemhauser_trotter, lmt, triangles
+        )
+    assert isinstance(A, PointConfiguration)
     if objective != "weight":
         return _other_objective(A, objective, formulation)
     if formulation == "plain":
@@ -281,10 +316,34 @@ def solve_mwt(
             "triangulation is checked exactly; weight interval certified"
         )
         return res
+    return _pipeline(A, None, formulation, lp_only, progress, heuristics, nemhauser_trotter, lmt, triangles)
+
+
+def _pipeline(
+    A: PointConfiguration | np.ndarray,
+    arr: np.ndarray | None,
+    formulation: str | None,
+    lp_only: bool,
+    progress: Callable[[str], None] | None,
+    heuristics: Sequence[str],
+    nemhauser_trotter: bool,
+    lmt: str,
+    triangles: str,
+) -> dict[str, Any]:
+    """The body of :func:`solve_mwt` for the weight objective (``arr``: the points as an
+    integer array, already validated; ``A`` is then the same array)."""
+    t_start = time.perf_counter()
+    c_start = time.process_time()
     if formulation not in (None, "faces", "triangle", "edge"):
         raise InvalidConfiguration(
             f"unknown formulation {formulation!r}: use None, 'faces', 'edge' or 'plain'"
         )
+    if triangles not in ("list", "array"):
+        raise InvalidConfiguration(f"triangles must be 'list' or 'array', not {triangles!r}")
+
+    def conf() -> PointConfiguration:
+        return PointConfiguration(arr.tolist()) if arr is not None else A  # type: ignore[return-value]
+
     heur = set(heuristics)
     unknown = heur - set(HEURISTICS) - {"lmt+"}
     if unknown:
@@ -305,8 +364,15 @@ def solve_mwt(
 
     t = time.perf_counter()
     try:
-        P, g = reduced_points(A)
+        if arr is not None:
+            P, g = reduced_array(arr)
+            scale = Fraction(1, g)
+        else:
+            assert isinstance(A, PointConfiguration)
+            P, g = reduced_points(A)
+            scale = Fraction(A.scale, g)
     except InvalidConfiguration as err:
+        assert isinstance(A, PointConfiguration)
         if A.d == 2 and not lp_only and formulation in (None, "faces") and A.n <= CONVEX_DP_MAX_N:
             conv = _convex_position_dp(A, t_start, c_start)
             if conv is not None:
@@ -317,7 +383,6 @@ def solve_mwt(
                 f"{BIG_COORDINATE_MAX_N} points, got {A.n}"
             ) from None
         return _exact_general(A, lp_only, t_start, c_start, edge=formulation == "edge")
-    scale = Fraction(A.scale, g)
     perm = spatial_order(P)  # renumber along a Z-curve for memory locality; mapped back below
     P = P[perm]
     n = P.shape[0]
@@ -471,7 +536,9 @@ def solve_mwt(
     res.update(
         weight=(lo + hi) / 2,
         weight_interval=[lo, hi],
-        triangulation=sorted_triangles(perm[tri_all]),
+        triangulation=sorted_triangle_array(perm[tri_all])
+        if triangles == "array"
+        else sorted_triangles(perm[tri_all]),
         optimal=proven,
         gap_bound=gap,
         guarantee_level="certified-bound" if proven else "float",
@@ -488,10 +555,12 @@ def solve_mwt(
     res["timings"] = times
     res["seconds"] = times["total"]
     res["cpu_seconds"] = round(time.process_time() - c_start, 4)
-    if not proven and A.n <= BIG_COORDINATE_MAX_N:
+    if not proven and n <= BIG_COORDINATE_MAX_N:
         # a face whose LP is fractional (e.g. the 13-gon + center): the general solver's
         # branch and bound with exact pruning proves the optimum
-        ex = _exact_general(A, False, t_start, c_start, edge=formulation == "edge", why="fractional-face")
+        ex = _exact_general(
+            conf(), False, t_start, c_start, edge=formulation == "edge", why="fractional-face"
+        )
         if ex["optimal"]:
             fast = _unscale(dict(res), scale)
             ex["fast_path"] = {
@@ -504,13 +573,13 @@ def solve_mwt(
     return _unscale(res, scale)
 
 
-def _relaxation_only(A: PointConfiguration, t_start: float, c_start: float) -> dict[str, Any]:
+def _relaxation_only(A: PointConfiguration | np.ndarray, t_start: float, c_start: float) -> dict[str, Any]:
     """``solve_mwt(lp_only=True)``: :func:`formulations.mwt.relax.lp_relaxation`, or the exact
     general solver's LP for coordinates beyond 53 bits (at most ``BIG_COORDINATE_MAX_N``)."""
     try:
         return lp_relaxation(A)
     except InvalidConfiguration as err:
-        if A.d != 2 or A.n > BIG_COORDINATE_MAX_N:
+        if isinstance(A, np.ndarray) or A.d != 2 or A.n > BIG_COORDINATE_MAX_N:
             raise
         if "too large" not in str(err):
             raise

@@ -41,7 +41,10 @@ import time
 from collections.abc import Sequence
 from typing import Any, overload
 
+import numpy as np
+
 from formulations.objectives import OBJECTIVES
+from geometry.errors import InvalidConfiguration
 
 #: Planar weight instances with more points than this go to formulations.mwt.solve_mwt.
 AT_SCALE_N = 40
@@ -178,22 +181,16 @@ def _json_safe(obj: Any) -> Any:
 def run_mwt(args: argparse.Namespace) -> int:
     """Handler of ``tripoly mwt``."""
     from formulations.solve import solve
-    from tripoly.cli import UsageError, config_from_args, print_json, progress_for
+    from tripoly.cli import UsageError, config_from_args, progress_for
 
     if args.limit < 0:
         raise UsageError(f"--limit must be >= 0, not {args.limit}")
-    t_read = time.perf_counter()
-    A = config_from_args(args)
-    read_seconds = time.perf_counter() - t_read
     if args.formulation == "edge" and args.objective != "weight":
         raise UsageError("--formulation edge supports --objective weight only")
     if args.angle is not None and args.objective != "min-angle":
         raise UsageError("--angle goes with --objective min-angle")
-    bar = progress_for(args, desc="mwt")
-    route = (
+    at_scale = (
         not args.no_scale
-        and A.d == 2
-        and A.n > AT_SCALE_N
         and args.objective == "weight"
         and args.fine
         and args.formulation in (None, "2")
@@ -201,6 +198,19 @@ def run_mwt(args: argparse.Namespace) -> int:
         and args.threads is None
         and _at_scale_available()
     )
+    if at_scale:
+        import formulations.mwt  # noqa: F401  (numba, scipy: not counted as reading)
+    t_read = time.perf_counter()
+    A: Any = _fast_points(args) if at_scale or str(args.config).endswith(".npy") else None
+    if A is not None and (not at_scale or A.shape[0] <= AT_SCALE_N):
+        from geometry.configuration import PointConfiguration
+
+        A = PointConfiguration(A.tolist())
+    if A is None:
+        A = config_from_args(args)
+    read_seconds = time.perf_counter() - t_read
+    bar = progress_for(args, desc="mwt")
+    route = isinstance(A, np.ndarray) or (at_scale and A.d == 2 and A.n > AT_SCALE_N)
     t_solve = time.perf_counter()
     with bar:
         if route:
@@ -213,6 +223,7 @@ def run_mwt(args: argparse.Namespace) -> int:
                 formulation=None,
                 lp_only=args.lp_only,
                 progress=lambda s: bar.set_postfix_str(s),
+                triangles="array",
             )
             out = dict(out)
             out.setdefault("solver", "formulations.mwt.solve_mwt")
@@ -233,6 +244,7 @@ def run_mwt(args: argparse.Namespace) -> int:
             _label_general_lp(out, args.lp_only)
     out["seconds"] = round(time.perf_counter() - t_solve, 4)
     out["read_seconds"] = round(read_seconds, 4)
+    tri = out.pop("triangulation", None)
     out = _json_safe(out)
     # a time limit that ended the run before a proven optimum: exit code 3 (as polytope --max-seconds)
     code = 3 if args.time_limit is not None and not args.lp_only and not out.get("optimal") else 0
@@ -241,10 +253,47 @@ def run_mwt(args: argparse.Namespace) -> int:
             f"tripoly: time limit of {args.time_limit:g} s reached before a proven optimum", file=sys.stderr
         )
     if args.json:
-        print_json(out)
+        _print_json_streamed(out, tri)
         return code
+    out["triangulation"] = tri
     _print_mwt(out, args.limit)
     return code
+
+
+def _fast_points(args: argparse.Namespace) -> np.ndarray | None:
+    """The points of an integer point file as an int64 array
+    (:func:`formulations.mwt.points_io.read_integer_points`), or ``None`` (then the exact
+    general reader runs: rationals, names, TOPCOM, ``--from``/``--floats``)."""
+    import os
+
+    from formulations.mwt.points_io import read_integer_points
+
+    spec = str(args.config)
+    if getattr(args, "input_format", None) or getattr(args, "floats", False) or not os.path.isfile(spec):
+        if spec.endswith(".npy") and not os.path.isfile(spec):
+            raise InvalidConfiguration(f"{spec}: no such file")
+        return None
+    got = read_integer_points(spec)
+    if got is None:
+        if spec.endswith(".npy"):
+            raise InvalidConfiguration(f"{spec}: the .npy array holds non-integral coordinates")
+        return None
+    return got[0]
+
+
+def _print_json_streamed(out: dict[str, Any], tri: Any) -> None:
+    """One line of JSON, the triangulation (an array of millions of rows) written in chunks."""
+    from formulations.mwt.points_io import write_triangles
+    from tripoly.cli import print_json
+
+    if tri is None or isinstance(tri, list):
+        out["triangulation"] = tri
+        print_json(out)
+        return
+    head = json.dumps(out)
+    sys.stdout.write(head[:-1] + (', "triangulation": [' if len(out) else '"triangulation": ['))
+    write_triangles(sys.stdout, tri)
+    sys.stdout.write("]}\n")
 
 
 def _label_general_lp(out: dict[str, Any], lp_only: bool) -> None:
@@ -273,7 +322,7 @@ def _label_general_lp(out: dict[str, Any], lp_only: bool) -> None:
 class _Lines(Sequence[str]):
     """The simplices as text lines, formatted only when printed (millions of them)."""
 
-    def __init__(self, items: list[Any]) -> None:
+    def __init__(self, items: Any) -> None:
         self.items = items
 
     def __len__(self) -> int:
@@ -285,8 +334,8 @@ class _Lines(Sequence[str]):
     def __getitem__(self, i: slice) -> list[str]: ...
     def __getitem__(self, i: int | slice) -> str | list[str]:
         if isinstance(i, slice):
-            return [json.dumps(t) for t in self.items[i]]
-        return json.dumps(self.items[i])
+            return [json.dumps(t) for t in np.asarray(self.items[i]).tolist()]
+        return json.dumps(np.asarray(self.items[i]).tolist())
 
 
 def _print_mwt(out: dict[str, Any], limit: int) -> None:
