@@ -401,6 +401,7 @@ def diamond_candidates(
     q_B: list[np.ndarray] = []
     level = 0
     kern = kernels.choose(P, 12 * n, use_kernels, integer=False)
+    idx = np.int32 if n < 2**31 else np.int64  # directed survivors: ~25 n of them
     gargs = (grid.cell_ptr, grid.cell_pts, grid.cx, grid.cy, grid.gx, grid.gy)
     kconst = np.append(_KCONST, grid.h)
     Pc = np.ascontiguousarray(P[grid.cell_pts], dtype=np.int64) if kern else P
@@ -436,15 +437,16 @@ def diamond_candidates(
             if kern:
                 ei = np.flatnonzero(emit)
                 sv = kernels.diamond_survivors(P, Pc, pts[ei], B[ei], m, *gargs, kconst)
-                src_parts.append(sv[:, 0])
-                dst_parts.append(sv[:, 1])
+                src_parts.append(sv[:, 0].astype(idx))
+                dst_parts.append(sv[:, 1].astype(idx))
+                del sv
             else:
                 sa = np.mod(np.floor((th - _MARG) / _W).astype(np.int64), _S)
                 sb = np.mod(np.floor((th + _MARG) / _W).astype(np.int64), _S)
                 bound = np.maximum(B[qi, sa], B[qi, sb]) * (1 + _REL)
                 surv = (d <= bound) & emit[qi]
-                src_parts.append(pts[qi[surv]])
-                dst_parts.append(r[surv])
+                src_parts.append(pts[qi[surv]].astype(idx))
+                dst_parts.append(r[surv].astype(idx))
             if last and need.any():
                 q_pts.append(pts[need])
                 q_B.append(B[need])
@@ -453,20 +455,32 @@ def diamond_candidates(
         todo = np.concatenate(need_all) if need_all else np.zeros(0, dtype=np.intp)
     src = np.concatenate(src_parts)
     dst = np.concatenate(dst_parts)
+    del src_parts, dst_parts
     if q_pts:
         extra_s, extra_d = _open_sector_pairs(
             P, grid, np.concatenate(q_pts), np.concatenate(q_B), levels[-1], src, dst
         )
         stats["open_points"] = int(sum(x.size for x in q_pts))
-        src = np.concatenate([src, extra_s])
-        dst = np.concatenate([dst, extra_d])
+        src = np.concatenate([src, extra_s.astype(idx)])
+        dst = np.concatenate([dst, extra_d.astype(idx)])
     level = len(levels) - 1
     stats["levels"] = level + 1
     stats["directed_survivors"] = int(src.size)
-    lo = np.minimum(src, dst).astype(np.int64)
-    hi = np.maximum(src, dst).astype(np.int64)
-    keys, counts = np.unique(lo * n + hi, return_counts=True)
-    keys = keys[counts == 2]
+    # keys of the edges that survive from both ends (exactly twice), sorted in place
+    # (no np.unique temporaries: at 10^6 points there are ~2.5 10^7 directed survivors)
+    allk = np.minimum(src, dst).astype(np.int64)
+    allk *= n
+    allk += np.maximum(src, dst)
+    del src, dst
+    allk.sort()
+    if allk.size:
+        starts = np.flatnonzero(np.concatenate(([True], allk[1:] != allk[:-1])))
+        counts = np.diff(np.append(starts, allk.size))
+        keys = allk[starts[counts == 2]]
+        del starts, counts
+    else:
+        keys = allk
+    del allk
     stats["sector_filter_edges"] = int(keys.size)
     edges = np.stack([keys // n, keys % n], axis=1).astype(np.intp)
     if refine_killers is not None and edges.size:
