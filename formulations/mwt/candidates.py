@@ -415,7 +415,7 @@ def diamond_candidates(
         for s0 in range(0, todo.size, chunk):
             pts = todo[s0 : s0 + chunk]
             if kern:
-                B = kernels.diamond_bounds(P, Pc, pts, m, *gargs, _KCONST, _KLEFT, _KRIGHT)
+                B = kernels.diamond_bounds_parallel(P, Pc, pts, m, *gargs, _KCONST, _KLEFT, _KRIGHT)
             else:
                 qi, r, d, th = _block_geometry(P, grid, pts, m)
                 B = _block_bounds(qi, d, th, pts.size)
@@ -436,7 +436,7 @@ def diamond_candidates(
             emit = np.ones(pts.size, dtype=bool) if last else ~need
             if kern:
                 ei = np.flatnonzero(emit)
-                sv = kernels.diamond_survivors(P, Pc, pts[ei], B[ei], m, *gargs, kconst)
+                sv = kernels.diamond_survivors_parallel(P, Pc, pts[ei], B[ei], m, *gargs, kconst)
                 src_parts.append(sv[:, 0].astype(idx))
                 dst_parts.append(sv[:, 1].astype(idx))
                 del sv

@@ -48,11 +48,12 @@ from typing import Any
 import numpy as np
 
 try:  # pragma: no cover - exercised by the environment, not the tests
-    from numba import njit
+    from numba import njit, prange
 
     HAVE_NUMBA = True
 except ImportError:  # pragma: no cover
     HAVE_NUMBA = False
+    prange = range  # type: ignore[misc,assignment]
 
     def njit(*args: Any, **kwargs: Any) -> Any:  # type: ignore[no-redef]
         """Stand-in decorator: without numba the kernels are never called."""
@@ -70,9 +71,12 @@ __all__ = [
     "choose",
     "crossed_in_triangles",
     "diamond_bounds",
+    "diamond_bounds_parallel",
     "diamond_survivors",
+    "diamond_survivors_parallel",
     "enabled",
     "lmt_fixpoint",
+    "set_threads",
     "side_lists",
     "triangles",
     "usable",
@@ -120,6 +124,19 @@ def choose(P: np.ndarray, work: int, use_kernels: bool | None, integer: bool = T
     if not use_kernels:
         return False
     return usable(P) if integer else enabled()
+
+
+def set_threads(threads: int | None) -> int:
+    """Use ``threads`` numba threads in the parallel kernels (``None``: all numba offers,
+    ``NUMBA_NUM_THREADS``, by default the number of cores); returns the number in use."""
+    if not HAVE_NUMBA:
+        return 1
+    import numba
+
+    top = int(getattr(numba.config, "NUMBA_NUM_THREADS"))  # noqa: B009  (set at import)
+    k = top if threads is None else max(1, min(int(threads), top))
+    numba.set_num_threads(k)
+    return k
 
 
 # ------------------------------------------------------------------------------ helpers
@@ -222,6 +239,50 @@ def diamond_bounds(P, Pc, pts, m, cell_ptr, cell_pts, cx, cy, gx, gy, consts, le
     return out
 
 
+_BLOCK = 256
+"""Points per task of the parallel diamond kernels."""
+
+
+@njit(cache=True, parallel=True)
+def diamond_bounds_parallel(P, Pc, pts, m, cell_ptr, cell_pts, cx, cy, gx, gy, consts, left, right):  # type: ignore[no-untyped-def]
+    """:func:`diamond_bounds` with the points split into blocks run in parallel (numba
+    ``prange``); every point's bounds are computed by the same operations, so the result
+    is identical."""
+    F = pts.shape[0]
+    out = np.empty((F, 64))
+    nblk = (F + _BLOCK - 1) // _BLOCK
+    for bi in prange(nblk):
+        lo = bi * _BLOCK
+        hi = min(F, lo + _BLOCK)
+        out[lo:hi] = diamond_bounds(
+            P, Pc, pts[lo:hi], m, cell_ptr, cell_pts, cx, cy, gx, gy, consts, left, right
+        )
+    return out
+
+
+@njit(cache=True, parallel=True)
+def diamond_survivors_parallel(P, Pc, pts, B, m, cell_ptr, cell_pts, cx, cy, gx, gy, consts):  # type: ignore[no-untyped-def]
+    """:func:`diamond_survivors` over blocks of points in parallel: each block's directed
+    survivors (the same per-point operations) go to their own array, concatenated in
+    block order, so the list equals the serial one."""
+    F = pts.shape[0]
+    nblk = (F + _BLOCK - 1) // _BLOCK
+    counts = np.zeros(nblk + 1, dtype=np.int64)
+    parts = [np.empty((0, 2), dtype=np.int64)] * nblk
+    for bi in prange(nblk):
+        lo = bi * _BLOCK
+        hi = min(F, lo + _BLOCK)
+        r = diamond_survivors(P, Pc, pts[lo:hi], B[lo:hi], m, cell_ptr, cell_pts, cx, cy, gx, gy, consts)
+        parts[bi] = r
+        counts[bi + 1] = r.shape[0]
+    for i in range(nblk):
+        counts[i + 1] += counts[i]
+    out = np.empty((counts[nblk], 2), dtype=np.int64)
+    for bi in prange(nblk):
+        out[counts[bi] : counts[bi + 1]] = parts[bi]
+    return out
+
+
 @njit(cache=True)
 def diamond_survivors(P, Pc, pts, B, m, cell_ptr, cell_pts, cx, cy, gx, gy, consts):  # type: ignore[no-untyped-def]
     """Directed survivors ``(p, r)``: ``r`` in the block of ``p``, ``d <= bound`` of the
@@ -313,12 +374,14 @@ def _empty(P, Pc, a, b, c, cell_ptr, cell_pts, cx, cy, gy):  # type: ignore[no-u
 
 
 @njit(cache=True)
-def triangles(P, Pc, edges, alive, cell_ptr, cell_pts, cx, cy, gy):  # type: ignore[no-untyped-def]
+def triangles(P, Pc, edges, alive, cell_ptr, cell_pts, cx, cy, gy, parallel=False):  # type: ignore[no-untyped-def]
     """Empty counter-clockwise triangles whose three edges are alive candidates.
 
     ``edges`` are sorted pairs ``i < j`` in lexicographic order.  Returns ``(tri, te)``
     as :func:`formulations.mwt.skeleton.candidate_triangles` (``te`` the ids of the edges
-    ``t0 t1, t1 t2, t2 t0``); emptiness is closed (a point on an edge counts).
+    ``t0 t1, t1 t2, t2 t0``); emptiness is closed (a point on an edge counts).  With
+    ``parallel`` the apexes are split into blocks run in parallel (the same triangles in
+    the same order).
     """
     n = P.shape[0]
     m = edges.shape[0]
@@ -337,11 +400,47 @@ def triangles(P, Pc, edges, alive, cell_ptr, cell_pts, cx, cy, gy):  # type: ign
             nb[fill[u]] = edges[e, 1]
             eid[fill[u]] = e
             fill[u] += 1
-    cap = 2 * m + 16
+    if parallel:
+        return _triangles_blocks(P, Pc, ptr, nb, eid, cell_ptr, cell_pts, cx, cy, gy)
+    return _triangles_range(P, Pc, ptr, nb, eid, 0, n, 2 * m + 16, cell_ptr, cell_pts, cx, cy, gy)
+
+
+@njit(cache=True, parallel=True)
+def _triangles_blocks(P, Pc, ptr, nb, eid, cell_ptr, cell_pts, cx, cy, gy):  # type: ignore[no-untyped-def]
+    """:func:`_triangles_range` over blocks of apexes in parallel, concatenated in order
+    (the same triangles in the same order as the serial loop)."""
+    n = P.shape[0]
+    blk = 4096
+    nblk = (n + blk - 1) // blk
+    counts = np.zeros(nblk + 1, dtype=np.int64)
+    tparts = [np.empty((0, 3), dtype=np.int32)] * nblk
+    eparts = [np.empty((0, 3), dtype=np.int32)] * nblk
+    for bi in prange(nblk):
+        p0 = bi * blk
+        p1 = min(n, p0 + blk)
+        cap = 2 * (ptr[p1] - ptr[p0]) + 16
+        t, e = _triangles_range(P, Pc, ptr, nb, eid, p0, p1, cap, cell_ptr, cell_pts, cx, cy, gy)
+        tparts[bi] = t
+        eparts[bi] = e
+        counts[bi + 1] = t.shape[0]
+    for i in range(nblk):
+        counts[i + 1] += counts[i]
+    tri = np.empty((counts[nblk], 3), dtype=np.int32)
+    te = np.empty((counts[nblk], 3), dtype=np.int32)
+    for bi in prange(nblk):
+        tri[counts[bi] : counts[bi + 1]] = tparts[bi]
+        te[counts[bi] : counts[bi + 1]] = eparts[bi]
+    return tri, te
+
+
+@njit(cache=True)
+def _triangles_range(P, Pc, ptr, nb, eid, p_lo, p_hi, cap, cell_ptr, cell_pts, cx, cy, gy):  # type: ignore[no-untyped-def]
+    """The triangles of :func:`triangles` found from the apexes ``p`` in ``[p_lo, p_hi)``
+    (``p`` is the smallest vertex: the neighbours ``nb`` are the larger endpoints)."""
     tri = np.empty((cap, 3), dtype=np.int32)
     te = np.empty((cap, 3), dtype=np.int32)
     k = 0
-    for p in range(n):
+    for p in range(p_lo, p_hi):
         for a in range(ptr[p], ptr[p + 1]):
             q = nb[a]
             for b in range(a + 1, ptr[p + 1]):

@@ -209,6 +209,7 @@ def candidate_triangles(
             grid.cx,
             grid.cy,
             grid.gy,
+            True,
         )
     n = P.shape[0]
     ids = np.flatnonzero(alive)

@@ -238,6 +238,7 @@ def solve_mwt(
     nemhauser_trotter: bool = False,
     lmt: str = "edge",
     triangles: str = "list",
+    threads: int | None = None,
 ) -> dict[str, Any]:
     """Exact minimum weight (spanning) triangulation of a planar point configuration.
 
@@ -274,6 +275,10 @@ def solve_mwt(
     triangles : {"list", "array"}
         ``"array"``: ``triangulation`` is a sorted ``(t, 3)`` ``int32`` array instead of
         a list of lists (no Python object per triangle; the CLI streams it out).
+    threads : int, optional
+        Threads of the parallel kernels (diamond filter, triangle enumeration; numba
+        ``prange`` over blocks of points, identical results for any number); default:
+        all cores (``NUMBA_NUM_THREADS``).  Reported as ``threads``.
 
     Returns
     -------
@@ -288,6 +293,9 @@ def solve_mwt(
         ``guarantee`` and statistics (edges fixed in/out per
         rule, faces simple/with holes, columns, cuts, branch nodes, stage timings).
     """
+    from formulations.mwt import kernels
+
+    kernels.set_threads(threads)
     if isinstance(A, np.ndarray):
         arr: np.ndarray | None = A
         try:
@@ -518,6 +526,7 @@ def _pipeline(
         "cuts": cuts,
         "branch_nodes": nodes,
         "skeleton_rounds": S.rounds,
+        "threads": _threads_in_use(),
         "candidate_stats": cstats,
     }
     res = out
@@ -571,6 +580,16 @@ def _pipeline(
             }
             return ex
     return _unscale(res, scale)
+
+
+def _threads_in_use() -> int:
+    from formulations.mwt import kernels
+
+    if not kernels.HAVE_NUMBA:
+        return 1
+    import numba
+
+    return int(numba.get_num_threads())
 
 
 def _relaxation_only(A: PointConfiguration | np.ndarray, t_start: float, c_start: float) -> dict[str, Any]:

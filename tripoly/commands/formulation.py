@@ -110,7 +110,12 @@ def register(subparsers: Any) -> None:
         metavar="SECONDS",
         help="stop after this many seconds: exit code 3 when no proven optimum was reached",
     )
-    m.add_argument("--threads", type=_positive_int, default=None, help="HiGHS threads (>= 1)")
+    m.add_argument(
+        "--threads",
+        type=_positive_int,
+        default=None,
+        help="threads (>= 1): HiGHS' threads, and at scale those of the parallel kernels (default: all cores)",
+    )
     m.add_argument(
         "--no-scale", action="store_true", help="never route to formulations.mwt (the at-scale solver)"
     )
@@ -195,7 +200,6 @@ def run_mwt(args: argparse.Namespace) -> int:
         and args.fine
         and args.formulation in (None, "2")
         and args.time_limit is None
-        and args.threads is None
         and _at_scale_available()
     )
     if at_scale:
@@ -224,6 +228,7 @@ def run_mwt(args: argparse.Namespace) -> int:
                 lp_only=args.lp_only,
                 progress=lambda s: bar.set_postfix_str(s),
                 triangles="array",
+                threads=args.threads,
             )
             out = dict(out)
             out.setdefault("solver", "formulations.mwt.solve_mwt")
