@@ -3,7 +3,7 @@ SHELL := /bin/bash
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
-APT_PACKAGES := libcdd-dev libgmp-dev libcdd-tools topcom lrslib polymake
+APT_PACKAGES := libcdd-dev libgmp-dev libcdd-tools topcom lrslib polymake normaliz
 STAMP := $(VENV)/.installed
 PYTEST_ARGS ?=
 
@@ -29,8 +29,8 @@ format: $(STAMP)
 	$(BIN)/ruff format geometry polytopes formulations proofs tripoly tests benchmarks tools
 
 # System packages: cddlib + GMP headers (pycddlib's exact GMP module is compiled against
-# them), cddlib's own tools, TOPCOM and polymake (cross-checks), lrslib (second vertex
-# backend).  --no-install-recommends keeps polymake to ~40 MB.
+# them), cddlib's own tools, TOPCOM and polymake (cross-checks), lrslib and normaliz
+# (second and third vertex backends).  --no-install-recommends keeps polymake to ~40 MB.
 deps:
 	@missing=""; for p in $(APT_PACKAGES); do \
 	  dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \

@@ -40,6 +40,17 @@ MPS (written, binary64)
 
 The exact formats round-trip: ``from_cdd(to_ine(P))`` has the same constraints as P.
 
+Irredundant files and ``trusted``
+    :func:`write_polytope` (``tripoly polytope --write FILE``) writes the canonical
+    irredundant description: ``.ine`` the implicit equations as linearities and one row per
+    facet, ``.ext`` the vertices, rays and lines, polymake JSON ``FACETS``/``AFFINE_HULL``
+    (and ``VERTICES``/``LINEALITY_SPACE``), which polymake defines as irredundant.  The cdd
+    files say so in a comment line ``* tripoly-irredundant``.  Reading with
+    ``trusted=True`` (:func:`read_polytope`, :func:`from_cdd`, :func:`from_polymake_json`)
+    then skips cddlib's redundancy removal (an LP per row or point: minutes for the 1,459
+    vertices of P2 of the 3x3 grid); a file without that claim is read as usual.  A
+    trusted claim is not checked: use it for files tripoly or polymake wrote.
+
 Examples
 --------
 >>> from polytopes.polytope import Polytope
@@ -66,12 +77,14 @@ from polytopes.polytope import Constraint, Polytope, Sense, Vector, as_fraction
 
 __all__ = [
     "CddFile",
+    "export_format",
     "from_cdd",
     "from_polymake_json",
     "highs_lp",
     "parse_cdd",
     "read_cdd",
     "read_polymake_json",
+    "read_polytope",
     "to_ext",
     "to_ine",
     "to_lp",
@@ -81,6 +94,7 @@ __all__ = [
     "write_lp",
     "write_mps",
     "write_polymake_json",
+    "write_polytope",
 ]
 
 _CHUNK = 200  # comment lines stay far below cddlib's line buffer
@@ -107,9 +121,9 @@ def _h_rows(p: Polytope, facets: bool) -> tuple[list[list[Fraction]], list[int],
     return rows, [i for i, c in enumerate(cons) if c.equality], [c.name for c in cons]
 
 
-def _v_rows(p: Polytope) -> tuple[list[list[Fraction]], list[int]]:
+def _v_rows(p: Polytope, computed: bool = False) -> tuple[list[list[Fraction]], list[int]]:
     one, zero = Fraction(1), Fraction(0)
-    if p.given == "V" and p._points is not None:
+    if p.given == "V" and p._points is not None and not computed:
         pts, rays, lines = p._points, p._rays, p._lines
     else:
         pts, rays, lines = p.vertices, p.rays, p.lines
@@ -121,7 +135,12 @@ def _v_rows(p: Polytope) -> tuple[list[list[Fraction]], list[int]]:
 
 # ---------------------------------------------------------------------------------- cdd
 def _cdd_text(
-    kind: str, rows: list[list[Fraction]], lin: list[int], p: Polytope, names: list[str | None]
+    kind: str,
+    rows: list[list[Fraction]],
+    lin: list[int],
+    p: Polytope,
+    names: list[str | None],
+    irredundant: bool = False,
 ) -> str:
     out = [f"* tripoly {kind} export, {len(p.labels)} coordinates"]
     meta = {"labels": [_encode_label(lab) for lab in p.labels]}
@@ -130,6 +149,8 @@ def _cdd_text(
         if obj:
             text = json.dumps(obj, separators=(",", ":"))
             out += [f"* tripoly-{key} {text[k : k + _CHUNK]}" for k in range(0, len(text), _CHUNK)]
+    if irredundant:
+        out.append("* tripoly-irredundant (canonical: every row is needed)")
     out.append(f"{kind}-representation")
     if lin:
         out.append(f"linearity {len(lin)} " + " ".join(str(i + 1) for i in lin))
@@ -143,16 +164,20 @@ def to_ine(p: Polytope, *, facets: bool = False) -> str:
     """The H-representation as cdd ``.ine`` text (:attr:`~Polytope.constraints`, or the
     canonical facets with ``facets=True``)."""
     rows, lin, names = _h_rows(p, facets)
+    irredundant = facets
     if not rows:  # cdd cannot read 0 rows: write 0 <= 1
         rows = [[Fraction(1)] + [Fraction(0)] * len(p.labels)]
         names = [None]
-    return _cdd_text("H", rows, lin, p, names)
+        irredundant = False
+    return _cdd_text("H", rows, lin, p, names, irredundant)
 
 
-def to_ext(p: Polytope) -> str:
-    """The V-representation as cdd ``.ext`` text (given generators, else the computed ones)."""
-    rows, lin = _v_rows(p)
-    return _cdd_text("V", rows, lin, p, [])
+def to_ext(p: Polytope, *, vertices: bool = False) -> str:
+    """The V-representation as cdd ``.ext`` text: the given generators, else (and with
+    ``vertices=True`` always) the computed vertices, rays and lines, marked irredundant."""
+    rows, lin = _v_rows(p, computed=vertices)
+    irredundant = vertices or p.given == "H"
+    return _cdd_text("V", rows, lin, p, [], irredundant)
 
 
 def write_ine(p: Polytope, path: str | Path, *, facets: bool = False) -> Path:
@@ -180,6 +205,7 @@ class CddFile:
     linearity: frozenset[int]
     labels: tuple[Hashable, ...] | None
     names: Mapping[int, str]
+    irredundant: bool = False
 
 
 def parse_cdd(text: str) -> CddFile:
@@ -193,6 +219,7 @@ def parse_cdd(text: str) -> CddFile:
     rep: Literal["H", "V"] | None = None
     lin: list[int] = []
     chunks: dict[str, list[str]] = {"labels": [], "names": []}
+    irredundant = False
     lines = text.splitlines()
     k = 0
     while k < len(lines) and lines[k].strip() != "begin":
@@ -200,6 +227,7 @@ def parse_cdd(text: str) -> CddFile:
         k += 1
         if line.startswith("* tripoly-"):
             key, _, payload = line[len("* tripoly-") :].partition(" ")
+            irredundant = irredundant or key == "irredundant"
             if key in chunks:
                 chunks[key].append(payload)
         elif line.startswith("*") or not line:
@@ -226,7 +254,13 @@ def parse_cdd(text: str) -> CddFile:
     m, n, kind = int(body[0]), int(body[1]), body[2]
     if kind not in ("rational", "integer"):
         raise InvalidConfiguration(f"cdd number type {kind!r}: tripoly reads only exact files")
-    entries = [as_fraction(t, "cdd entry") for t in body[3:]]
+    memo: dict[str, Fraction] = {}  # files repeat few distinct numbers: parse each once
+    entries = []
+    for t in body[3:]:
+        x = memo.get(t)
+        if x is None:
+            x = memo[t] = as_fraction(t, "cdd entry")
+        entries.append(x)
     if len(entries) != m * n:
         raise InvalidConfiguration(f"cdd file declares {m}x{n} but has {len(entries)} entries")
     rows = tuple(tuple(entries[i * n : (i + 1) * n]) for i in range(m))
@@ -236,7 +270,7 @@ def parse_cdd(text: str) -> CddFile:
         if len(labels) != n - 1:
             raise InvalidConfiguration(f"{len(labels)} tripoly labels for {n - 1} columns")
     names = {int(i): v for i, v in json.loads("".join(chunks["names"]) or "{}").items()}
-    return CddFile(rep or "H", n, rows, frozenset(lin), labels, names)
+    return CddFile(rep or "H", n, rows, frozenset(lin), labels, names, irredundant)
 
 
 def _from_rows(
@@ -245,12 +279,13 @@ def _from_rows(
     lin: frozenset[int] | set[int],
     labels: Sequence[Hashable],
     names: Mapping[int, str],
+    trusted: bool = False,
 ) -> Polytope:
     if rep == "H":
         cons = [
             Constraint(tuple(-a for a in r[1:]), r[0], i in lin, names.get(i)) for i, r in enumerate(rows)
         ]
-        return Polytope.from_h(labels, cons)
+        return Polytope.from_h(labels, cons, trusted=trusted)
     pts, rays, lines = [], [], []
     for i, r in enumerate(rows):
         if i in lin:
@@ -258,27 +293,52 @@ def _from_rows(
         elif r[0] == 0:
             rays.append(r[1:])
         else:
-            pts.append(tuple(x / r[0] for x in r[1:]))
-    return Polytope.from_v(labels, pts, rays, lines)
+            pts.append(tuple(r[1:]) if r[0] == 1 else tuple(x / r[0] for x in r[1:]))
+    return Polytope.from_v(labels, pts, rays, lines, trusted=trusted)
 
 
-def from_cdd(text: str, labels: Sequence[Hashable] | None = None) -> Polytope:
-    """A polytope from cdd text; ``labels`` overrides the labels stored in the file."""
+def from_cdd(text: str, labels: Sequence[Hashable] | None = None, *, trusted: bool = False) -> Polytope:
+    """A polytope from cdd text; ``labels`` overrides the labels stored in the file.
+
+    With ``trusted=True`` a file marked ``* tripoly-irredundant`` is taken as irredundant
+    (no redundancy removal, see the module docstring); other files are read as usual.
+
+    Examples
+    --------
+    >>> from polytopes.polytope import Polytope
+    >>> sq = Polytope.from_v("xy", [(0, 0), (1, 0), (0, 1), (1, 1), ("1/2", "1/2")])
+    >>> Q = from_cdd(to_ext(sq, vertices=True), trusted=True)
+    >>> len(Q.vertices), Q.equals(sq)
+    (4, True)
+    """
     f = parse_cdd(text)
     labs = tuple(labels) if labels is not None else f.labels or tuple(range(f.columns - 1))
     if len(labs) != f.columns - 1:
         raise InvalidConfiguration(f"{len(labs)} labels for a cdd file with {f.columns - 1} coordinates")
-    return _from_rows(f.representation, f.rows, f.linearity, labs, f.names)
+    return _from_rows(f.representation, f.rows, f.linearity, labs, f.names, trusted and f.irredundant)
 
 
-def read_cdd(path: str | Path, labels: Sequence[Hashable] | None = None) -> Polytope:
+def read_cdd(
+    path: str | Path, labels: Sequence[Hashable] | None = None, *, trusted: bool = False
+) -> Polytope:
     """Read a ``.ine`` or ``.ext`` file (see :func:`from_cdd`)."""
-    return from_cdd(Path(path).read_text(), labels)
+    return from_cdd(Path(path).read_text(), labels, trusted=trusted)
 
 
 # ------------------------------------------------------------------------------ polymake
-def to_polymake_json(p: Polytope, rep: Literal["given", "H", "V"] = "given") -> dict[str, Any]:
+def to_polymake_json(
+    p: Polytope,
+    rep: Literal["given", "H", "V"] = "given",
+    *,
+    irredundant: bool = False,
+    vertices: bool = True,
+) -> dict[str, Any]:
     """A polymake JSON object for P (schema in the module docstring).
+
+    With ``irredundant=True`` the canonical :attr:`~Polytope.facets` are written as
+    ``FACETS``/``AFFINE_HULL`` and, when ``vertices``, the vertices as
+    ``VERTICES``/``LINEALITY_SPACE`` (polymake's irredundant properties) instead of the
+    given rows; ``rep`` is then ignored.
 
     Examples
     --------
@@ -293,7 +353,17 @@ def to_polymake_json(p: Polytope, rep: Literal["given", "H", "V"] = "given") -> 
         "_type": "polytope::Polytope<Rational>",
     }
     names: dict[str, str] = {}
-    if rep == "H":
+    if irredundant:
+        fs = p.facets
+        data["FACETS"] = [[_num(c.rhs), *(_num(-x) for x in c.coeffs)] for c in fs if not c.equality]
+        data["AFFINE_HULL"] = [[_num(c.rhs), *(_num(-x) for x in c.coeffs)] for c in fs if c.equality]
+        ordered = [c for c in fs if not c.equality] + [c for c in fs if c.equality]
+        names = {str(k): c.name for k, c in enumerate(ordered) if c.name}
+        if vertices and not p.is_empty():
+            vrows, vlin = _v_rows(p, computed=True)
+            data["VERTICES"] = [[_num(x) for x in r] for i, r in enumerate(vrows) if i not in vlin]
+            data["LINEALITY_SPACE"] = [[_num(x) for x in vrows[i]] for i in vlin]
+    elif rep == "H":
         rows, lin, nms = _h_rows(p, facets=False)
         lin_set = set(lin)
         data["INEQUALITIES"] = [[_num(x) for x in r] for i, r in enumerate(rows) if i not in lin_set]
@@ -313,6 +383,8 @@ def to_polymake_json(p: Polytope, rep: Literal["given", "H", "V"] = "given") -> 
         "labels": [_encode_label(lab) for lab in p.labels],
         "names": names,
     }
+    if irredundant:
+        data["_tripoly"]["irredundant"] = True
     return data
 
 
@@ -373,12 +445,15 @@ def _polymake_label(text: Any) -> Hashable:
     return value if ok(value) and not isinstance(value, str) else text
 
 
-def from_polymake_json(data: Mapping[str, Any]) -> Polytope:
+def from_polymake_json(data: Mapping[str, Any], *, trusted: bool = False) -> Polytope:
     """A polytope from :func:`to_polymake_json` output or a polymake JSON file's object.
 
     The input side is taken: ``INEQUALITIES`` and ``EQUATIONS``, else ``POINTS`` and
     ``INPUT_LINEALITY``, else the computed ``FACETS`` and ``AFFINE_HULL``, else ``VERTICES``
-    and ``LINEALITY_SPACE`` (see the module docstring for files polymake rewrote).
+    and ``LINEALITY_SPACE`` (see the module docstring for files polymake rewrote).  With
+    ``trusted=True`` the irredundant properties (``FACETS``/``AFFINE_HULL``,
+    ``VERTICES``/``LINEALITY_SPACE``) are taken as they are, without redundancy removal;
+    when the file has both, both sides are known at once (no enumeration at all).
     """
     extra = data.get("_tripoly", {})
     sides = (
@@ -410,11 +485,19 @@ def from_polymake_json(data: Mapping[str, Any]) -> Polytope:
         tags = data.get("INEQUALITY_LABELS", []) if main == "INEQUALITIES" else []
         names = {i: t for i, t in enumerate(tags) if isinstance(t, str) and t}
     lin = set(range(len(first), len(first) + len(second)))
+    trust = trusted and main in ("FACETS", "VERTICES")
     if rep == "H":
-        return _from_rows("H", first + second, lin, labels, names)
+        P = _from_rows("H", first + second, lin, labels, names, trust)
+        if trust and "VERTICES" in data:
+            verts, _ = _matrix(data["VERTICES"], "VERTICES")
+            lins, _ = _matrix(data.get("LINEALITY_SPACE", []), "LINEALITY_SPACE")
+            vlin = set(range(len(verts), len(verts) + len(lins)))
+            V = _from_rows("V", verts + lins, vlin, labels, {}, True)
+            P._cache["vrep"] = V._cache["vrep"]
+        return P
     if not first:
         raise InvalidConfiguration(f"polymake object has no {main} rows")
-    return _from_rows("V", first + second, lin, labels, {})
+    return _from_rows("V", first + second, lin, labels, {}, trust)
 
 
 def write_polymake_json(p: Polytope, path: str | Path, rep: Literal["given", "H", "V"] = "given") -> Path:
@@ -424,9 +507,95 @@ def write_polymake_json(p: Polytope, path: str | Path, rep: Literal["given", "H"
     return path
 
 
-def read_polymake_json(path: str | Path) -> Polytope:
+def read_polymake_json(path: str | Path, *, trusted: bool = False) -> Polytope:
     """Read a JSON file written by :func:`write_polymake_json` (or polymake)."""
-    return from_polymake_json(json.loads(Path(path).read_text()))
+    try:
+        data = json.loads(Path(path).read_text())
+    except json.JSONDecodeError as exc:
+        raise InvalidConfiguration(f"{path} is not JSON: {exc}") from None
+    if not isinstance(data, dict):
+        raise InvalidConfiguration(f"{path} does not hold a polymake object")
+    return from_polymake_json(data, trusted=trusted)
+
+
+# --------------------------------------------------------------------- by file extension
+#: ``write_polytope`` / ``read_polytope`` formats by file extension.
+EXPORT_FORMATS = {".ine": "ine", ".ext": "ext", ".json": "json", ".lp": "lp"}
+
+
+def export_format(path: str | Path) -> str:
+    """The format of ``path`` by its extension: ``"ine"``, ``"ext"``, ``"json"`` or ``"lp"``.
+
+    Examples
+    --------
+    >>> export_format("p2.ext"), export_format("P.JSON")
+    ('ext', 'json')
+    >>> export_format("p.txt")
+    Traceback (most recent call last):
+    ...
+    geometry.errors.InvalidConfiguration: cannot tell the format of 'p.txt': use .ine, .ext, .json or .lp
+    """
+    fmt = EXPORT_FORMATS.get(Path(path).suffix.lower())
+    if fmt is None:
+        raise InvalidConfiguration(f"cannot tell the format of {str(path)!r}: use .ine, .ext, .json or .lp")
+    return fmt
+
+
+def write_polytope(p: Polytope, path: str | Path, *, vertices: bool = True) -> Path:
+    """Write the irredundant description of P in the format of ``path``'s extension.
+
+    ``.ine``: the canonical facets and equations (:func:`to_ine` with ``facets=True``);
+    ``.ext``: the vertices, rays and lines (:func:`to_ext` with ``vertices=True``);
+    ``.json``: polymake ``FACETS``/``AFFINE_HULL`` and, when ``vertices``,
+    ``VERTICES``/``LINEALITY_SPACE``; ``.lp``: CPLEX LP of the canonical facets with a
+    zero objective (decimal where not integral, see :func:`to_lp`).  The exact files are
+    marked irredundant, for :func:`read_polytope` with ``trusted=True``.
+
+    Raises
+    ------
+    InvalidConfiguration
+        For an unknown extension, an empty polytope written as ``.ext``, or a file that
+        cannot be written.
+    """
+    fmt = export_format(path)
+    path = Path(path)
+    if fmt == "ine":
+        text = to_ine(p, facets=True)
+    elif fmt == "ext":
+        text = to_ext(p, vertices=True)
+    elif fmt == "json":
+        text = json.dumps(to_polymake_json(p, irredundant=True, vertices=vertices), separators=(",", ":"))
+    else:
+        text = to_lp(Polytope.from_h(p.labels, p.facets), [0] * len(p.labels))
+    try:
+        path.write_text(text)
+    except OSError as exc:
+        raise InvalidConfiguration(f"cannot write {path}: {exc.strerror or exc}") from None
+    return path
+
+
+def read_polytope(
+    path: str | Path, *, trusted: bool = False, labels: Sequence[Hashable] | None = None
+) -> Polytope:
+    """Read a ``.ine``, ``.ext`` or polymake ``.json`` file by its extension.
+
+    ``trusted=True`` skips the redundancy removal when the file says it is irredundant
+    (see the module docstring); ``labels`` overrides a cdd file's labels.
+
+    Raises
+    ------
+    InvalidConfiguration
+        For an unknown extension (``.lp`` is written, not read), a missing or malformed file.
+    """
+    fmt = export_format(path)
+    if fmt == "lp":
+        raise InvalidConfiguration("LP files are written, not read: use .ine, .ext or .json")
+    try:
+        if fmt == "json":
+            return read_polymake_json(path, trusted=trusted)
+        return read_cdd(path, labels, trusted=trusted)
+    except OSError as exc:
+        raise InvalidConfiguration(f"cannot read {path}: {exc.strerror or exc}") from None
 
 
 # ------------------------------------------------------------------------- solver formats

@@ -67,9 +67,9 @@ from geometry.errors import InvalidConfiguration, SolverFailed
 if TYPE_CHECKING:
     from polytopes.polytope import Polytope
 
-Backend = Literal["cdd", "lrs", "auto"]
+Backend = Literal["cdd", "lrs", "normaliz", "auto"]
 #: The enumeration backends a :class:`~polytopes.polytope.Polytope` accepts.
-BACKENDS: tuple[str, ...] = ("cdd", "lrs", "auto")
+BACKENDS: tuple[str, ...] = ("cdd", "lrs", "normaliz", "auto")
 #: The lrs program; the environment variable ``TRIPOLY_LRS`` overrides it.
 LRS_PROGRAM = "lrs"
 
@@ -329,12 +329,16 @@ def choose_backend(p: Polytope) -> Literal["cdd", "lrs"]:
     return "cdd"
 
 
-def with_backend(p: Polytope, backend: str, timeout: float | None = None) -> Polytope:
+def with_backend(
+    p: Polytope, backend: str, timeout: float | None = None, threads: int | None = None
+) -> Polytope:
     """A fresh copy of ``p`` (same data, empty cache) that enumerates with ``backend``.
 
     ``"auto"`` is resolved now by :func:`choose_backend`, so :attr:`Polytope.backend` always
-    names the engine that runs.  ``timeout`` (seconds) limits each lrs run.  Derived
-    polytopes (:meth:`~Polytope.intersect`, :meth:`~Polytope.project`) use cdd again.
+    names the engine that runs.  ``timeout`` (seconds) limits each lrs or Normaliz run;
+    ``threads`` (default 1) is the number of threads Normaliz may use
+    (:mod:`polytopes.normaliz`; cdd and lrs are single-threaded).  Derived polytopes
+    (:meth:`~Polytope.intersect`, :meth:`~Polytope.project`) use cdd again.
     """
     from polytopes.polytope import Polytope
 
@@ -347,7 +351,17 @@ def with_backend(p: Polytope, backend: str, timeout: float | None = None) -> Pol
     chosen = choose_backend(p) if backend == "auto" else backend
     if chosen == "lrs":
         _program(None)  # fail now, clearly, when lrs is missing
+    if chosen == "normaliz":
+        from polytopes.normaliz import _program as _nmz_program
+
+        _nmz_program(None)
+    if threads is not None:
+        if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+            raise InvalidConfiguration(f"threads must be a positive integer, got {threads!r}")
+        q._cache["threads"] = threads
     q._cache["backend"] = chosen
+    if p._cache.get("trusted"):  # the caller's irredundancy claim travels with the data
+        q._cache.update({k: p._cache[k] for k in ("trusted", "facets", "vrep") if k in p._cache})
     if timeout is not None:
         q._cache["lrs_timeout"] = timeout
     return q

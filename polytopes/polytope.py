@@ -223,6 +223,29 @@ def _canonical_h(
     return (*equalities, *inequalities)
 
 
+def _first_violation(
+    constraints: Sequence[Constraint], points: Sequence[Vector]
+) -> tuple[Vector, Constraint] | None:
+    """The first point (in order) outside a constraint, with the first constraint it
+    violates, or None.  Exact, in integers: each constraint is scaled to an integer row
+    ``(a', b')`` and each point to ``X / D`` with integer ``X`` -- ~20x faster than Fraction
+    arithmetic on the 1,459 x 101 checks of P2 of the 3x3 grid."""
+    rows: list[tuple[tuple[tuple[int, int], ...], int, bool]] = []
+    for c in constraints:
+        ints = _primitive((*c.coeffs, c.rhs))
+        sp = tuple((i, int(ints[i])) for i, _ in c._sparse)
+        rows.append((sp, int(ints[-1]), c.equality))
+    for v in points:
+        dens = {x.denominator for x in v if x.denominator != 1}
+        d = math.lcm(*dens) if dens else 1
+        big = [x.numerator * (d // x.denominator) for x in v] if d != 1 else [x.numerator for x in v]
+        for k, (sp, b, eq) in enumerate(rows):
+            val = sum(a * big[i] for i, a in sp)
+            if val > b * d or (eq and val != b * d):
+                return v, constraints[k]
+    return None
+
+
 def _empty_h(n: int) -> tuple[Constraint, ...]:
     return (Constraint((_ZERO,) * n, Fraction(-1)),)
 
@@ -299,9 +322,22 @@ class Polytope:
     # ------------------------------------------------------------------ constructors
     @classmethod
     def from_h(
-        cls, labels: Sequence[Hashable], constraints: Iterable[Constraint], origin: str = ""
+        cls,
+        labels: Sequence[Hashable],
+        constraints: Iterable[Constraint],
+        origin: str = "",
+        *,
+        trusted: bool = False,
     ) -> Polytope:
-        """The polyhedron ``{x : every constraint holds}`` on coordinates ``labels``."""
+        """The polyhedron ``{x : every constraint holds}`` on coordinates ``labels``.
+
+        ``trusted=True`` means the caller vouches that the constraints are irredundant
+        (every inequality defines a facet, the equations span the affine hull, P is not
+        empty), e.g. a file written from :attr:`facets`: then :attr:`facets` is their
+        canonical form, computed without cddlib's redundancy LPs.  Nothing is checked, so
+        any verdict built on a false claim is wrong; without ``trusted`` every result is
+        exact.
+        """
         labels = tuple(labels)
         cons = tuple(constraints)
         for i, c in enumerate(cons):
@@ -311,7 +347,14 @@ class Polytope:
                 raise InvalidConfiguration(
                     f"constraint {i} ({c.name or c}) has {len(c.coeffs)} coefficients, expected {len(labels)}"
                 )
-        return cls(labels, constraints=cons, origin=origin)
+        P = cls(labels, constraints=cons, origin=origin)
+        if trusted:
+            eqs = [(c.coeffs, c.rhs) for c in cons if c.equality]
+            ineqs = [(c.coeffs, c.rhs, c.name) for c in cons if not c.equality]
+            facets = _canonical_h(eqs, ineqs, len(labels))
+            P._cache["facets"] = facets if facets is not None else _empty_h(len(labels))
+            P._cache["trusted"] = True
+        return P
 
     @classmethod
     def from_v(
@@ -321,10 +364,22 @@ class Polytope:
         rays: Iterable[object] = (),
         lines: Iterable[object] = (),
         origin: str = "",
+        *,
+        trusted: bool = False,
     ) -> Polytope:
         """``conv(vertices) + cone(rays) + span(lines)``; redundant points are allowed.
 
         Each generator is a sequence of exact numbers or a mapping ``{label: value}``.
+        ``trusted=True`` means the caller vouches that the points are the vertices and the
+        rays the extreme rays (e.g. a file written from :attr:`vertices`): they are then
+        sorted and deduplicated but not passed through cddlib's redundancy LPs.  Nothing is
+        checked; without ``trusted`` every result is exact.
+
+        Examples
+        --------
+        >>> sq = Polytope.from_v("xy", [(1, 1), (0, 0), (1, 0), (0, 1)], trusted=True)
+        >>> sq.vertices[0], len(sq.vertices)
+        ((Fraction(0, 1), Fraction(0, 1)), 4)
         """
         labels = tuple(labels)
         pts = tuple(_vector(v, labels, f"vertex {i}") for i, v in enumerate(vertices))
@@ -332,7 +387,11 @@ class Polytope:
         ls = tuple(_vector(v, labels, f"line {i}") for i, v in enumerate(lines))
         if not pts and (rs or ls):
             raise InvalidConfiguration("a V-representation with rays or lines needs a point")
-        return cls(labels, points=pts, rays=rs, lines=ls, origin=origin)
+        P = cls(labels, points=pts, rays=rs, lines=ls, origin=origin)
+        if trusted:
+            P._cache["vrep"] = _canonical_vrep(list(pts), [_primitive(r) for r in rs], list(ls))
+            P._cache["trusted"] = True
+        return P
 
     # ------------------------------------------------------------------ basic data
     @property
@@ -368,12 +427,17 @@ class Polytope:
 
     @property
     def backend(self) -> str:
-        """The enumeration engine: ``"cdd"`` (default) or ``"lrs"`` (:mod:`polytopes.lrs`)."""
+        """The enumeration engine: ``"cdd"`` (default), ``"lrs"`` (:mod:`polytopes.lrs`) or
+        ``"normaliz"`` (:mod:`polytopes.normaliz`)."""
         return str(self._cache.get("backend", "cdd"))
 
-    def with_backend(self, backend: str, timeout: float | None = None) -> Polytope:
-        """A fresh copy enumerating with "cdd", "lrs" or "auto" (:func:`polytopes.lrs.with_backend`)."""
-        return _lrs.with_backend(self, backend, timeout)
+    def with_backend(
+        self, backend: str, timeout: float | None = None, threads: int | None = None
+    ) -> Polytope:
+        """A fresh copy enumerating with "cdd", "lrs", "normaliz" or "auto"; ``timeout``
+        limits each external run, ``threads`` is Normaliz's thread count (default 1); see
+        :func:`polytopes.lrs.with_backend`."""
+        return _lrs.with_backend(self, backend, timeout, threads)
 
     def _cached(self, key: str) -> Any:
         return self._cache.get(key)
@@ -412,6 +476,10 @@ class Polytope:
                 pts, rays, lines = _generators(mat.array, mat.lin_set)
         elif self._cache.get("backend") == "lrs":  # reverse search, see polytopes.lrs
             pts, rays, lines = _lrs.enumerate_h(self)
+        elif self._cache.get("backend") == "normaliz":  # see polytopes.normaliz
+            from polytopes import normaliz as _nmz
+
+            pts, rays, lines = _nmz.enumerate_h(self)
         else:
             rows, lin = self.h_matrix_rows()
             mat = cdd.gmp.matrix_from_array(rows, lin_set=lin, rep_type=cdd.RepType.INEQUALITY)
@@ -539,6 +607,12 @@ class Polytope:
             rows, lin = _v_rows(self._points, self._rays, self._lines)
             if self._cache.get("backend") == "lrs":  # reverse search, see polytopes.lrs
                 array, lin_out = _lrs.enumerate_v(rows, lin, self._cache.get("lrs_timeout"))
+            elif self._cache.get("backend") == "normaliz":  # see polytopes.normaliz
+                from polytopes import normaliz as _nmz
+
+                array, lin_out = _nmz.enumerate_v(
+                    rows, lin, n, self._cache.get("lrs_timeout"), int(self._cache.get("threads", 1))
+                )
             else:
                 mat = cdd.gmp.matrix_from_array(rows, lin_set=lin, rep_type=cdd.RepType.GENERATOR)
                 out = cdd.gmp.copy_inequalities(cdd.gmp.polyhedron_from_matrix(mat))
@@ -604,6 +678,15 @@ class Polytope:
     def non_containment_witness(self, other: Polytope) -> NonContainment | None:
         """A vertex (or ray, line) of ``other`` outside self with the violated constraint,
         or None when ``other`` is contained in self.  ``point`` is in self's coordinate order.
+
+        ``other`` is contained in self exactly when each of its *generators* satisfies
+        :attr:`constraints` (a half-space contains a convex hull when it contains the
+        points), so a V-given ``other`` is tested on its given points, rays and lines:
+        no redundancy removal (cddlib's LP per point, minutes for the 1,459 vertices of P2
+        of the 3x3 grid) is needed.  When a given point violates ``a.x <= b``, the witness
+        is the lexicographically largest of the given points maximizing ``a.x``: a vertex
+        of ``other`` (the lex-maximum of a finite set is extreme in its hull, and so within
+        the face ``argmax a.x``) that violates the constraint too.
         """
         perm = self._aligned(other)
         cons = self.constraints
@@ -611,18 +694,48 @@ class Polytope:
         def order(v: Vector) -> Vector:
             return v if perm is None else tuple(v[j] for j in perm)
 
-        for v in other.vertices:
-            w = order(v)
+        given = other._points is not None and "vrep" not in other._cache
+        points = other._points if given and other._points is not None else other.vertices
+        hit = _first_violation(cons, [order(v) for v in points])
+        if hit is not None:
+            w, c = hit
+            if given:
+                w = self._extreme_witness(c, [order(p) for p in points])
+            return NonContainment(w, c, "vertex")
+        rays = other._rays if given else other.rays
+        for r in rays:
+            w = order(r)
             for c in cons:
-                if not c.is_satisfied_by(w):
-                    return NonContainment(w, c, "vertex")
+                if not c.direction_ok(w):
+                    if given:  # a given ray is not always extreme: ask for the extreme rays
+                        return self._ray_witness(other, order)
+                    return NonContainment(w, c, "ray")
+        for r in other._lines if given else other.lines:
+            w = order(r)  # every given line direction lies in the lineality space
+            for c in cons:
+                if not c.direction_ok(w, line=True):
+                    return NonContainment(w, c, "line")
+        return None
+
+    @staticmethod
+    def _extreme_witness(c: Constraint, points: Sequence[Vector]) -> Vector:
+        """The lex-largest point maximizing the violation of ``c`` (``a.x``, or ``|a.x - b|``
+        on the violated side of an equation): a vertex of ``conv(points)`` outside ``c``."""
+        top = max(c.value(p) for p in points)
+        sign = 1
+        if c.equality and top <= c.rhs:
+            sign = -1
+        best = max(sign * c.value(p) for p in points)
+        return max(p for p in points if sign * c.value(p) == best)
+
+    def _ray_witness(self, other: Polytope, order: Any) -> NonContainment:
         for kind, gens in (("ray", other.rays), ("line", other.lines)):
             for r in gens:
                 w = order(r)
-                for c in cons:
+                for c in self.constraints:
                     if not c.direction_ok(w, line=kind == "line"):
                         return NonContainment(w, c, kind)  # type: ignore[arg-type]
-        return None
+        raise SolverFailed("a given ray left self but no extreme ray does")  # pragma: no cover
 
     def equals(self, other: Polytope) -> bool:
         """Geometric equality (mutual containment), exactly."""

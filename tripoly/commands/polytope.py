@@ -1,7 +1,8 @@
 """The ``tripoly polytope`` command: build a polytope of a configuration and describe it.
 
 ``tripoly polytope NAME CONFIG [--fine | --no-fine] [--cuts FAMILIES] [--hull-edges]
-[--facets] [--json] [--backend cdd|lrs|auto] [--no-vertices] [--max-seconds S]``
+[--facets] [--json] [--backend cdd|lrs|normaliz|auto] [--threads T] [--no-vertices]
+[--write FILE] [--max-seconds S]``
 
 NAME is one of the simplex polytopes of :mod:`polytopes.builders` (``P0``, ``P1``,
 ``P1prime``, ``P2``, ``P2-chambers``, ``universal``; coordinates are d-simplices) or one of
@@ -37,9 +38,22 @@ inequalities, the equations of the affine hull are listed in ``facets`` with
 Enumeration and its cost
 ------------------------
 ``--backend`` picks the enumeration engine: ``cdd`` (default, cddlib's double description
-in GMP rationals), ``lrs`` (lrslib's reverse search, :mod:`polytopes.lrs`) or ``auto``
-(the measured rule of :func:`polytopes.lrs.choose_backend`).  Both are exact and give
-identical output; docs/performance.md says when lrs is faster (rarely on these polytopes).
+in GMP rationals), ``lrs`` (lrslib's reverse search, :mod:`polytopes.lrs`), ``normaliz``
+(Normaliz's pyramid decomposition, :mod:`polytopes.normaliz`; ``--threads T`` lets it use
+T threads, default 1) or ``auto`` (the measured rule of
+:func:`polytopes.lrs.choose_backend`).  All are exact and give identical output;
+docs/performance.md says which is faster when (Normaliz, by far, on the cut polytopes).
+
+Export
+------
+``--write FILE`` also writes the polytope, in the format of FILE's extension
+(:func:`polytopes.io.write_polytope`): ``.ine`` (cdd, the canonical irredundant
+H-representation: implicit equations as linearities, then the facets), ``.ext`` (cdd, the
+vertices, rays and lines), ``.json`` (polymake, the facets and affine hull, plus the
+vertices unless ``--no-vertices``) or ``.lp`` (CPLEX LP of the canonical H-representation
+with a zero objective).  The files say they are irredundant, so
+``polytopes.io.read_polytope(FILE, trusted=True)`` reads them back without redundancy
+removal.  The JSON output gains ``"written": FILE``.
 
 Vertex enumeration can take very long (P0 of pentagon-center has tens of thousands of
 vertices; the heptagon's cut polytope did not finish in 20 minutes).  Two options:
@@ -115,9 +129,22 @@ def register(subparsers: Any) -> None:
     p.add_argument("--json", action="store_true", help="print the result as one line of JSON")
     p.add_argument(
         "--backend",
-        choices=("cdd", "lrs", "auto"),
+        choices=("cdd", "lrs", "normaliz", "auto"),
         default="cdd",
-        help="enumeration engine: cdd (default), lrs (lrslib) or auto (measured rule)",
+        help="enumeration engine: cdd (default), lrs (lrslib), normaliz or auto (measured rule)",
+    )
+    p.add_argument(
+        "--threads",
+        type=_threads,
+        default=None,
+        metavar="T",
+        help="threads for --backend normaliz (default 1)",
+    )
+    p.add_argument(
+        "--write",
+        default=None,
+        metavar="FILE",
+        help="also write the polytope to FILE: .ine, .ext, .json (polymake) or .lp, by extension",
     )
     p.add_argument(
         "--no-vertices",
@@ -141,6 +168,16 @@ def _seconds(text: str) -> float:
         raise argparse.ArgumentTypeError(f"not a number of seconds: {text!r}") from None
     if not value > 0 or value == float("inf"):
         raise argparse.ArgumentTypeError(f"--max-seconds must be a positive number, got {text!r}")
+    return value
+
+
+def _threads(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number of threads: {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"--threads must be at least 1, got {text!r}")
     return value
 
 
@@ -324,22 +361,36 @@ def run(args: argparse.Namespace) -> int:
     """Handler of ``tripoly polytope``."""
     import sys
 
+    from polytopes.io import export_format
     from polytopes.lrs import EnumerationTimeout
     from tripoly.cli import config_from_args, print_json
 
     cuts = parse_cuts(args.cuts)
     A = config_from_args(args)
     A.require_full_dimension(f"the polytope {args.name}")
+    if args.write is not None:
+        export_format(args.write)  # a bad extension is a usage error before any work
+    if args.threads is not None and args.backend not in ("normaliz", "auto"):
+        from tripoly.cli import UsageError
+
+        raise UsageError("--threads applies to --backend normaliz only")
 
     def work() -> tuple[dict[str, Any], list[str]]:
         P = build_polytope(args.name, A, args.fine, cuts, args.hull_edges, args.form)
-        if args.backend != "cdd":
-            P = P.with_backend(args.backend)
+        if args.backend != "cdd" or args.threads is not None:
+            P = P.with_backend(args.backend, threads=args.threads)
         if args.no_vertices:
-            return h_summary(P, args.name, args.facets), []
-        info = describe(P, args.name, args.facets)
-        info["backend"] = P.backend
-        return info, [_sparse(P, v) for v in P.fractional_vertices]
+            info, frac = h_summary(P, args.name, args.facets), []
+        else:
+            info = describe(P, args.name, args.facets)
+            info["backend"] = P.backend
+            frac = [_sparse(P, v) for v in P.fractional_vertices]
+        if args.write is not None:
+            from polytopes.io import write_polytope
+
+            write_polytope(P, args.write, vertices=not args.no_vertices)
+            info["written"] = str(args.write)
+        return info, frac
 
     if args.max_seconds is None:
         info, fractional = work()
@@ -351,7 +402,7 @@ def run(args: argparse.Namespace) -> int:
             print(
                 f"tripoly: error: {what} of {args.name} of {A.name or args.config} did not finish in "
                 f"{args.max_seconds:g} s (--max-seconds); try --no-vertices, --backend "
-                f"{'cdd' if args.backend == 'lrs' else 'lrs'} or a larger --max-seconds",
+                f"{'cdd' if args.backend == 'normaliz' else 'normaliz'} or a larger --max-seconds",
                 file=sys.stderr,
             )
             return 3
@@ -390,4 +441,6 @@ def run(args: argparse.Namespace) -> int:
                 or "0"
             )
             print(f"  {terms} {'==' if c['equality'] else '<='} {c['rhs']}")
+    if args.write is not None:
+        print(f"written: {args.write}")
     return 0
