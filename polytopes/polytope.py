@@ -520,6 +520,25 @@ class Polytope:
         """Vertices with a non-integer coordinate."""
         return self.is_integral().fractional_vertices
 
+    def vertex_orbits(self, group: Any = None, engine: Any = "cdd", **options: Any) -> Any:
+        """The vertices up to symmetry: an :class:`polytopes.orbits.OrbitResult` (group, one
+        canonical representative per orbit with its size and integrality, ``expand()``).
+
+        ``group`` defaults to the coordinate permutations preserving the H-system (or the
+        points); H-polytopes are enumerated by the adjacency decomposition with the inner
+        ``engine`` (see :func:`polytopes.orbits.vertex_orbits` for ``options``).
+        """
+        from polytopes.orbits import polytope_vertex_orbits
+
+        return polytope_vertex_orbits(self, group, engine, **options)
+
+    def facet_orbits(self, group: Any = None, engine: Any = "cdd", **options: Any) -> Any:
+        """The facets up to symmetry: a :class:`polytopes.orbits.FacetOrbitResult`
+        (:func:`polytopes.orbits.polytope_facet_orbits`)."""
+        from polytopes.orbits import polytope_facet_orbits
+
+        return polytope_facet_orbits(self, group, engine, **options)
+
     # ------------------------------------------------------------------ H side
     @property
     def facets(self) -> tuple[Constraint, ...]:
