@@ -512,9 +512,10 @@ def vertex_orbits(
         "progress": progress,
     }
     stats: dict[str, Any] = {}
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     res = _decompose(constraints, n, group, get_engine(engine), 0, options, stats)
     stats["seconds"] = round(time.perf_counter() - t0, 3)
+    stats["cpu_seconds"] = round(time.process_time() - c0, 3)
     return res
 
 
@@ -568,7 +569,7 @@ def facet_orbits_from_points(
     >>> F = Fraction
     >>> R, eqs, c = facet_orbits_from_points([(F(0), F(0)), (F(1), F(0)), (F(0), F(1))])
     >>> R.group.order, R.n_total, [o.size for o in R.orbits], eqs
-    (2, 3, [1, 2], [])
+    (2, 3, [2, 1], [])
     """
     pts = list(dict.fromkeys(tuple(Fraction(x) for x in p) for p in points))
     if not pts:

@@ -131,6 +131,18 @@ def register(subparsers: Any) -> None:
         metavar="S",
         help="stop after S seconds (exit code 3) instead of enumerating without limit",
     )
+    p.add_argument(
+        "--symmetry",
+        action="store_true",
+        help="vertices (and with --facets facets) up to the symmetry group of the system: orbit "
+        "representatives, sizes and totals by the adjacency decomposition (polytopes.orbits)",
+    )
+    p.add_argument(
+        "--output", metavar="FILE", default=None, help="--symmetry: write the complete JSON to FILE"
+    )
+    from tripoly.cli import add_limit_argument
+
+    add_limit_argument(p)
     p.set_defaults(func=run)
 
 
@@ -325,11 +337,16 @@ def run(args: argparse.Namespace) -> int:
     import sys
 
     from polytopes.lrs import EnumerationTimeout
-    from tripoly.cli import config_from_args, print_json
+    from tripoly.cli import UsageError, config_from_args, print_json
 
     cuts = parse_cuts(args.cuts)
     A = config_from_args(args)
     A.require_full_dimension(f"the polytope {args.name}")
+
+    if args.symmetry:
+        if args.no_vertices:
+            raise UsageError("--symmetry enumerates orbits; it cannot be combined with --no-vertices")
+        return _run_symmetry(args, A, cuts)
 
     def work() -> tuple[dict[str, Any], list[str]]:
         P = build_polytope(args.name, A, args.fine, cuts, args.hull_edges, args.form)
@@ -390,4 +407,71 @@ def run(args: argparse.Namespace) -> int:
                 or "0"
             )
             print(f"  {terms} {'==' if c['equality'] else '<='} {c['rhs']}")
+    return 0
+
+
+def _run_symmetry(args: argparse.Namespace, A: PointConfiguration, cuts: Sequence[str]) -> int:
+    """``--symmetry``: orbits by :mod:`polytopes.orbits`, JSON by :mod:`tripoly.orbit_engine`."""
+    import json
+    import sys
+
+    from polytopes.lrs import EnumerationTimeout
+    from tripoly.cli import print_items, print_json
+    from tripoly.orbit_engine import symmetry_json
+
+    def work() -> dict[str, Any]:
+        P = build_polytope(args.name, A, args.fine, cuts, args.hull_edges, args.form)
+        return symmetry_json(
+            P, args.name, A, args.facets, engine="cdd" if args.backend == "auto" else args.backend
+        )
+
+    try:
+        info = work() if args.max_seconds is None else run_limited(work, args.max_seconds)
+    except EnumerationTimeout:
+        print(
+            f"tripoly: error: the orbit enumeration of {args.name} of {A.name or args.config} did not "
+            f"finish in {args.max_seconds:g} s (--max-seconds)",
+            file=sys.stderr,
+        )
+        return 3
+    if args.output:
+        with open(args.output, "w") as fh:
+            json.dump(info, fh, separators=(",", ":"))
+            fh.write("\n")
+    if args.json:
+        print_json(info)
+        return 0
+    label = A.name or args.config
+    print(
+        f"{args.name} of {label} ({A.n} points in R^{A.d}){' with cuts ' + ', '.join(cuts) if cuts else ''}"
+    )
+    print(
+        f"ambient dimension: {info['ambient_dimension']}, dimension: {info['dimension']}, "
+        f"symmetry group of order {info['group_order']}"
+    )
+    print(
+        f"vertices: {info['n_vertices']} ({info['n_integral_vertices']} integral) in {info['n_orbits']} "
+        f"orbits ({info['n_fractional_orbits']} fractional)"
+    )
+    coords = info["coordinates"]
+
+    def sparse(v: Sequence[str]) -> str:
+        return " ".join(f"x{c}={x}" for c, x in zip(coords, v, strict=True) if x != "0") or "0"
+
+    lines = [
+        f"  {'integral' if o['integral'] else 'fractional'} orbit of {o['size']}: {sparse(o['representative'])}"
+        for o in sorted(info["orbits"], key=lambda o: o["integral"])
+    ]
+    print_items(lines, args.limit, "orbits")
+    if args.facets:
+        print(
+            f"facets: {info['n_facets']} in {info['n_facet_orbits']} orbits, {len(info['equations'])} equations"
+        )
+        flines = []
+        for o in info["facet_orbits"]:
+            r = o["representative"]
+            flines.append(f"  {o['family']} orbit of {o['size']}: {sparse(r['coeffs'])} <= {r['rhs']}")
+        print_items(flines, args.limit, "facet orbits")
+    if args.output:
+        print(f"complete list written to {args.output}")
     return 0
