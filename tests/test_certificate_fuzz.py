@@ -23,7 +23,7 @@ FAST = ("TI-pentagon", "TI-prop2", "KITT-hexagon", "KITT-ellipse", "YY-kirsanov"
 
 def _search_certificates() -> dict[str, dict[str, Any]]:
     from geometry.named import ellipse_points, pentagon_center, polygon_center
-    from proofs.claims_kitt import ELLIPSE_RATIO, ELLIPSE_T
+    from proofs.claims_kitt_lp import ELLIPSE_RATIO, ELLIPSE_T
     from tripoly.search.claims import get_claim
 
     out = {}
