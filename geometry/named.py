@@ -135,7 +135,7 @@ def mother() -> PointConfiguration:
     Outer triangle ``(0,0), (4,0), (0,4)`` (points 0, 1, 2) and inner triangle
     ``(1,1), (2,1), (1,2)`` (points 3, 4, 5, each inner point near one outer vertex), the
     smallest configuration with non-regular triangulations (De Loera-Rambau-Santos,
-    *Triangulations*, Example 2.2.5): the two "twisted" fine triangulations are not regular.
+    *Triangulations*, §2.2): the two "twisted" fine triangulations are not regular.
 
     Examples
     --------

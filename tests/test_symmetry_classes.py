@@ -175,3 +175,15 @@ def test_cli_refuses_to_hold_too_many(
     assert main(["flips", "mother"]) == 2
     assert main(["triangulations", "mother", "--count", "--json"]) == 0
     assert json.loads(capsys.readouterr().out) == {"count": 18}
+
+
+def test_cli_symmetries(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["symmetries", "cube", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["affine"]["order"] == 48 and out["order_type"] is None
+    A = by_name("cube")
+    assert all(is_affine_symmetry(A, tuple(p)) for p in out["affine"]["generators"])
+    assert main(["symmetries", "pentagon-center", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert (out["affine"]["order"], out["order_type"]["order"]) == (2, 10)
+    assert main(["symmetries", "grid:1x3"]) == 2  # collinear: not full-dimensional

@@ -16,6 +16,11 @@
     the others in index order): ``{"method": ..., "order": [...], "simplices": [...]}``.
     A pulling triangulation is a star triangulation of its first point.
 
+``tripoly symmetries CONFIG [--json]``
+    The affine symmetry group (and in the plane the order-type group) by nauty:
+    ``{"affine": {"order": g, "generators": [[...], ...]}, "order_type": {...} | null}``,
+    permutations as lists ``p`` with ``p[i]`` the image of point ``i``.
+
 A triangulation that is not one of CONFIG (an index out of range, overlapping or missing
 simplices) exits with status 2 and one line saying why.
 
@@ -116,6 +121,16 @@ def register(subparsers: Any) -> None:
     t.add_argument("--json", action="store_true", help="print the result as one line of JSON")
     t.set_defaults(func=cmd_triangulate)
 
+    g = subparsers.add_parser(
+        "symmetries",
+        help="the affine (and planar order-type) symmetry group of a configuration",
+        description="Symmetry groups by nauty: affine maps permuting the points, and in the "
+        "plane the permutations preserving the order type; exact orders.",
+    )
+    add_config_argument(g)
+    g.add_argument("--json", action="store_true", help="print the groups as one line of JSON")
+    g.set_defaults(func=cmd_symmetries)
+
 
 def cmd_regularity(args: argparse.Namespace) -> int:
     """Handler of ``tripoly regularity``."""
@@ -211,4 +226,29 @@ def cmd_triangulate(args: argparse.Namespace) -> int:
         return 0
     print(f"{method} triangulation of {A.name or args.config} for the order {','.join(map(str, order))}:")
     print(f"{len(T)} simplices: " + " ".join("[" + ",".join(map(str, s)) + "]" for s in simplices))
+    return 0
+
+
+def cmd_symmetries(args: argparse.Namespace) -> int:
+    """Handler of ``tripoly symmetries``."""
+    from geometry.symmetry import affine_symmetries, order_type_symmetries
+    from tripoly.cli import config_from_args, print_json
+
+    A = config_from_args(args)
+    groups = {"affine": affine_symmetries(A), "order_type": order_type_symmetries(A) if A.d == 2 else None}
+    out: dict[str, Any] = {
+        k: None if G is None else {"order": G.order, "generators": [list(p) for p in G.generators]}
+        for k, G in groups.items()
+    }
+    if args.json:
+        print_json(out)
+        return 0
+    print(f"{A.name or args.config}: {A.n} points in R^{A.d}")
+    for k, G in groups.items():
+        if G is None:
+            continue
+        what = "affine symmetries" if k == "affine" else "order-type symmetries"
+        print(f"{what}: group of order {G.order}, {len(G.generators)} generators")
+        for p in G.generators:
+            print("  " + " ".join(str(i) for i in p))
     return 0
