@@ -14,7 +14,8 @@ determinants) and recomputes every affine dependence from the coordinates:
 heights
     For every simplex ``σ`` of ``T`` and every point ``x`` not in ``σ``, the lifted ``x``
     lies strictly above the hyperplane of the lifted ``σ``: ``sum_i λ_i h_i > 0`` for the
-    affine dependence ``λ`` of ``σ ∪ {x}`` with ``λ_x > 0``.  So each ``σ`` is a lower
+    affine dependence ``λ`` of ``σ ∪ {x}`` with ``λ_x > 0`` (primitive integers: the
+    normalization that the multipliers of a Farkas certificate refer to).  So each ``σ`` is a lower
     facet of the lifted hull containing no other lifted point; the normalized volumes of
     the simplices add up to that of ``conv(A)``, so they are *all* the lower facets: ``T``
     is the regular triangulation of ``h`` (hence a triangulation).
@@ -41,6 +42,7 @@ Examples
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
@@ -80,13 +82,20 @@ def regularity_certificate(T: Any, check: bool = True) -> dict[str, Any]:
 
 # ---------------------------------------------------------------------- the checker
 def _dependence(P: Sequence[Point], s: Sequence[int], x: int) -> dict[int, Fraction]:
-    """The affine dependence of ``s ∪ {x}`` by Cramer's rule, positive on ``x``."""
+    """The primitive integer affine dependence of ``s ∪ {x}`` (Cramer's rule), positive on ``x``.
+
+    The dependence is unique up to scale; the multipliers ``y`` of a certificate refer to this
+    normalization (coprime integers), which does not depend on the coordinates' scale.
+    """
     idx = [*s, x]
     rows = [[Fraction(1), *P[i]] for i in idx]
     c = [(-1) ** j * X.det(rows[:j] + rows[j + 1 :]) for j in range(len(idx))]
     require(c[-1] != 0, f"simplex {list(s)} is not full-dimensional")
+    L = math.lcm(*(v.denominator for v in c))
+    ints = [int(v * L) for v in c]
+    g = math.gcd(*ints)
     sign = 1 if c[-1] > 0 else -1
-    return {i: sign * v for i, v in zip(idx, c, strict=True)}
+    return {i: Fraction(sign * v // g) for i, v in zip(idx, ints, strict=True)}
 
 
 def _index(v: Any, n: int, where: str) -> int:

@@ -173,6 +173,38 @@ def test_nonregular_in_3d_found_and_certified() -> None:
             assert verify(regularity_certificate(T)).startswith("non-regular")
 
 
+NESTED: dict[str, list[tuple[int, ...]]] = {
+    # an outer simplex with 3-4 interior points: non-regular triangulations in 2D and 3D
+    "2d": [(0, 0), (30, 0), (0, 30), (10, 2), (8, 5), (1, 1), (3, 11)],
+    "2d-6": [(0, 0), (30, 0), (0, 30), (11, 7), (7, 12), (2, 2)],
+    "3d": [(0, 0, 0), (30, 0, 0), (0, 30, 0), (0, 0, 30), (6, 3, 7), (11, 1, 2), (9, 2, 6)],
+    "3d-8": [(0, 0, 0), (30, 0, 0), (0, 30, 0), (0, 0, 30), (4, 10, 9), (3, 6, 10), (2, 10, 1), (8, 5, 9)],
+}
+
+
+@pytest.mark.parametrize(
+    ("key", "expected"),
+    [
+        ("2d", (75, 6)),
+        ("2d-6", (18, 1)),
+        ("3d", (28, 1)),
+        pytest.param("3d-8", (195, 6), marks=pytest.mark.slow),
+    ],
+)
+def test_nested_simplices_against_topcom_with_certificates(key: str, expected: tuple[int, int]) -> None:
+    A = PointConfiguration(NESTED[key])
+    tris = list(triangulations(A))
+    test = RegularityTester(A)
+    flags = [test(T).regular for T in tris]
+    assert (len(tris), flags.count(False)) == expected
+    assert flags == topcom_regular_flags(A, tris)
+    # every verdict is certified; the multipliers refer to primitive dependences (rows with
+    # different gcds: a verifier using unnormalized Cramer vectors would reject these)
+    for k, (T, ok) in enumerate(zip(tris, flags, strict=True)):
+        if not ok or k < 3:
+            verify(regularity_certificate(T, check=False))
+
+
 # ---------------------------------------------------------------------- certificates
 def _certs() -> tuple[dict, dict]:
     A = mother()
