@@ -3,12 +3,12 @@ SHELL := /bin/bash
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
-APT_PACKAGES := libcdd-dev libgmp-dev libcdd-tools topcom lrslib polymake
+APT_PACKAGES := libcdd-dev libgmp-dev libcdd-tools topcom lrslib polymake normaliz
 STAMP := $(VENV)/.installed
 DOCS_STAMP := $(VENV)/.installed-docs
 PYTEST_ARGS ?=
 
-.PHONY: demo test test-all test-slow lint format deps venv clean certificates docs dist-check
+.PHONY: demo test test-all test-slow lint format deps venv clean certificates docs dist-check sage-venv
 
 demo: $(STAMP)
 	$(BIN)/tripoly reproduce --certificates certificates
@@ -46,8 +46,8 @@ format: $(STAMP)
 	$(BIN)/ruff format geometry polytopes formulations proofs tripoly tests benchmarks tools conftest.py docs/conf.py
 
 # System packages: cddlib + GMP headers (pycddlib's exact GMP module is compiled against
-# them), cddlib's own tools, TOPCOM and polymake (cross-checks), lrslib (second vertex
-# backend).  --no-install-recommends keeps polymake to ~40 MB.
+# them), cddlib's own tools, TOPCOM and polymake (cross-checks), lrslib and normaliz
+# (second and third vertex backends).  --no-install-recommends keeps polymake to ~40 MB.
 deps:
 	@missing=""; for p in $(APT_PACKAGES); do \
 	  dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -66,6 +66,11 @@ $(STAMP): pyproject.toml | deps
 	touch $(STAMP)
 
 venv: $(STAMP)
+
+# Sage (passagemath wheels, ~700 MB, ~75 s) in its own venv for the `sage` reference tests
+sage-venv:
+	test -x .venv-sage/bin/python || $(PYTHON) -m venv .venv-sage
+	.venv-sage/bin/python -m pip install -q --only-binary=:all: 'passagemath-polyhedra>=10.8'
 
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache certificates docs/_build docs/_generated

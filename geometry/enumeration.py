@@ -21,9 +21,12 @@ facet, "``σ`` is compatible with ``K``" is equivalent to "``σ`` intersects eve
 facet properly": the part of ``conv(A)`` covered by ``K`` meets the uncovered part only
 in the closed front facets, and a simplex entering the covered region would have to
 cross a front facet through its interior.  Hence the completions of ``K`` depend only on
-its (oriented) front, and the number of completions is cached per front -- a dynamic
-program over fronts instead of a search over complexes.  Listing walks the same memo
-(the DAG of live fronts), so no dead end is ever entered twice.
+its (oriented) front -- a dynamic program over fronts instead of a search over
+complexes.  Listing memoizes the number of completions per front and walks that memo
+(the DAG of live fronts), so no dead end is ever entered twice.  Counting runs the same
+program forwards, in order of covered volume, keeping only the fronts within one simplex
+volume of the sweep (:mod:`geometry.counting`), with the facets numbered along the main
+diagonal, which meets far fewer fronts.
 
 Compatibility of simplices is precomputed as bitmasks from the circuits of ``A``
 (:func:`geometry.intersection.incompatibility_masks`); fine triangulations are the
@@ -47,9 +50,10 @@ Examples
 
 from __future__ import annotations
 
+import math
 import random
 import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
@@ -58,11 +62,12 @@ from typing import Any
 import numpy as np
 
 from geometry.configuration import PointConfiguration, Simplex
+from geometry.counting import FrontSystem, count_fronts
 from geometry.empty import empty_simplices
 from geometry.errors import InvalidConfiguration
-from geometry.hull import is_boundary_face
+from geometry.hull import placing_triangulation
 from geometry.intersection import incompatibility_masks
-from geometry.predicates import combinations_array, determinants, orientations
+from geometry.predicates import combinations_array, determinants
 from geometry.simplices import simplices as all_simplices
 from geometry.triangulation import Triangulation
 
@@ -117,6 +122,17 @@ def generic_interior_point(A: PointConfiguration, seed: int = 0) -> tuple[Fracti
     >>> all(0 < x < 2 for x in q) and q[0] != q[1] and q[0] + q[1] != 2
     True
     """
+    base, w = _generic_weights(A, seed)
+    tot = sum(w)
+    return tuple(
+        sum((Fraction(wi) * A.points[b][c] for wi, b in zip(w, base, strict=True)), Fraction(0)) / tot
+        for c in range(A.d)
+    )
+
+
+@lru_cache(maxsize=64)
+def _generic_weights(A: PointConfiguration, seed: int = 0) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    """``(base, w)``: the generic point is ``sum_b w_b A[b] / sum_b w_b``."""
     A.require_full_dimension("a generic interior point")
     d, n = A.d, A.n
     base: list[int] = []
@@ -125,29 +141,70 @@ def generic_interior_point(A: PointConfiguration, seed: int = 0) -> tuple[Fracti
             base.append(i)
     rng = random.Random(seed)
     for _ in range(200):
-        w = [Fraction(rng.randint(1, 10**6)) for _ in base]
-        tot = sum(w, Fraction(0))
-        q = tuple(
-            sum((wi * A.points[b][c] for wi, b in zip(w, base, strict=True)), Fraction(0)) / tot
-            for c in range(d)
-        )
-        if _is_generic(A, q):
-            return q
+        w = tuple(rng.randint(1, 10**6) for _ in base)
+        if _is_generic(A, tuple(base), w):
+            return tuple(base), w
     raise ArithmeticError("no generic interior point found")  # pragma: no cover
 
 
-def _is_generic(A: PointConfiguration, q: tuple[Fraction, ...]) -> bool:
+def _point_signs(
+    A: PointConfiguration, rows: np.ndarray, slots: Sequence[int], base: tuple[int, ...], w: tuple[int, ...]
+) -> np.ndarray:
+    """``sign det`` of each row of ``rows`` (``d + 1`` point indices) with column ``slot``
+    replaced by the generic point ``q = sum_b w_b A[b] / W``, exactly; one row of the
+    result per slot.
+
+    ``det`` is affine in each point and the weights sum to ``W > 0``, so
+    ``W det(.., q, ..) = sum_b w_b det(.., A[b], ..)``: small integer determinants of ``A``
+    (int64 when they provably fit), all in one batch, instead of determinants over
+    ``q``'s denominators.
+    """
+    m, k = rows.shape[0], len(base)
+    idx = np.repeat(rows[None, None, :, :], len(slots), axis=0).repeat(k, axis=1)
+    for a, slot in enumerate(slots):
+        idx[a, :, :, slot] = np.asarray(base, dtype=np.intp)[:, None]
+    det = determinants(A, idx.reshape(-1, rows.shape[1])).reshape(len(slots), k, m)
+    if det.dtype == np.int64 and int(np.abs(det).max(initial=0)) < 2**62 // (k * 10**6 + 1):
+        acc = (det * np.asarray(w, dtype=np.int64)[None, :, None]).sum(axis=1)
+    else:
+        acc = (det.astype(object) * np.asarray(w, dtype=object)[None, :, None]).sum(axis=1)
+    return np.sign(acc).astype(np.int8)
+
+
+def _is_generic(A: PointConfiguration, base: tuple[int, ...], w: tuple[int, ...]) -> bool:
+    n, d = A.n, A.d
+    tot = sum(w)
+    q = tuple(
+        sum(Fraction(wi * A.points[b][c]) for wi, b in zip(w, base, strict=True)) / tot for c in range(d)
+    )
     if q in set(A.points):
         return False
-    B = PointConfiguration([*A.points, q])
-    n, d = A.n, A.d
     for block in combinations_array(n, d):
-        idx = np.concatenate([block, np.full((block.shape[0], 1), n, dtype=np.intp)], axis=1)
-        det = determinants(B, idx)
-        for r in np.flatnonzero(det == 0):
-            if A.is_independent(tuple(int(x) for x in block[r])):
-                return False
+        idx = np.concatenate([block, np.zeros((block.shape[0], 1), dtype=np.intp)], axis=1)
+        zero = np.flatnonzero(_point_signs(A, idx, [d], base, w)[0] == 0)
+        if zero.size and _spanning(A, block[zero]).any():
+            return False
     return True
+
+
+def _spanning(A: PointConfiguration, blocks: np.ndarray) -> np.ndarray:
+    """Which ``d``-subsets (rows) are affinely independent: some point of the
+    (full-dimensional) configuration lies off their affine hull."""
+    return (_side_signs(A, blocks) != 0).any(axis=1)
+
+
+def _side_signs(A: PointConfiguration, blocks: np.ndarray) -> np.ndarray:
+    """``sign det(block, p)`` for every row of ``blocks`` (``d`` points) and every point ``p``."""
+    n, d = A.n, A.d
+    out = np.empty((blocks.shape[0], n), dtype=np.int8)
+    step = max(1, 200_000 // max(n, 1))
+    for a in range(0, blocks.shape[0], step):
+        b = blocks[a : a + step]
+        idx = np.empty((b.shape[0] * n, d + 1), dtype=np.intp)
+        idx[:, :d] = np.repeat(b, n, axis=0)
+        idx[:, d] = np.tile(np.arange(n), b.shape[0])
+        out[a : a + b.shape[0]] = np.sign(determinants(A, idx)).astype(np.int8).reshape(b.shape[0], n)
+    return out
 
 
 # ---------------------------------------------------------------------- the search problem
@@ -172,22 +229,67 @@ def _sweep_key(A: PointConfiguration) -> list[Fraction]:
     return [p[0] + sum(eps[c - 1] * p[c] for c in range(1, d)) for p in A.points]
 
 
-@lru_cache(maxsize=32)
-def _problem(A: PointConfiguration, fine: bool) -> _Problem:
+@dataclass
+class _Fronts:
+    """The front structure of the search (everything but pairwise compatibility)."""
+
+    simplices: list[Simplex]
+    facets: list[Simplex]  # interior facets of the candidates, numbered along the sweep
+    own: list[int]
+    opp: list[int]
+    cands: dict[int, list[int]]
+    starts: list[int]
+    even: int
+    volumes: list[int]  # volumes of the simplices, in units of their gcd
+    unit: int  # that gcd (a determinant in the configuration's integer coordinates)
+
+
+def _diagonal_key(A: PointConfiguration) -> Callable[[Simplex], tuple[Any, ...]]:
+    """Facets by the sum of all coordinates of their vertices, then by the sums of the
+    last, second-last, ... coordinate (a sweep along the main diagonal).
+
+    Measured on grids, this order reaches about 10x fewer fronts than the lexicographic
+    one (grid:6x6, fine: 2.05 M against 19.9 M), see docs/performance.md.
+    """
+    P = A.int_array  # the points scaled by a positive integer: the same order
+    W = [P.sum(axis=1).tolist(), *(P[:, c].tolist() for c in range(A.d - 1, 0, -1))]
+
+    def key(f: Simplex) -> tuple[Any, ...]:
+        return (*(sum(col[v] for v in f) for col in W), f)
+
+    return key
+
+
+@lru_cache(maxsize=64)
+def _fronts(A: PointConfiguration, fine: bool, order: str = "lex", star: int | None = None) -> _Fronts:
+    """The front structure; ``order`` numbers the facets: ``lex`` (listing) or
+    ``diagonal`` (counting, :func:`_diagonal_key`); ``star`` keeps only the simplices with
+    that point as a vertex (star triangulations)."""
     A.require_full_dimension("a triangulation")
     d = A.d
     S = list(empty_simplices(A) if fine else all_simplices(A, d))
+    if star is not None:  # star triangulations: only simplices with the star point as a vertex
+        S = [s for s in S if star in s]
     m = len(S)
     Sarr = np.array(S, dtype=np.intp).reshape(m, d + 1)
-    chi = orientations(A, Sarr).tolist() if m else []
+    dets = determinants(A, Sarr) if m else np.zeros(0, dtype=np.int64)
+    chi = np.sign(dets).astype(np.int8).tolist()
     # facets of the candidates, interior ones numbered along a sweep
     facet_set: set[Simplex] = set()
     for s in S:
         for i in range(d + 1):
             facet_set.add(s[:i] + s[i + 1 :])
-    h = _sweep_key(A)
-    interior = [f for f in facet_set if not is_boundary_face(A, f)]
-    interior.sort(key=lambda f: (sorted(h[v] for v in f), f))
+    candidates = sorted(facet_set)
+    interior: list[Simplex] = []
+    if candidates:
+        sg = _side_signs(A, np.array(candidates, dtype=np.intp).reshape(len(candidates), d))
+        inner = (sg > 0).any(axis=1) & (sg < 0).any(axis=1)  # points on both sides
+        interior = [candidates[int(k)] for k in np.flatnonzero(inner)]
+    if order == "diagonal":
+        interior.sort(key=_diagonal_key(A))
+    else:
+        h = _sweep_key(A)
+        interior.sort(key=lambda f: (sorted(h[v] for v in f), f))
     fid = {f: k for k, f in enumerate(interior)}
     own = [0] * m
     opp = [0] * m
@@ -204,19 +306,53 @@ def _problem(A: PointConfiguration, fine: bool) -> _Problem:
             opp[j] |= 1 << (bit ^ 1)
             by_own.setdefault(bit, []).append(j)
     cands = {b ^ 1: js for b, js in by_own.items()}
-    q = generic_interior_point(A)
-    B = PointConfiguration([*A.points, q])
+    base, w = _generic_weights(A)
     starts = []
+    volumes: list[int] = []
+    g = 1
     if m:
-        inside = np.ones(m, dtype=bool)
-        for i in range(d + 1):
-            idx = Sarr.copy()
-            idx[:, i] = A.n
-            inside &= orientations(B, idx) == np.array(chi, dtype=np.int8)
+        signs = _point_signs(A, Sarr, range(d + 1), base, w)
+        inside = (signs == np.array(chi, dtype=np.int8)[None, :]).all(axis=0)
         starts = [int(j) for j in np.flatnonzero(inside)]
-    incompat = incompatibility_masks(A, S)
+        volumes = [abs(int(v)) for v in dets]
+        g = math.gcd(*volumes)
+        volumes = [v // g for v in volumes]
     even = int("01" * len(interior), 2) if interior else 0
-    return _Problem(A, S, incompat, own, opp, cands, starts, even)
+    return _Fronts(S, interior, own, opp, cands, starts, even, volumes, g)
+
+
+@lru_cache(maxsize=32)
+def _problem(A: PointConfiguration, fine: bool, star: int | None = None) -> _Problem:
+    F = _fronts(A, fine, "lex", star)
+    incompat = incompatibility_masks(A, F.simplices)
+    return _Problem(A, F.simplices, incompat, F.own, F.opp, F.cands, F.starts, F.even)
+
+
+@lru_cache(maxsize=32)
+def _front_system(
+    A: PointConfiguration, fine: bool, order: str = "diagonal", star: int | None = None
+) -> FrontSystem:
+    """The data of the forward sweep of :func:`geometry.counting.count_fronts`.
+
+    Besides the front bits, each simplex gets the interior facets it intersects
+    improperly, from one batch of :func:`geometry.intersection.incompatibility_masks`
+    over the simplices and the facets together.
+    """
+    F = _fronts(A, fine, order, star)
+    S, m = F.simplices, len(F.simplices)
+    masks = incompatibility_masks(A, [*S, *F.facets]) if m else []
+    blocked = [masks[j] >> m for j in range(m)]
+    own = [tuple(_bit_positions(x)) for x in F.own]
+    return FrontSystem(len(F.facets), own, blocked, F.volumes, F.starts)
+
+
+def _bit_positions(x: int) -> list[int]:
+    """The positions of the set bits of ``x >= 0``, ascending."""
+    if not x:
+        return []
+    raw = np.frombuffer(x.to_bytes((x.bit_length() + 7) // 8, "little"), dtype=np.uint8)
+    out: list[int] = np.flatnonzero(np.unpackbits(raw, bitorder="little")).tolist()
+    return out
 
 
 class _Memo:
@@ -255,8 +391,18 @@ class _Memo:
         return total
 
 
-def _solved(A: PointConfiguration, fine: bool, progress: _Reporter) -> tuple[_Problem, _Memo, int]:
-    P = _problem(A, fine)
+def _check_star(A: PointConfiguration, star: int | None) -> int | None:
+    if star is None:
+        return None
+    if isinstance(star, bool) or not isinstance(star, int | np.integer) or not 0 <= int(star) < A.n:
+        raise InvalidConfiguration(f"star point {star!r} is not a point index in 0..{A.n - 1}")
+    return int(star)
+
+
+def _solved(
+    A: PointConfiguration, fine: bool, progress: _Reporter, star: int | None = None
+) -> tuple[_Problem, _Memo, int]:
+    P = _problem(A, fine, _check_star(A, star))
     memo = _Memo(P)
     progress.total(len(P.starts))
     total = 0
@@ -275,7 +421,9 @@ def _solved(A: PointConfiguration, fine: bool, progress: _Reporter) -> tuple[_Pr
 
 
 # ---------------------------------------------------------------------- public API
-def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Progress | None = None) -> int:
+def count_triangulations(
+    A: PointConfiguration, fine: bool = False, progress: Progress | None = None, star: int | None = None
+) -> int:
     """The number of triangulations of ``A`` (all, or fine ones with ``fine=True``).
 
     Parameters
@@ -285,8 +433,12 @@ def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Pr
     fine : bool
         Count only fine (spanning) triangulations, which use every point.
     progress : callable or tqdm-like, optional
-        Receives ``update(1)`` (or ``progress(1)``) per start simplex finished; its
-        ``total`` is set to the number of start simplices.
+        Follows the sweep: its ``total`` is set to the volume of ``conv(A)`` (in units
+        of the smallest candidate simplex's volume) and it receives ``update(k)`` (or
+        ``progress(k)``) as the covered volume grows by ``k``.
+    star : int, optional
+        Count only star triangulations with respect to this point: every simplex has it as
+        a vertex (the restriction CYTools uses for reflexive polytopes).
 
     Returns
     -------
@@ -298,6 +450,13 @@ def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Pr
     InvalidConfiguration
         If ``A`` is not full-dimensional.
 
+    Notes
+    -----
+    The fronts are swept forwards in order of covered volume
+    (:func:`geometry.counting.count_fronts`): each front carries the number of partial
+    triangulations reaching it and is dropped once passed on, so only about one simplex
+    volume's worth of fronts is alive at a time; large sweeps run in numba kernels.
+
     Examples
     --------
     >>> from geometry.configuration import PointConfiguration
@@ -305,11 +464,29 @@ def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Pr
     >>> count_triangulations(grid), count_triangulations(grid, fine=True)
     (387, 64)
     """
-    return _solved(A, bool(fine), _Reporter(progress))[2]
+    star = _check_star(A, star)
+    system = _front_system(A, bool(fine), "diagonal", star)
+    rep = _Reporter(progress)
+    if progress is None:
+        return count_fronts(system)
+    total = sum(
+        abs(int(v)) for v in determinants(A, np.array(sorted(placing_triangulation(A)), dtype=np.intp))
+    )
+    unit = _fronts(A, bool(fine), "diagonal", star).unit
+    rep.total(total // unit)
+    seen = [0]
+
+    def advance(k: int) -> None:
+        seen[0] += k
+        rep.advance(k)
+
+    result = count_fronts(system, advance)
+    rep.advance(total // unit - seen[0])
+    return result
 
 
 def triangulations(
-    A: PointConfiguration, fine: bool = False, progress: Progress | None = None
+    A: PointConfiguration, fine: bool = False, progress: Progress | None = None, star: int | None = None
 ) -> Iterator[Triangulation]:
     """All triangulations of ``A`` (or all fine ones), each exactly once.
 
@@ -325,6 +502,8 @@ def triangulations(
     progress : callable or tqdm-like, optional
         Its ``total`` is set to the number of triangulations; receives ``update(k)`` as
         they are produced (in batches of 1000).
+    star : int, optional
+        Only star triangulations with respect to this point (a vertex of every simplex).
 
     Yields
     ------
@@ -338,7 +517,7 @@ def triangulations(
     [[[0, 1, 2], [1, 2, 3]], [[0, 1, 3], [0, 2, 3]]]
     """
     rep = _Reporter(progress)
-    P, memo, total = _solved(A, bool(fine), _Reporter(None))
+    P, memo, total = _solved(A, bool(fine), _Reporter(None), star)
     rep.total(total)
     return _walk(P, memo, rep)
 

@@ -1,4 +1,4 @@
-"""The Kyoda-Imai-Takeuchi-Tajima claims of ``shared/CLAIMS.md`` (ids ``KITT-*``).
+"""The Kyoda-Imai-Takeuchi-Tajima claims (ids ``KITT-*``, stated in ``docs/claims.md``).
 
 Every check settles its claim with the main code -- :mod:`polytopes.edge` (edge graph,
 ``P_rel``, ``P_ind``, ``P_max``), :mod:`polytopes.cuts` (clique, odd-cycle and convex
@@ -159,7 +159,7 @@ def thm1() -> ClaimResult:
             tight += best == c.rhs
         ok.append(violated == 0)
         configs.append(config_from(A))
-        ws.append({"cuts": [[list(c.support), int(c.rhs)] for c in cuts], "n_triangulations": len(tris)})
+        ws.append({"cuts": [[list(c.support), int(c.rhs)] for c in cuts]})
         per.append(
             {
                 "n": n,

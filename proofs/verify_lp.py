@@ -25,6 +25,7 @@ from typing import Any
 
 from geometry.errors import MalformedCertificate
 from proofs import exact as X  # noqa: N812 (the checker module, as in verify_search)
+from proofs.strict import label
 from proofs.verifier import require
 
 Tri = tuple[int, ...]
@@ -147,8 +148,10 @@ def parse_form(entries: Any, where: str) -> Form:
     for e in entries:
         if not isinstance(e, list) or len(e) != 2 or not isinstance(e[0], list) or len(e[0]) not in (0, 2):
             raise MalformedCertificate(f"{where}: bad form term {e!r}")
-        s = tuple(sorted(int(v) for v in e[0]))
-        out[s] = out.get(s, _ZERO) + X.parse_rational(e[1], where)
+        s = label(e[0], None, where)
+        if s in out:
+            raise MalformedCertificate(f"{where}: the term {list(s)} is given twice")
+        out[s] = X.parse_rational(e[1], where)
     return {s: c for s, c in out.items() if c}
 
 
@@ -303,12 +306,24 @@ def parse_lp(
 ) -> tuple[dict[Any, Fraction], dict[Any, Form]]:
     """``x`` and ``duals`` of an LP witness, with the keys normalized by ``col``/``row``."""
     x: dict[Any, Fraction] = {}
-    for k, v in w["x"]:
-        x[col(k)] = X.parse_rational(v, f"{where}: x")
+    for k, v in _pairs(w["x"], f"{where}: x"):
+        key = col(k)
+        if key in x:
+            raise MalformedCertificate(f"{where}: x gives the column {k} twice")
+        x[key] = X.parse_rational(v, f"{where}: x")
     duals: dict[Any, Form] = {}
-    for k, f in w["duals"]:
-        duals[row(k)] = parse_form(f, f"{where}: dual")
+    for k, f in _pairs(w["duals"], f"{where}: duals"):
+        key = row(k)
+        if key in duals:
+            raise MalformedCertificate(f"{where}: the dual of row {k} is given twice")
+        duals[key] = parse_form(f, f"{where}: dual")
     return x, duals
+
+
+def _pairs(v: Any, where: str) -> list[list[Any]]:
+    if not isinstance(v, list) or not all(isinstance(e, list) and len(e) == 2 for e in v):
+        raise MalformedCertificate(f"{where}: expected a list of [key, value] pairs")
+    return v
 
 
 def form_str(form: Form, L: Lengths, digits: int = 12) -> str:
@@ -421,14 +436,14 @@ class TriangleLP:
 def _tri_key(v: Any, where: str) -> Tri:
     if not isinstance(v, list) or len(v) != 3:
         raise MalformedCertificate(f"{where}: a triangle is [i, j, k], got {v!r}")
-    a, b, c = sorted(int(t) for t in v)
+    a, b, c = label(v, None, where, 3)
     return (a, b, c)
 
 
 def _row_key(v: Any, where: str) -> Any:
     if not isinstance(v, list) or len(v) != 3 or v[0] != "edge":
         raise MalformedCertificate(f"{where}: a (1.2) row key is ['edge', i, j], got {v!r}")
-    a, b = sorted(int(t) for t in v[1:])
+    a, b = label(v[1:], None, where, 2)
     return ("edge", a, b)
 
 

@@ -13,7 +13,8 @@ rejected certificate (:class:`~geometry.errors.CertificateRejected`, with the re
 2 bad input (:class:`~geometry.errors.InvalidConfiguration`,
 :class:`~geometry.errors.MalformedCertificate`, usage errors), reported as one line
 ``tripoly: error: <message>``, never a traceback; 3 a time limit reached before an answer
-(``tripoly polytope --max-seconds``); 130 interrupted (Ctrl-C).
+(``--max-seconds`` of the long-running commands: a handler raises
+:class:`tripoly.timelimit.TimeLimitReached`, reported as one line); 130 interrupted (Ctrl-C).
 
 Adding a command from another module
 ------------------------------------
@@ -37,7 +38,7 @@ code (``None`` means 0) and reports problems by raising tripoly's exceptions, wh
         print_json({...}) if args.json else print(...)
 
 Then add the module to :data:`COMMAND_MODULES` (the modules of :mod:`tripoly.commands`:
-``polytope``, ``proofs``, ``formulation``, ``search``).  Modules that do not exist yet are skipped (checked with :func:`importlib.util.find_spec`); a module
+``polytope``, ``proofs``, ``formulation``, ``search``, ``triangulation_theory``, ``plot``).  Modules that do not exist yet are skipped (checked with :func:`importlib.util.find_spec`); a module
 that exists but fails to import is a bug and is reported as an internal error.  Keep
 ``register`` cheap: import heavy dependencies inside the handler.  Helpers for handlers:
 :func:`add_config_argument`, :func:`config_from_args`, :func:`print_json`,
@@ -74,14 +75,18 @@ from geometry.errors import (
     TripolyError,
 )
 from tripoly import __version__
+from tripoly.errors import UsageError
 from tripoly.io import FORMATS, format_configuration, load_configuration, write_configuration
 from tripoly.progress import Progress, progress_bar
+from tripoly.timelimit import TimeLimitReached
 
 COMMAND_MODULES: tuple[str, ...] = (
     "tripoly.commands.polytope",  # polytope
     "tripoly.commands.proofs",  # reproduce, verify, check
     "tripoly.commands.formulation",  # formulation, mwt
     "tripoly.commands.search",  # search
+    "tripoly.commands.triangulation_theory",  # regularity, flips
+    "tripoly.commands.plot",  # plot
 )
 """Modules whose ``register(subparsers)`` adds commands; missing ones are skipped."""
 
@@ -89,10 +94,6 @@ PROG = "tripoly"
 
 #: ``tripoly info`` counts the empty d-simplices up to this many points (by dimension).
 INFO_EMPTY_MAX: dict[int, int] = {2: 1000, 3: 150}
-
-
-class UsageError(TripolyError):
-    """The command line itself is wrong (unknown option, bad combination): exit code 2."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -207,39 +208,139 @@ def _simplex_str(s: Sequence[int]) -> str:
 
 
 # ---------------------------------------------------------------------------- triangulations
+def star_point(A: PointConfiguration, text: str) -> int:
+    """The point named by ``--star``: an index, or coordinates such as ``"1,1"`` / ``"1/2 0"``.
+
+    Raises
+    ------
+    InvalidConfiguration
+        If it is not one of the points (a star point must be a vertex of every simplex).
+
+    Examples
+    --------
+    >>> from geometry.named import mother
+    >>> star_point(mother(), "3"), star_point(mother(), "2,1")
+    (3, 4)
+    >>> star_point(mother(), "3,3")
+    Traceback (most recent call last):
+    ...
+    geometry.errors.InvalidConfiguration: star point (3, 3) is not a point of the configuration, so it cannot be a vertex of every simplex
+    """
+    from geometry.configuration import to_fraction
+
+    t = text.strip()
+    parts = [x for x in t.replace(",", " ").split() if x]
+    if len(parts) == 1 and "," not in t:
+        try:
+            i = int(parts[0])
+        except ValueError:
+            raise InvalidConfiguration(f"--star: {text!r} is neither a point index nor coordinates") from None
+        if not 0 <= i < A.n:
+            raise InvalidConfiguration(f"--star: point index {i} is not in 0..{A.n - 1}")
+        return i
+    if len(parts) != A.d:
+        raise InvalidConfiguration(f"--star: {text!r} has {len(parts)} coordinates, the points have {A.d}")
+    p = tuple(to_fraction(x, "--star") for x in parts)
+    for i, q in enumerate(A.points):
+        if q == p:
+            return i
+    shown = "(" + ", ".join(format_fraction(x) for x in p) + ")"
+    raise InvalidConfiguration(
+        f"star point {shown} is not a point of the configuration, so it cannot be a vertex of every simplex"
+    )
+
+
+#: ``--up-to-symmetry``, ``--regular`` and ``tripoly flips`` hold every triangulation in
+#: memory (about 1-2 KB each); above this many they refuse with exit code 2.
+MAX_HELD_TRIANGULATIONS = 2_000_000
+
+
+def require_holdable(A: PointConfiguration, what: str, fine: bool = False, star: int | None = None) -> int:
+    """Count first (fast, :func:`geometry.enumeration.count_triangulations`) and refuse with
+    a :class:`UsageError` when ``what`` would hold more than :data:`MAX_HELD_TRIANGULATIONS`."""
+    from geometry.enumeration import count_triangulations
+
+    n = int(count_triangulations(A, fine=fine, star=star))
+    if n > MAX_HELD_TRIANGULATIONS:
+        raise UsageError(
+            f"{what} holds every triangulation in memory and {A.name or 'this configuration'} has {n:,} "
+            f"(limit {MAX_HELD_TRIANGULATIONS:,}); --count without it counts them"
+        )
+    return n
+
+
 def _cmd_triangulations(args: argparse.Namespace) -> int:
+    import time
+
+    from tripoly.commands._limits import bounded
+
     A = config_from_args(args)
     A.require_full_dimension("a triangulation")
     from geometry.enumeration import count_triangulations, triangulations
 
-    kind = "fine triangulations" if args.fine else "triangulations"
-    tris: list[list[list[int]]] | None = None
-    with progress_for(args, desc=kind) as bar:
-        if args.count:
-            count = int(count_triangulations(A, fine=args.fine, progress=bar))
-        else:
-            tris = sorted(
-                [[int(i) for i in s] for s in t.sorted_simplices()]
-                for t in triangulations(A, fine=args.fine, progress=bar)
-            )
-            count = len(tris)
+    star = None if args.star is None else star_point(A, args.star)
+    kind = ("fine " if args.fine else "") + ("regular " if args.regular else "") + "triangulations"
+    if star is not None:
+        kind = f"star {kind} (star point {star})"
+    symmetry: dict[str, int] = {}
+
+    def work() -> tuple[int, list[list[list[int]]] | None, dict[str, int]]:
+        with progress_for(args, desc=kind) as bar:
+            if args.count and not args.regular and not args.up_to_symmetry:
+                return int(count_triangulations(A, fine=args.fine, progress=bar, star=star)), None, {}
+            it = triangulations(A, fine=args.fine, progress=bar, star=star)
+            if args.regular:
+                from geometry.regularity import RegularityTester
+
+                test = RegularityTester(A)
+                it = (t for t in it if test(t).regular)
+            sym: dict[str, int] = {}
+            if args.up_to_symmetry:
+                from geometry.symmetry import affine_symmetries, triangulation_classes
+
+                require_holdable(A, "--up-to-symmetry", args.fine, star)
+                G = affine_symmetries(A)
+                if star is not None:  # star triangulations are permuted by the stabilizer only
+                    G = G.stabilizer(star)
+                classes = triangulation_classes(it, G)
+                sym = {"total": sum(size for _, size in classes), "group_order": G.order}
+                it = iter([t for t, _ in classes])
+            if args.count:
+                return sum(1 for _ in it), None, sym
+            tris = sorted([[int(i) for i in s] for s in t.sorted_simplices()] for t in it)
+            return len(tris), tris, sym
+
+    t0 = time.perf_counter()
+    count, tris, symmetry = bounded(work, args.max_seconds, f"enumerating the {kind}", "try --count")
+    seconds = round(time.perf_counter() - t0, 3)
     if args.json:
-        out: dict[str, Any] = {"count": count}
+        out: dict[str, Any] = {"count": count, **symmetry, "seconds": seconds}
         if tris is not None:
             out["triangulations"] = tris
         print_json(out)
         return 0
     label = A.name or args.config
     print(f"{label}: {A.n} points in R^{A.d}")
-    print(f"{count} {kind}" + (" (using every point)" if args.fine else ""))
+    fine_text = " (using every point)" if args.fine else ""
+    if symmetry:
+        print(
+            f"{count} classes of {kind} up to symmetry ({symmetry['total']} in all, symmetry group "
+            f"of order {symmetry['group_order']}){fine_text} in {seconds:.2f} s"
+        )
+    else:
+        print(f"{count} {kind}{fine_text} in {seconds:.2f} s")
     if tris is not None:
         width = len(str(len(tris)))
-        for k, t in enumerate(tris, start=1):
-            print(f"{k:>{width}}: " + " ".join(_simplex_str(s) for s in t))
+        lines = [
+            f"{k:>{width}}: " + " ".join(_simplex_str(s) for s in t) for k, t in enumerate(tris, start=1)
+        ]
+        print_items(lines, args.limit, kind)
     return 0
 
 
 def _register_triangulations(sub: Any) -> None:
+    from tripoly.timelimit import add_max_seconds_argument
+
     p = sub.add_parser(
         "triangulations",
         help="enumerate or count the triangulations of a configuration",
@@ -251,10 +352,30 @@ def _register_triangulations(sub: Any) -> None:
     p.add_argument("--fine", action="store_true", help="only fine triangulations")
     p.add_argument("--count", action="store_true", help="print only the number")
     p.add_argument(
+        "--regular",
+        action="store_true",
+        help="only regular triangulations (exact LP per triangulation, geometry.regularity)",
+    )
+    p.add_argument(
+        "--star",
+        metavar="POINT",
+        default=None,
+        help="only star triangulations: POINT (an index, or coordinates such as '1,1') is a vertex "
+        "of every simplex",
+    )
+    p.add_argument(
+        "--up-to-symmetry",
+        action="store_true",
+        help="classes under the affine symmetry group (nauty; the stabilizer of the --star "
+        'point): JSON {"count": classes, "total": all, "group_order": g}',
+    )
+    p.add_argument(
         "--json",
         action="store_true",
-        help='print {"count": N, "triangulations": [[[i, j, k], ...], ...]}',
+        help='print {"count": N, "seconds": S, "triangulations": [[[i, j, k], ...], ...]} on one line',
     )
+    add_limit_argument(p)
+    add_max_seconds_argument(p)
     p.set_defaults(func=_cmd_triangulations)
 
 
@@ -307,9 +428,30 @@ def configuration_info(A: PointConfiguration) -> dict[str, Any]:
     return info
 
 
+def _inline(items: Sequence[str], limit: int | None) -> str:
+    """``items`` joined by spaces, at most ``limit`` of them (``0``/``None``: all), then ``...``.
+
+    Examples
+    --------
+    >>> _inline(["[0,1]", "[1,2]", "[2,0]"], 2)
+    '[0,1] [1,2] ... (1 more; --limit 0 lists all)'
+    """
+    if not limit or len(items) <= limit:
+        return " ".join(items)
+    return " ".join(items[:limit]) + f" ... ({len(items) - limit} more; --limit 0 lists all)"
+
+
 def _cmd_info(args: argparse.Namespace) -> int:
+    import time
+
+    from tripoly.commands._limits import bounded
+
+    if args.limit < 0:
+        raise UsageError(f"--limit must be >= 0, not {args.limit}")
     A = config_from_args(args)
-    info = configuration_info(A)
+    t0 = time.perf_counter()
+    info = bounded(lambda: configuration_info(A), args.max_seconds, "tripoly info")
+    info["seconds"] = round(time.perf_counter() - t0, 3)
     if args.json:
         print_json(info)
         return 0
@@ -322,9 +464,9 @@ def _cmd_info(args: argparse.Namespace) -> int:
         pts = ", ".join(f"{i} {A.point_string(i)}" for i in w)
         print(f"general position:   no (points {pts} lie on a common hyperplane)")
     if info["full_dimensional"]:
-        facets = " ".join(_simplex_str(f) for f in info["hull_facets"])
+        facets = _inline([_simplex_str(f) for f in info["hull_facets"]], args.limit)
         verts = info["hull_vertices"]
-        print(f"hull vertices:      {len(verts)}: {_simplex_str(verts)}")
+        print(f"hull vertices:      {len(verts)}: {_inline([str(v) for v in verts], args.limit)}")
         print(f"hull facets:        {len(info['hull_facets'])}: {facets}")
         print(f"hull volume:        {info['hull_volume']} (normalized, d! vol)")
     else:
@@ -347,8 +489,12 @@ def _register_info(sub: Any) -> None:
         "a witness), hull facets and vertices, normalized hull volume, number of d-simplices "
         "and of empty ones (no other point in the closed simplex).",
     )
+    from tripoly.timelimit import add_max_seconds_argument
+
     add_config_argument(p)
-    p.add_argument("--json", action="store_true", help="print the data as JSON")
+    p.add_argument("--json", action="store_true", help="print the data as one line of JSON")
+    add_limit_argument(p)
+    add_max_seconds_argument(p)
     p.set_defaults(func=_cmd_info)
 
 
@@ -472,6 +618,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         if isinstance(e, CertificateRejected):
             _say(f"certificate rejected: {e}")
             return 1
+        if isinstance(e, TimeLimitReached):
+            _say(f"time limit reached: {e}")
+            return 3
         if isinstance(e, SolverFailed):
             _say(f"error: solver failed: {e}")
             return 1

@@ -48,10 +48,11 @@ import numpy as np
 
 from formulations.mwt.candidates import delaunay, diamond_candidates, hull_polygon
 from formulations.mwt.dp import triangulate_polygons_csr
-from formulations.mwt.exact import reduced_points, sqdist
+from formulations.mwt.exact import reduced_array, reduced_points, sqdist
 from formulations.mwt.faces import Faces, build_faces
 from formulations.mwt.grid import Grid, spatial_order
 from formulations.mwt.lp import certify_region, solve_region
+from formulations.mwt.relax import lp_fields, lp_relaxation
 from formulations.mwt.skeleton import candidate_triangles, closure
 from formulations.mwt.verify import check_triangulation
 from formulations.mwt.walk import walk_segments
@@ -109,13 +110,39 @@ def _unscale(res: dict[str, Any], scale: int | Fraction) -> dict[str, Any]:
     for key in ("weight", "lp_value", "gap_bound"):
         if res.get(key) is not None:
             res[key] = float(res[key] / scale)
-    if res.get("weight_interval") is not None:
-        lo, hi = res["weight_interval"]
-        res["weight_interval"] = [
-            math.nextafter(float(Fraction(lo) / scale), -math.inf),
-            math.nextafter(float(Fraction(hi) / scale), math.inf),
-        ]
+    for key in ("weight_interval", "lp_value_bounds"):
+        if res.get(key) is not None:
+            lo, hi = res[key]
+            res[key] = [
+                math.nextafter(float(Fraction(lo) / scale), -math.inf),
+                math.nextafter(float(Fraction(hi) / scale), math.inf),
+            ]
+    if res.get("restricted_lp_value") is not None:
+        res["restricted_lp_value"] = float(res["restricted_lp_value"] / scale)
     return res
+
+
+def sorted_triangle_array(tri: np.ndarray) -> np.ndarray:
+    """The triangles with sorted rows in lexicographic order, as an ``int32`` array (the
+    convention of :mod:`geometry.configuration`: a simplex is the sorted tuple of its
+    vertices, a triangulation the sorted list of its simplices).
+
+    >>> sorted_triangle_array(np.array([[4, 1, 0], [2, 0, 1]])).tolist()
+    [[0, 1, 2], [0, 1, 4]]
+    """
+    t = np.sort(np.asarray(tri).reshape(-1, 3), axis=1).astype(
+        np.int32 if tri.size and tri.max() < 2**31 else np.int64
+    )
+    return t[np.lexsort((t[:, 2], t[:, 1], t[:, 0]))]
+
+
+def sorted_triangles(tri: np.ndarray) -> list[list[int]]:
+    """:func:`sorted_triangle_array` as a list of ``[i, j, k]`` lists.
+
+    >>> sorted_triangles(np.array([[4, 1, 0], [2, 0, 1]]))
+    [[0, 1, 2], [0, 1, 4]]
+    """
+    return sorted_triangle_array(tri).tolist()
 
 
 def _edge_keys(tri: np.ndarray, n: int) -> np.ndarray:
@@ -174,6 +201,13 @@ def plain_mwt(A: PointConfiguration, lp_only: bool = False) -> dict[str, Any]:
         "objective": "weight",
         "lp_value": sol.lp_value + float(L),
         "lp_integral": sol.lp_integral,
+        "lp_source": "solved",
+        "lp": {
+            "formulation": "Yousefi-Young (1.2) over all empty triangles",
+            "columns": sol.columns,
+            "rows": sol.rows,
+            "certificate": "float",
+        },
         "columns": sol.columns,
         "rows": sol.rows,
         "branch_nodes": sol.mip_nodes,
@@ -186,7 +220,7 @@ def plain_mwt(A: PointConfiguration, lp_only: bool = False) -> dict[str, Any]:
         res.update(
             weight=(lo + hi) / 2,
             weight_interval=[lo, hi],
-            triangulation=sorted(sorted(map(int, t)) for t in sol.triangles.tolist()),
+            triangulation=sorted_triangles(sol.triangles),
             optimal=True,
         )
     res["seconds"] = time.perf_counter() - t0
@@ -195,7 +229,7 @@ def plain_mwt(A: PointConfiguration, lp_only: bool = False) -> dict[str, Any]:
 
 
 def solve_mwt(
-    A: PointConfiguration,
+    A: PointConfiguration | np.ndarray,
     objective: str = "weight",
     formulation: str | None = None,
     lp_only: bool = False,
@@ -203,13 +237,18 @@ def solve_mwt(
     heuristics: Sequence[str] = HEURISTICS,
     nemhauser_trotter: bool = False,
     lmt: str = "edge",
+    triangles: str = "list",
+    threads: int | None = None,
 ) -> dict[str, Any]:
     """Exact minimum weight (spanning) triangulation of a planar point configuration.
 
     Parameters
     ----------
-    A : PointConfiguration
-        Planar, no three points collinear (checked where the predicates meet them).
+    A : PointConfiguration or (n, 2) integer array
+        Planar, no three points collinear (checked where the predicates meet them).  An
+        integer array (e.g. from :func:`formulations.mwt.points_io.read_integer_points`)
+        is used as it is, without a Python number per coordinate; it is turned into a
+        :class:`PointConfiguration` only for the exact fallbacks of small instances.
     objective : str
         ``"weight"`` (total edge length).  ``"cardinality"``: every spanning triangulation
         of ``n`` points with ``h`` on the hull has ``2n - h - 2`` triangles, so any one is
@@ -221,7 +260,9 @@ def solve_mwt(
         (Kyoda et al. §3) for the non-simple faces; ``"plain"``: no heuristics, one LP/IP
         over all empty triangles (small ``n`` only).
     lp_only : bool
-        Solve only the LP relaxations of the non-simple faces (no branching).
+        Solve only the LP relaxation (1.2) over the empty diamond-candidate triangles
+        (:func:`formulations.mwt.relax.lp_relaxation`) and report only it: ``lp_value``,
+        its rigorous ``lp_value_bounds``, ``lp_integral``, the LP's size; no triangulation.
     progress : callable, optional
         Called with the name of each stage.
     heuristics : sequence of str
@@ -231,6 +272,13 @@ def solve_mwt(
     nemhauser_trotter : bool
         With ``formulation="edge"``: fix the integral coordinates of the vertex-packing LP
         (Kyoda et al. §6) before branch and cut.
+    triangles : {"list", "array"}
+        ``"array"``: ``triangulation`` is a sorted ``(t, 3)`` ``int32`` array instead of
+        a list of lists (no Python object per triangle; the CLI streams it out).
+    threads : int, optional
+        Threads of the parallel kernels (diamond filter, triangle enumeration; numba
+        ``prange`` over blocks of points, identical results for any number); default:
+        all cores (``NUMBA_NUM_THREADS``).  Reported as ``threads``.
 
     Returns
     -------
@@ -238,12 +286,35 @@ def solve_mwt(
         ``objective``, ``weight`` (float, in the units of ``A``), ``weight_interval``
         ``[lo, hi]`` (certified; lengths are computed in the scaled integer coordinates and
         divided by ``coordinate_scale``),
-        ``triangulation`` (``[i, j, k]`` lists), ``optimal``, ``lp_value``,
-        ``lp_integral``, ``seconds``, ``guarantee`` and statistics (edges fixed in/out per
+        ``triangulation`` (sorted ``[i, j, k]`` lists in lexicographic order), ``optimal``,
+        ``lp_value`` with ``lp_source`` (``"implied"`` with ``lp_theorem``, or ``"solved"``
+        with the LP's size ``lp``; see :func:`formulations.mwt.relax.lp_fields`),
+        ``lp_value_bounds`` (rigorous), ``lp_integral``, ``seconds`` (measured wall time),
+        ``guarantee`` and statistics (edges fixed in/out per
         rule, faces simple/with holes, columns, cuts, branch nodes, stage timings).
     """
-    t_start = time.perf_counter()
-    c_start = time.process_time()
+    from formulations.mwt import kernels
+
+    kernels.set_threads(threads)
+    if isinstance(A, np.ndarray):
+        arr: np.ndarray | None = A
+        try:
+            reduced_array(A)  # validate now: shape, dtype, duplicates
+        except InvalidConfiguration as err:
+            if "too large" not in str(err) or A.shape[0] > BIG_COORDINATE_MAX_N:
+                raise
+            A = PointConfiguration(A.tolist())
+            arr = None
+        if arr is not None and (objective != "weight" or formulation == "plain" or arr.shape[0] <= 3):
+            A = PointConfiguration(arr.tolist())
+            arr = None
+    else:
+        arr = None
+    if arr is not None:
+        return _pipeline(
+            arr, arr, formulation, lp_only, progress, heuristics, nemhauser_trotter, lmt, triangles
+        )
+    assert isinstance(A, PointConfiguration)
     if objective != "weight":
         return _other_objective(A, objective, formulation)
     if formulation == "plain":
@@ -253,10 +324,34 @@ def solve_mwt(
             "triangulation is checked exactly; weight interval certified"
         )
         return res
+    return _pipeline(A, None, formulation, lp_only, progress, heuristics, nemhauser_trotter, lmt, triangles)
+
+
+def _pipeline(
+    A: PointConfiguration | np.ndarray,
+    arr: np.ndarray | None,
+    formulation: str | None,
+    lp_only: bool,
+    progress: Callable[[str], None] | None,
+    heuristics: Sequence[str],
+    nemhauser_trotter: bool,
+    lmt: str,
+    triangles: str,
+) -> dict[str, Any]:
+    """The body of :func:`solve_mwt` for the weight objective (``arr``: the points as an
+    integer array, already validated; ``A`` is then the same array)."""
+    t_start = time.perf_counter()
+    c_start = time.process_time()
     if formulation not in (None, "faces", "triangle", "edge"):
         raise InvalidConfiguration(
             f"unknown formulation {formulation!r}: use None, 'faces', 'edge' or 'plain'"
         )
+    if triangles not in ("list", "array"):
+        raise InvalidConfiguration(f"triangles must be 'list' or 'array', not {triangles!r}")
+
+    def conf() -> PointConfiguration:
+        return PointConfiguration(arr.tolist()) if arr is not None else A  # type: ignore[return-value]
+
     heur = set(heuristics)
     unknown = heur - set(HEURISTICS) - {"lmt+"}
     if unknown:
@@ -264,6 +359,8 @@ def solve_mwt(
     if "lmt+" in heur:
         lmt = "triangle"
         heur.add("lmt")
+    if lp_only:
+        return _relaxation_only(A, t_start, c_start)
     say = progress or (lambda s: None)
     times: dict[str, float] = {}
 
@@ -275,8 +372,15 @@ def solve_mwt(
 
     t = time.perf_counter()
     try:
-        P, g = reduced_points(A)
+        if arr is not None:
+            P, g = reduced_array(arr)
+            scale = Fraction(1, g)
+        else:
+            assert isinstance(A, PointConfiguration)
+            P, g = reduced_points(A)
+            scale = Fraction(A.scale, g)
     except InvalidConfiguration as err:
+        assert isinstance(A, PointConfiguration)
         if A.d == 2 and not lp_only and formulation in (None, "faces") and A.n <= CONVEX_DP_MAX_N:
             conv = _convex_position_dp(A, t_start, c_start)
             if conv is not None:
@@ -287,7 +391,6 @@ def solve_mwt(
                 f"{BIG_COORDINATE_MAX_N} points, got {A.n}"
             ) from None
         return _exact_general(A, lp_only, t_start, c_start, edge=formulation == "edge")
-    scale = Fraction(A.scale, g)
     perm = spatial_order(P)  # renumber along a Z-curve for memory locality; mapped back below
     P = P[perm]
     n = P.shape[0]
@@ -362,9 +465,9 @@ def solve_mwt(
     lp_value = float(cost_dp.sum())
     lp_integral = True
     columns = 0
+    rows = 0
     nodes = 0
     cuts = 0
-    other_ok = True
     gap_faces = Fraction(0)
     face_stats: list[dict[str, Any]] = []
     if holed.size:
@@ -381,21 +484,19 @@ def solve_mwt(
             if formulation == "edge":
                 from formulations.mwt.branch_cut import solve_face_edges
 
-                r = solve_face_edges(P, F, f, T_f, bnd, lp_only=lp_only, nemhauser_trotter=nemhauser_trotter)
+                r = solve_face_edges(P, F, f, T_f, bnd, nemhauser_trotter=nemhauser_trotter)
             else:
-                r = solve_region(P, T_f, bnd, lp_only=lp_only)
+                r = solve_region(P, T_f, bnd)
             columns += r.columns
+            rows += getattr(r, "rows", 0)
             nodes += r.mip_nodes
             cuts += getattr(r, "cuts", 0)
             lp_value += r.lp_value
             lp_integral &= r.lp_integral
-            if lp_only and not r.lp_integral:
-                other_ok = False
-            else:
-                parts.append(r.triangles)
-                # rigorous: the triangle LP's rounded-dual bound against the chosen triangles
-                flb, fub = certify_region(P, T_f, bnd, r.triangles, getattr(r, "row_dual", None))
-                gap_faces += fub - flb
+            parts.append(r.triangles)
+            # rigorous: the triangle LP's rounded-dual bound against the chosen triangles
+            flb, fub = certify_region(P, T_f, bnd, r.triangles, getattr(r, "row_dual", None))
+            gap_faces += fub - flb
             face_stats.append(
                 {
                     "nt_fixed": getattr(r, "fixed_by_nt", 0),
@@ -412,8 +513,6 @@ def solve_mwt(
     out: dict[str, Any] = {
         "objective": "weight",
         "n": n,
-        "lp_value": lp_value,
-        "lp_integral": lp_integral,
         "candidate_edges": int(edges.shape[0]),
         "fixed_in": dict(S.reason_in),
         "fixed_in_total": int(S.fixed_in.sum()),
@@ -427,21 +526,10 @@ def solve_mwt(
         "cuts": cuts,
         "branch_nodes": nodes,
         "skeleton_rounds": S.rounds,
+        "threads": _threads_in_use(),
         "candidate_stats": cstats,
     }
     res = out
-    if not other_ok:
-        res.update(
-            weight=None,
-            weight_interval=None,
-            triangulation=None,
-            optimal=False,
-            guarantee="LP relaxation only: some face LP is fractional",
-        )
-        times["total"] = round(time.perf_counter() - t_start, 4)
-        res["timings"] = times
-        res["seconds"] = times["total"]
-        return _unscale(res, scale)
     tri_all = np.concatenate([p.reshape(-1, 3) for p in parts if p.size] or [np.zeros((0, 3))])
     tri_all = tri_all.astype(np.int64)
     ok, why = check_triangulation(P, tri_all, H)
@@ -451,10 +539,15 @@ def solve_mwt(
     t = tick("verify", t)
     gap = math.nextafter(float(err_dp.sum()) + float(gap_faces), math.inf)
     proven = gap <= GAP_RTOL * max(hi, 1.0)
+    if holed.size == 0:
+        lp_value = (lo + hi) / 2  # Prop. 4.1: the LP value is the weight
+    res.update(lp_fields(int(holed.size), lp_value, lp_integral, columns, rows, (lo - gap, hi), lmt))
     res.update(
         weight=(lo + hi) / 2,
         weight_interval=[lo, hi],
-        triangulation=perm[tri_all].tolist(),
+        triangulation=sorted_triangle_array(perm[tri_all])
+        if triangles == "array"
+        else sorted_triangles(perm[tri_all]),
         optimal=proven,
         gap_bound=gap,
         guarantee_level="certified-bound" if proven else "float",
@@ -471,10 +564,12 @@ def solve_mwt(
     res["timings"] = times
     res["seconds"] = times["total"]
     res["cpu_seconds"] = round(time.process_time() - c_start, 4)
-    if not proven and A.n <= BIG_COORDINATE_MAX_N:
+    if not proven and n <= BIG_COORDINATE_MAX_N:
         # a face whose LP is fractional (e.g. the 13-gon + center): the general solver's
         # branch and bound with exact pruning proves the optimum
-        ex = _exact_general(A, False, t_start, c_start, edge=formulation == "edge", why="fractional-face")
+        ex = _exact_general(
+            conf(), False, t_start, c_start, edge=formulation == "edge", why="fractional-face"
+        )
         if ex["optimal"]:
             fast = _unscale(dict(res), scale)
             ex["fast_path"] = {
@@ -485,6 +580,31 @@ def solve_mwt(
             }
             return ex
     return _unscale(res, scale)
+
+
+def _threads_in_use() -> int:
+    from formulations.mwt import kernels
+
+    if not kernels.HAVE_NUMBA:
+        return 1
+    import numba
+
+    return int(numba.get_num_threads())
+
+
+def _relaxation_only(A: PointConfiguration | np.ndarray, t_start: float, c_start: float) -> dict[str, Any]:
+    """``solve_mwt(lp_only=True)``: :func:`formulations.mwt.relax.lp_relaxation`, or the exact
+    general solver's LP for coordinates beyond 53 bits (at most ``BIG_COORDINATE_MAX_N``)."""
+    try:
+        return lp_relaxation(A)
+    except InvalidConfiguration as err:
+        if isinstance(A, np.ndarray) or A.d != 2 or A.n > BIG_COORDINATE_MAX_N:
+            raise
+        if "too large" not in str(err):
+            raise
+    res = _exact_general(A, True, t_start, c_start)
+    res.update(mode="lp-relaxation", weight=None, weight_interval=None, triangulation=None, optimal=None)
+    return res
 
 
 def _convex_position_dp(A: PointConfiguration, t_start: float, c_start: float) -> dict[str, Any] | None:
@@ -549,8 +669,15 @@ def _convex_position_dp(A: PointConfiguration, t_start: float, c_start: float) -
             "points in convex position: the DP over all diagonals is exact up to float rounding of "
             f"the lengths and sums, bounded rigorously ({gap / s:.3g}); the triangulation is checked exactly"
         ),
-        "lp_value": None,
-        "lp_integral": None,
+        "lp_value": w / s,
+        "lp_integral": True,
+        "lp_value_bounds": [
+            math.nextafter((w - gap) / s, -math.inf),
+            math.nextafter((w + gap) / s, math.inf),
+        ],
+        "lp_source": "implied",
+        "lp_theorem": "the LP (1.1) of a simple polygon is integral (Yousefi-Young §4, proof of "
+        "Prop. 4.1): for points in convex position the LP value is the MWT weight; no LP was solved",
         "faces_simple": 1,
         "faces_with_holes": 0,
         "columns": 0,
@@ -594,6 +721,16 @@ def _exact_general(
         "guarantee_level": r.guarantee,
         "lp_value": r.lp_value,
         "lp_integral": r.lp_integral,
+        "lp_source": "solved",
+        "lp": {
+            "formulation": f"{name} over all {'edges' if edge else 'empty triangles'}",
+            "columns": r.statistics.get("columns"),
+            "rows": r.statistics.get("rows"),
+            "certificate": r.lp_guarantee,
+        },
+        "lp_value_bounds": None
+        if r.lp_lower_bound is None
+        else [math.nextafter(float(r.lp_lower_bound), -math.inf), r.lp_value],
         "columns": r.statistics.get("columns"),
         "rows": r.statistics.get("rows"),
         "branch_nodes": r.statistics.get("proof_nodes", r.statistics.get("mip_nodes", 0)),
@@ -632,7 +769,7 @@ def _other_objective(A: PointConfiguration, objective: str, formulation: str | N
         return {
             "objective": "cardinality",
             "value": int(D.tri.shape[0]),
-            "triangulation": D.tri.tolist(),
+            "triangulation": sorted_triangles(D.tri),
             "optimal": True,
             "guarantee": (
                 f"every spanning triangulation of these {n} points (h = {H.size} on "

@@ -292,7 +292,18 @@ def _edge_counterexample(A: Any, info: dict[str, Any]) -> Outcome:
     return Outcome(False, {**info, "fractional_values": frac}, cert)
 
 
-register("conjecture-1", conjecture_1, "TI-conj1", description=conjecture_1.__doc__ or "", extra_points=2)
+# TI §2: "We assume that A is a configuration in general position (no d + 1 points lie on the
+# same hyperplane)" -- the claims on TI's formulations assume it, so a degenerate
+# configuration is skipped and shrinking never produces one (issue #14: p2-integral shrank
+# to three collinear points)
+register(
+    "conjecture-1",
+    conjecture_1,
+    "TI-conj1",
+    general_position=True,
+    description=conjecture_1.__doc__ or "",
+    extra_points=2,
+)
 register(
     "lp-integral-mwt",
     lp_integral_mwt,
@@ -309,11 +320,19 @@ register(
     general_position=True,
     description=edge_cuts_integral.__doc__ or "",
 )
-register("p2-integral", p2_integral, "TI-pentagon", description=p2_integral.__doc__ or "", extra_points=2)
+register(
+    "p2-integral",
+    p2_integral,
+    "TI-pentagon",
+    general_position=True,
+    description=p2_integral.__doc__ or "",
+    extra_points=2,
+)
 register(
     "p2-fine-integral",
     p2_fine_integral,
     "TI-pentagon",
+    general_position=True,
     description=p2_fine_integral.__doc__ or "",
     extra_points=2,
 )
