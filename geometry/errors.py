@@ -51,3 +51,11 @@ class MalformedCertificate(TripolyError, ValueError):
 
 class SolverFailed(TripolyError):
     """A solver (HiGHS, cdd) failed, or returned an answer the exact check refuses."""
+
+
+class EnumerationTimeout(SolverFailed):
+    """An enumeration (lrs, Normaliz) was stopped after its time limit; ``seconds`` is the limit."""
+
+    def __init__(self, message: str, seconds: float) -> None:
+        super().__init__(message)
+        self.seconds = seconds

@@ -62,7 +62,7 @@ from fractions import Fraction
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
-from geometry.errors import InvalidConfiguration, SolverFailed
+from geometry.errors import EnumerationTimeout, InvalidConfiguration, SolverFailed
 
 if TYPE_CHECKING:
     from polytopes.polytope import Polytope
@@ -86,14 +86,6 @@ __all__ = [
     "run_lrs",
     "with_backend",
 ]
-
-
-class EnumerationTimeout(SolverFailed):
-    """An enumeration was stopped after its time limit; ``seconds`` is the limit."""
-
-    def __init__(self, message: str, seconds: float) -> None:
-        super().__init__(message)
-        self.seconds = seconds
 
 
 @dataclass(frozen=True)

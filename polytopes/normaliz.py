@@ -80,8 +80,7 @@ from fractions import Fraction
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
-from geometry.errors import InvalidConfiguration, SolverFailed
-from polytopes.lrs import EnumerationTimeout
+from geometry.errors import EnumerationTimeout, InvalidConfiguration, SolverFailed
 
 if TYPE_CHECKING:
     from polytopes.polytope import Polytope

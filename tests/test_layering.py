@@ -3,8 +3,9 @@
 The packages form layers, lowest first: ``geometry < polytopes < formulations < proofs <
 tripoly``.  A module may import modules of its own layer and of lower layers only; nothing
 below ``tripoly`` imports ``tripoly`` (not even lazily, inside a function, or for type
-checking).  Within a package the import graph has no cycles: imports under
-``if TYPE_CHECKING:`` are not executed and do not count for cycles.
+checking).  Within a package the import graph has no cycles (imports under
+``if TYPE_CHECKING:`` are not executed and do not count for cycles) except the justified
+ones of :data:`CYCLES_ALLOWED` (one: the orbit methods of ``Polytope``).
 
 One exception to the layer order is explicit, with its reason, in :data:`UPWARD`: the
 paper's polytopes (:mod:`polytopes.builders`, and the TI Prop. 2 checks of
@@ -34,8 +35,14 @@ UPWARD: dict[str, str] = {
 }
 """Modules allowed to import a higher layer (:mod:`formulations` only), and why."""
 
-CYCLES_ALLOWED: dict[frozenset[str], str] = {}
-"""Import cycles tolerated inside a package, with their justification (none)."""
+CYCLES_ALLOWED: dict[frozenset[str], str] = {
+    frozenset({"polytopes.polytope", "polytopes.orbits"}): (
+        "Polytope.vertex_orbits / facet_orbits are convenience methods that import polytopes.orbits "
+        "lazily; orbits builds on Polytope and its private row helpers (lazy imports on both sides, "
+        "so importing either module alone works)"
+    ),
+}
+"""Import cycles tolerated inside a package, with their justification."""
 
 
 @dataclass(frozen=True)

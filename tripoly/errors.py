@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from geometry.errors import (
     CertificateRejected,
+    EnumerationTimeout,
     InvalidConfiguration,
     MalformedCertificate,
     NotInGeneralPosition,
@@ -27,6 +28,7 @@ class UsageError(TripolyError):
 
 __all__ = [
     "CertificateRejected",
+    "EnumerationTimeout",
     "InvalidConfiguration",
     "MalformedCertificate",
     "NotInGeneralPosition",

@@ -24,6 +24,12 @@ from geometry.configuration import PointConfiguration, format_fraction
 
 __all__ = ["classify_facet", "facet_classifier", "symmetry_json"]
 
+
+def _label(lab: Any) -> Any:
+    """A coordinate label as JSON (a simplex or edge tuple becomes a list of ints)."""
+    return [int(i) for i in lab] if isinstance(lab, tuple) else lab
+
+
 #: input-row name prefixes that mean a bound
 _BOUND_PREFIXES = ("nonneg", "upper", "lower bound", "upper bound", "bound")
 
@@ -123,8 +129,6 @@ def symmetry_json(
     engine: Any = "cdd",
 ) -> dict[str, Any]:
     """The ``--symmetry`` description: group, vertex orbits (and facet orbits) with totals."""
-    from tripoly.commands.polytope import _label
-
     out: dict[str, Any] = {
         "polytope": name,
         "ambient_dimension": P.ambient_dimension,

@@ -91,6 +91,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from geometry.configuration import PointConfiguration, format_fraction
+from tripoly.orbit_engine import _label
 from tripoly.timelimit import run_limited
 
 SIMPLEX_POLYTOPES = ("P0", "P1", "P1prime", "P2", "P2-chambers", "universal")
@@ -206,7 +207,7 @@ def parse_cuts(text: str) -> list[str]:
     >>> parse_cuts("cliques")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    tripoly.cli.UsageError: unknown cut family 'cliques'; choose from clique, odd-cycle, ...
+    tripoly.errors.UsageError: unknown cut family 'cliques'; choose from clique, odd-cycle, ...
     """
     from tripoly.cli import UsageError
 
@@ -295,10 +296,6 @@ def build_polytope(
     if cuts:
         P = P.intersect(_triangle_cuts(A, fine_, cuts, P.labels), origin=f"{name}+cuts")
     return P
-
-
-def _label(lab: Any) -> Any:
-    return [int(i) for i in lab] if isinstance(lab, tuple) else lab
 
 
 def _vec(v: Sequence[Any]) -> list[str]:
