@@ -357,6 +357,17 @@ PROOF_PARTS = {"duals", "y"}
 Farkas multipliers): changing them changes the proof, never the statement."""
 
 
+def _line_signs(pts: list[tuple[Fraction, ...]], p: tuple[Fraction, ...]) -> list[int]:
+    """The side of ``p`` of every line through two points (planar)."""
+    from itertools import combinations
+
+    out = []
+    for (ax, ay), (bx, by) in combinations(pts, 2):
+        v = (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax)
+        out.append((v > 0) - (v < 0))
+    return out
+
+
 def still_true(m: Mutant, report: Any, original: dict[str, Any]) -> str | None:
     """Why an *accepted* mutant leaves the stated claim true, recomputed; None if it does not.
 
@@ -377,6 +388,16 @@ def still_true(m: Mutant, report: Any, original: dict[str, Any]) -> str | None:
         # verifier's exact check accepted); the statement -- configuration, primal point,
         # verdict -- is the original's, which the original certificate proved
         return "the original statement with another valid dual proof"
+    if m.cls == "rational" and m.path[:2] == ("witness", "instances") and m.path[3:4] == ("chambers",):
+        # TI-chambers: one interior point per chamber; a moved point in the same cell of the
+        # arrangement of all lines through two points is in the same chamber
+        i, k = m.path[2], m.path[4]
+        pts = [tuple(Fraction(x) for x in p) for p in original["configurations"][i]["points"]]
+        old = tuple(Fraction(x) for x in get(original, m.path[:5]))
+        new = tuple(Fraction(x) for x in get(json.loads(m.text), m.path[:5]))
+        if _line_signs(pts, old) == _line_signs(pts, new) and 0 not in _line_signs(pts, new):
+            return f"chamber point {k} stays in its cell of the line arrangement"
+        return None
     if m.cls == "rational" and m.old is not None:
         return "the same value" if Fraction(m.old) == Fraction(m.new) else None
     if m.cls == "coordinate" and not original["claim"].startswith(METRIC):
