@@ -389,6 +389,8 @@ def prop4() -> ClaimResult:
             {
                 "cases": [
                     {k: v for k, v in c.items() if k in ("U", "triangulation", "lp", "packing")}
+                    if c["triangulation"]
+                    else {"triangulation": False}  # its U is only a number
                     for c in cases
                 ]
             }

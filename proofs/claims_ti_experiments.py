@@ -26,6 +26,7 @@ from proofs.certificate import config_from, make_certificate, q, vector_to
 from proofs.claims_ti import _holds
 from proofs.instance import _row_key
 from proofs.result import ClaimResult, Verdict
+from proofs.verify_ti_experiments import TABLES_RECOUNT
 
 # ---------------------------------------------------------------------- TI §4 (experiments)
 TABLE2 = {n: (rows, cols) for n, (rows, cols, _, _) in PAPER_TABLE2.items()}
@@ -86,7 +87,10 @@ def tables() -> ClaimResult:
                     else:
                         entry["rows"] = cocircuit_model(A, E).n_rows
                 configs.append(config_from(A))
-                ws.append({"n": n, "d": d, "rows": comb(n, d), "columns": len(E)})
+                inst: dict[str, Any] = {"n": n, "d": d, "rows": comb(n, d)}
+                if seed == TABLE_SEEDS[0] and n <= TABLES_RECOUNT.get(d, 0):
+                    inst["columns"] = len(E)  # re-counted by the verifier; the others are numbers
+                ws.append(inst)
             mean = Fraction(sum(cols), len(cols))
             ratio = mean / p_cols
             ok.append(entry["rows"] == comb(n, d) == p_rows and abs(ratio - 1) <= TABLE_TOLERANCE)

@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import importlib
 import math
+import re
 from collections.abc import Callable, Iterator
 from contextvars import ContextVar
 from dataclasses import dataclass, field
@@ -225,8 +226,13 @@ def _track(v: Any, path: str, seen: set[str], every: set[str]) -> Any:
     if isinstance(v, dict):
         return _Tracked(v, path, seen, every)
     if isinstance(v, list):
-        return [_track(x, path + "[]", seen, every) for x in v]
+        return [_track(x, f"{path}[{i}]", seen, every) for i, x in enumerate(v)]
     return v
+
+
+def _normalized(paths: set[str]) -> list[str]:
+    """Paths with the list positions dropped (``witness.instances[].T1``)."""
+    return sorted({re.sub(r"\[\d+\]", "[]", p) for p in paths})
 
 
 # ---------------------------------------------------------------------- checking
@@ -292,7 +298,7 @@ def check(cert: dict[str, Any]) -> Report:
         raise CertificateRejected(
             f"{claim}: the certificate states the verdict {stated!r}, but its witness proves {verdict!r}"
         )
-    unread = sorted(every - seen)
+    unread = _normalized(every - seen)
     if unread:
         raise MalformedCertificate(
             f"{claim}: witness part(s) {', '.join(unread[:3])}{' ...' if len(unread) > 3 else ''} "
@@ -308,7 +314,7 @@ def check(cert: dict[str, Any]) -> Report:
             checked.append(path)
         else:
             unchecked.append(path)
-    return Report(claim, verdict, summary, sorted(every), [], checked, unchecked)
+    return Report(claim, verdict, summary, _normalized(every), [], checked, unchecked)
 
 
 def verify(cert: dict[str, Any]) -> str:
