@@ -345,7 +345,6 @@ METRIC = (
     "KITT-prop4",
     "TI-figures",
     "TI-integral-weights",
-    "TI-tables",
     "search:lp",
     "search:heuristics",
     "search:edge",
@@ -388,9 +387,13 @@ def still_true(m: Mutant, report: Any, original: dict[str, Any]) -> str | None:
         # verifier's exact check accepted); the statement -- configuration, primal point,
         # verdict -- is the original's, which the original certificate proved
         return "the original statement with another valid dual proof"
-    if m.cls == "rational" and m.path[:2] == ("witness", "instances") and m.path[3:4] == ("chambers",):
-        # TI-chambers: one interior point per chamber; a moved point in the same cell of the
-        # arrangement of all lines through two points is in the same chamber
+    if (
+        m.cls == "rational"
+        and m.path[:2] == ("witness", "instances")
+        and m.path[3:4] in (("chambers",), ("samples",))
+    ):
+        # TI-chambers / YY-forms: one interior point per chamber (face); a moved point in the
+        # same cell of the arrangement of all lines through two points is in the same one
         i, k = m.path[2], m.path[4]
         pts = [tuple(Fraction(x) for x in p) for p in original["configurations"][i]["points"]]
         old = tuple(Fraction(x) for x in get(original, m.path[:5]))
