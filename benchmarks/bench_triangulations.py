@@ -4,9 +4,11 @@ Run ``.venv/bin/python benchmarks/bench_triangulations.py [--repeat K] [--only N
 [--big] [--topcom-timeout S]``.  Every measurement runs in a fresh process (so every
 in-memory cache of tripoly is cold; numba's compiled kernels come from its disk cache,
 as in any second run), timed inside the process for tripoly and as the wall time of the
-subprocess for TOPCOM (start-up included).  The peak memory of each process (its maximum
-resident set size, from ``os.wait4``) is recorded next to the time.  Best of ``K`` runs
-for the time, largest peak.
+subprocess for TOPCOM (start-up included); CPU times too (``time.process_time`` around
+the call for tripoly, user + system time from GNU time for TOPCOM), which are what to
+compare on a loaded machine.  The peak memory of each process (maximum resident set
+size, from GNU time) is recorded next to the times.  Best of ``K`` runs for the times,
+largest peak.
 
 - counting: ``count_triangulations(A)`` vs ``topcom-points2nalltriangs``, and the fine
   variants vs ``topcom-points2nallfinetriangs``;
@@ -96,21 +98,22 @@ PROGRAMS = {
 
 
 def child(name: str, task: str) -> None:
-    """Run one tripoly measurement and print ``{"value", "seconds"}`` (JSON)."""
+    """Run one tripoly measurement and print ``{"value", "seconds", "cpu"}`` (JSON)."""
     from geometry.enumeration import count_triangulations, triangulations
 
     builder, _ = {**CONFIGURATIONS, **BIG}[name]
     A = builder()
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     if task == "list":
         value = sum(1 for _ in triangulations(A))
     else:
         value = count_triangulations(A, fine=task == "fine")
-    print(json.dumps({"value": value, "seconds": time.perf_counter() - t0}))
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    print(json.dumps({"value": value, "seconds": wall, "cpu": cpu}))
 
 
 def _popen(cmd: list[str], **kw: object) -> tuple[subprocess.Popen[bytes], Path]:
-    """Start ``cmd`` under GNU time (``-f %M``, peak RSS in kB, written to a file).
+    """Start ``cmd`` under GNU time (peak RSS in kB, user and system seconds, to a file).
 
     A process forked from this Python process would report at least this process's own
     size (Linux keeps the pre-``exec`` peak), so the measured program is the grandchild of
@@ -118,35 +121,41 @@ def _popen(cmd: list[str], **kw: object) -> tuple[subprocess.Popen[bytes], Path]
     """
     fd, name = tempfile.mkstemp(suffix=".rss")
     os.close(fd)
-    full = ["/usr/bin/time", "-f", "%M", "-o", name, *cmd]
+    full = ["/usr/bin/time", "-f", "%M %U %S", "-o", name, *cmd]
     return subprocess.Popen(full, **kw), Path(name)  # type: ignore[call-overload]
 
 
-def _wait(proc: subprocess.Popen[bytes], rss: Path) -> tuple[int, float]:
-    """Reap ``proc``: ``(exit code, peak RSS in MB)``."""
+def _wait(proc: subprocess.Popen[bytes], rss: Path) -> tuple[int, float, float]:
+    """Reap ``proc``: ``(exit code, peak RSS in MB, CPU seconds user + system)``."""
     code = proc.wait()
     text = rss.read_text().strip().splitlines()
     rss.unlink()
-    peak = float(text[-1]) / 1024 if text and text[-1].isdigit() else float("nan")
-    return code, peak
+    fields = text[-1].split() if text else []
+    if len(fields) != 3:
+        return code, float("nan"), float("nan")
+    return code, float(fields[0]) / 1024, float(fields[1]) + float(fields[2])
 
 
-def run_tripoly(name: str, task: str, timeout: float) -> tuple[int | None, float, float]:
-    """``(value, seconds, peak MB)`` of one tripoly run in a fresh process."""
+Run = tuple[int | None, float, float, float]
+"""``(value, wall seconds, CPU seconds, peak MB)``; value ``None`` on failure or timeout."""
+
+
+def run_tripoly(name: str, task: str, timeout: float) -> Run:
+    """One tripoly run in a fresh process (times taken inside it, around the call)."""
     cmd = ["timeout", str(timeout), sys.executable, __file__, "--child", name, task]
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     proc, rss = _popen(cmd, stdout=subprocess.PIPE, env=env)
     assert proc.stdout is not None
     out = proc.stdout.read()
-    code, peak = _wait(proc, rss)
+    code, peak, _ = _wait(proc, rss)
     if code != 0:
-        return None, float("inf"), peak
+        return None, float("inf"), float("inf"), peak
     result = json.loads(out.decode().strip().splitlines()[-1])
-    return int(result["value"]), float(result["seconds"]), peak
+    return int(result["value"]), float(result["seconds"]), float(result["cpu"]), peak
 
 
-def run_topcom(A: PointConfiguration, task: str, timeout: float) -> tuple[int | None, float, float]:
-    """``(value, wall seconds, peak MB)`` of one TOPCOM run (``None`` on timeout)."""
+def run_topcom(A: PointConfiguration, task: str, timeout: float) -> Run:
+    """One TOPCOM run: wall time of the subprocess, its CPU time from GNU time."""
     t0 = time.perf_counter()
     proc, rss = _popen(
         ["timeout", str(timeout), PROGRAMS[task]],
@@ -166,11 +175,11 @@ def run_topcom(A: PointConfiguration, task: str, timeout: float) -> tuple[int | 
         out = proc.stdout.read()
         digits = [ln.strip() for ln in out.decode().splitlines() if ln.strip().isdigit()]
         value = int(digits[-1]) if digits else None
-    code, peak = _wait(proc, rss)
+    code, peak, cpu = _wait(proc, rss)
     seconds = time.perf_counter() - t0
     if code != 0:
-        return None, seconds, peak
-    return value, seconds, peak
+        return None, seconds, cpu, peak
+    return value, seconds, cpu, peak
 
 
 def main() -> None:
@@ -202,46 +211,43 @@ def main() -> None:
         for task in tasks:
             ours = [run_tripoly(name, task, args.timeout) for _ in range(args.repeat)]
             n_ours = ours[0][0]
-            t_ours = min(r[1] for r in ours)
-            m_ours = max(r[2] for r in ours)
-            if name in BIG:
-                theirs: list[tuple[int | None, float, float]] = []
-            else:
-                theirs = [run_topcom(A, task, args.topcom_timeout) for _ in range(args.repeat)]
-            n_theirs = theirs[0][0] if theirs else None
-            if theirs and n_theirs is not None and n_ours != n_theirs:
-                raise SystemExit(f"{name}, {task}: tripoly {n_ours} != TOPCOM {n_theirs}")
-            t_theirs = min(r[1] for r in theirs) if theirs and n_theirs is not None else None
-            m_theirs = max(r[2] for r in theirs) if theirs and n_theirs is not None else None
-            rows.append(
-                {
-                    "configuration": name,
-                    "task": task,
-                    "count": n_ours,
-                    "tripoly_s": t_ours,
-                    "tripoly_MB": m_ours,
-                    "topcom_s": t_theirs,
-                    "topcom_MB": m_theirs,
-                }
+            t_ours, c_ours, m_ours = min(r[1] for r in ours), min(r[2] for r in ours), max(r[3] for r in ours)
+            theirs = (
+                [] if name in BIG else [run_topcom(A, task, args.topcom_timeout) for _ in range(args.repeat)]
             )
-            if t_theirs is None:
+            n_theirs = theirs[0][0] if theirs else None
+            if n_theirs is not None and n_ours != n_theirs:
+                raise SystemExit(f"{name}, {task}: tripoly {n_ours} != TOPCOM {n_theirs}")
+            row: dict[str, object] = {
+                "configuration": name,
+                "task": task,
+                "count": n_ours,
+                "tripoly_s": t_ours,
+                "tripoly_cpu_s": c_ours,
+                "tripoly_MB": m_ours,
+            }
+            if n_theirs is None:
                 other = "TOPCOM not run" if not theirs else f"TOPCOM > {args.topcom_timeout:.0f} s"
                 ratio = ""
             else:
-                other = f"TOPCOM {t_theirs:8.3f} s {m_theirs:7.1f} MB"
-                ratio = f"ratio {t_ours / t_theirs:5.2f}"
+                t_theirs, c_theirs = min(r[1] for r in theirs), min(r[2] for r in theirs)
+                m_theirs = max(r[3] for r in theirs)
+                row.update(topcom_s=t_theirs, topcom_cpu_s=c_theirs, topcom_MB=m_theirs)
+                other = f"TOPCOM {t_theirs:8.3f} s (cpu {c_theirs:8.3f}) {m_theirs:7.1f} MB"
+                ratio = f"ratio {t_ours / t_theirs:5.2f} (cpu {c_ours / max(c_theirs, 0.01):5.2f})"
                 if task != "list":
-                    ratios.append((t_ours / t_theirs, name))
+                    ratios.append((c_ours / max(c_theirs, 0.01), name))
+            rows.append(row)
             print(
-                f"{name:24s} {task:5s} {n_ours!s:>22s}   tripoly {t_ours:8.3f} s {m_ours:7.1f} MB   "
-                f"{other}   {ratio}",
+                f"{name:24s} {task:5s} {n_ours!s:>22s}   tripoly {t_ours:8.3f} s (cpu {c_ours:8.3f}) "
+                f"{m_ours:7.1f} MB   {other}   {ratio}",
                 flush=True,
             )
     load1 = os.getloadavg()
     print(f"load average at end: {load1[0]:.2f} {load1[1]:.2f} {load1[2]:.2f}")
     if ratios:
         worst, where = max(ratios)
-        print(f"worst counting ratio tripoly / TOPCOM: {worst:.2f} ({where}, goal <= 1)")
+        print(f"worst counting CPU ratio tripoly / TOPCOM: {worst:.2f} ({where}, goal <= 1)")
     if args.json:
         Path(args.json).write_text(json.dumps({"load": [load0, load1], "rows": rows}) + "\n")
 

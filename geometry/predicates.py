@@ -61,7 +61,7 @@ def determinants(config: PointConfiguration, index: np.ndarray) -> np.ndarray:
         )
     if P.dtype == np.int64 and _bareiss_fits(V, d):
         M = np.stack(V, axis=1)
-        if M.shape[0] >= 20_000:  # amortizes loading the compiled kernel
+        if M.shape[0] >= 50_000:  # amortizes importing numba and loading the kernel
             from geometry.front_kernels import bareiss_determinants
 
             return bareiss_determinants(np.ascontiguousarray(M, dtype=np.int64))
