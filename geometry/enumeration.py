@@ -417,8 +417,8 @@ def count_triangulations(A: PointConfiguration, fine: bool = False, progress: Pr
         Count only fine (spanning) triangulations, which use every point.
     progress : callable or tqdm-like, optional
         Follows the sweep: its ``total`` is set to the volume of ``conv(A)`` (in units
-        of the smallest candidate simplex's volume) and it receives ``update(k)`` (or
-        ``progress(k)``) as the covered volume grows by ``k``.
+        of the gcd of the candidate simplices' volumes) and it receives ``update(k)``
+        (or ``progress(k)``) as the covered volume grows by ``k``.
 
     Returns
     -------
