@@ -417,3 +417,25 @@ def test_numba_engine_widens_counts_and_rows() -> None:
     assert count_fronts(system, engine="python") == 2**180
     assert count_fronts(system, engine="numba") == 2**180
     assert LAST_SWEEP["limbs"] == 4 and LAST_SWEEP["longest"] == 20
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10**6), d=st.integers(4, 7), a=st.integers(1, 4))
+def test_int64_bareiss_determinants_are_exact(seed: int, d: int, a: int) -> None:
+    """The int64 Bareiss paths of :func:`geometry.predicates.determinants` (numpy, and the
+    numba kernel for large batches) against exact rational elimination, singular and
+    pivoting cases included."""
+    import numpy as np
+
+    from geometry.front_kernels import bareiss_determinants
+    from geometry.linalg import det_int
+    from geometry.predicates import _bareiss_int64
+
+    rng = np.random.default_rng(seed)
+    M = rng.integers(-a, a + 1, size=(60, d, d))
+    M[::4, 0] = M[::4, 1]  # singular
+    M[1::4, 0, 0] = 0  # pivoting
+    M[2::4, :, 0] = 0  # a zero column
+    exact = [det_int(m.tolist()) for m in M]
+    assert [int(x) for x in _bareiss_int64(M)] == exact
+    assert [int(x) for x in bareiss_determinants(np.ascontiguousarray(M, dtype=np.int64))] == exact
