@@ -24,8 +24,9 @@ Two engines run the same sweep:
 
 - Python, fronts as integer bitmasks in dictionaries (small instances: no start-up cost);
 - numba (:mod:`geometry.front_kernels`), fronts as sorted rows of ``uint16`` front bits
-  in open-addressing hash tables, counts as exact multi-limb integers; the Python
-  engine hands over as soon as the live fronts exceed a threshold.
+  (``int32`` beyond 65,535 bits) in dense layer tables with a hash index, counts as
+  exact multi-limb integers; the Python engine hands over as soon as the live fronts
+  exceed :data:`SWITCH_FRONTS`.
 
 Counts are exact: Python ints, or limbs that are widened and recomputed on overflow.
 
@@ -57,12 +58,12 @@ SWITCH_FRONTS = 10_000
 """Live fronts above which the Python engine hands over to the numba kernels."""
 
 _CHUNK_ROWS = 1 << 20
+"""Rows of children produced per kernel call (bounds the output buffer)."""
 
 LAST_SWEEP: dict[str, Any] = {}
 """Statistics of the last sweep: ``engine``, ``fronts`` (all fronts processed),
 ``max_layer`` (largest layer), ``width`` (numba row width), ``longest`` (longest front
 seen by numba), ``limbs``."""
-"""Rows of children produced per kernel call (bounds the output buffer)."""
 
 
 @dataclass
