@@ -31,8 +31,9 @@ Errors
     :class:`~geometry.errors.SolverFailed`; a run longer than ``timeout`` seconds is killed
     and raises :class:`EnumerationTimeout` (a :class:`SolverFailed`).
 
-When to use which backend: see ``docs/performance.md`` (section on vertex enumeration) and
-:func:`choose_backend`, which implements the measured rule behind ``backend="auto"``.
+When to use which backend: see ``docs/performance.md`` (sections on vertex enumeration and
+on cdd, lrs and Normaliz) and :func:`choose_backend`, which implements the measured rule
+behind ``backend="auto"`` (Normaliz, :mod:`polytopes.normaliz`, for all but small inputs).
 
 References
 ----------
@@ -297,7 +298,12 @@ def enumerate_v(
 
 
 # ---------------------------------------------------------------------- backend choice
-#: ``backend="auto"`` picks lrs only for H-polytopes with at most this many coordinates ...
+#: ``backend="auto"`` picks Normaliz (when installed) for H-polytopes with at least this
+#: many rows ...
+AUTO_NORMALIZ_MIN_ROWS = 36
+#: ... and for V-polytopes with at least this many points (benchmarks/bench_engines.py).
+AUTO_NORMALIZ_MIN_POINTS = 100
+#: Otherwise lrs only for H-polytopes with at most this many coordinates ...
 AUTO_MAX_COORDINATES = 16
 #: ... and between these many rows ...
 AUTO_MIN_ROWS = 30
@@ -305,15 +311,20 @@ AUTO_MIN_ROWS = 30
 AUTO_MAX_ROWS_PER_COORDINATE = 5
 
 
-def choose_backend(p: Polytope) -> Literal["cdd", "lrs"]:
+def choose_backend(p: Polytope) -> Literal["cdd", "lrs", "normaliz"]:
     """The backend ``"auto"`` picks for ``p``: the measured rule of docs/performance.md.
 
-    lrs when it is installed, ``p`` is given by an H-representation with m rows in R^n,
-    ``n <= 16`` and ``30 <= m <= 5 n``; cdd otherwise.  On the benchmark instances lrs won
-    (0.5-0.7x cdd's time) only in that range (P0 of 5 random points, stable-set
-    relaxations), while it lost by 2x to > 100x on highly degenerate systems (P2 of 8
-    points, cross-polytopes: many rows per coordinate or many coordinates) and on every
-    facet enumeration from vertices; below 30 rows lrs's process start dominates.
+    1. Normaliz, when installed, for an H-polytope with at least 36 rows or a V-polytope
+       with at least 100 points.  In ``benchmarks/bench_engines.py`` it took 0.06-0.3x
+       cdd's time on every H-system with a thousand vertices or more (P_rel of the
+       heptagon 0.06x, P2 of the 3x3 grid 0.19x, the stable-set relaxation 0.09x, the
+       cross-polytope 0.28x) and finished the heptagon with clique and odd-cycle cuts
+       (20,366 vertices), where cdd and lrs did not in 150 s; below that size its process
+       start (~0.1-0.2 s) makes it a tie or slower (P2 of pentagon-center, 35 rows: 1.9x).
+    2. Otherwise lrs, when installed, for an H-polytope with m rows in R^n, ``n <= 16``
+       and ``30 <= m <= 5 n`` (bench_lrs.py: lrs 0.5-0.7x cdd there, and far slower on
+       highly degenerate systems).
+    3. cdd otherwise.
 
     Examples
     --------
@@ -321,9 +332,16 @@ def choose_backend(p: Polytope) -> Literal["cdd", "lrs"]:
     >>> choose_backend(Polytope.from_v("xy", [(0, 0), (1, 0), (0, 1)]))
     'cdd'
     """
-    if p.given != "H" or not lrs_available():
-        return "cdd"
+    from polytopes.normaliz import normaliz_available
+
+    if p.given == "V":
+        n_points = len(p._points or ())
+        return "normaliz" if n_points >= AUTO_NORMALIZ_MIN_POINTS and normaliz_available() else "cdd"
     m, n = len(p.constraints), p.ambient_dimension
+    if m >= AUTO_NORMALIZ_MIN_ROWS and normaliz_available():
+        return "normaliz"
+    if not lrs_available():
+        return "cdd"
     if n <= AUTO_MAX_COORDINATES and AUTO_MIN_ROWS <= m <= AUTO_MAX_ROWS_PER_COORDINATE * n:
         return "lrs"
     return "cdd"

@@ -284,12 +284,16 @@ def test_auto_rule():
     """The measured rule (docs/performance.md): lrs for P0 of 5 random points (48 rows in
     R^10, where lrs took 0.5-0.65x cdd's time), cdd for P2 (degenerate) and V-polytopes."""
     from polytopes.builders import P0
+    from polytopes.normaliz import normaliz_available
 
     P = P0(random_planar(5, seed=0))
     assert (len(P.constraints), P.ambient_dimension) == (48, 10)
-    assert P.with_backend("auto").backend == choose_backend(P) == "lrs"
-    assert P2(random_planar(8, seed=0)).with_backend("auto").backend == "cdd"
-    assert P_ind(convex_polygon(6)).with_backend("auto").backend == "cdd"
+    big = "normaliz" if normaliz_available() else "lrs"  # rule 1 of choose_backend first
+    assert P.with_backend("auto").backend == choose_backend(P) == big
+    assert P2(random_planar(8, seed=0)).with_backend("auto").backend == (
+        "normaliz" if normaliz_available() else "cdd"
+    )
+    assert P_ind(convex_polygon(6)).with_backend("auto").backend == "cdd"  # 45 points
     assert assert_same_vertices(P).vertices == P.with_backend("auto").vertices
 
 
