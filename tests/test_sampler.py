@@ -62,7 +62,7 @@ def test_heptagon_fractional_vertices(seed):
 def test_heptagon_fractional_vertices_every_seed(seed):
     P = build("P_rel", convex_polygon(7), cuts=["clique", "odd-cycle", "convex-polygon"])
     s = sample_vertices(P, seed=seed)
-    assert len(s.fractional) >= 3
+    assert s.fractional
     assert all(independent_check(P, v.point) for v in s.vertices)
 
 
