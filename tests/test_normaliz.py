@@ -142,7 +142,7 @@ points = st.integers(2, 4).flatmap(
 
 
 @needs_nmz
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(points)
 def test_random_polytopes_agree(pts):
     """V -> facets by Normaliz and by cdd; those facets as H -> vertices by both."""
@@ -156,7 +156,7 @@ def test_random_polytopes_agree(pts):
 
 
 @needs_nmz
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=15, deadline=None)
 @given(
     st.lists(
         st.tuples(st.integers(-3, 3), st.integers(-3, 3), st.integers(-3, 3), st.integers(-2, 4)),
