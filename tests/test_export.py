@@ -8,6 +8,8 @@ pentagon+center has 17 vertices and 15 facets in dimension 10 (Tajima-Imai §2.5
 from __future__ import annotations
 
 import json
+import shutil
+import subprocess
 import time
 from fractions import Fraction as F  # noqa: N817
 
@@ -15,7 +17,7 @@ import pytest
 
 import tripoly.cli as cli
 from geometry.errors import InvalidConfiguration
-from geometry.named import grid, pentagon_center
+from geometry.named import convex_polygon, grid, pentagon_center
 from polytopes.builders import P2
 from polytopes.constraint import Constraint
 from polytopes.io import export_format, from_cdd, read_polytope, to_ext, write_polytope
@@ -151,3 +153,17 @@ def test_cli_bad_options(capsys, argv, pattern):
     import re
 
     assert re.search(pattern, err), err
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(shutil.which("polymake") is None, reason="polymake is not installed")
+def test_polymake_reads_the_irredundant_json(tmp_path):
+    """polymake 4.6 loads FACETS/AFFINE_HULL/VERTICES as written and agrees on the counts."""
+    from polytopes.edge import build
+
+    P = build("P_rel", convex_polygon(6), cuts=["clique", "odd-cycle"])
+    path = write_polytope(P, tmp_path / "h6.json")
+    script = f'my $p = load_data("{path}"); print $p->N_VERTICES, " ", $p->N_FACETS, " ", $p->DIM, "\\n";'
+    run = subprocess.run(["polymake", script], capture_output=True, text=True, timeout=300)
+    assert run.stdout.split()[-3:] == ["65", "34", "9"]
+    assert (len(P.vertices), len(P.facet_inequalities), P.dimension) == (65, 34, 9)
