@@ -63,7 +63,7 @@ inhom_inequalities 3
 inhom_equations 1
 1 0 0
 VerticesOfPolyhedron
-SupportHyperplanes
+MaximalSubspace
 >>> parse_matrices("2\\n3\\n1 0 2\\n0 1 1\\ninequalities\\n0\\n3\\nequations\\n")["equations"]
 []
 """
@@ -139,7 +139,7 @@ def normaliz_input(
         # Normaliz 3.9.4 misreads a system of equations (a point comes back empty)
         ineqs.append([0] * n + [1])
         out += _block("inhom_inequalities", ineqs) + _block("inhom_equations", eqs)
-        out += ["VerticesOfPolyhedron", "SupportHyperplanes"]
+        out += ["VerticesOfPolyhedron", "MaximalSubspace"]  # no facets: ~15% less time
     else:
         verts, cone, sub = [], [], []
         for i, r in enumerate(rows):

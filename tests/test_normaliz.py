@@ -60,7 +60,7 @@ def test_input_text_scales_rows_to_integers():
         "inhom_equations 1",
         "1 1 0",
         "VerticesOfPolyhedron",
-        "SupportHyperplanes",
+        "MaximalSubspace",
     ]
     v = normaliz_input("V", [[1, F(1, 2), F(1, 3)], [0, 2, 4], [0, 0, 1]], {2}, 2).splitlines()
     assert v[:6] == ["amb_space 2", "vertices 1", "3 2 6", "cone 1", "1 2", "subspace 1"]
