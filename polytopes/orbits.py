@@ -52,6 +52,7 @@ import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
+from functools import partial
 from typing import Any
 
 from geometry.errors import InvalidConfiguration, SolverFailed
@@ -63,6 +64,7 @@ __all__ = [
     "Engine",
     "Orbit",
     "OrbitResult",
+    "OrbitTimeout",
     "facet_orbits_from_points",
     "get_engine",
     "vertex_orbits",
@@ -75,6 +77,10 @@ Engine = Callable[[Sequence[Constraint], int], list[Vector]]
 RECURSE_EXCESS = 12
 
 _ZERO = Fraction(0)
+
+
+class OrbitTimeout(SolverFailed):
+    """The enumeration reached ``max_seconds``; a checkpoint keeps what was done."""
 
 
 # --------------------------------------------------------------------------- engines
@@ -418,6 +424,13 @@ def _neighbours(
     return _step(S, q, V, slack, rays)
 
 
+def _neighbour_task(
+    S: _System, engine: Engine, options: dict[str, Any], qV: tuple[int, tuple[int, ...]]
+) -> list[tuple[int, tuple[int, ...]]]:
+    """One subproblem, for a parallel ``mapper``: the neighbours of one orbit representative."""
+    return _neighbours(S, qV[0], qV[1], engine, 0, options, {})
+
+
 def _decompose(
     constraints: Sequence[Constraint],
     n: int,
@@ -439,24 +452,51 @@ def _decompose(
             group, tuple(Orbit(v, 1, all(x.denominator == 1 for x in v)) for v in engine(constraints, n))
         )
     deadline = options.get("deadline")
-    start = _first_vertex(S, stats)
 
     def canon(qV: tuple[int, tuple[int, ...]]) -> tuple[int, tuple[int, ...]]:
         return qV[0], tuple(group.canonical(qV[1]))
 
-    first = canon(start)
-    found: dict[tuple[int, tuple[int, ...]], None] = {first: None}
-    todo = [first]
-    progress = options.get("progress") if depth == 0 else None
+    top = depth == 0
+    store = options.get("store") if top else None
+    mapper = options.get("mapper") if top else None
+    batch = max(1, int(options.get("batch") or 1)) if mapper is not None else 1
+    found: dict[tuple[int, tuple[int, ...]], None] = {}
+    todo: list[tuple[int, tuple[int, ...]]] = []
+    if store is not None:
+        from polytopes.orbit_store import fingerprint
+
+        store.check(fingerprint(S.ineq, S.eq, group.generators))
+        got, pending = store.load()
+        found = dict.fromkeys(got)
+        todo = pending
+        stats["resumed_orbits"] = len(got)
+    if not found:
+        first = canon(_first_vertex(S, stats))
+        found[first] = None
+        todo = [first]
+        if store is not None:
+            store.add([first], None)
+    progress = options.get("progress") if top else None
+    task_options = {k: options[k] for k in ("recurse_excess", "max_depth", "reduce")}
     while todo:
         if deadline is not None and time.monotonic() > deadline:
-            raise TimeoutError("orbit enumeration reached its time limit")
-        q, V = todo.pop()
-        for w in _neighbours(S, q, V, engine, depth, options, stats):
-            c = canon(w)
-            if c not in found:
-                found[c] = None
-                todo.append(c)
+            raise OrbitTimeout("the orbit enumeration reached its time limit")
+        chunk = [todo.pop() for _ in range(min(batch, len(todo)))]
+        if mapper is None:
+            results = [_neighbours(S, q, V, engine, depth, options, stats) for q, V in chunk]
+        else:
+            results = list(mapper(partial(_neighbour_task, S, engine, task_options), chunk))
+            stats["subproblems"] = stats.get("subproblems", 0) + len(chunk)
+        new = []
+        for nbrs in results:
+            for w in nbrs:
+                c = canon(w)
+                if c not in found:
+                    found[c] = None
+                    todo.append(c)
+                    new.append(c)
+        if store is not None:
+            store.add(new, chunk)
         if progress is not None:
             progress(len(found) - len(todo), len(found))
     orbits = []
@@ -476,6 +516,9 @@ def vertex_orbits(
     reduce: bool = True,
     max_seconds: float | None = None,
     progress: Callable[[int, int], None] | None = None,
+    store: Any = None,
+    mapper: Callable[..., Iterable[Any]] | None = None,
+    batch: int = 0,
 ) -> OrbitResult:
     """The orbits of the vertices of the polytope ``{x : constraints}`` under ``group``.
 
@@ -489,8 +532,14 @@ def vertex_orbits(
     recurse_excess, max_depth : a tangent cone with more than ``dim + recurse_excess`` tight
         rows is decomposed recursively with its own group, down to ``max_depth`` levels
     reduce : remove redundant row orbits first (exact LPs)
-    max_seconds : raise :class:`TimeoutError` after this many seconds
-    progress : called as ``progress(done, found)`` after each orbit
+    max_seconds : raise :class:`OrbitTimeout` after this many seconds (checked between
+        subproblems)
+    progress : called as ``progress(done, found)`` after each orbit (or batch)
+    store : a :class:`polytopes.orbit_store.OrbitStore` checkpoint: orbits found and done are
+        recorded as they come, and a run on a store with orbits resumes from it
+    mapper : ``mapper(function, items)`` returning the results in order (e.g. a Dask
+        client's map and gather, :mod:`tripoly.orbit_engine`): the neighbourhoods of up to
+        ``batch`` orbit representatives are computed by it at a time
 
     Examples
     --------
@@ -510,6 +559,9 @@ def vertex_orbits(
         "reduce": reduce,
         "deadline": None if max_seconds is None else time.monotonic() + max_seconds,
         "progress": progress,
+        "store": store,
+        "mapper": mapper,
+        "batch": batch or (16 if mapper is not None else 1),
     }
     stats: dict[str, Any] = {}
     t0, c0 = time.perf_counter(), time.process_time()

@@ -252,3 +252,69 @@ def test_cli_p_ind_hexagon_facet_families(capsys: pytest.CaptureFixture[str]) ->
     for o in info["facet_orbits"]:
         fams[o["family"]] = fams.get(o["family"], 0) + o["size"]
     assert fams == {"bound": 9, "crossing": 12, "odd-cycle": 12, "clique": 1, "convex-polygon": 1}
+
+
+_KILLED_RUN = """
+import sys, time
+from geometry.named import by_name
+from polytopes.orbits import _cdd_engine
+from tripoly.commands.polytope import build_polytope
+from tripoly.orbit_engine import run_orbits
+
+def slow(cons, n):
+    time.sleep(0.3)
+    return _cdd_engine(cons, n)
+
+P = build_polytope("P_rel", by_name("convex:6"))
+run_orbits(P, checkpoint=sys.argv[1], engine=slow)
+"""
+
+
+def test_checkpoint_survives_kill_9(tmp_path: object) -> None:
+    """A run killed with SIGKILL resumes from its SQLite checkpoint and loses nothing."""
+    import os
+    import signal
+    import sqlite3
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    from tripoly.orbit_engine import run_orbits
+
+    db = str(Path(str(tmp_path)) / "orbits.sqlite")
+    env = {**os.environ, "PYTHONPATH": os.getcwd()}
+    proc = subprocess.Popen([sys.executable, "-c", _KILLED_RUN, db], env=env)
+    done = 0
+    deadline = time.monotonic() + 120
+    try:
+        while time.monotonic() < deadline and proc.poll() is None:
+            time.sleep(0.2)
+            if os.path.exists(db):
+                try:
+                    con = sqlite3.connect(db, timeout=5)
+                    done = con.execute("SELECT count(*) FROM orbits WHERE done = 1").fetchone()[0]
+                    con.close()
+                except sqlite3.OperationalError:
+                    continue
+            if done >= 3:
+                break
+        assert proc.poll() is None, "the run finished before it could be killed"
+        os.kill(proc.pid, signal.SIGKILL)
+    finally:
+        proc.wait()
+    assert proc.returncode == -signal.SIGKILL
+    P = build_polytope("P_rel", by_name("convex:6"))
+    R = run_orbits(P, checkpoint=db)
+    assert R.stats["resumed_orbits"] >= 3
+    assert R.stats["subproblems"] < len(R.orbits)  # the orbits done before the kill are not redone
+    assert R.expand() == P.vertices and len(R.orbits) == 31
+
+
+@pytest.mark.slow
+def test_two_dask_workers_give_the_same_orbits() -> None:
+    from tripoly.orbit_engine import run_orbits
+
+    P = build_polytope("P_rel", by_name("convex:6"), None, ["clique", "odd-cycle"])
+    R = run_orbits(P, workers=2)
+    assert R.expand() == P.vertices and R.group.order == 12

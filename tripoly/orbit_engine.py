@@ -17,12 +17,13 @@ Facet families
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from typing import Any
 
 from geometry.configuration import PointConfiguration, format_fraction
 
-__all__ = ["classify_facet", "facet_classifier", "symmetry_json"]
+__all__ = ["classify_facet", "dask_mapper", "facet_classifier", "run_orbits", "symmetry_json"]
 
 #: input-row name prefixes that mean a bound
 _BOUND_PREFIXES = ("nonneg", "upper", "lower bound", "upper bound", "bound")
@@ -121,8 +122,12 @@ def symmetry_json(
     A: PointConfiguration | None = None,
     facets: bool = False,
     engine: Any = "cdd",
+    **run: Any,
 ) -> dict[str, Any]:
-    """The ``--symmetry`` description: group, vertex orbits (and facet orbits) with totals."""
+    """The ``--symmetry`` description: group, vertex orbits (and facet orbits) with totals.
+
+    ``run`` goes to :func:`run_orbits` (``workers``, ``scheduler``, ``checkpoint``,
+    ``max_seconds``, ``progress``)."""
     from tripoly.commands.polytope import _label
 
     out: dict[str, Any] = {
@@ -130,7 +135,7 @@ def symmetry_json(
         "ambient_dimension": P.ambient_dimension,
         "coordinates": [_label(lab) for lab in P.labels],
     }
-    R = P.vertex_orbits(engine=engine)
+    R = run_orbits(P, engine=engine, **run)
     out["dimension"] = P.dimension
     out["group_order"] = R.group.order
     out["group_generators"] = [list(g) for g in R.group.generators]
@@ -161,3 +166,67 @@ def symmetry_json(
         ]
     out["engine"] = engine if isinstance(engine, str) else getattr(engine, "__name__", "callable")
     return out
+
+
+# ------------------------------------------------------------------ Dask and checkpoint
+@contextmanager
+def dask_mapper(workers: int = 1, scheduler: str | None = None) -> Iterator[Callable[..., list[Any]]]:
+    """A ``mapper(function, items)`` running on Dask, for :func:`polytopes.orbits.vertex_orbits`.
+
+    A :class:`dask.distributed.LocalCluster` of ``workers`` single-threaded processes (as
+    ``tripoly search`` uses), or the running cluster at ``scheduler`` (``tcp://HOST:PORT``).
+    The system is scattered once; each call maps over one batch of orbit representatives.
+    """
+    from dask.distributed import Client, LocalCluster
+
+    from geometry.errors import InvalidConfiguration
+
+    cluster = None
+    if scheduler:
+        try:
+            client = Client(scheduler, timeout="30s")
+        except (OSError, TimeoutError, ValueError) as e:
+            raise InvalidConfiguration(f"--scheduler {scheduler}: cannot connect ({e})") from None
+    else:
+        cluster = LocalCluster(
+            n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
+        )
+        client = Client(cluster)
+
+    def mapper(function: Callable[..., Any], items: Sequence[Any]) -> list[Any]:
+        return list(client.gather(client.map(function, list(items), pure=False)))
+
+    try:
+        yield mapper
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def run_orbits(
+    P: Any,
+    workers: int = 1,
+    scheduler: str | None = None,
+    checkpoint: str | None = None,
+    max_seconds: float | None = None,
+    progress: Any = None,
+    engine: Any = "cdd",
+) -> Any:
+    """Vertex orbits of ``P`` with a checkpoint (``checkpoint`` path), on ``workers`` local
+    Dask processes or a ``scheduler``; ``workers=1`` without a scheduler runs in-process.
+    Raises :class:`polytopes.orbits.OrbitTimeout` after ``max_seconds`` (the checkpoint keeps what was done)."""
+    from polytopes.orbit_store import OrbitStore
+
+    store = OrbitStore(checkpoint) if checkpoint else None
+    options: dict[str, Any] = {"store": store, "max_seconds": max_seconds}
+    if progress is not None:
+        options["progress"] = progress
+    try:
+        if workers > 1 or scheduler:
+            with dask_mapper(workers, scheduler) as mapper:
+                return P.vertex_orbits(engine=engine, mapper=mapper, decompose_trivial=True, **options)
+        return P.vertex_orbits(engine=engine, decompose_trivial=store is not None, **options)
+    finally:
+        if store is not None:
+            store.close()

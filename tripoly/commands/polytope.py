@@ -140,6 +140,16 @@ def register(subparsers: Any) -> None:
     p.add_argument(
         "--output", metavar="FILE", default=None, help="--symmetry: write the complete JSON to FILE"
     )
+    p.add_argument("--workers", type=int, default=1, metavar="K", help="--symmetry: K local Dask workers")
+    p.add_argument(
+        "--scheduler", default=None, metavar="ADDRESS", help="--symmetry: a running Dask scheduler"
+    )
+    p.add_argument(
+        "--checkpoint",
+        default=None,
+        metavar="FILE",
+        help="--symmetry: SQLite checkpoint of the orbits found and done; a rerun resumes from it",
+    )
     from tripoly.cli import add_limit_argument
 
     add_limit_argument(p)
@@ -416,21 +426,48 @@ def _run_symmetry(args: argparse.Namespace, A: PointConfiguration, cuts: Sequenc
     import sys
 
     from polytopes.lrs import EnumerationTimeout
-    from tripoly.cli import print_items, print_json
+    from polytopes.orbits import OrbitTimeout
+    from tripoly.cli import UsageError, print_items, print_json, progress_for
     from tripoly.orbit_engine import symmetry_json
+
+    if args.workers < 1:
+        raise UsageError(f"--workers must be at least 1, not {args.workers}")
 
     def work() -> dict[str, Any]:
         P = build_polytope(args.name, A, args.fine, cuts, args.hull_edges, args.form)
-        return symmetry_json(
-            P, args.name, A, args.facets, engine="cdd" if args.backend == "auto" else args.backend
-        )
+        bar = progress_for(args, desc="orbits done")
+        shown = [0]
+
+        def progress(done: int, found: int) -> None:
+            bar.update(done - shown[0])
+            shown[0] = done
+            bar.set_postfix_str(f"{found} found")
+
+        try:
+            return symmetry_json(
+                P,
+                args.name,
+                A,
+                args.facets,
+                engine="cdd" if args.backend == "auto" else args.backend,
+                workers=args.workers,
+                scheduler=args.scheduler,
+                checkpoint=args.checkpoint,
+                max_seconds=args.max_seconds,
+                progress=progress,
+            )
+        finally:
+            bar.close()
 
     try:
-        info = work() if args.max_seconds is None else run_limited(work, args.max_seconds)
-    except EnumerationTimeout:
+        # the soft limit (checked between subproblems) stops cleanly; the child's hard limit
+        # a little later catches one long subproblem
+        info = work() if args.max_seconds is None else run_limited(work, args.max_seconds + 5)
+    except (EnumerationTimeout, OrbitTimeout):
         print(
             f"tripoly: error: the orbit enumeration of {args.name} of {A.name or args.config} did not "
-            f"finish in {args.max_seconds:g} s (--max-seconds)",
+            f"finish in {args.max_seconds:g} s (--max-seconds)"
+            + (f"; the checkpoint {args.checkpoint} keeps the orbits found" if args.checkpoint else ""),
             file=sys.stderr,
         )
         return 3
