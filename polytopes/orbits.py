@@ -46,6 +46,7 @@ Examples
 
 from __future__ import annotations
 
+import heapq
 import math
 import random
 import time
@@ -321,6 +322,14 @@ def _cdd_cone_rays(S: _System, tight: list[int]) -> list[tuple[int, ...]]:
     return [_primitive_int(row[1:]) for row in gen.array if row[0] == 0 and any(row[1:])]
 
 
+def _dimension(S: _System) -> int:
+    """The dimension of the polytope: ``n`` minus the rank of its given and implicit
+    equations (cddlib's exact LP, :meth:`Polytope.dimension`)."""
+    from polytopes.polytope import Polytope
+
+    return Polytope.from_h(tuple(range(S.n)), S.constraints()).dimension
+
+
 def _is_vertex(S: _System, tight: list[int]) -> bool:
     rows = [tuple(map(Fraction, S.ineq[i][0])) for i in tight] + [tuple(map(Fraction, a)) for a, _ in S.eq]
     return exact_rank(rows) == S.n if rows else S.n == 0
@@ -461,27 +470,47 @@ def _decompose(
     mapper = options.get("mapper") if top else None
     batch = max(1, int(options.get("batch") or 1)) if mapper is not None else 1
     found: dict[tuple[int, tuple[int, ...]], None] = {}
-    todo: list[tuple[int, tuple[int, ...]]] = []
+    pending: list[tuple[int, tuple[int, ...]]] = []
     if store is not None:
         from polytopes.orbit_store import fingerprint
 
         store.check(fingerprint(S.ineq, S.eq, group.generators))
         got, pending = store.load()
         found = dict.fromkeys(got)
-        todo = pending
         stats["resumed_orbits"] = len(got)
     if not found:
         first = canon(_first_vertex(S, stats))
         found[first] = None
-        todo = [first]
+        pending = [first]
         if store is not None:
             store.add([first], None)
+    # least degenerate orbits first: the most degenerate ones (the costly tangent cones) come
+    # last, where the Balinski criterion may make them unnecessary
+    todo: list[tuple[int, int, tuple[int, ...]]] = []
+
+    def push(key: tuple[int, tuple[int, ...]]) -> None:
+        heapq.heappush(todo, (len(_tight(S, key[0], key[1])[0]), key[0], key[1]))
+
+    for key in pending:
+        push(key)
+    balinski = options.get("balinski", True) and top
+    dim = _dimension(S) if balinski else 0
+    left = sum(group.orbit_size(V) for _, _, V in todo) if balinski else 0
     progress = options.get("progress") if top else None
     task_options = {k: options[k] for k in ("recurse_excess", "max_depth", "reduce")}
     while todo:
         if deadline is not None and time.monotonic() > deadline:
             raise OrbitTimeout("the orbit enumeration reached its time limit")
-        chunk = [todo.pop() for _ in range(min(batch, len(todo)))]
+        if balinski and left < dim and len(found) > len(todo):
+            # Balinski: the graph of a d-polytope stays connected after removing fewer than d
+            # vertices U (the unprocessed ones), so a path from a processed vertex to any
+            # vertex avoids U, and its first unfound vertex would have been found: nothing is
+            # missing and U needs no neighbourhood ([BDS] §4.2)
+            stats["skipped_by_balinski"] = len(todo)
+            break
+        chunk = [heapq.heappop(todo)[1:] for _ in range(min(batch, len(todo)))]
+        if balinski:
+            left -= sum(group.orbit_size(V) for _, V in chunk)
         if mapper is None:
             results = [_neighbours(S, q, V, engine, depth, options, stats) for q, V in chunk]
         else:
@@ -493,8 +522,10 @@ def _decompose(
                 c = canon(w)
                 if c not in found:
                     found[c] = None
-                    todo.append(c)
+                    push(c)
                     new.append(c)
+                    if balinski:
+                        left += group.orbit_size(c[1])
         if store is not None:
             store.add(new, chunk)
         if progress is not None:

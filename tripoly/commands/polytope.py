@@ -1,7 +1,8 @@
 """The ``tripoly polytope`` command: build a polytope of a configuration and describe it.
 
 ``tripoly polytope NAME CONFIG [--fine | --no-fine] [--cuts FAMILIES] [--hull-edges]
-[--facets] [--json] [--backend cdd|lrs|auto] [--no-vertices] [--max-seconds S]``
+[--facets] [--json] [--backend cdd|lrs|auto] [--no-vertices] [--max-seconds S]
+[--symmetry [--output FILE] [--checkpoint FILE] [--workers K] [--scheduler ADDRESS]]``
 
 NAME is one of the simplex polytopes of :mod:`polytopes.builders` (``P0``, ``P1``,
 ``P1prime``, ``P2``, ``P2-chambers``, ``universal``; coordinates are d-simplices) or one of
@@ -57,6 +58,24 @@ vertices; the heptagon's cut polytope did not finish in 20 minutes).  Two option
     Build and describe the polytope in a child process and stop it after S seconds (wall
     clock; lrs, run by the child, is stopped too).  On timeout nothing is printed on
     stdout, one line goes to stderr and the exit code is **3**.
+
+Up to symmetry
+--------------
+``--symmetry`` enumerates the vertices up to the group of coordinate permutations that map
+the H-system (or the points) onto itself, by the adjacency decomposition of
+:mod:`polytopes.orbits` (group by nauty, :mod:`polytopes.symmetry`; ``--backend`` is the
+inner engine).  JSON keys: ``group_order``, ``group_generators``, ``n_vertices``,
+``n_integral_vertices``, ``n_orbits``, ``n_fractional_orbits``, ``orbits`` (a list of
+``{"representative": [...], "size": k, "integral": bool}``, the representative being the
+lexicographic minimum of its orbit) and ``orbit_stats``.  With ``--facets``: ``n_facets``,
+``n_facet_orbits``, ``equations`` and ``facet_orbits`` (``{"representative": {"coeffs",
+"rhs"}, "size", "family"}``; ``family`` is ``bound``, ``crossing``, ``clique``,
+``odd-cycle``, ``convex-polygon``, ``dominance``, the input row's family, or ``new``, see
+:mod:`tripoly.orbit_engine`).  The text output summarizes (``--limit N``); ``--output FILE``
+writes the complete JSON.  ``--checkpoint FILE`` records orbits found and done in SQLite,
+so a killed run resumes; ``--workers K`` runs the subproblems on a Dask LocalCluster of K
+processes, ``--scheduler tcp://HOST:PORT`` on a running cluster.  ``--max-seconds S`` stops
+with exit code 3 and keeps the checkpoint.
 
 Exit codes: 0 success, 2 bad input or options, 3 the time limit of ``--max-seconds`` was
 reached, 1 a solver failed (e.g. ``--backend lrs`` without lrs installed).

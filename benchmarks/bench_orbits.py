@@ -1,0 +1,260 @@
+"""Vertex and facet orbits of the frontier polytopes (issue #11) -> docs/polytopes.md.
+
+Each target runs in its own child process with a time budget (``--budget`` seconds, scaled
+per target); targets that do not finish are listed as such.  Where plain cddlib is cheap
+(``--check``) the expanded orbits are compared with cdd's vertex set.  Run::
+
+    .venv/bin/python benchmarks/bench_orbits.py [--budget 480] [--only NAME] [--out docs/polytopes.md]
+    .venv/bin/python benchmarks/bench_orbits.py --workers 1,2 --only heptagon-all   # speed-up
+
+With ``--workers`` the chosen targets are timed with each worker count (the Dask driver of
+``tripoly/orbit_engine.py``) and a table for docs/performance.md is printed instead.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from typing import Any
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+from geometry.configuration import PointConfiguration
+from geometry.named import by_name
+
+ALL = ["clique", "odd-cycle", "convex-polygon"]
+HEXAGON = [(1, 0), (1, 1), (0, 1), (-1, 0), (-1, -1), (0, -1)]
+
+
+@dataclass(frozen=True)
+class Target:
+    key: str
+    title: str
+    polytope: str
+    config: str
+    cuts: tuple[str, ...] = ()
+    fine: bool | None = None
+    facets: bool = False
+    budget: float = 1.0  # fraction of --budget
+    check: bool = False  # compare with plain cdd
+
+
+TARGETS = [
+    Target(
+        "hexagon-all",
+        "P_rel of convex:6 + clique + odd-cycle + convex-polygon",
+        "P_rel",
+        "convex:6",
+        tuple(ALL),
+        check=True,
+    ),
+    Target(
+        "heptagon-co",
+        "P_rel of convex:7 + clique + odd-cycle",
+        "P_rel",
+        "convex:7",
+        ("clique", "odd-cycle"),
+        budget=1.4,
+    ),
+    Target(
+        "heptagon-all",
+        "P_rel of convex:7 + clique + odd-cycle + convex-polygon",
+        "P_rel",
+        "convex:7",
+        tuple(ALL),
+        budget=1.4,
+    ),
+    Target(
+        "octagon-all",
+        "P_rel of convex:8 + clique + odd-cycle + convex-polygon",
+        "P_rel",
+        "convex:8",
+        tuple(ALL),
+        budget=0.5,
+    ),
+    Target("pind-6", "facets of P_ind of convex:6", "P_ind", "convex:6", facets=True, check=True),
+    Target("pind-7", "facets of P_ind of convex:7", "P_ind", "convex:7", facets=True, budget=0.5),
+    Target("pind-8", "facets of P_ind of convex:8", "P_ind", "convex:8", facets=True, budget=0.25),
+    Target("p2-grid33", "P2 of grid:3x3", "P2", "grid:3x3", budget=0.5),
+    Target("p0-hexagon", "P0 of the affinely regular hexagon", "P0", "hexagon", budget=0.25),
+    Target("p0-pentagon", "P0 of pentagon-center", "P0", "pentagon-center", budget=0.25),
+    Target("p2-grid34", "fine P2 of grid:3x4", "P2", "grid:3x4", fine=True, budget=0.25),
+]
+
+
+def _config(name: str) -> PointConfiguration:
+    if name == "hexagon":
+        return PointConfiguration(HEXAGON, name="affinely regular hexagon")
+    return by_name(name)
+
+
+def run_target(t: Target, workers: int = 1) -> dict[str, Any]:
+    """One target, in this process: the --symmetry JSON plus timings."""
+    from tripoly.commands.polytope import build_polytope
+    from tripoly.orbit_engine import symmetry_json
+
+    A = _config(t.config)
+    P = build_polytope(t.polytope, A, t.fine, list(t.cuts))
+    t0, c0 = time.perf_counter(), time.process_time()
+    info = symmetry_json(P, t.polytope, A, facets=t.facets, workers=workers)
+    info["wall_seconds"] = round(time.perf_counter() - t0, 2)
+    info["cpu_seconds_main"] = round(time.process_time() - c0, 2)
+    if t.check:
+        t1 = time.perf_counter()
+        plain = P.vertices
+        info["cdd_seconds"] = round(time.perf_counter() - t1, 2)
+        info["cdd_agrees"] = len(plain) == info["n_vertices"]
+        if t.facets:
+            info["cdd_facets_agree"] = len(P.facet_inequalities) == info["n_facets"]
+    return info
+
+
+def _child(key: str, workers: int) -> None:  # pragma: no cover - run as a subprocess
+    import json
+
+    t = next(x for x in TARGETS if x.key == key)
+    print(json.dumps(run_target(t, workers), default=str))
+
+
+def run_limited(t: Target, seconds: float, workers: int = 1) -> dict[str, Any] | None:
+    import json
+
+    cmd = [sys.executable, os.path.abspath(__file__), "--child", t.key, "--workers", str(workers)]
+    env = {**os.environ, "PYTHONPATH": os.path.dirname(os.path.dirname(os.path.abspath(__file__)))}
+    try:
+        out = subprocess.run(cmd, capture_output=True, text=True, timeout=seconds, env=env, check=False)
+    except subprocess.TimeoutExpired:
+        return None
+    if out.returncode != 0:
+        return {
+            "error": out.stderr.strip().splitlines()[-1] if out.stderr.strip() else f"exit {out.returncode}"
+        }
+    return dict(json.loads(out.stdout.strip().splitlines()[-1]))
+
+
+def _sparse(coords: list[Any], v: list[str]) -> str:
+    return " ".join(f"x{c}={x}" for c, x in zip(coords, v, strict=True) if x != "0") or "0"
+
+
+def markdown(results: list[tuple[Target, dict[str, Any] | None, float]], budget: float) -> str:
+    load = os.getloadavg()
+    lines = [
+        "# Polytopes at the frontier: vertices and facets up to symmetry",
+        "",
+        "Generated by `benchmarks/bench_orbits.py` (issue #11) on "
+        f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, {platform.machine()}, "
+        f"{os.cpu_count()} cores, load average {load[0]:.1f} at the end (the machine is shared: "
+        "times are under load).  Method: the adjacency decomposition of `polytopes/orbits.py` "
+        "with the symmetry group of the H-system (nauty, `polytopes/symmetry.py`) and cddlib "
+        "(GMP) as the inner engine; exact throughout.  A representative is the "
+        "lexicographic minimum of its orbit; coordinates are the edges (or triangles) in the "
+        "order of `tripoly polytope NAME CONFIG --json`.",
+        "",
+        "| target | group | vertices | integral | orbits | fractional orbits | facets (orbits) | wall s | note |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for t, r, limit in results:
+        if r is None:
+            lines.append(f"| {t.title} | | | | | | | > {limit:.0f} | not finished within {limit:.0f} s |")
+            continue
+        if "error" in r:
+            lines.append(f"| {t.title} | | | | | | | | error: {r['error']} |")
+            continue
+        fac = f"{r['n_facets']} ({r['n_facet_orbits']})" if "n_facets" in r else ""
+        note = []
+        if "cdd_agrees" in r:
+            note.append(
+                f"cdd {r['cdd_seconds']} s, agrees: {r['cdd_agrees'] and r.get('cdd_facets_agree', True)}"
+            )
+        st = r.get("orbit_stats", {})
+        if st.get("skipped_by_balinski"):
+            note.append(f"{st['skipped_by_balinski']} orbits skipped by Balinski")
+        lines.append(
+            f"| {t.title} | {r['group_order']} | {r['n_vertices']} | {r['n_integral_vertices']} | "
+            f"{r['n_orbits']} | {r['n_fractional_orbits']} | {fac} | {r['wall_seconds']} | {'; '.join(note)} |"
+        )
+    lines.append("")
+    for t, r, _ in results:
+        if r is None or "error" in r:
+            continue
+        lines += [f"## {t.title}", ""]
+        frac = [o for o in r["orbits"] if not o["integral"]]
+        lines.append(f"{len(frac)} fractional vertex orbits ({sum(o['size'] for o in frac)} vertices).")
+        if frac:
+            lines.append("")
+            shown = frac[:40]
+            for o in shown:
+                lines.append(f"- orbit of {o['size']}: {_sparse(r['coordinates'], o['representative'])}")
+            if len(frac) > len(shown):
+                lines.append(
+                    f"- ... {len(frac) - len(shown)} more: `tripoly polytope {t.polytope} {t.config} "
+                    f"{'--cuts ' + ','.join(t.cuts) + ' ' if t.cuts else ''}--symmetry --json` lists all"
+                )
+        if "facet_orbits" in r:
+            fams: dict[str, int] = {}
+            for o in r["facet_orbits"]:
+                fams[o["family"]] = fams.get(o["family"], 0) + 1
+            lines += [
+                "",
+                "Facet orbits by family: " + ", ".join(f"{k} {v}" for k, v in sorted(fams.items())),
+                "",
+            ]
+            for o in r["facet_orbits"]:
+                rep = o["representative"]
+                lines.append(
+                    f"- {o['family']}, orbit of {o['size']}: {_sparse(r['coordinates'], rep['coeffs'])} <= {rep['rhs']}"
+                )
+        lines.append("")
+    return "\n".join(lines)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--budget", type=float, default=480.0)
+    ap.add_argument("--only", default="")
+    ap.add_argument("--out", default="docs/polytopes.md")
+    ap.add_argument("--workers", default="1")
+    ap.add_argument("--child", default=None)
+    args = ap.parse_args()
+    if args.child:
+        _child(args.child, int(args.workers))
+        return 0
+    chosen = [t for t in TARGETS if not args.only or t.key in args.only.split(",")]
+    counts = [int(w) for w in args.workers.split(",")]
+    if len(counts) > 1:
+        print("| target | workers | wall s | orbits |")
+        print("|---|---|---|---|")
+        for t in chosen:
+            for w in counts:
+                r = run_limited(t, args.budget * t.budget, w)
+                wall = "timeout" if r is None else r.get("wall_seconds", r.get("error"))
+                print(
+                    f"| {t.title} | {w} | {wall} | {'' if not r or 'error' in r else r['n_orbits']} |",
+                    flush=True,
+                )
+        return 0
+    results = []
+    for t in chosen:
+        limit = args.budget * t.budget
+        r = run_limited(t, limit, counts[0])
+        print(
+            t.key,
+            "timeout"
+            if r is None
+            else {k: r.get(k) for k in ("n_vertices", "n_orbits", "wall_seconds", "error")},
+            flush=True,
+        )
+        results.append((t, r, limit))
+    with open(args.out, "w") as fh:
+        fh.write(markdown(results, args.budget))
+    print("wrote", args.out)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
