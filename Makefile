@@ -3,7 +3,7 @@ SHELL := /bin/bash
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
-APT_PACKAGES := libcdd-dev libgmp-dev libcdd-tools topcom lrslib polymake
+APT_PACKAGES := libcdd-dev libgmp-dev libcdd-tools topcom lrslib polymake normaliz-bin
 STAMP := $(VENV)/.installed
 PYTEST_ARGS ?=
 

@@ -151,7 +151,7 @@ def markdown(results: list[tuple[Target, dict[str, Any] | None, float]], budget:
         f"{os.cpu_count()} cores, load average {load[0]:.1f} at the end (the machine is shared: "
         "times are under load).  Method: the adjacency decomposition of `polytopes/orbits.py` "
         "with the symmetry group of the H-system (nauty, `polytopes/symmetry.py`) and cddlib "
-        "(GMP) as the inner engine; exact throughout.  A representative is the "
+        "(GMP) as the inner engine for the tangent cones, Normaliz for those with more than dim + 30 tight rows; exact throughout.  A representative is the "
         "lexicographic minimum of its orbit; coordinates are the edges (or triangles) in the "
         "order of `tripoly polytope NAME CONFIG --json`.",
         "",

@@ -77,6 +77,10 @@ Engine = Callable[[Sequence[Constraint], int], list[Vector]]
 #: Recurse on a tangent cone when more than ``dim + RECURSE_EXCESS`` rows are tight.
 RECURSE_EXCESS = 12
 
+#: Engine ``"auto"``: tangent cones with more than ``dim + AUTO_NORMALIZ_EXCESS`` tight rows go
+#: to Normaliz (measured on the heptagon cut polytopes, docs/performance.md).
+AUTO_NORMALIZ_EXCESS = 30
+
 _ZERO = Fraction(0)
 
 
@@ -100,6 +104,12 @@ def _cdd_engine(constraints: Sequence[Constraint], n: int) -> list[Vector]:
     return pts
 
 
+def _auto_engine(constraints: Sequence[Constraint], n: int) -> list[Vector]:
+    """``"auto"``: cddlib for a polytope handed over whole; for tangent cones, cddlib up to
+    ``dim + AUTO_NORMALIZ_EXCESS`` tight rows and Normaliz (when installed) above."""
+    return _cdd_engine(constraints, n)
+
+
 def _backend_engine(backend: str) -> Engine:
     def run(constraints: Sequence[Constraint], n: int) -> list[Vector]:
         from polytopes.polytope import Polytope
@@ -113,13 +123,16 @@ def _backend_engine(backend: str) -> Engine:
 
 
 def get_engine(engine: str | Engine) -> Engine:
-    """The inner engine: ``"cdd"`` (cddlib GMP, direct), ``"lrs"``, any other backend name
+    """The inner engine: ``"cdd"`` (cddlib GMP, direct), ``"auto"`` (cddlib, and Normaliz for
+    very degenerate tangent cones), ``"lrs"``, any other backend name
     that :meth:`Polytope.with_backend` knows (e.g. ``"normaliz"`` once available), or a
     callable ``engine(constraints, n) -> vertices``."""
     if callable(engine):
         return engine
     if engine == "cdd":
         return _cdd_engine
+    if engine == "auto":
+        return _auto_engine
     if not isinstance(engine, str):
         raise InvalidConfiguration(f"unknown inner engine {engine!r}")
     from polytopes.polytope import Polytope
@@ -330,6 +343,51 @@ def _dimension(S: _System) -> int:
     return Polytope.from_h(tuple(range(S.n)), S.constraints()).dimension
 
 
+def normaliz_available() -> bool:
+    """Whether Normaliz's ``normaliz`` program is on the PATH."""
+    import shutil
+
+    return shutil.which("normaliz") is not None
+
+
+def _normaliz_cone_rays(S: _System, tight: list[int]) -> list[tuple[int, ...]]:
+    """The extreme rays of the tangent cone by Normaliz (exact integers; ``--ext`` file).
+
+    Normaliz's primal algorithm with pyramid decomposition is much faster than the double
+    description of cddlib on the very degenerate cones at the integral vertices of the cut
+    polytopes (2,197 rays from 92 rows in R^14: 2.7 s against 20 s of CPU).
+    """
+    import os
+    import subprocess
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="tripoly-nmz-") as tmp:
+        base = os.path.join(tmp, "cone")
+        with open(base + ".in", "w") as fh:
+            fh.write(f"amb_space {S.n}\ninequalities {len(tight)}\n")
+            for i in tight:
+                fh.write(" ".join(str(-a) for a in S.ineq[i][0]) + "\n")
+            if S.eq:
+                fh.write(f"equations {len(S.eq)}\n")
+                for a, _ in S.eq:
+                    fh.write(" ".join(map(str, a)) + "\n")
+            fh.write("ExtremeRays\n")
+        run = subprocess.run(
+            ["normaliz", "-x=1", "--ext", base + ".in"], capture_output=True, text=True, check=False
+        )
+        if run.returncode != 0 or not os.path.exists(base + ".ext"):
+            raise SolverFailed(f"normaliz failed on a tangent cone: {run.stderr.strip()[-200:]}")
+        with open(base + ".ext") as fh:
+            nums = fh.read().split()
+    count, width = int(nums[0]), int(nums[1])
+    if width != S.n:
+        raise SolverFailed(f"normaliz returned rays of length {width}, expected {S.n}")
+    vals = [int(x) for x in nums[2:]]
+    if len(vals) != count * width:
+        raise SolverFailed("normaliz's .ext file is truncated")
+    return [_primitive_int(vals[k * width : (k + 1) * width]) for k in range(count)]
+
+
 def _is_vertex(S: _System, tight: list[int]) -> bool:
     rows = [tuple(map(Fraction, S.ineq[i][0])) for i in tight] + [tuple(map(Fraction, a)) for a, _ in S.eq]
     return exact_rank(rows) == S.n if rows else S.n == 0
@@ -420,11 +478,14 @@ def _neighbours(
     if rays is not None:
         stats["simplicial"] = stats.get("simplicial", 0) + 1
         return _step(S, q, V, slack, rays)
+    if engine is _auto_engine and len(tight) > dim + AUTO_NORMALIZ_EXCESS and normaliz_available():
+        stats["normaliz"] = stats.get("normaliz", 0) + 1
+        return _step(S, q, V, slack, _normaliz_cone_rays(S, tight))
     if depth < options["max_depth"] and len(tight) > dim + options["recurse_excess"]:
         stats["recursions"] = stats.get("recursions", 0) + 1
         sub = _decompose(_slice(S, tight), n, None, engine, depth + 1, options, stats)
         verts = list(sub.expand())
-    elif engine is _cdd_engine:
+    elif engine is _cdd_engine or engine is _auto_engine:
         return _step(S, q, V, slack, _cdd_cone_rays(S, tight))
     else:
         verts = engine(_slice(S, tight), n)
@@ -541,7 +602,7 @@ def vertex_orbits(
     constraints: Sequence[Constraint],
     n: int,
     group: SymmetryGroup | None = None,
-    engine: str | Engine = "cdd",
+    engine: str | Engine = "auto",
     recurse_excess: int = RECURSE_EXCESS,
     max_depth: int = 2,
     reduce: bool = True,
@@ -636,7 +697,7 @@ def project_normal(a: Sequence[Fraction], equations: Sequence[Sequence[Fraction]
 def facet_orbits_from_points(
     points: Sequence[Sequence[Fraction]],
     group: SymmetryGroup | None = None,
-    engine: str | Engine = "cdd",
+    engine: str | Engine = "auto",
     **options: Any,
 ) -> tuple[OrbitResult, list[Vector], Vector]:
     """The facet orbits of ``conv(points)`` by the adjacency decomposition of its polar.
@@ -767,7 +828,7 @@ def _affine_normal(
 
 
 def polytope_vertex_orbits(
-    P: Any, group: SymmetryGroup | None = None, engine: str | Engine = "cdd", **options: Any
+    P: Any, group: SymmetryGroup | None = None, engine: str | Engine = "auto", **options: Any
 ) -> OrbitResult:
     """The vertex orbits of a :class:`~polytopes.polytope.Polytope` (see
     :meth:`Polytope.vertex_orbits`): the adjacency decomposition for an H-polytope, the
@@ -778,7 +839,7 @@ def polytope_vertex_orbits(
             group = h_symmetry_group(P.constraints, n)
         if group.is_trivial() and not options.pop("decompose_trivial", False):
             t0 = time.perf_counter()
-            verts = P.vertices if engine == "cdd" else get_engine(engine)(P.constraints, n)
+            verts = P.vertices if engine in ("cdd", "auto") else get_engine(engine)(P.constraints, n)
             orbits = tuple(Orbit(tuple(v), 1, all(x.denominator == 1 for x in v)) for v in sorted(verts))
             return OrbitResult(group, orbits, {"plain": True, "seconds": round(time.perf_counter() - t0, 3)})
         options.pop("decompose_trivial", None)
@@ -795,7 +856,7 @@ def polytope_vertex_orbits(
 
 
 def polytope_facet_orbits(
-    P: Any, group: SymmetryGroup | None = None, engine: str | Engine = "cdd", **options: Any
+    P: Any, group: SymmetryGroup | None = None, engine: str | Engine = "auto", **options: Any
 ) -> FacetOrbitResult:
     """The facet orbits of a :class:`~polytopes.polytope.Polytope` (see
     :meth:`Polytope.facet_orbits`).

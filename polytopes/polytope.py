@@ -520,7 +520,7 @@ class Polytope:
         """Vertices with a non-integer coordinate."""
         return self.is_integral().fractional_vertices
 
-    def vertex_orbits(self, group: Any = None, engine: Any = "cdd", **options: Any) -> Any:
+    def vertex_orbits(self, group: Any = None, engine: Any = "auto", **options: Any) -> Any:
         """The vertices up to symmetry: an :class:`polytopes.orbits.OrbitResult` (group, one
         canonical representative per orbit with its size and integrality, ``expand()``).
 
@@ -532,7 +532,7 @@ class Polytope:
 
         return polytope_vertex_orbits(self, group, engine, **options)
 
-    def facet_orbits(self, group: Any = None, engine: Any = "cdd", **options: Any) -> Any:
+    def facet_orbits(self, group: Any = None, engine: Any = "auto", **options: Any) -> Any:
         """The facets up to symmetry: a :class:`polytopes.orbits.FacetOrbitResult`
         (:func:`polytopes.orbits.polytope_facet_orbits`)."""
         from polytopes.orbits import polytope_facet_orbits

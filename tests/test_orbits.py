@@ -318,3 +318,15 @@ def test_two_dask_workers_give_the_same_orbits() -> None:
     P = build_polytope("P_rel", by_name("convex:6"), None, ["clique", "odd-cycle"])
     R = run_orbits(P, workers=2)
     assert R.expand() == P.vertices and R.group.order == 12
+
+
+def test_normaliz_tangent_cones_agree(monkeypatch: pytest.MonkeyPatch) -> None:
+    from polytopes import orbits
+
+    if not orbits.normaliz_available():
+        pytest.skip("normaliz is not installed")
+    monkeypatch.setattr(orbits, "AUTO_NORMALIZ_EXCESS", 0)  # every degenerate cone to Normaliz
+    P = build_polytope("P_rel", by_name("convex:6"), None, ["clique", "odd-cycle"])
+    R = vertex_orbits(P.constraints, P.ambient_dimension, engine="auto", recurse_excess=1000)
+    assert R.stats.get("normaliz", 0) > 0
+    assert R.expand() == P.vertices

@@ -121,7 +121,7 @@ def symmetry_json(
     name: str,
     A: PointConfiguration | None = None,
     facets: bool = False,
-    engine: Any = "cdd",
+    engine: Any = "auto",
     **run: Any,
 ) -> dict[str, Any]:
     """The ``--symmetry`` description: group, vertex orbits (and facet orbits) with totals.
@@ -211,7 +211,7 @@ def run_orbits(
     checkpoint: str | None = None,
     max_seconds: float | None = None,
     progress: Any = None,
-    engine: Any = "cdd",
+    engine: Any = "auto",
 ) -> Any:
     """Vertex orbits of ``P`` with a checkpoint (``checkpoint`` path), on ``workers`` local
     Dask processes or a ``scheduler``; ``workers=1`` without a scheduler runs in-process.

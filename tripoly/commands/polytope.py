@@ -63,8 +63,9 @@ Up to symmetry
 --------------
 ``--symmetry`` enumerates the vertices up to the group of coordinate permutations that map
 the H-system (or the points) onto itself, by the adjacency decomposition of
-:mod:`polytopes.orbits` (group by nauty, :mod:`polytopes.symmetry`; ``--backend`` is the
-inner engine).  JSON keys: ``group_order``, ``group_generators``, ``n_vertices``,
+:mod:`polytopes.orbits` (group by nauty, :mod:`polytopes.symmetry`); the tangent cones go
+to cddlib, the very degenerate ones to Normaliz when it is installed (engine ``"auto"``), or
+all to lrs with ``--backend lrs``.  JSON keys: ``group_order``, ``group_generators``, ``n_vertices``,
 ``n_integral_vertices``, ``n_orbits``, ``n_fractional_orbits``, ``orbits`` (a list of
 ``{"representative": [...], "size": k, "integral": bool}``, the representative being the
 lexicographic minimum of its orbit) and ``orbit_stats``.  With ``--facets``: ``n_facets``,
@@ -468,7 +469,7 @@ def _run_symmetry(args: argparse.Namespace, A: PointConfiguration, cuts: Sequenc
                 args.name,
                 A,
                 args.facets,
-                engine="cdd" if args.backend == "auto" else args.backend,
+                engine="lrs" if args.backend == "lrs" else "auto",
                 workers=args.workers,
                 scheduler=args.scheduler,
                 checkpoint=args.checkpoint,
