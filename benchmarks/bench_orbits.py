@@ -29,6 +29,9 @@ from geometry.named import by_name
 
 ALL = ["clique", "odd-cycle", "convex-polygon"]
 HEXAGON = [(1, 0), (1, 1), (0, 1), (-1, 0), (-1, -1), (0, -1)]
+#: finished targets are cached here (one JSON per target), so runs can be split and
+#: ``--render`` rebuilds the page from all finished targets
+CACHE = os.path.join(os.path.dirname(os.path.abspath(__file__)), ".orbit_cache")
 
 
 @dataclass(frozen=True)
@@ -118,7 +121,12 @@ def _child(key: str, workers: int) -> None:  # pragma: no cover - run as a subpr
     import json
 
     t = next(x for x in TARGETS if x.key == key)
-    print(json.dumps(run_target(t, workers), default=str))
+    text = json.dumps(run_target(t, workers), default=str)
+    if workers == 1:  # the cache that --render reads
+        os.makedirs(CACHE, exist_ok=True)
+        with open(os.path.join(CACHE, key + ".json"), "w") as fh:
+            fh.write(text + "\n")
+    print(text)
 
 
 def run_limited(t: Target, seconds: float, workers: int = 1) -> dict[str, Any] | None:
@@ -155,17 +163,21 @@ def markdown(results: list[tuple[Target, dict[str, Any] | None, float]], budget:
         "lexicographic minimum of its orbit; coordinates are the edges (or triangles) in the "
         "order of `tripoly polytope NAME CONFIG --json`.",
         "",
-        "| target | group | vertices | integral | orbits | fractional orbits | facets (orbits) | wall s | note |",
+        "| target | group | vertices | integral | orbits | fractional orbits | facets (orbits) | wall s (CPU s) | note |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for t, r, limit in results:
         if r is None:
-            lines.append(f"| {t.title} | | | | | | | > {limit:.0f} | not finished within {limit:.0f} s |")
+            lines.append(
+                f"| {t.title} | | | | | | | > {limit:.0f} | not finished within {limit:.0f} s of wall time |"
+            )
             continue
         if "error" in r:
             lines.append(f"| {t.title} | | | | | | | | error: {r['error']} |")
             continue
         fac = f"{r['n_facets']} ({r['n_facet_orbits']})" if "n_facets" in r else ""
+        st0 = r.get("orbit_stats", {})
+        cpu = st0.get("cpu_seconds", 0) + st0.get("child_cpu_seconds", 0)
         note = []
         if "cdd_agrees" in r:
             note.append(
@@ -176,7 +188,8 @@ def markdown(results: list[tuple[Target, dict[str, Any] | None, float]], budget:
             note.append(f"{st['skipped_by_balinski']} orbits skipped by Balinski")
         lines.append(
             f"| {t.title} | {r['group_order']} | {r['n_vertices']} | {r['n_integral_vertices']} | "
-            f"{r['n_orbits']} | {r['n_fractional_orbits']} | {fac} | {r['wall_seconds']} | {'; '.join(note)} |"
+            f"{r['n_orbits']} | {r['n_fractional_orbits']} | {fac} | {r['wall_seconds']} ({cpu:.1f}) | "
+            f"{'; '.join(note)} |"
         )
     lines.append("")
     for t, r, _ in results:
@@ -220,6 +233,7 @@ def main() -> int:
     ap.add_argument("--out", default="docs/polytopes.md")
     ap.add_argument("--workers", default="1")
     ap.add_argument("--child", default=None)
+    ap.add_argument("--render", action="store_true", help="only rebuild --out from the cached targets")
     args = ap.parse_args()
     if args.child:
         _child(args.child, int(args.workers))
@@ -237,6 +251,21 @@ def main() -> int:
                     f"| {t.title} | {w} | {wall} | {'' if not r or 'error' in r else r['n_orbits']} |",
                     flush=True,
                 )
+        return 0
+    if args.render:
+        import json
+
+        rendered = []
+        for t in TARGETS:
+            path = os.path.join(CACHE, t.key + ".json")
+            r = None
+            if os.path.exists(path):
+                with open(path) as fh:
+                    r = json.load(fh)
+            rendered.append((t, r, args.budget * t.budget))
+        with open(args.out, "w") as fh:
+            fh.write(markdown(rendered, args.budget))
+        print("wrote", args.out)
         return 0
     results = []
     for t in chosen:

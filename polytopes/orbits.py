@@ -598,6 +598,13 @@ def _decompose(
     return OrbitResult(group, tuple(orbits), stats)
 
 
+def _children_cpu() -> float:
+    import resource
+
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return float(ru.ru_utime + ru.ru_stime)
+
+
 def vertex_orbits(
     constraints: Sequence[Constraint],
     n: int,
@@ -656,10 +663,11 @@ def vertex_orbits(
         "batch": batch or (16 if mapper is not None else 1),
     }
     stats: dict[str, Any] = {}
-    t0, c0 = time.perf_counter(), time.process_time()
+    t0, c0, k0 = time.perf_counter(), time.process_time(), _children_cpu()
     res = _decompose(constraints, n, group, get_engine(engine), 0, options, stats)
     stats["seconds"] = round(time.perf_counter() - t0, 3)
     stats["cpu_seconds"] = round(time.process_time() - c0, 3)
+    stats["child_cpu_seconds"] = round(_children_cpu() - k0, 3)  # Normaliz / lrs runs
     return res
 
 
