@@ -46,12 +46,14 @@ Examples
 
 from __future__ import annotations
 
+import heapq
 import math
 import random
 import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
+from functools import partial
 from typing import Any
 
 from geometry.errors import InvalidConfiguration, SolverFailed
@@ -63,6 +65,7 @@ __all__ = [
     "Engine",
     "Orbit",
     "OrbitResult",
+    "OrbitTimeout",
     "facet_orbits_from_points",
     "get_engine",
     "vertex_orbits",
@@ -74,7 +77,15 @@ Engine = Callable[[Sequence[Constraint], int], list[Vector]]
 #: Recurse on a tangent cone when more than ``dim + RECURSE_EXCESS`` rows are tight.
 RECURSE_EXCESS = 12
 
+#: Engine ``"auto"``: tangent cones with more than ``dim + AUTO_NORMALIZ_EXCESS`` tight rows go
+#: to Normaliz (measured on the heptagon cut polytopes, docs/performance.md).
+AUTO_NORMALIZ_EXCESS = 30
+
 _ZERO = Fraction(0)
+
+
+class OrbitTimeout(SolverFailed):
+    """The enumeration reached ``max_seconds``; a checkpoint keeps what was done."""
 
 
 # --------------------------------------------------------------------------- engines
@@ -93,6 +104,12 @@ def _cdd_engine(constraints: Sequence[Constraint], n: int) -> list[Vector]:
     return pts
 
 
+def _auto_engine(constraints: Sequence[Constraint], n: int) -> list[Vector]:
+    """``"auto"``: cddlib for a polytope handed over whole; for tangent cones, cddlib up to
+    ``dim + AUTO_NORMALIZ_EXCESS`` tight rows and Normaliz (when installed) above."""
+    return _cdd_engine(constraints, n)
+
+
 def _backend_engine(backend: str) -> Engine:
     def run(constraints: Sequence[Constraint], n: int) -> list[Vector]:
         from polytopes.polytope import Polytope
@@ -106,13 +123,16 @@ def _backend_engine(backend: str) -> Engine:
 
 
 def get_engine(engine: str | Engine) -> Engine:
-    """The inner engine: ``"cdd"`` (cddlib GMP, direct), ``"lrs"``, any other backend name
+    """The inner engine: ``"cdd"`` (cddlib GMP, direct), ``"auto"`` (cddlib, and Normaliz for
+    very degenerate tangent cones), ``"lrs"``, any other backend name
     that :meth:`Polytope.with_backend` knows (e.g. ``"normaliz"`` once available), or a
     callable ``engine(constraints, n) -> vertices``."""
     if callable(engine):
         return engine
     if engine == "cdd":
         return _cdd_engine
+    if engine == "auto":
+        return _auto_engine
     if not isinstance(engine, str):
         raise InvalidConfiguration(f"unknown inner engine {engine!r}")
     from polytopes.polytope import Polytope
@@ -315,6 +335,59 @@ def _cdd_cone_rays(S: _System, tight: list[int]) -> list[tuple[int, ...]]:
     return [_primitive_int(row[1:]) for row in gen.array if row[0] == 0 and any(row[1:])]
 
 
+def _dimension(S: _System) -> int:
+    """The dimension of the polytope: ``n`` minus the rank of its given and implicit
+    equations (cddlib's exact LP, :meth:`Polytope.dimension`)."""
+    from polytopes.polytope import Polytope
+
+    return Polytope.from_h(tuple(range(S.n)), S.constraints()).dimension
+
+
+def normaliz_available() -> bool:
+    """Whether Normaliz's ``normaliz`` program is on the PATH."""
+    import shutil
+
+    return shutil.which("normaliz") is not None
+
+
+def _normaliz_cone_rays(S: _System, tight: list[int]) -> list[tuple[int, ...]]:
+    """The extreme rays of the tangent cone by Normaliz (exact integers; ``--ext`` file).
+
+    Normaliz's primal algorithm with pyramid decomposition is much faster than the double
+    description of cddlib on the very degenerate cones at the integral vertices of the cut
+    polytopes (2,197 rays from 92 rows in R^14: 2.7 s against 20 s of CPU).
+    """
+    import os
+    import subprocess
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="tripoly-nmz-") as tmp:
+        base = os.path.join(tmp, "cone")
+        with open(base + ".in", "w") as fh:
+            fh.write(f"amb_space {S.n}\ninequalities {len(tight)}\n")
+            for i in tight:
+                fh.write(" ".join(str(-a) for a in S.ineq[i][0]) + "\n")
+            if S.eq:
+                fh.write(f"equations {len(S.eq)}\n")
+                for a, _ in S.eq:
+                    fh.write(" ".join(map(str, a)) + "\n")
+            fh.write("ExtremeRays\n")
+        run = subprocess.run(
+            ["normaliz", "-x=1", "--ext", base + ".in"], capture_output=True, text=True, check=False
+        )
+        if run.returncode != 0 or not os.path.exists(base + ".ext"):
+            raise SolverFailed(f"normaliz failed on a tangent cone: {run.stderr.strip()[-200:]}")
+        with open(base + ".ext") as fh:
+            nums = fh.read().split()
+    count, width = int(nums[0]), int(nums[1])
+    if width != S.n:
+        raise SolverFailed(f"normaliz returned rays of length {width}, expected {S.n}")
+    vals = [int(x) for x in nums[2:]]
+    if len(vals) != count * width:
+        raise SolverFailed("normaliz's .ext file is truncated")
+    return [_primitive_int(vals[k * width : (k + 1) * width]) for k in range(count)]
+
+
 def _is_vertex(S: _System, tight: list[int]) -> bool:
     rows = [tuple(map(Fraction, S.ineq[i][0])) for i in tight] + [tuple(map(Fraction, a)) for a, _ in S.eq]
     return exact_rank(rows) == S.n if rows else S.n == 0
@@ -405,17 +478,27 @@ def _neighbours(
     if rays is not None:
         stats["simplicial"] = stats.get("simplicial", 0) + 1
         return _step(S, q, V, slack, rays)
+    if engine is _auto_engine and len(tight) > dim + AUTO_NORMALIZ_EXCESS and normaliz_available():
+        stats["normaliz"] = stats.get("normaliz", 0) + 1
+        return _step(S, q, V, slack, _normaliz_cone_rays(S, tight))
     if depth < options["max_depth"] and len(tight) > dim + options["recurse_excess"]:
         stats["recursions"] = stats.get("recursions", 0) + 1
         sub = _decompose(_slice(S, tight), n, None, engine, depth + 1, options, stats)
         verts = list(sub.expand())
-    elif engine is _cdd_engine:
+    elif engine is _cdd_engine or engine is _auto_engine:
         return _step(S, q, V, slack, _cdd_cone_rays(S, tight))
     else:
         verts = engine(_slice(S, tight), n)
     rays = [_scaled(d)[1] for d in verts]
     rays = [tuple(x // g for x in D) for D in rays if (g := math.gcd(*D))]
     return _step(S, q, V, slack, rays)
+
+
+def _neighbour_task(
+    S: _System, engine: Engine, options: dict[str, Any], qV: tuple[int, tuple[int, ...]]
+) -> list[tuple[int, tuple[int, ...]]]:
+    """One subproblem, for a parallel ``mapper``: the neighbours of one orbit representative."""
+    return _neighbours(S, qV[0], qV[1], engine, 0, options, {})
 
 
 def _decompose(
@@ -439,24 +522,73 @@ def _decompose(
             group, tuple(Orbit(v, 1, all(x.denominator == 1 for x in v)) for v in engine(constraints, n))
         )
     deadline = options.get("deadline")
-    start = _first_vertex(S, stats)
 
     def canon(qV: tuple[int, tuple[int, ...]]) -> tuple[int, tuple[int, ...]]:
         return qV[0], tuple(group.canonical(qV[1]))
 
-    first = canon(start)
-    found: dict[tuple[int, tuple[int, ...]], None] = {first: None}
-    todo = [first]
-    progress = options.get("progress") if depth == 0 else None
+    top = depth == 0
+    store = options.get("store") if top else None
+    mapper = options.get("mapper") if top else None
+    batch = max(1, int(options.get("batch") or 1)) if mapper is not None else 1
+    found: dict[tuple[int, tuple[int, ...]], None] = {}
+    pending: list[tuple[int, tuple[int, ...]]] = []
+    if store is not None:
+        from polytopes.orbit_store import fingerprint
+
+        store.check(fingerprint(S.ineq, S.eq, group.generators))
+        got, pending = store.load()
+        found = dict.fromkeys(got)
+        stats["resumed_orbits"] = len(got)
+    if not found:
+        first = canon(_first_vertex(S, stats))
+        found[first] = None
+        pending = [first]
+        if store is not None:
+            store.add([first], None)
+    # least degenerate orbits first: the most degenerate ones (the costly tangent cones) come
+    # last, where the Balinski criterion may make them unnecessary
+    todo: list[tuple[int, int, tuple[int, ...]]] = []
+
+    def push(key: tuple[int, tuple[int, ...]]) -> None:
+        heapq.heappush(todo, (len(_tight(S, key[0], key[1])[0]), key[0], key[1]))
+
+    for key in pending:
+        push(key)
+    balinski = options.get("balinski", True) and top
+    dim = _dimension(S) if balinski else 0
+    left = sum(group.orbit_size(V) for _, _, V in todo) if balinski else 0
+    progress = options.get("progress") if top else None
+    task_options = {k: options[k] for k in ("recurse_excess", "max_depth", "reduce")}
     while todo:
         if deadline is not None and time.monotonic() > deadline:
-            raise TimeoutError("orbit enumeration reached its time limit")
-        q, V = todo.pop()
-        for w in _neighbours(S, q, V, engine, depth, options, stats):
-            c = canon(w)
-            if c not in found:
-                found[c] = None
-                todo.append(c)
+            raise OrbitTimeout("the orbit enumeration reached its time limit")
+        if balinski and left < dim and len(found) > len(todo):
+            # Balinski: the graph of a d-polytope stays connected after removing fewer than d
+            # vertices U (the unprocessed ones), so a path from a processed vertex to any
+            # vertex avoids U, and its first unfound vertex would have been found: nothing is
+            # missing and U needs no neighbourhood ([BDS] §4.2)
+            stats["skipped_by_balinski"] = len(todo)
+            break
+        chunk = [heapq.heappop(todo)[1:] for _ in range(min(batch, len(todo)))]
+        if balinski:
+            left -= sum(group.orbit_size(V) for _, V in chunk)
+        if mapper is None:
+            results = [_neighbours(S, q, V, engine, depth, options, stats) for q, V in chunk]
+        else:
+            results = list(mapper(partial(_neighbour_task, S, engine, task_options), chunk))
+            stats["subproblems"] = stats.get("subproblems", 0) + len(chunk)
+        new = []
+        for nbrs in results:
+            for w in nbrs:
+                c = canon(w)
+                if c not in found:
+                    found[c] = None
+                    push(c)
+                    new.append(c)
+                    if balinski:
+                        left += group.orbit_size(c[1])
+        if store is not None:
+            store.add(new, chunk)
         if progress is not None:
             progress(len(found) - len(todo), len(found))
     orbits = []
@@ -466,16 +598,26 @@ def _decompose(
     return OrbitResult(group, tuple(orbits), stats)
 
 
+def _children_cpu() -> float:
+    import resource
+
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return float(ru.ru_utime + ru.ru_stime)
+
+
 def vertex_orbits(
     constraints: Sequence[Constraint],
     n: int,
     group: SymmetryGroup | None = None,
-    engine: str | Engine = "cdd",
+    engine: str | Engine = "auto",
     recurse_excess: int = RECURSE_EXCESS,
     max_depth: int = 2,
     reduce: bool = True,
     max_seconds: float | None = None,
     progress: Callable[[int, int], None] | None = None,
+    store: Any = None,
+    mapper: Callable[..., Iterable[Any]] | None = None,
+    batch: int = 0,
 ) -> OrbitResult:
     """The orbits of the vertices of the polytope ``{x : constraints}`` under ``group``.
 
@@ -489,8 +631,14 @@ def vertex_orbits(
     recurse_excess, max_depth : a tangent cone with more than ``dim + recurse_excess`` tight
         rows is decomposed recursively with its own group, down to ``max_depth`` levels
     reduce : remove redundant row orbits first (exact LPs)
-    max_seconds : raise :class:`TimeoutError` after this many seconds
-    progress : called as ``progress(done, found)`` after each orbit
+    max_seconds : raise :class:`OrbitTimeout` after this many seconds (checked between
+        subproblems)
+    progress : called as ``progress(done, found)`` after each orbit (or batch)
+    store : a :class:`polytopes.orbit_store.OrbitStore` checkpoint: orbits found and done are
+        recorded as they come, and a run on a store with orbits resumes from it
+    mapper : ``mapper(function, items)`` returning the results in order (e.g. a Dask
+        client's map and gather, :mod:`tripoly.orbit_engine`): the neighbourhoods of up to
+        ``batch`` orbit representatives are computed by it at a time
 
     Examples
     --------
@@ -510,12 +658,16 @@ def vertex_orbits(
         "reduce": reduce,
         "deadline": None if max_seconds is None else time.monotonic() + max_seconds,
         "progress": progress,
+        "store": store,
+        "mapper": mapper,
+        "batch": batch or (16 if mapper is not None else 1),
     }
     stats: dict[str, Any] = {}
-    t0, c0 = time.perf_counter(), time.process_time()
+    t0, c0, k0 = time.perf_counter(), time.process_time(), _children_cpu()
     res = _decompose(constraints, n, group, get_engine(engine), 0, options, stats)
     stats["seconds"] = round(time.perf_counter() - t0, 3)
     stats["cpu_seconds"] = round(time.process_time() - c0, 3)
+    stats["child_cpu_seconds"] = round(_children_cpu() - k0, 3)  # Normaliz / lrs runs
     return res
 
 
@@ -553,7 +705,7 @@ def project_normal(a: Sequence[Fraction], equations: Sequence[Sequence[Fraction]
 def facet_orbits_from_points(
     points: Sequence[Sequence[Fraction]],
     group: SymmetryGroup | None = None,
-    engine: str | Engine = "cdd",
+    engine: str | Engine = "auto",
     **options: Any,
 ) -> tuple[OrbitResult, list[Vector], Vector]:
     """The facet orbits of ``conv(points)`` by the adjacency decomposition of its polar.
@@ -684,7 +836,7 @@ def _affine_normal(
 
 
 def polytope_vertex_orbits(
-    P: Any, group: SymmetryGroup | None = None, engine: str | Engine = "cdd", **options: Any
+    P: Any, group: SymmetryGroup | None = None, engine: str | Engine = "auto", **options: Any
 ) -> OrbitResult:
     """The vertex orbits of a :class:`~polytopes.polytope.Polytope` (see
     :meth:`Polytope.vertex_orbits`): the adjacency decomposition for an H-polytope, the
@@ -695,7 +847,7 @@ def polytope_vertex_orbits(
             group = h_symmetry_group(P.constraints, n)
         if group.is_trivial() and not options.pop("decompose_trivial", False):
             t0 = time.perf_counter()
-            verts = P.vertices if engine == "cdd" else get_engine(engine)(P.constraints, n)
+            verts = P.vertices if engine in ("cdd", "auto") else get_engine(engine)(P.constraints, n)
             orbits = tuple(Orbit(tuple(v), 1, all(x.denominator == 1 for x in v)) for v in sorted(verts))
             return OrbitResult(group, orbits, {"plain": True, "seconds": round(time.perf_counter() - t0, 3)})
         options.pop("decompose_trivial", None)
@@ -712,7 +864,7 @@ def polytope_vertex_orbits(
 
 
 def polytope_facet_orbits(
-    P: Any, group: SymmetryGroup | None = None, engine: str | Engine = "cdd", **options: Any
+    P: Any, group: SymmetryGroup | None = None, engine: str | Engine = "auto", **options: Any
 ) -> FacetOrbitResult:
     """The facet orbits of a :class:`~polytopes.polytope.Polytope` (see
     :meth:`Polytope.facet_orbits`).

@@ -2,7 +2,8 @@
 
 ``tripoly polytope NAME CONFIG [--fine | --no-fine] [--cuts FAMILIES] [--hull-edges]
 [--facets] [--json] [--backend cdd|lrs|normaliz|auto] [--threads T] [--no-vertices]
-[--write FILE] [--max-seconds S]``
+[--write FILE] [--max-seconds S]
+[--symmetry [--output FILE] [--checkpoint FILE] [--workers K] [--scheduler ADDRESS]]``
 
 NAME is one of the simplex polytopes of :mod:`polytopes.builders` (``P0``, ``P1``,
 ``P1prime``, ``P2``, ``P2-chambers``, ``universal``; coordinates are d-simplices) or one of
@@ -72,6 +73,25 @@ vertices; the heptagon's cut polytope did not finish in 20 minutes).  Two option
     Build and describe the polytope in a child process and stop it after S seconds (wall
     clock; lrs, run by the child, is stopped too).  On timeout nothing is printed on
     stdout, one line goes to stderr and the exit code is **3**.
+
+Up to symmetry
+--------------
+``--symmetry`` enumerates the vertices up to the group of coordinate permutations that map
+the H-system (or the points) onto itself, by the adjacency decomposition of
+:mod:`polytopes.orbits` (group by nauty, :mod:`polytopes.symmetry`); the tangent cones go
+to cddlib, the very degenerate ones to Normaliz when it is installed (engine ``"auto"``), or
+all to lrs with ``--backend lrs``.  JSON keys: ``group_order``, ``group_generators``, ``n_vertices``,
+``n_integral_vertices``, ``n_orbits``, ``n_fractional_orbits``, ``orbits`` (a list of
+``{"representative": [...], "size": k, "integral": bool}``, the representative being the
+lexicographic minimum of its orbit) and ``orbit_stats``.  With ``--facets``: ``n_facets``,
+``n_facet_orbits``, ``equations`` and ``facet_orbits`` (``{"representative": {"coeffs",
+"rhs"}, "size", "family"}``; ``family`` is ``bound``, ``crossing``, ``clique``,
+``odd-cycle``, ``convex-polygon``, ``dominance``, the input row's family, or ``new``, see
+:mod:`tripoly.orbit_engine`).  The text output summarizes (``--limit N``); ``--output FILE``
+writes the complete JSON.  ``--checkpoint FILE`` records orbits found and done in SQLite,
+so a killed run resumes; ``--workers K`` runs the subproblems on a Dask LocalCluster of K
+processes, ``--scheduler tcp://HOST:PORT`` on a running cluster.  ``--max-seconds S`` stops
+with exit code 3 and keeps the checkpoint.
 
 Exit codes: 0 success, 2 bad input or options, 3 the time limit of ``--max-seconds`` was
 reached, 1 a solver failed (e.g. ``--backend lrs`` without lrs installed).
@@ -169,6 +189,16 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument(
         "--output", metavar="FILE", default=None, help="--symmetry: write the complete JSON to FILE"
+    )
+    p.add_argument("--workers", type=int, default=1, metavar="K", help="--symmetry: K local Dask workers")
+    p.add_argument(
+        "--scheduler", default=None, metavar="ADDRESS", help="--symmetry: a running Dask scheduler"
+    )
+    p.add_argument(
+        "--checkpoint",
+        default=None,
+        metavar="FILE",
+        help="--symmetry: SQLite checkpoint of the orbits found and done; a rerun resumes from it",
     )
     from tripoly.cli import add_limit_argument
 
@@ -479,21 +509,48 @@ def _run_symmetry(args: argparse.Namespace, A: PointConfiguration, cuts: Sequenc
     import sys
 
     from polytopes.lrs import EnumerationTimeout
-    from tripoly.cli import print_items, print_json
+    from polytopes.orbits import OrbitTimeout
+    from tripoly.cli import UsageError, print_items, print_json, progress_for
     from tripoly.orbit_engine import symmetry_json
+
+    if args.workers < 1:
+        raise UsageError(f"--workers must be at least 1, not {args.workers}")
 
     def work() -> dict[str, Any]:
         P = build_polytope(args.name, A, args.fine, cuts, args.hull_edges, args.form)
-        return symmetry_json(
-            P, args.name, A, args.facets, engine="cdd" if args.backend == "auto" else args.backend
-        )
+        bar = progress_for(args, desc="orbits done")
+        shown = [0]
+
+        def progress(done: int, found: int) -> None:
+            bar.update(done - shown[0])
+            shown[0] = done
+            bar.set_postfix_str(f"{found} found")
+
+        try:
+            return symmetry_json(
+                P,
+                args.name,
+                A,
+                args.facets,
+                engine="lrs" if args.backend == "lrs" else "auto",
+                workers=args.workers,
+                scheduler=args.scheduler,
+                checkpoint=args.checkpoint,
+                max_seconds=args.max_seconds,
+                progress=progress,
+            )
+        finally:
+            bar.close()
 
     try:
-        info = work() if args.max_seconds is None else run_limited(work, args.max_seconds)
-    except EnumerationTimeout:
+        # the soft limit (checked between subproblems) stops cleanly; the child's hard limit
+        # a little later catches one long subproblem
+        info = work() if args.max_seconds is None else run_limited(work, args.max_seconds + 5)
+    except (EnumerationTimeout, OrbitTimeout):
         print(
             f"tripoly: error: the orbit enumeration of {args.name} of {A.name or args.config} did not "
-            f"finish in {args.max_seconds:g} s (--max-seconds)",
+            f"finish in {args.max_seconds:g} s (--max-seconds)"
+            + (f"; the checkpoint {args.checkpoint} keeps the orbits found" if args.checkpoint else ""),
             file=sys.stderr,
         )
         return 3
