@@ -69,7 +69,7 @@ def test_lp_only_solves_the_relaxation(n: int, seed: int) -> None:
 
 def test_holed_face_lp_is_solved_and_is_the_lp() -> None:
     A = _circle_instance(1)  # the LMT-skeleton leaves one face with holes; its LP is integral
-    full = solve_mwt(A)
+    full = solve_mwt(A, lmt="edge")
     assert full["faces_with_holes"] == 1 and full["lp_source"] == "solved"
     assert full["lp"]["columns"] > 0 and full["lp"]["faces_solved"] == 1
     r = lp_relaxation(A)
@@ -105,6 +105,21 @@ def test_lp_only_fractional_below_the_mwt() -> None:
 def test_triangle_lmt_is_not_claimed_to_be_the_lp() -> None:
     r = solve_mwt(_uniform(60, 4), heuristics=("diamond", "beta", "yxy", "mnn", "lmt+"))
     assert r["lp_source"] == "not-computed" and r["lp_value"] is None and r["optimal"]
+
+
+def test_advanced_lmt_closes_holes_and_labels_the_lp_honestly() -> None:
+    # 3000 uniform points, seed 1: Yousefi-Young's edge-level rules leave one face with
+    # holes; the triangle-level rule (the "advanced LMT") closes it
+    A = _uniform(3000, 1)
+    e = solve_mwt(A, lmt="edge")
+    a = solve_mwt(A)  # default: lmt="advanced"
+    assert e["faces_with_holes"] == 1 and e["lp_source"] == "solved"
+    assert a["faces_with_holes"] == 0 and a["fixed_in_total"] > e["fixed_in_total"]
+    assert a["fixed_in_edge_stage"] == e["fixed_in_total"]
+    assert a["triangulation"] == e["triangulation"] and a["weight"] == e["weight"] and a["optimal"]
+    assert a["lp_source"] == "not-computed" and a["lp_value"] is None
+    b = solve_mwt(_uniform(3000, 0))  # here the edge-level stage alone leaves only simple faces
+    assert b["lp_source"] == "implied" and b["fixed_in_edge_stage"] < b["fixed_in_total"]
 
 
 def test_triangles_are_sorted() -> None:

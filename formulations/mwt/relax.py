@@ -165,17 +165,39 @@ def lp_fields(
     rows: int,
     bounds: tuple[float, float],
     lmt: str,
+    edge_stage_simple: bool | None = None,
 ) -> dict[str, Any]:
     """The ``lp_*`` fields of a full :func:`formulations.mwt.solve_mwt` run (see the module).
 
     ``bounds`` encloses the LP optimum rigorously (``weight_lo - gap_bound`` and
     ``weight_hi``: by the decomposition, LP >= the certified face bounds plus the rest).
+    ``edge_stage_simple`` (``lmt="advanced"``): whether the edge-level stage alone left
+    only simple faces.
 
     >>> lp_fields(0, 5.0, True, 0, 0, (4.9, 5.1), "edge")["lp_source"]
     'implied'
     >>> lp_fields(0, 5.0, True, 0, 0, (4.9, 5.1), "triangle")["lp_value"] is None
     True
     """
+    if lmt == "advanced" and edge_stage_simple:
+        # the edge-level closure (YY's rules) already left only simple faces: Prop. 4.1
+        return {
+            "lp_value": lp_value,
+            "lp_integral": True,
+            "lp_value_bounds": list(bounds),
+            "lp_source": "implied",
+            "lp_theorem": PROP_41 + " (checked on the skeleton before the triangle-level LMT rule)",
+        }
+    if lmt == "advanced" and edge_stage_simple is not None:
+        return {
+            "lp_value": None,
+            "lp_integral": None,
+            "lp_value_bounds": None,
+            "lp_source": "not-computed",
+            "lp_note": "Yousefi-Young's edge-level rules leave faces with holes, which the triangle-level "
+            "LMT rule (not among their rules) resolved, so no LP was solved; use --lp-only to solve it",
+            "restricted_lp_value": lp_value,
+        }
     if lmt != "edge":
         return {
             "lp_value": None,

@@ -77,6 +77,8 @@ class Skeleton:
     tri_alive : (T,) triangles whose edges are all alive (and, with ``lmt="triangle"``,
         that survived the triangle rule)
     reason_in, reason_out : per-rule counts
+    fixed_in_edge_stage : with ``lmt="advanced"``, ``fixed_in`` after the edge-level
+        closure (Yousefi-Young's rules only), before the triangle rule
     """
 
     edges: np.ndarray
@@ -91,6 +93,8 @@ class Skeleton:
     reason_out: dict[str, int] = field(default_factory=dict)
     rule_in: dict[str, np.ndarray] = field(default_factory=dict)
     rounds: int = 0
+    fixed_in_edge_stage: np.ndarray | None = None
+    edge_stage_out: dict[str, int] = field(default_factory=dict)
 
 
 # ------------------------------------------------------------------------------ beta, mnn
@@ -395,7 +399,11 @@ def closure(
     walk : :func:`formulations.mwt.walk.walk_segments` of the candidate edges
     hull : ccw hull vertices
     heuristics : subset of ``("beta", "yxy", "mnn", "lmt")``
-    lmt : ``"edge"`` (Dickerson-Keil-Montague) or ``"triangle"`` (stronger)
+    lmt : ``"edge"`` (Dickerson-Keil-Montague), ``"triangle"`` (stronger) or
+        ``"advanced"``: the edge rule's closure first (kept as ``fixed_in_edge_stage``),
+        then the triangle rule (the analogue of the "advanced LMT" of Haas' solver: a
+        triangle at an edge must have a locally minimal partner across each of its other
+        edges too)
     use_kernels : run the triangle enumeration and the LMT fixpoint in the compiled
         kernels of :mod:`formulations.mwt.kernels` (worklists instead of array rounds; the
         same fixpoint).  Default: :func:`formulations.mwt.kernels.auto`.
@@ -462,6 +470,9 @@ def closure(
     pairs = None
     tt: tuple[np.ndarray, np.ndarray] | None = None
     out_reason.update({"independence": 0, "lmt": 0})
+    fixed_in_edge_stage: np.ndarray | None = None
+    edge_stage_out: dict[str, int] = {}
+    tri_started = False
     in_counts = {"maximality": 0, "yxy": 0}
     rounds = 0
     rule_in.setdefault("yxy", np.zeros(m, dtype=bool))
@@ -499,6 +510,7 @@ def closure(
             tri, te = candidate_triangles(P, grid, edges, keys, alive, use_kernels=kern)
             pairs = kernels.side_lists(edges64, tri, te, m) if kern else _lm_pairs(P, edges, tri, te, m)
             tri_alive = np.ones(tri.shape[0], dtype=bool)
+        tri_rule = lmt == "triangle" or (lmt == "advanced" and fixed_in_edge_stage is not None)
         if kern:
             al = alive.copy()
             start, inc_t, inc_r = pairs
@@ -513,12 +525,15 @@ def closure(
                 inc_r,
                 al,
                 is_hull,
-                lmt == "triangle",
-                lmt_calls == 0,
+                tri_rule,
+                lmt_calls == 0 or (tri_rule and not tri_started),
             )
             lmt_calls += 1
+            tri_started = tri_rule
         else:
-            k_lmt = _lmt_fixpoint(edges, tri, te, tri_alive, pairs, alive, is_hull, m, lmt)
+            k_lmt = _lmt_fixpoint(
+                edges, tri, te, tri_alive, pairs, alive, is_hull, m, "triangle" if tri_rule else "edge"
+            )
         if (k_lmt & fixed_in).any():
             raise SolverFailed("the LMT rule removed an edge proved in (heuristic inconsistency)")
         if k_lmt.any():
@@ -537,6 +552,12 @@ def closure(
             rule_in["maximality"] |= new
             fixed_in |= new
             changed = True
+        if not changed and lmt == "advanced" and fixed_in_edge_stage is None:
+            # the edge-level closure (Yousefi-Young's rules) is complete: remember it, then
+            # go on with the triangle rule (the "advanced LMT")
+            fixed_in_edge_stage = fixed_in.copy()
+            edge_stage_out = {k: int(v) for k, v in out_reason.items()}
+            continue
         if not changed:
             break
     tri_alive &= alive[te].all(axis=1) if te.size else tri_alive
@@ -555,6 +576,8 @@ def closure(
         reason_out=out_reason,
         rule_in=rule_in,
         rounds=rounds,
+        fixed_in_edge_stage=fixed_in_edge_stage,
+        edge_stage_out=edge_stage_out,
     )
 
 

@@ -236,7 +236,7 @@ def solve_mwt(
     progress: Callable[[str], None] | None = None,
     heuristics: Sequence[str] = HEURISTICS,
     nemhauser_trotter: bool = False,
-    lmt: str = "edge",
+    lmt: str = "advanced",
     triangles: str = "list",
     threads: int | None = None,
 ) -> dict[str, Any]:
@@ -267,7 +267,12 @@ def solve_mwt(
         Called with the name of each stage.
     heuristics : sequence of str
         Subset of ``("diamond", "beta", "yxy", "mnn", "lmt")`` (``"lmt+"`` selects the
-        triangle-level LMT rule).  Without ``"diamond"`` all ``C(n, 2)`` pairs are
+        triangle-level LMT rule alone).
+    lmt : {"advanced", "edge", "triangle"}
+        The LMT rule (:func:`formulations.mwt.skeleton.closure`): ``"advanced"`` (default)
+        closes Yousefi-Young's edge-level rules first, then applies the triangle rule, so
+        that faces with holes become rare; ``lp_source`` is ``"implied"`` when the
+        edge-level stage alone leaves only simple faces.  Without ``"diamond"`` all ``C(n, 2)`` pairs are
         candidates (small ``n`` only).
     nemhauser_trotter : bool
         With ``formulation="edge"``: fix the integral coordinates of the vertex-packing LP
@@ -356,9 +361,13 @@ def _pipeline(
     unknown = heur - set(HEURISTICS) - {"lmt+"}
     if unknown:
         raise InvalidConfiguration(f"unknown heuristics {sorted(unknown)}; known: {HEURISTICS}")
+    if lmt not in ("advanced", "edge", "triangle"):
+        raise InvalidConfiguration(f"unknown lmt {lmt!r}: use 'advanced', 'edge' or 'triangle'")
     if "lmt+" in heur:
         lmt = "triangle"
         heur.add("lmt")
+    if "lmt" not in heur:
+        lmt = "edge"  # no LMT rule at all: only Yousefi-Young's rules run
     if lp_only:
         return _relaxation_only(A, t_start, c_start)
     say = progress or (lambda s: None)
@@ -541,7 +550,22 @@ def _pipeline(
     proven = gap <= GAP_RTOL * max(hi, 1.0)
     if holed.size == 0:
         lp_value = (lo + hi) / 2  # Prop. 4.1: the LP value is the weight
-    res.update(lp_fields(int(holed.size), lp_value, lp_integral, columns, rows, (lo - gap, hi), lmt))
+    edge_stage_simple = None
+    if lmt == "advanced" and S.fixed_in_edge_stage is not None:
+        fe = S.fixed_in_edge_stage
+        res["fixed_in_edge_stage"] = int(fe.sum())
+        if holed.size:  # adding diagonals keeps simple faces simple, so YY's stage had holes too
+            edge_stage_simple = False
+        elif (fe == S.fixed_in).all():
+            edge_stage_simple = True
+        else:  # the faces of Yousefi-Young's skeleton, classified as the DP needs them
+            edge_stage_simple = bool(build_faces(P, edges[fe]).simple_mask().all())
+        t = tick("edge_stage_faces", t)
+    res.update(
+        lp_fields(
+            int(holed.size), lp_value, lp_integral, columns, rows, (lo - gap, hi), lmt, edge_stage_simple
+        )
+    )
     res.update(
         weight=(lo + hi) / 2,
         weight_interval=[lo, hi],
