@@ -200,3 +200,15 @@ def test_wide_coordinates_take_the_exact_fallback() -> None:
     Pf, H, _D, G = _setup(P)
     C = diamond_candidates(P, Pf, H, G, use_kernels=True)  # float kernel: fine below 2^53
     assert np.array_equal(C.keys, diamond_candidates(P, Pf, H, G, use_kernels=False).keys)
+
+
+def test_threads_give_identical_results() -> None:
+    import numba
+
+    rng = np.random.default_rng(11)
+    P = np.unique(rng.integers(0, 2**27, size=(4100, 2)), axis=0)[:4000]
+    a = solve_mwt(P, threads=1, triangles="array")
+    b = solve_mwt(P, threads=2, triangles="array")
+    assert a["threads"] == 1 and b["threads"] == min(2, int(numba.get_num_threads()))
+    assert a["candidate_edges"] == b["candidate_edges"] and a["fixed_in_total"] == b["fixed_in_total"]
+    assert (a["triangulation"] == b["triangulation"]).all() and a["weight"] == b["weight"] and a["optimal"]
