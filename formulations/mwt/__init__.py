@@ -16,6 +16,10 @@ Main entry point: :func:`solve_mwt`.  Modules:
 - :mod:`~formulations.mwt.branch_cut` -- branch and cut for the edge formulation
   (Kyoda-Imai-Takeuchi-Tajima §3, Nemhauser-Trotter §6);
 - :mod:`~formulations.mwt.verify` -- fast exact triangulation check;
+- :mod:`~formulations.mwt.kernels` (with :mod:`~formulations.mwt.kernels_diamond` and
+  :mod:`~formulations.mwt.numba_support`) -- the compiled numba kernels;
+- :mod:`~formulations.mwt.points_io` -- fast exact readers of integer point files;
+- :mod:`~formulations.mwt.fallbacks` -- big coordinates, fractional faces, other objectives;
 - :mod:`~formulations.mwt.solver` -- the pipeline.
 
 Examples

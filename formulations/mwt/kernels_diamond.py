@@ -1,0 +1,181 @@
+"""The compiled kernels of the diamond filter (:func:`formulations.mwt.candidates.diamond_candidates`):
+sector bounds and directed survivors, serial and in parallel over blocks of points.
+
+The float operations, constants and margins are those of the numpy code, so the error
+analysis of :mod:`formulations.mwt.candidates` applies; the parallel versions run the
+same per-point operations and concatenate the blocks in order (identical results).
+Re-exported by :mod:`formulations.mwt.kernels`.
+
+>>> import math
+>>> _angle(-1.0, 0.0, 2 * math.pi) == math.pi
+True
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from formulations.mwt.numba_support import _grow2, njit, prange
+
+__all__ = ["diamond_bounds", "diamond_bounds_parallel", "diamond_survivors", "diamond_survivors_parallel"]
+
+
+# ------------------------------------------------------------------------------ diamond
+@njit(cache=True)
+def _angle(dx, dy, two_pi):  # type: ignore[no-untyped-def]
+    th = math.atan2(dy, dx)
+    if th < 0:  # np.mod(th, 2 pi) for th in [-pi, pi]
+        th += two_pi
+    return th
+
+
+@njit(cache=True)
+def diamond_bounds(P, Pc, pts, m, cell_ptr, cell_pts, cx, cy, gx, gy, consts, left, right):  # type: ignore[no-untyped-def]
+    """``(F, S)`` sector bounds of the points ``pts`` from the killers in their blocks.
+
+    The float operations are those of the numpy code in
+    :func:`formulations.mwt.candidates.diamond_candidates` (per-bin nearest killer at a
+    margin from the bin boundaries, then ``_sector_bounds``); ``consts`` is
+    ``(2 pi, w_bin, margin)``, ``left``/``right`` the ``(offset, factor)`` tables, ``Pc``
+    the coordinates in cell order (``P[cell_pts]``, for memory locality).
+    """
+    two_pi, wb, marg = consts[0], consts[1], consts[2]
+    nb = 256
+    S = 64
+    F = pts.shape[0]
+    out = np.empty((F, S))
+    dmin = np.empty(nb)
+    for i in range(F):
+        p = pts[i]
+        px = P[p, 0]
+        py = P[p, 1]
+        dmin[:] = np.inf
+        x0 = max(cx[p] - m, 0)
+        x1 = min(cx[p] + m, gx - 1)
+        y0 = max(cy[p] - m, 0)
+        y1 = min(cy[p] + m, gy - 1)
+        for col in range(x0, x1 + 1):
+            for s in range(cell_ptr[col * gy + y0], cell_ptr[col * gy + y1 + 1]):
+                if cell_pts[s] == p:
+                    continue
+                dx = float(Pc[s, 0] - px)
+                dy = float(Pc[s, 1] - py)
+                d = math.sqrt(dx * dx + dy * dy)
+                fb = _angle(dx, dy, two_pi) / wb
+                b = math.floor(fb)
+                if (fb - b) * wb > marg and (b + 1 - fb) * wb > marg:
+                    k = int(b) % nb
+                    if d < dmin[k]:
+                        dmin[k] = d
+        for s in range(S):
+            bl = np.inf
+            for t in range(left.shape[0]):
+                o = int(left[t, 0])
+                v = dmin[(4 * s + o) % nb] * left[t, 1]
+                if v < bl:
+                    bl = v
+            br = np.inf
+            for t in range(right.shape[0]):
+                o = int(right[t, 0])
+                v = dmin[(4 * s - 1 - o) % nb] * right[t, 1]
+                if v < br:
+                    br = v
+            out[i, s] = max(bl, br)
+    return out
+
+
+_BLOCK = 256
+"""Points per task of the parallel diamond kernels."""
+
+
+@njit(cache=True, parallel=True)
+def diamond_bounds_parallel(P, Pc, pts, m, cell_ptr, cell_pts, cx, cy, gx, gy, consts, left, right):  # type: ignore[no-untyped-def]
+    """:func:`diamond_bounds` with the points split into blocks run in parallel (numba
+    ``prange``); every point's bounds are computed by the same operations, so the result
+    is identical."""
+    F = pts.shape[0]
+    out = np.empty((F, 64))
+    nblk = (F + _BLOCK - 1) // _BLOCK
+    for bi in prange(nblk):
+        lo = bi * _BLOCK
+        hi = min(F, lo + _BLOCK)
+        out[lo:hi] = diamond_bounds(
+            P, Pc, pts[lo:hi], m, cell_ptr, cell_pts, cx, cy, gx, gy, consts, left, right
+        )
+    return out
+
+
+@njit(cache=True, parallel=True)
+def diamond_survivors_parallel(P, Pc, pts, B, m, cell_ptr, cell_pts, cx, cy, gx, gy, consts):  # type: ignore[no-untyped-def]
+    """:func:`diamond_survivors` over blocks of points in parallel: each block's directed
+    survivors (the same per-point operations) go to their own array, concatenated in
+    block order, so the list equals the serial one."""
+    F = pts.shape[0]
+    nblk = (F + _BLOCK - 1) // _BLOCK
+    counts = np.zeros(nblk + 1, dtype=np.int64)
+    parts = [np.empty((0, 2), dtype=np.int64)] * nblk
+    for bi in prange(nblk):
+        lo = bi * _BLOCK
+        hi = min(F, lo + _BLOCK)
+        r = diamond_survivors(P, Pc, pts[lo:hi], B[lo:hi], m, cell_ptr, cell_pts, cx, cy, gx, gy, consts)
+        parts[bi] = r
+        counts[bi + 1] = r.shape[0]
+    for i in range(nblk):
+        counts[i + 1] += counts[i]
+    out = np.empty((counts[nblk], 2), dtype=np.int64)
+    for bi in prange(nblk):
+        out[counts[bi] : counts[bi + 1]] = parts[bi]
+    return out
+
+
+@njit(cache=True)
+def diamond_survivors(P, Pc, pts, B, m, cell_ptr, cell_pts, cx, cy, gx, gy, consts):  # type: ignore[no-untyped-def]
+    """Directed survivors ``(p, r)``: ``r`` in the block of ``p``, ``d <= bound`` of the
+    sectors of ``r`` (widened by the margin), as in the numpy code."""
+    two_pi, marg, w, rel = consts[0], consts[2], consts[3], consts[4]
+    S = 64
+    cap = 16 * pts.shape[0] + 16
+    out = np.empty((cap, 2), dtype=np.int64)
+    k = 0
+    h = consts[5]
+    for i in range(pts.shape[0]):
+        p = pts[i]
+        px = P[p, 0]
+        py = P[p, 1]
+        bmax = 0.0
+        for s in range(S):
+            if B[i, s] > bmax:
+                bmax = B[i, s]
+        bmax *= 1 + rel
+        # a point two or more rings beyond ceil(bmax / h) is farther than bmax (the cell
+        # index is a monotone function of the coordinate), so it cannot survive
+        mm = m
+        if bmax / h + 2 < m:
+            mm = math.ceil(bmax / h) + 1
+        x0 = max(cx[p] - mm, 0)
+        x1 = min(cx[p] + mm, gx - 1)
+        y0 = max(cy[p] - mm, 0)
+        y1 = min(cy[p] + mm, gy - 1)
+        for col in range(x0, x1 + 1):
+            for s in range(cell_ptr[col * gy + y0], cell_ptr[col * gy + y1 + 1]):
+                r = cell_pts[s]
+                if r == p:
+                    continue
+                dx = float(Pc[s, 0] - px)
+                dy = float(Pc[s, 1] - py)
+                d = math.sqrt(dx * dx + dy * dy)
+                if d > bmax:
+                    continue
+                th = _angle(dx, dy, two_pi)
+                sa = math.floor((th - marg) / w) % S
+                sb = math.floor((th + marg) / w) % S
+                bound = max(B[i, sa], B[i, sb]) * (1 + rel)
+                if d <= bound:
+                    if k >= out.shape[0]:
+                        out = _grow2(out, k + 1)
+                    out[k, 0] = p
+                    out[k, 1] = r
+                    k += 1
+    return out[:k]

@@ -1,0 +1,40 @@
+"""numba, or a stand-in without it, and the growable-array helpers of the MWT kernels.
+
+>>> import numpy as np
+>>> _grow2(np.zeros((2, 3)), 5).shape[0] >= 5
+True
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+try:  # pragma: no cover - exercised by the environment, not the tests
+    from numba import njit, prange
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover
+    HAVE_NUMBA = False
+    prange = range  # type: ignore[misc,assignment]
+
+    def njit(*args: Any, **kwargs: Any) -> Any:  # type: ignore[no-redef]
+        """Stand-in decorator: without numba the kernels are never called."""
+
+        def wrap(f: Any) -> Any:
+            return f
+
+        return wrap(args[0]) if args and callable(args[0]) else wrap
+
+
+__all__ = ["HAVE_NUMBA", "_grow2", "njit", "prange"]
+
+
+@njit(cache=True)
+def _grow2(a, need):  # type: ignore[no-untyped-def]
+    if need <= a.shape[0]:
+        return a
+    b = np.empty((max(need, 2 * a.shape[0]), a.shape[1]), dtype=a.dtype)
+    b[: a.shape[0]] = a
+    return b
