@@ -65,6 +65,7 @@ _MODULES = (
     "proofs.verify_yy",
     "proofs.verify_search",
     "proofs.verify_regularity",
+    "proofs.verify_gap",
 )
 
 

@@ -1,135 +1,247 @@
 """``tripoly search gap``: hunt for large integrality gaps of the MWT LP (YY §5).
 
-The LP is the Dantzig-Hoffman-Hu LP over the empty triangles with the Yousefi-Young cost
-(half the length for interior edges, the full length on the hull); the MWT is its integer
-optimum (both by :func:`formulations.solve.solve`, HiGHS with ``mip_rel_gap = 0``).  Local
-search over point positions: start from the k-gon + center (rational points near the
-regular k-gon), move one point by a small random rational step, keep the move when the
-ratio MWT / LP grows.  Known values: 13-gon + center about 1.0019, 17-gon + center about
-1.0066.  Each improvement is committed to the store (table ``gap``), and a re-run resumes
-from the best instance found so far.
+The LP is the Dantzig-Hoffman-Hu LP over the empty triangles in Yousefi-Young's form
+(1.2) with their cost (half the length for interior edges, the full length on the hull);
+Yousefi-Young ask how large MWT / LP can be (Kirsanov's 13-gon + center: 1.0019).
+
+The hunt runs *chains*: one chain starts from a family member
+(:func:`tripoly.search.gap_families.start`: the regular k-gon + center, an off-center
+point, a random convex k-gon + a point) on the integer grid ``R`` (every coordinate is
+``X / R``), and anneals: a move is either a step along the gradient of the ratio (the LP
+sensitivity ``d LP / d p = sum_t x_t d c(t) / d p`` from the LP optimum and
+``d MWT / d p`` from the optimal triangulation's edges) rounded to the grid, or a random
+move of one point by a few grid units; a worse ratio is accepted with the Metropolis
+probability at a temperature falling linearly to 0.  A chain's best configuration is
+certified exactly (:func:`certify`: the LP basis re-solved exactly with exact duals, the
+star DP lower bound of the MWT, the ratio as a rigorous lower bound) and the certificate
+is re-checked by the independent verifier (:mod:`proofs.verify_gap`).
+
+Chains run in this process or on a local Dask cluster (``workers > 1``); each finished
+chain is committed to the SQLite store (table ``gap_chains``) in its own transaction, so
+re-running the same command skips the chains already there (resume after a crash).
+
+Examples
+--------
+>>> import tempfile, os
+>>> with tempfile.TemporaryDirectory() as d:
+...     r = gap_search(ks=[7], families=["polygon"], restarts=1, steps=3,
+...                    store=os.path.join(d, "g.sqlite"), progress=False)
+>>> r["chains"], r["best"]["certified"], r["best"]["ratio_lower"] >= 1
+(1, True, True)
 """
 
 from __future__ import annotations
 
 import json
+import math
 import random
+import sqlite3
 import time
+from collections.abc import Iterator, Sequence
 from fractions import Fraction
 from typing import Any
 
+import numpy as np
+
 from geometry.configuration import PointConfiguration
-from geometry.errors import InvalidConfiguration
+from tripoly.search.gap_families import FAMILIES, IntPoints, evaluate, start, valid
 
 SCHEMA = """
-CREATE TABLE IF NOT EXISTS gap (
-    run_key TEXT NOT NULL, step INTEGER NOT NULL, ratio REAL NOT NULL, lp REAL NOT NULL,
-    mwt REAL NOT NULL, points TEXT NOT NULL, PRIMARY KEY (run_key, step)
+CREATE TABLE IF NOT EXISTS gap_chains (
+    run_key TEXT NOT NULL, chain TEXT NOT NULL, family TEXT NOT NULL, k INTEGER NOT NULL,
+    ratio REAL NOT NULL, ratio_lower REAL, points TEXT NOT NULL, certificate TEXT,
+    seconds REAL NOT NULL, PRIMARY KEY (run_key, chain)
 );
 """
 
 
-def gap_of(A: PointConfiguration) -> tuple[float, float, float]:
-    """``(ratio, lp, mwt)`` for a planar configuration."""
-    from formulations.solve import solve
-
-    lp = solve(A, formulation=2, objective="weight", fine=True, lp_only=True)
-    ip = solve(A, formulation=2, objective="weight", fine=True)
-    if lp.lp_value is None or ip.value_float is None:
-        raise InvalidConfiguration("the LP or the IP did not solve")
-    return ip.value_float / lp.lp_value, lp.lp_value, ip.value_float
+def configuration(P: IntPoints, grid: int, name: str = "gap") -> PointConfiguration:
+    """The exact configuration ``(X / R, Y / R)``."""
+    return PointConfiguration([(Fraction(x, grid), Fraction(y, grid)) for x, y in P], name=name)
 
 
-def certify_gap(A: PointConfiguration) -> dict[str, Any]:
-    """The guarantees behind a reported ratio: the LP re-solved and certified exactly
-    (:func:`proofs.lp_certificates.triangle_lp`, value an exact sum of square roots) and the
-    MWT's proof status from :func:`formulations.solve.solve` (``"exact"``,
-    ``"certified-bound"`` or ``"float"``).  The ratio is proven when both are."""
-    from formulations.solve import solve
+def certify(A: PointConfiguration, center: int = 0) -> dict[str, Any] | None:
+    """A ``search:gap`` certificate of ``A`` (convex polygon + ``center``), checked by the
+    verifier, or None when the LP basis could not be certified exactly.
+
+    ``ratio_at_least`` is the rigorous lower bound ``B / V_hi`` rounded down to 9 digits."""
+    from proofs.certificate import config_from, make_certificate
     from proofs.lp_certificates import triangle_lp
+    from proofs.verifier import check
+    from proofs.verify_gap import gap_bounds
+    from tripoly.search.gap_families import star_mwt
 
     T = triangle_lp(A)
-    ip = solve(A, formulation=2, objective="weight", fine=True)
-    lp_ok = bool(T.lp.optimal and T.lp.value is not None)
-    out: dict[str, Any] = {
-        "lp_certified": lp_ok,
-        "lp_exact": float(T.lp.value) if lp_ok and T.lp.value is not None else None,
-        "mwt_guarantee": ip.guarantee,
-        "mwt_optimal": bool(ip.optimal),
+    if not T.lp.optimal or T.lp.value is None:
+        return None
+    grid = math.lcm(*(c.denominator for p in A.points for c in p))
+    P = [(int(p[0] * grid), int(p[1] * grid)) for p in A.points]
+    _, tris = star_mwt(P, center)
+    w: dict[str, Any] = {"center": center, "lp": T.witness(), "mwt": [list(t) for t in tris]}
+    (vlo, vhi), lb, ub, support = gap_bounds([tuple(p) for p in A.points], w)
+    low = lb / vhi
+    r = Fraction(math.floor(low * 10**9), 10**9)
+    w["ratio_at_least"] = f"{r.numerator}/{r.denominator}" if r.denominator > 1 else str(r.numerator)
+    numbers = {
+        "lp_value": float((vlo + vhi) / 2),
+        "mwt_weight": float(ub),
+        "ratio_lower": float(low),
+        "lp_support": support,
+        "n": A.n,
     }
-    out["ratio_proven"] = bool(lp_ok and ip.optimal and ip.guarantee in ("exact", "certified-bound"))
-    return out
+    cert = make_certificate("search:gap", "verified", config_from(A), w, numbers)
+    check(cert)
+    return cert
 
 
-def _move(A: PointConfiguration, rng: random.Random, scale: Fraction) -> PointConfiguration:
-    pts = [list(p) for p in A.points]
-    i = rng.randrange(len(pts))
-    for j in range(2):
-        pts[i][j] += scale * Fraction(rng.randrange(-100, 101), 100)
-        pts[i][j] = pts[i][j].limit_denominator(10**4)
-    return PointConfiguration(pts, name=A.name)
+def anneal(
+    P: IntPoints, steps: int, seed: str, temperature: float = 2e-4, max_move: int = 6
+) -> tuple[IntPoints, float]:
+    """Simulated annealing of the ratio from ``P``; the best configuration and its ratio."""
+    rng = random.Random(seed)
+    cur = evaluate(P)
+    best, best_r = list(P), cur.ratio
+    for s in range(steps):
+        T = temperature * (1 - s / max(steps, 1))
+        if rng.random() < 0.5:
+            g = cur.grad
+            gmax = float(np.abs(g).max())
+            if gmax == 0:
+                continue
+            t = rng.choice((1, 2, 4, 8, 16))
+            step = np.rint(g / gmax * t).astype(int)
+            Q = [(x + int(dx), y + int(dy)) for (x, y), (dx, dy) in zip(P, step, strict=True)]
+        else:
+            i = rng.randrange(len(P))
+            Q = list(P)
+            Q[i] = (P[i][0] + rng.randint(-max_move, max_move), P[i][1] + rng.randint(-max_move, max_move))
+        if Q == P or not valid(Q):
+            continue
+        try:
+            ev = evaluate(Q)
+        except ValueError:
+            continue
+        d = ev.ratio - cur.ratio
+        if d >= 0 or (T > 0 and rng.random() < math.exp(d / T)):
+            P, cur = Q, ev
+            if ev.ratio > best_r:
+                best, best_r = list(Q), ev.ratio
+    return best, best_r
+
+
+def run_chain(family: str, k: int, restart: int, steps: int, grid: int, seed: int) -> dict[str, Any]:
+    """One chain: start, anneal, certify the best configuration."""
+    t0 = time.perf_counter()
+    P = start(family, k, restart, grid)
+    if not valid(P):
+        P = start("random", k, restart, grid)
+    best, ratio = anneal(P, steps, f"{seed}:{family}:{k}:{restart}")
+    A = configuration(best, grid, f"gap:{family}:k={k}:restart={restart}")
+    cert = certify(A)
+    return {
+        "chain": f"{family}:{k}:{restart}",
+        "family": family,
+        "k": k,
+        "ratio": ratio,
+        "ratio_lower": cert["numbers"]["ratio_lower"] if cert else None,
+        "points": A.to_strings(),
+        "certificate": cert,
+        "seconds": time.perf_counter() - t0,
+    }
+
+
+def _chains_dask(jobs: list[tuple[Any, ...]], workers: int) -> Iterator[dict[str, Any]]:
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    cluster = LocalCluster(
+        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
+    )
+    client = Client(cluster)
+    try:
+        futs = [client.submit(run_chain, *j, pure=False) for j in jobs]
+        for f in as_completed(futs):
+            yield f.result()
+    finally:
+        client.close()
+        cluster.close()
 
 
 def gap_search(
-    k: int = 13, steps: int = 200, seed: int = 0, store: str | None = None, progress: bool | None = None
+    ks: Sequence[int] = (17,),
+    families: Sequence[str] = ("polygon",),
+    restarts: int = 1,
+    steps: int = 60,
+    grid: int = 1000,
+    seed: int = 0,
+    store: str | None = None,
+    workers: int = 1,
+    progress: bool | None = None,
 ) -> dict[str, Any]:
-    """Local search for a large MWT / LP ratio from the k-gon + center."""
-    import sqlite3
+    """Run (or resume) the chains ``families x ks x restarts``; the best certified record.
 
-    from geometry.named import polygon_center
+    Returns ``{"chains", "new", "best", "run_key", "seconds"}`` with ``best`` the chain of
+    the largest certified ratio lower bound (its certificate included)."""
+    from geometry.errors import InvalidConfiguration
     from tripoly.progress import progress_bar
 
+    for f in families:
+        if f not in FAMILIES:
+            raise InvalidConfiguration(f"unknown gap family {f!r} (one of {', '.join(FAMILIES)})")
+    if any(k < 3 for k in ks) or steps < 0 or restarts < 1 or grid < 10:
+        raise InvalidConfiguration("gap search: need k >= 3, steps >= 0, restarts >= 1, grid >= 10")
     t0 = time.perf_counter()
-    key = f"gap-k{k}-seed{seed}"
-    con = sqlite3.connect(store, isolation_level=None) if store else None
-    A = polygon_center(k)
-    start = 0
-    if con is not None:
-        con.executescript(SCHEMA)
-        row = con.execute(
-            "SELECT step, points FROM gap WHERE run_key = ? ORDER BY ratio DESC, step LIMIT 1", (key,)
-        ).fetchone()
-        last = con.execute("SELECT MAX(step) FROM gap WHERE run_key = ?", (key,)).fetchone()[0]
-        if row:
-            A = PointConfiguration(json.loads(row[1]), name=A.name)
-            start = (last or 0) + 1
-    best = gap_of(A)
-    rng = random.Random(f"{seed}:{start}")
-    scale = Fraction(1, 50)
-    with progress_bar(total=max(steps - start, 0), desc=f"gap k={k}", enabled=progress) as bar:
-        for step in range(start, steps):
-            try:
-                B = _move(A, rng, scale)
-                if not B.in_general_position:
-                    continue
-                g = gap_of(B)
-            except InvalidConfiguration:
-                continue
-            finally:
-                bar.update(1)
-            if g[0] > best[0]:
-                A, best = B, g
-                if con is not None:
-                    con.execute(
-                        "INSERT OR REPLACE INTO gap VALUES (?, ?, ?, ?, ?, ?)",
-                        (key, step, g[0], g[1], g[2], json.dumps(B.to_strings())),
-                    )
-            if con is not None and step == steps - 1:
-                con.execute(
-                    "INSERT OR IGNORE INTO gap VALUES (?, ?, ?, ?, ?, ?)",
-                    (key, step, best[0], best[1], best[2], json.dumps(A.to_strings())),
-                )
-    if con is not None:
-        con.close()
-    guarantees = certify_gap(A)
-    return {
-        **guarantees,
-        "ratio": best[0],
-        "lp": best[1],
-        "mwt": best[2],
-        "n": A.n,
-        "points": A.to_strings(),
-        "steps": steps,
-        "k": k,
-        "seconds": time.perf_counter() - t0,
-    }
+    key = f"gap:grid={grid}:steps={steps}:seed={seed}"
+    con = sqlite3.connect(store or ":memory:", timeout=60, isolation_level=None)
+    con.executescript(SCHEMA)
+    done = {r[0] for r in con.execute("SELECT chain FROM gap_chains WHERE run_key = ?", (key,))}
+    jobs = [
+        (f, k, r, steps, grid, seed)
+        for f in families
+        for k in ks
+        for r in range(restarts)
+        if f"{f}:{k}:{r}" not in done
+    ]
+    source = (run_chain(*j) for j in jobs) if workers <= 1 else _chains_dask(jobs, workers)
+    new = 0
+    with progress_bar(total=len(jobs), desc="gap chains", enabled=progress, unit="chain") as bar:
+        for rec in source:
+            cur = con.cursor()
+            cur.execute("BEGIN IMMEDIATE")
+            cur.execute(
+                "INSERT OR IGNORE INTO gap_chains VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                (
+                    key,
+                    rec["chain"],
+                    rec["family"],
+                    rec["k"],
+                    rec["ratio"],
+                    rec["ratio_lower"],
+                    json.dumps(rec["points"]),
+                    json.dumps(rec["certificate"]) if rec["certificate"] else None,
+                    rec["seconds"],
+                ),
+            )
+            cur.execute("COMMIT")
+            new += 1
+            bar.update(1)
+    rows = con.execute(
+        "SELECT chain, family, k, ratio, ratio_lower, points, certificate FROM gap_chains WHERE run_key = ? "
+        "ORDER BY ratio_lower IS NULL, ratio_lower DESC, chain",
+        (key,),
+    ).fetchall()
+    total = con.execute("SELECT COUNT(*) FROM gap_chains WHERE run_key = ?", (key,)).fetchone()[0]
+    con.close()
+    best = None
+    if rows:
+        c, f, k, r, rl, pts, cert = rows[0]
+        best = {
+            "chain": c,
+            "family": f,
+            "k": k,
+            "ratio": r,
+            "ratio_lower": rl,
+            "certified": cert is not None,
+            "points": json.loads(pts),
+            "certificate": json.loads(cert) if cert else None,
+        }
+    return {"run_key": key, "chains": total, "new": new, "best": best, "seconds": time.perf_counter() - t0}
