@@ -239,20 +239,6 @@ def test_builtin_claims_on_known_instances() -> None:
     assert get_claim("edge-cuts-integral").evaluate(H).holds is True
 
 
-def test_gap_of_13gon_center_matches_yousefi_young() -> None:
-    from geometry.named import polygon_center
-    from tripoly.search.gap import gap_of, gap_search
-
-    ratio, lp, mwt = gap_of(polygon_center(13))
-    assert 1.0015 < ratio < 1.0025 and lp < mwt  # YY §1 (Kirsanov): just above 1, ~1.0019
-    res = gap_search(k=5, steps=3, seed=0, store=None, progress=False)
-    assert res["ratio"] >= 1.0 and res["n"] == 6
-    assert res["lp_certified"] and res["ratio_proven"] == (
-        res["mwt_guarantee"] in ("exact", "certified-bound")
-    )
-    assert abs(res["lp_exact"] - res["lp"]) < 1e-7
-
-
 def test_bad_search_parameters_and_stores_are_input_errors(tmp_path: Path) -> None:
     """Too few points, a planar generator in R^3, a directory or a non-database as the store,
     an unreachable scheduler: exit 2 with one line, and no store is created or filled."""

@@ -25,7 +25,10 @@ certificate by the independent verifier, before it is stored.
                                          Outcome (see docs/search.md)
   tripoly search --list                  the built-in claims
   tripoly search show [FILE.sqlite]      the runs of a store
-  tripoly search gap [--k K --steps N]   large integrality gaps of the MWT LP (YY §5)
+  tripoly search gap [--k K,K2 --families F,F2 --restarts R --steps N --grid G
+                     --workers W --certificate FILE --record FILE]
+                                         large integrality gaps MWT / LP (YY §5):
+                                         annealing chains, each best instance certified
 
 exit codes: 0 done (counterexamples are reported, not an error); 2 bad input;
 3 --max-seconds reached (finished trials stay in the store: rerun to resume)"""
@@ -77,8 +80,19 @@ def register(sub: Any) -> None:
         help="let shrinking leave the scope (general position, convex position, points on the "
         "circle/ellipse ...); the stored info then lists the properties lost under 'degenerate'",
     )
-    p.add_argument("--k", type=int, default=13, help="for 'gap': polygon size of the k-gon+center start")
-    p.add_argument("--steps", type=int, default=200, help="for 'gap': local search steps")
+    p.add_argument("--k", default="17", help="for 'gap': polygon sizes, K or K1,K2,... (default 17)")
+    p.add_argument(
+        "--families",
+        default="polygon",
+        help="for 'gap': start families polygon,offset,random (default polygon)",
+    )
+    p.add_argument("--restarts", type=int, default=1, help="for 'gap': chains per family and k (default 1)")
+    p.add_argument("--steps", type=int, default=60, help="for 'gap': annealing steps per chain (default 60)")
+    p.add_argument("--grid", type=int, default=1000, help="for 'gap': coordinates X/GRID (default 1000)")
+    p.add_argument("--certificate", default=None, help="for 'gap': write the best record's certificate here")
+    p.add_argument(
+        "--record", default=None, help="for 'gap': write the best instance as a configuration file"
+    )
     p.add_argument("--list", action="store_true", help="list the built-in claims")
     add_limit_argument(p)
     add_max_seconds_argument(p)
@@ -128,18 +142,43 @@ def cmd_search(args: argparse.Namespace) -> int:
     if args.claim == "gap":
         from tripoly.search.gap import gap_search
 
+        try:
+            ks = [int(v) for v in args.k.split(",")]
+        except ValueError:
+            raise InvalidConfiguration(f"--k: a list of integers, not {args.k!r}") from None
+        families = [f.strip() for f in args.families.split(",") if f.strip()]
+
         def gap_work() -> dict[str, Any]:
             return gap_search(
-                k=args.k,
+                ks=ks,
+                families=families,
+                restarts=args.restarts,
                 steps=args.steps,
+                grid=args.grid,
                 seed=args.seed,
                 store=store,
+                workers=args.workers,
                 progress=None if not args.json else False,
             )
 
-        res = bounded(gap_work, args.max_seconds, "search gap", "the best instance so far is in the store")
+        res = bounded(
+            gap_work, args.max_seconds, "search gap", "finished chains are in the store: rerun to resume"
+        )
+        best = res["best"]
+        if best is not None and args.certificate and best["certificate"]:
+            from proofs.certificate import write_certificate
+
+            write_certificate(best["certificate"], args.certificate)
+        if best is not None and args.record:
+            import json
+
+            with open(args.record, "w") as fh:
+                json.dump({"name": best["chain"], "points": best["points"]}, fh)
+                fh.write("\n")
         if args.json:
-            print_json(res)
+            if best is not None:
+                best = {k: v for k, v in best.items() if k != "certificate"}
+            print_json({**res, "best": best})
         else:
             print(_fmt_gap(res))
         return 0
@@ -256,12 +295,13 @@ def cmd_show(path: str, as_json: bool, limit: int | None = None) -> int:
 
 
 def _fmt_gap(res: dict[str, Any]) -> str:
-    return (
-        f"best ratio {res['ratio']:.6f} (MWT {res['mwt']:.9f} / LP {res['lp']:.9f}) on {res['n']} points "
-        f"after {res['steps']} steps, {res['seconds']:.1f} s; "
-        + (
-            "ratio proven (LP certified exactly, MWT " + res["mwt_guarantee"] + ")"
-            if res.get("ratio_proven")
-            else f"ratio NOT proven (LP certified: {res.get('lp_certified')}, MWT guarantee: {res.get('mwt_guarantee')})"
-        )
+    b = res["best"]
+    head = f"{res['chains']} chains ({res['new']} new) in {res['seconds']:.1f} s"
+    if b is None:
+        return head + "; no chain finished"
+    cert = (
+        f"certified MWT / LP >= {b['ratio_lower']:.9f} (tripoly verify accepts the certificate)"
+        if b["certified"]
+        else "NOT certified (the LP basis could not be certified exactly)"
     )
+    return f"{head}; best {b['chain']}: ratio {b['ratio']:.6f} on {len(b['points'])} points, {cert}"

@@ -99,6 +99,7 @@ def anneal(
 ) -> tuple[IntPoints, float]:
     """Simulated annealing of the ratio from ``P``; the best configuration and its ratio."""
     rng = random.Random(seed)
+    unit = max(1, max(abs(c) for p in P for c in p) // 1000)  # moves scale with the grid
     cur = evaluate(P)
     best, best_r = list(P), cur.ratio
     for s in range(steps):
@@ -108,13 +109,14 @@ def anneal(
             gmax = float(np.abs(g).max())
             if gmax == 0:
                 continue
-            t = rng.choice((1, 2, 4, 8, 16))
+            t = unit * rng.choice((1, 2, 4, 8, 16))
             step = np.rint(g / gmax * t).astype(int)
             Q = [(x + int(dx), y + int(dy)) for (x, y), (dx, dy) in zip(P, step, strict=True)]
         else:
             i = rng.randrange(len(P))
             Q = list(P)
-            Q[i] = (P[i][0] + rng.randint(-max_move, max_move), P[i][1] + rng.randint(-max_move, max_move))
+            m = unit * max_move
+            Q[i] = (P[i][0] + rng.randint(-m, m), P[i][1] + rng.randint(-m, m))
         if Q == P or not valid(Q):
             continue
         try:

@@ -31,6 +31,7 @@ import itertools
 import math
 import random
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -97,7 +98,7 @@ class Evaluation:
     triangulation: list[tuple[int, int, int]]
 
 
-def _orient(Q: np.ndarray, a: int, b: int, c: int) -> int:
+def _orient(Q: Any, a: int, b: int, c: int) -> int:
     return int((Q[b][0] - Q[a][0]) * (Q[c][1] - Q[a][1]) - (Q[b][1] - Q[a][1]) * (Q[c][0] - Q[a][0]))
 
 
@@ -105,7 +106,7 @@ def star_mwt(P: IntPoints, center: int = 0) -> tuple[float, list[tuple[int, int,
     """MWT weight and triangles of a convex polygon with one interior point (floats): the
     best star of the center, pockets by the convex-polygon DP (as
     :func:`proofs.verify_yy.star_lower_bound`)."""
-    Q = np.array(P, dtype=np.int64)
+    Q = P  # exact Python integers (any size)
     h = [i for i in range(len(P)) if i != center]
     k = len(h)
 

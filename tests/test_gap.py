@@ -1,0 +1,156 @@
+"""The integrality-gap hunt (``tripoly search gap``, issue #13 item 5; YY §1 and §5).
+
+Real values: Kirsanov's 13-gon + center (YY §1: MWT / LP = 1.0019) reproduced and certified
+by the independent verifier; the grid 17-gon + center (1.0066, tripoly's own value); the
+float evaluator against the exact LP; gradients against finite differences; tampered
+certificates rejected; a search interrupted after its first chain resumes without
+recomputing it.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+import pytest
+from certs import moved, rejected, rejection, roundtrip
+
+from proofs.verifier import check
+from tripoly.search import gap as G  # noqa: N812
+from tripoly.search.gap_families import empty_triangles, evaluate, star_mwt, start, valid
+
+
+@pytest.fixture(scope="module")
+def grid13() -> dict[str, Any]:
+    """The 13-gon + center on the grid 1/1000 (small coordinates: fast to certify)."""
+    cert = G.certify(G.configuration(start("polygon", 13, 0, 1000), 1000))
+    assert cert is not None
+    return roundtrip(cert)
+
+
+@pytest.mark.slow
+def test_kirsanov_13gon_ratio_certified() -> None:
+    """YY §1: Kirsanov's 13-gon + center (:func:`geometry.named.polygon_center`) has
+    MWT / LP = 1.0019, certified (rigorous lower bound) and accepted by the verifier."""
+    from geometry.named import polygon_center
+    from proofs.claims_yy import star_dp_mwt
+
+    cert = G.certify(polygon_center(13))
+    assert cert is not None
+    rep = check(roundtrip(cert))
+    assert rep.verdict == "verified"
+    assert 1.0018 < cert["numbers"]["ratio_lower"] < 1.0020
+    assert math.isclose(cert["numbers"]["mwt_weight"], star_dp_mwt(polygon_center(13)), rel_tol=1e-12)
+
+
+def test_grid_13gon_ratio_certified(grid13: dict[str, Any]) -> None:
+    """The same polygon rounded to the grid 1/1000: still 1.0018 (YY §1: 1.0019), and the
+    exact values agree with the float evaluator's."""
+    rep = check(grid13)
+    assert rep.verdict == "verified"
+    n = grid13["numbers"]
+    assert 1.0018 < n["ratio_lower"] < 1.0019
+    assert Fraction(grid13["witness"]["ratio_at_least"]) > Fraction(10018, 10000)
+    assert "MWT / LP >= 1.0018" in rep.summary
+    ev = evaluate(start("polygon", 13, 0, 1000))
+    assert math.isclose(n["lp_value"] * 1000, ev.lp, rel_tol=1e-9)
+    assert math.isclose(n["mwt_weight"] * 1000, ev.mwt, rel_tol=1e-12)
+    assert n["n"] == 14
+
+
+def test_tampered_gap_certificates_are_rejected(grid13: dict[str, Any]) -> None:
+    up = copy.deepcopy(grid13)
+    up["witness"]["ratio_at_least"] = "501/500"  # 1.002 > 1.00184
+    assert "only" in (rejection(up) or "")
+    dual = copy.deepcopy(grid13)
+    form = dual["witness"]["lp"]["duals"][0][1]
+    form[0][1] = str(Fraction(form[0][1]) * 3 + 1)
+    assert rejected(dual)
+    tri = copy.deepcopy(grid13)
+    tri["witness"]["mwt"][0] = [0, 1, 99]  # index out of range: malformed, no traceback
+    assert "out of range" in (rejection(tri) or "")
+    num = copy.deepcopy(grid13)
+    num["numbers"]["ratio_lower"] = 1.01
+    assert rejected(num)
+    flt = copy.deepcopy(grid13)
+    flt["witness"]["ratio_at_least"] = 1.001  # a float is not a rational
+    assert rejected(flt)
+    assert rejected(moved(grid13, point=0, near=(1, 2, 3)))  # the center leaves the middle
+
+
+def test_odd_polygons_with_center_float_values() -> None:
+    """Ratios of the k-gon + center on the grid 1/1000 (issue #13: 17 -> 1.00664, 19 ->
+    1.0058, 21 -> 1.0032 for the finer polygon-center:K), 1 for k = 5, 7 (integral LP);
+    the star DP triangulation has 2n - h - 2 triangles and the weight of its edges."""
+    for k, lo, hi in (
+        (5, 1 - 1e-12, 1 + 1e-12),
+        (7, 1 - 1e-12, 1 + 1e-12),
+        (17, 1.0065, 1.0066),
+        (19, 1.0056, 1.0058),
+    ):
+        P = start("polygon", k, 0, 1000)
+        assert valid(P)
+        ev = evaluate(P)
+        assert lo < ev.ratio < hi, (k, ev.ratio)
+        w, tris = star_mwt(P)
+        assert len(tris) == 2 * (k + 1) - k - 2
+        edges = {e for t in tris for e in ((t[0], t[1]), (t[0], t[2]), (t[1], t[2]))}
+        assert math.isclose(sum(math.dist(P[a], P[b]) for a, b in edges), w)
+    assert len(empty_triangles(start("polygon", 17, 0, 1000))) == 612  # as formulation 2 (fine)
+
+
+def test_gradient_matches_finite_differences() -> None:
+    P = start("random", 9, 3, 1000)
+    assert valid(P)
+    ev = evaluate(P)
+    for i, j in ((0, 0), (0, 1), (4, 1)):
+        Q = [list(p) for p in P]
+        Q[i][j] += 1
+        r1 = evaluate([tuple(p) for p in Q]).ratio  # type: ignore[misc]
+        Q[i][j] -= 2
+        r0 = evaluate([tuple(p) for p in Q]).ratio  # type: ignore[misc]
+        fd = (r1 - r0) / 2
+        assert abs(fd - ev.grad[i][j]) <= 0.05 * abs(ev.grad[i][j]) + 1e-8
+
+
+def test_search_resumes_after_an_interruption(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    store = str(tmp_path / "g.sqlite")
+    real = G.run_chain
+    calls: list[str] = []
+
+    def dying(*a: Any) -> dict[str, Any]:
+        calls.append(f"{a[0]}:{a[1]}")
+        if len(calls) == 2:
+            raise KeyboardInterrupt  # a crash after the first chain was committed
+        return real(*a)
+
+    monkeypatch.setattr(G, "run_chain", dying)
+    with pytest.raises(KeyboardInterrupt):
+        G.gap_search(ks=[5, 7], families=["polygon"], steps=2, store=store, progress=False)
+    monkeypatch.setattr(G, "run_chain", real)
+    r = G.gap_search(ks=[5, 7], families=["polygon"], steps=2, store=store, progress=False)
+    assert r["chains"] == 2 and r["new"] == 1  # the 5-gon chain was not recomputed
+    again = G.gap_search(ks=[5, 7], families=["polygon"], steps=2, store=store, progress=False)
+    assert again["new"] == 0 and again["best"]["chain"] == r["best"]["chain"]
+    assert r["best"]["certified"] and check(r["best"]["certificate"]).verdict == "verified"
+
+
+def test_cli_gap_bad_input_and_record(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from tripoly import cli
+
+    store = str(tmp_path / "g.sqlite")
+    assert cli.main(["search", "gap", "--k", "x", "--store", store]) == 2
+    assert cli.main(["search", "gap", "--families", "nope", "--store", store]) == 2
+    capsys.readouterr()
+    rec = tmp_path / "r.json"
+    cert = tmp_path / "c.json"
+    args = ["search", "gap", "--k", "5", "--steps", "0", "--store", store]
+    assert cli.main([*args, "--record", str(rec), "--certificate", str(cert), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["chains"] == 1 and out["best"]["certified"]
+    assert json.loads(rec.read_text())["points"] == out["best"]["points"]
+    assert check(json.loads(cert.read_text())).verdict == "verified"
