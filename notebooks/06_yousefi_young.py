@@ -87,3 +87,32 @@ plot_triangulation(B, mwt_tris, ax=fig.add_subplot(1, 2, 1), title="MWT")
 plot_fractional(B, {TB.tris[j]: v for j, v in TB.lp.x.items()}, ax=fig.add_subplot(1, 2, 2),
                 title="LP optimum: 1/2 on 26 triangles")
 fig
+
+# %% [markdown]
+# ## The integrality-gap frontier: the record of `tripoly search gap`
+#
+# YY §5 ask how large MWT / LP can be.  `tripoly search gap` anneals convex polygons with one
+# interior point on a grid (moves along the LP / MWT sensitivities, see `docs/search.md`); its
+# best instance so far is the 17-gon + center on the grid 1/100000, stored with its
+# certificate in `docs/`.  Here the certificate is only checked (the search is not re-run):
+# the independent verifier recomputes the LP from the points, checks its exact duals, the
+# triangulation, the star lower bound of the MWT and the ratio's rigorous lower bound.
+
+# %%
+import json
+from pathlib import Path
+from proofs.certificate import points_of, read_certificate
+from proofs.verifier import check
+
+import proofs
+docs = Path(proofs.__file__).resolve().parent.parent / "docs"  # the notebook runs anywhere
+record = json.loads((docs / "gap-record.json").read_text())
+cert = read_certificate(docs / "gap-record.cert.json")
+assert points_of(cert["configuration"]) == [tuple(Fraction(c) for c in p) for p in record["points"]]
+rep = check(cert)
+print(rep.verdict, "--", rep.summary)
+assert rep.verdict == "verified" and cert["numbers"]["ratio_lower"] > 1.0066
+R = PointConfiguration(points_of(cert["configuration"]), name=record["name"])
+plot_edge_sets(R, {"MWT": cert["witness"]["mwt"],
+                   "LP optimum (x = 1/2)": [t for t, _ in cert["witness"]["lp"]["x"]]},
+               labels=False, title=f"17-gon + center: MWT / LP >= {cert['numbers']['ratio_lower']:.6f}")

@@ -154,3 +154,28 @@ def test_cli_gap_bad_input_and_record(tmp_path: Path, capsys: pytest.CaptureFixt
     assert out["chains"] == 1 and out["best"]["certified"]
     assert json.loads(rec.read_text())["points"] == out["best"]["points"]
     assert check(json.loads(cert.read_text())).verdict == "verified"
+
+
+def test_committed_record_matches_its_certificate() -> None:
+    """``docs/gap-record.json`` (the instance) and ``docs/gap-record.cert.json`` agree; the
+    float evaluator reproduces the certified ratio 1.0066421 of the 17-gon + center."""
+    from proofs.certificate import points_of, read_certificate
+
+    root = Path(__file__).resolve().parent.parent / "docs"
+    record = json.loads((root / "gap-record.json").read_text())
+    cert = read_certificate(root / "gap-record.cert.json")
+    pts = [tuple(Fraction(c) for c in p) for p in record["points"]]
+    assert points_of(cert["configuration"]) == pts
+    grid = math.lcm(*(c.denominator for p in pts for c in p))
+    ev = evaluate([(int(p[0] * grid), int(p[1] * grid)) for p in pts])
+    assert math.isclose(ev.ratio, cert["numbers"]["ratio_lower"], rel_tol=1e-12)
+    assert 1.00664 < ev.ratio < 1.00665
+
+
+@pytest.mark.slow
+def test_committed_certificate_verifies() -> None:
+    from proofs.certificate import read_certificate
+
+    cert = read_certificate(Path(__file__).resolve().parent.parent / "docs" / "gap-record.cert.json")
+    rep = check(cert)
+    assert rep.verdict == "verified" and "MWT / LP >= 1.00664" in rep.summary
