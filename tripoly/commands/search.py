@@ -148,7 +148,7 @@ def cmd_search(args: argparse.Namespace) -> int:
             raise InvalidConfiguration(f"--k: a list of integers, not {args.k!r}") from None
         families = [f.strip() for f in args.families.split(",") if f.strip()]
 
-        def gap_work() -> dict[str, Any]:
+        def gap_work(max_seconds: float | None = None) -> dict[str, Any]:
             return gap_search(
                 ks=ks,
                 families=families,
@@ -159,11 +159,23 @@ def cmd_search(args: argparse.Namespace) -> int:
                 store=store,
                 workers=args.workers,
                 progress=None if not args.json else False,
+                max_seconds=max_seconds,
             )
 
-        res = bounded(
-            gap_work, args.max_seconds, "search gap", "finished chains are in the store: rerun to resume"
-        )
+        hint = "finished chains are in the store: rerun to resume"
+        if args.workers > 1:
+            # Dask workers cannot start inside the time-limit child process: the driver watches the clock
+            from tripoly.timelimit import TimeLimitReached
+
+            if args.max_seconds is not None and not args.max_seconds > 0:
+                raise UsageError(f"--max-seconds must be positive, not {args.max_seconds:g}")
+            try:
+                res = gap_work(args.max_seconds)
+            except TimeLimitReached as e:
+                msg = f"search gap did not finish in {e.seconds:g} s (--max-seconds); {hint}"
+                raise TimeLimitReached(msg, e.seconds) from None
+        else:
+            res = bounded(gap_work, args.max_seconds, "search gap", hint)
         best = res["best"]
         if best is not None and args.certificate and best["certificate"]:
             from proofs.certificate import write_certificate

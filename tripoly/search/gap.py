@@ -152,17 +152,43 @@ def run_chain(family: str, k: int, restart: int, steps: int, grid: int, seed: in
     }
 
 
-def _chains_dask(jobs: list[tuple[Any, ...]], workers: int) -> Iterator[dict[str, Any]]:
-    from dask.distributed import Client, LocalCluster, as_completed
+def _time_up(deadline: float | None, seconds: float | None) -> None:
+    if deadline is not None and time.monotonic() >= deadline:
+        from tripoly.timelimit import TimeLimitReached
+
+        raise TimeLimitReached(f"search gap did not finish in {seconds:g} s", seconds or 0.0)
+
+
+def _chains_inprocess(
+    jobs: list[tuple[Any, ...]], deadline: float | None, seconds: float | None
+) -> Iterator[dict[str, Any]]:
+    for j in jobs:
+        _time_up(deadline, seconds)
+        yield run_chain(*j)
+
+
+def _chains_dask(
+    jobs: list[tuple[Any, ...]], workers: int, deadline: float | None = None, seconds: float | None = None
+) -> Iterator[dict[str, Any]]:
+    from dask.distributed import Client, LocalCluster, wait
 
     cluster = LocalCluster(
         n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
     )
     client = Client(cluster)
     try:
-        futs = [client.submit(run_chain, *j, pure=False) for j in jobs]
-        for f in as_completed(futs):
-            yield f.result()
+        pending = {client.submit(run_chain, *j, pure=False) for j in jobs}
+        while pending:
+            timeout = None if deadline is None else max(0.01, deadline - time.monotonic())
+            try:
+                done, pending = wait(pending, timeout=timeout, return_when="FIRST_COMPLETED")
+            except TimeoutError:
+                done = set()
+            if not done:
+                client.cancel(list(pending))
+                _time_up(deadline, seconds)
+            for f in done:
+                yield f.result()
     finally:
         client.close()
         cluster.close()
@@ -178,10 +204,13 @@ def gap_search(
     store: str | None = None,
     workers: int = 1,
     progress: bool | None = None,
+    max_seconds: float | None = None,
 ) -> dict[str, Any]:
     """Run (or resume) the chains ``families x ks x restarts``; the best certified record.
 
-    Returns ``{"chains", "new", "best", "run_key", "seconds"}`` with ``best`` the chain of
+    With ``max_seconds``, :class:`tripoly.timelimit.TimeLimitReached` is raised once that
+    much wall time has passed (checked between chains in this process, while waiting for
+    the Dask workers otherwise); finished chains stay in the store.  Returns ``{"chains", "new", "best", "run_key", "seconds"}`` with ``best`` the chain of
     the largest certified ratio lower bound (its certificate included)."""
     from geometry.errors import InvalidConfiguration
     from tripoly.progress import progress_bar
@@ -203,7 +232,12 @@ def gap_search(
         for r in range(restarts)
         if f"{f}:{k}:{r}" not in done
     ]
-    source = (run_chain(*j) for j in jobs) if workers <= 1 else _chains_dask(jobs, workers)
+    deadline = None if max_seconds is None else time.monotonic() + max_seconds
+    source = (
+        _chains_inprocess(jobs, deadline, max_seconds)
+        if workers <= 1
+        else _chains_dask(jobs, workers, deadline, max_seconds)
+    )
     new = 0
     with progress_bar(total=len(jobs), desc="gap chains", enabled=progress, unit="chain") as bar:
         for rec in source:
