@@ -183,3 +183,12 @@ def test_committed_certificate_verifies() -> None:
     cert = read_certificate(Path(__file__).resolve().parent.parent / "docs" / "gap-record.cert.json")
     rep = check(cert)
     assert rep.verdict == "verified" and "MWT / LP >= 1.00664" in rep.summary
+
+
+def test_gap_certificate_survives_the_fuzzer(grid13: dict[str, Any]) -> None:
+    """The mutants of ``tests/fuzz_certs.py`` (rationals, coordinates, deletions, indices,
+    verdict, numbers, garbage) are all rejected or provably still true (issue #15)."""
+    from test_certificate_fuzz import fuzz
+
+    got = fuzz({"search:gap": grid13}, per_class=1, seed=13)
+    assert got["total"] >= 7 and not got["failures"], got["failures"][:5]
