@@ -66,6 +66,7 @@ _MODULES = (
     "proofs.verify_yy",
     "proofs.verify_search",
     "proofs.verify_regularity",
+    "proofs.verify_gap",
 )
 
 
