@@ -49,7 +49,9 @@ def test_check_json_is_one_line_with_measured_seconds(capsys: pytest.CaptureFixt
     assert rc == 0 and err == ""
     assert out.count("\n") == 1
     r = json.loads(out)
-    assert r["claim"] == "TI-prop3" and r["verdict"] == "verified"
+    assert (
+        r["claim"] == "TI-prop3" and r["verdict"] == "holds-on-instances"
+    )  # TI Prop. 3 on one instance (#15)
     assert r["numbers"]["dsimplices"] == 20 and r["numbers"]["p0_pairs"] == 115  # C(6,3); TI Prop. 3
     assert 0.01 < r["seconds"] <= wall + 0.01  # measured: 138 exact LPs are not free
 
@@ -125,7 +127,7 @@ def test_check_max_seconds_exits_3(capsys: pytest.CaptureFixture[str]) -> None:
 def test_check_text_output_summarizes_numbers(capsys: pytest.CaptureFixture[str]) -> None:
     rc, out, _ = run(capsys, "check", "p2-in-p0", "pentagon-center", "--limit", "3")
     lines = out.splitlines()
-    assert rc == 0 and lines[0].startswith("TI-prop3: verified (")
+    assert rc == 0 and lines[0].startswith("TI-prop3: holds-on-instances (")
     assert lines[1:4] == ["  d: 2", "  n: 6", "  dsimplices: 20"]
     assert lines[4] == "... 5 more numbers not shown (--limit 0 lists all, --json gives everything)"
 
