@@ -32,6 +32,7 @@ RANK = {name: k for k, name in enumerate(LAYERS)}
 UPWARD: dict[str, str] = {
     "polytopes.builders": "P0, P1', P1, P2 are built from the formulations' linear systems (TI §2)",
     "polytopes.compare": "the TI Prop. 2 checks read the rows of Formulations 0 and 1",
+    "polytopes.classify": "the cocircuit facet family is the rows of Formulation 2 (TI §2.3)",
 }
 """Modules allowed to import a higher layer (:mod:`formulations` only), and why."""
 
