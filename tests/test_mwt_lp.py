@@ -112,13 +112,13 @@ def test_advanced_lmt_closes_holes_and_labels_the_lp_honestly() -> None:
     # holes; the triangle-level rule (the "advanced LMT") closes it
     A = _uniform(3000, 1)
     e = solve_mwt(A, lmt="edge")
-    a = solve_mwt(A)  # default: lmt="advanced"
+    a = solve_mwt(A, lmt="advanced")
     assert e["faces_with_holes"] == 1 and e["lp_source"] == "solved"
     assert a["faces_with_holes"] == 0 and a["fixed_in_total"] > e["fixed_in_total"]
     assert a["fixed_in_edge_stage"] == e["fixed_in_total"]
     assert a["triangulation"] == e["triangulation"] and a["weight"] == e["weight"] and a["optimal"]
     assert a["lp_source"] == "not-computed" and a["lp_value"] is None
-    b = solve_mwt(_uniform(3000, 0))  # here the edge-level stage alone leaves only simple faces
+    b = solve_mwt(_uniform(3000, 0), lmt="advanced")  # here YY's stage alone leaves simple faces
     assert b["lp_source"] == "implied" and b["fixed_in_edge_stage"] < b["fixed_in_total"]
 
 

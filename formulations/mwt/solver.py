@@ -7,8 +7,8 @@ Haas 2018 for the large-scale version):
 2. candidate edges by the diamond test (:mod:`formulations.mwt.candidates`);
 3. the logical closure of beta-skeleton, YXY, mutual nearest neighbours, maximality,
    independence and the LMT condition (:mod:`formulations.mwt.skeleton`), then by default
-   the triangle-level LMT rule (``lmt="advanced"``, the analogue of the "advanced LMT" of
-   Haas' C++ solver) so that faces with holes become rare;
+   with ``lmt="advanced"`` (the CLI's default) the triangle-level LMT rule (the analogue of
+   the "advanced LMT" of Haas' C++ solver) so that faces with holes become rare;
 4. the faces of the edges proved in (:mod:`formulations.mwt.faces`): simple polygons by the
    dynamic program (:mod:`formulations.mwt.dp`), the others by the LP/IP over their empty
    triangles (:mod:`formulations.mwt.lp`) or, with ``formulation="edge"``, by branch and cut
@@ -19,7 +19,8 @@ Haas 2018 for the large-scale version):
 The LP value is reported with its source (:mod:`formulations.mwt.relax`): ``"implied"``
 by Yousefi-Young Prop. 4.1 when their rules leave only simple faces (no LP solved),
 ``"solved"`` when faces with holes were solved as LPs, ``"not-computed"`` otherwise;
-``lp_only=True`` solves the relaxation over the diamond-candidate triangles instead.
+``lp_only=True`` solves the relaxation over the diamond-candidate triangles instead (with
+``formulation="edge"``: the cutting-plane LPs of the faces, without branching).
 The diamond filter and the triangle enumeration run in parallel (numba ``prange``,
 ``threads``); integer arrays are accepted as input (:mod:`formulations.mwt.points_io`).
 
@@ -246,7 +247,7 @@ def solve_mwt(
     progress: Callable[[str], None] | None = None,
     heuristics: Sequence[str] = HEURISTICS,
     nemhauser_trotter: bool = False,
-    lmt: str = "advanced",
+    lmt: str = "edge",
     triangles: str = "list",
     threads: int | None = None,
 ) -> dict[str, Any]:
@@ -278,11 +279,13 @@ def solve_mwt(
     heuristics : sequence of str
         Subset of ``("diamond", "beta", "yxy", "mnn", "lmt")`` (``"lmt+"`` selects the
         triangle-level LMT rule alone).
-    lmt : {"advanced", "edge", "triangle"}
-        The LMT rule (:func:`formulations.mwt.skeleton.closure`): ``"advanced"`` (default)
-        closes Yousefi-Young's edge-level rules first, then applies the triangle rule, so
-        that faces with holes become rare; ``lp_source`` is ``"implied"`` when the
-        edge-level stage alone leaves only simple faces.  Without ``"diamond"`` all ``C(n, 2)`` pairs are
+    lmt : {"edge", "advanced", "triangle"}
+        The LMT rule (:func:`formulations.mwt.skeleton.closure`): ``"edge"`` (default:
+        Yousefi-Young's rules only, so ``faces_with_holes`` is the premise of their
+        Prop. 4.1, as the claims use it); ``"advanced"`` (the CLI's default) closes the
+        edge-level rules first, then applies the triangle rule, so that faces with holes
+        become rare; ``lp_source`` is then ``"implied"`` when the edge-level stage alone
+        leaves only simple faces.  Without ``"diamond"`` all ``C(n, 2)`` pairs are
         candidates (small ``n`` only).
     nemhauser_trotter : bool
         With ``formulation="edge"``: fix the integral coordinates of the vertex-packing LP
@@ -378,7 +381,7 @@ def _pipeline(
         heur.add("lmt")
     if "lmt" not in heur:
         lmt = "edge"  # no LMT rule at all: only Yousefi-Young's rules run
-    if lp_only:
+    if lp_only and formulation != "edge":
         return _relaxation_only(A, t_start, c_start)
     say = progress or (lambda s: None)
     times: dict[str, float] = {}
@@ -485,6 +488,7 @@ def _pipeline(
     lp_integral = True
     columns = 0
     rows = 0
+    edge_lp_fractional = False  # lp_only with the edge formulation: a face's cut LP is fractional
     nodes = 0
     cuts = 0
     gap_faces = Fraction(0)
@@ -503,7 +507,7 @@ def _pipeline(
             if formulation == "edge":
                 from formulations.mwt.branch_cut import solve_face_edges
 
-                r = solve_face_edges(P, F, f, T_f, bnd, nemhauser_trotter=nemhauser_trotter)
+                r = solve_face_edges(P, F, f, T_f, bnd, lp_only=lp_only, nemhauser_trotter=nemhauser_trotter)
             else:
                 r = solve_region(P, T_f, bnd)
             columns += r.columns
@@ -512,10 +516,13 @@ def _pipeline(
             cuts += getattr(r, "cuts", 0)
             lp_value += r.lp_value
             lp_integral &= r.lp_integral
-            parts.append(r.triangles)
-            # rigorous: the triangle LP's rounded-dual bound against the chosen triangles
-            flb, fub = certify_region(P, T_f, bnd, r.triangles, getattr(r, "row_dual", None))
-            gap_faces += fub - flb
+            if lp_only and not r.lp_integral:
+                edge_lp_fractional = True
+            else:
+                parts.append(r.triangles)
+                # rigorous: the triangle LP's rounded-dual bound against the chosen triangles
+                flb, fub = certify_region(P, T_f, bnd, r.triangles, getattr(r, "row_dual", None))
+                gap_faces += fub - flb
             face_stats.append(
                 {
                     "nt_fixed": getattr(r, "fixed_by_nt", 0),
@@ -549,6 +556,24 @@ def _pipeline(
         "candidate_stats": cstats,
     }
     res = out
+    if edge_lp_fractional:
+        # lp_only with formulation="edge": the cutting-plane LPs of the faces (Kyoda et al.
+        # §3), without branching; some face LP is fractional, so there is no triangulation
+        res.update(
+            lp_value=lp_value,
+            lp_integral=False,
+            lp_source="solved",
+            lp={"formulation": "edge formulation with cuts on the faces with holes", "columns": columns},
+            weight=None,
+            weight_interval=None,
+            triangulation=None,
+            optimal=False,
+            guarantee="LP relaxation only: some face LP is fractional",
+        )
+        times["total"] = round(time.perf_counter() - t_start, 4)
+        res["timings"] = times
+        res["seconds"] = times["total"]
+        return _unscale(res, scale)
     tri_all = np.concatenate([p.reshape(-1, 3) for p in parts if p.size] or [np.zeros((0, 3))])
     tri_all = tri_all.astype(np.int64)
     ok, why = check_triangulation(P, tri_all, H)

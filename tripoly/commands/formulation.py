@@ -119,6 +119,13 @@ def register(subparsers: Any) -> None:
     m.add_argument(
         "--no-scale", action="store_true", help="never route to formulations.mwt (the at-scale solver)"
     )
+    m.add_argument(
+        "--lmt",
+        choices=("advanced", "edge"),
+        default="advanced",
+        help="at scale: 'advanced' (default) adds the triangle-level LMT rule after "
+        "Yousefi-Young's edge-level rules (fewer faces with holes); 'edge': their rules only",
+    )
     m.add_argument("--json", action="store_true", help="one line of JSON")
     add_limit_argument(m)
     m.set_defaults(func=run_mwt, fine=True)
@@ -229,6 +236,7 @@ def run_mwt(args: argparse.Namespace) -> int:
                 progress=lambda s: bar.set_postfix_str(s),
                 triangles="array",
                 threads=args.threads,
+                lmt=args.lmt,
             )
             out = dict(out)
             out.setdefault("solver", "formulations.mwt.solve_mwt")
