@@ -69,7 +69,7 @@ def convex_position_dp(A: PointConfiguration, t_start: float, c_start: float) ->
     gap = math.nextafter(2 * float(err[0]) + 4 * n * 2.0**-53 * hull_len, math.inf)
     w = float(cost[0]) + hull_len
     s = float(A.scale)
-    from formulations.mwt.solver import GAP_RTOL
+    from formulations.mwt.conventions import GAP_RTOL
 
     proven = gap <= GAP_RTOL * w
     return {
@@ -201,6 +201,6 @@ def other_objective(A: PointConfiguration, objective: str, formulation: str | No
 
 
 def _sorted(tri: np.ndarray) -> list[list[int]]:
-    from formulations.mwt.solver import sorted_triangles
+    from formulations.mwt.conventions import sorted_triangles
 
     return sorted_triangles(tri)

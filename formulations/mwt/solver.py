@@ -57,6 +57,7 @@ from typing import Any
 import numpy as np
 
 from formulations.mwt.candidates import delaunay, diamond_candidates, hull_polygon
+from formulations.mwt.conventions import GAP_RTOL, sorted_triangle_array, sorted_triangles
 from formulations.mwt.dp import triangulate_polygons_csr
 from formulations.mwt.exact import reduced_array, reduced_points, sqdist
 from formulations.mwt.faces import Faces, build_faces
@@ -70,12 +71,18 @@ from formulations.mwt.walk import walk_segments
 from geometry.configuration import PointConfiguration
 from geometry.errors import CertificateRejected, InvalidConfiguration
 
-__all__ = ["HEURISTICS", "mwt_skeleton", "plain_mwt", "solve_mwt", "weight_interval"]
+__all__ = [
+    "GAP_RTOL",
+    "HEURISTICS",
+    "mwt_skeleton",
+    "plain_mwt",
+    "solve_mwt",
+    "sorted_triangle_array",
+    "sorted_triangles",
+    "weight_interval",
+]
 
 HEURISTICS = ("diamond", "beta", "yxy", "mnn", "lmt")
-
-#: Relative gap (rigorous, see ``gap_bound``) up to which a triangulation is called optimal.
-GAP_RTOL = 1e-9
 
 #: Largest ``n`` of the convex-position DP for coordinates beyond 53 bits.
 CONVEX_DP_MAX_N = 2000
@@ -131,29 +138,6 @@ def _unscale(res: dict[str, Any], scale: int | Fraction) -> dict[str, Any]:
     if res.get("restricted_lp_value") is not None:
         res["restricted_lp_value"] = float(res["restricted_lp_value"] / scale)
     return res
-
-
-def sorted_triangle_array(tri: np.ndarray) -> np.ndarray:
-    """The triangles with sorted rows in lexicographic order, as an ``int32`` array (the
-    convention of :mod:`geometry.configuration`: a simplex is the sorted tuple of its
-    vertices, a triangulation the sorted list of its simplices).
-
-    >>> sorted_triangle_array(np.array([[4, 1, 0], [2, 0, 1]])).tolist()
-    [[0, 1, 2], [0, 1, 4]]
-    """
-    t = np.sort(np.asarray(tri).reshape(-1, 3), axis=1).astype(
-        np.int32 if tri.size and tri.max() < 2**31 else np.int64
-    )
-    return t[np.lexsort((t[:, 2], t[:, 1], t[:, 0]))]
-
-
-def sorted_triangles(tri: np.ndarray) -> list[list[int]]:
-    """:func:`sorted_triangle_array` as a list of ``[i, j, k]`` lists.
-
-    >>> sorted_triangles(np.array([[4, 1, 0], [2, 0, 1]]))
-    [[0, 1, 2], [0, 1, 4]]
-    """
-    return sorted_triangle_array(tri).tolist()
 
 
 def _edge_keys(tri: np.ndarray, n: int) -> np.ndarray:
