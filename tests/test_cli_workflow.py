@@ -164,3 +164,11 @@ def test_formulation_json_seconds_and_max_seconds(capsys: pytest.CaptureFixture[
     assert rc == 0 and out.count("\n") == 1
     assert r["variables"] == 56 and r["equations"] == 28  # C(8,3) triangles, C(8,2) edges
     assert isinstance(r["seconds"], float) and r["seconds"] >= 0
+
+
+def test_reproduce_json_is_one_line(capsys: pytest.CaptureFixture[str]) -> None:
+    rc, out, _ = run(capsys, "reproduce", "--only", "TI-prop1", "--json")
+    assert rc == 0 and out.count("\n") == 1
+    (r,) = json.loads(out)
+    assert r["claim"] == "TI-prop1" and r["verdict"] == "holds-on-instances"
+    assert r["numbers"]["disagreements"] == 0 and r["numbers"]["pairs"] > 0

@@ -76,7 +76,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
 
         write_claims_page(results, args.docs)
     if args.json:
-        print(json.dumps([r.to_json() for r in results], indent=1))
+        print(json.dumps([r.to_json() for r in results]))  # one line, as every --json
     else:
         print(format_table(results))
         total = sum(r.seconds for r in results)
