@@ -257,9 +257,54 @@ def hull_volume(P: Sequence[Point]) -> Fraction:
 
 
 def general_position(P: Sequence[Point]) -> bool:
-    """No d+1 points on a hyperplane."""
-    d = len(P[0])
-    return all(orient(P, s) != 0 for s in itertools.combinations(range(len(P)), d + 1))
+    """No d+1 points on a hyperplane.
+
+    In the plane and in space this runs in integers in ``O(n^2)`` / ``O(n^3)`` hashing
+    steps: for each point (pair of points) the primitive directions (plane normals) to all
+    others must be distinct; otherwise every ``(d+1)``-subset's orientation is computed.
+
+    >>> general_position([(Fraction(0), Fraction(0)), (Fraction(1), Fraction(0)), (Fraction(0), Fraction(1))])
+    True
+    >>> general_position([(Fraction(0), Fraction(0)), (Fraction(1), Fraction(1)), (Fraction(1, 2), Fraction(1, 2))])
+    False
+    """
+    d, n = len(P[0]), len(P)
+    if d not in (2, 3):
+        return all(orient(P, s) != 0 for s in itertools.combinations(range(n), d + 1))
+    L = math.lcm(*(x.denominator for p in P for x in p))
+    Q = [tuple(int(x * L) for x in p) for p in P]
+
+    def primitive(v: tuple[int, ...]) -> tuple[int, ...] | None:
+        g = math.gcd(*v)
+        if g == 0:
+            return None
+        v = tuple(x // g for x in v)
+        return v if next(x for x in v if x) > 0 else tuple(-x for x in v)
+
+    if d == 2:
+        for i in range(n):
+            seen: set[tuple[int, ...] | None] = set()
+            for j in range(n):
+                if j != i:
+                    u = primitive((Q[j][0] - Q[i][0], Q[j][1] - Q[i][1]))
+                    if u is None or u in seen:
+                        return False
+                    seen.add(u)
+        return True
+    for i in range(n):
+        for j in range(i + 1, n):
+            a = tuple(Q[j][c] - Q[i][c] for c in range(3))
+            normals: set[tuple[int, ...] | None] = set()
+            for k in range(n):
+                if k in (i, j):
+                    continue
+                b = tuple(Q[k][c] - Q[i][c] for c in range(3))
+                cr = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+                u = primitive(cr)
+                if u is None or u in normals:  # three collinear, or four coplanar points
+                    return False
+                normals.add(u)
+    return True
 
 
 # ---------------------------------------------------------------------- systems

@@ -33,11 +33,11 @@ def _empty_count(P: list[X.Point]) -> int | None:
 
 @verifies("TI-tables", proves="holds-on-instances")
 def verify_tables(cert: dict[str, Any]) -> str:
-    """Per instance: ``n``, ``d``, ``rows`` (= C(n, d)), ``columns`` (empty d-simplices).
-    The columns are re-counted (and general position checked) for the small instances
-    (:data:`TABLES_RECOUNT`, first instance of each size); larger ones are only checked for
-    their size and row count -- counting their empty simplices needs the vectorized code
-    the verifier does not use."""
+    """Per instance: ``n``, ``d``, general position, ``rows`` (= C(n, d)), ``columns``
+    (empty d-simplices).  General position is checked on every instance
+    (:func:`proofs.exact.general_position`, in integers); the columns are re-counted for the
+    small instances (:data:`TABLES_RECOUNT`, first instance of each size) -- counting the
+    empty simplices of the larger ones needs the vectorized code the verifier does not use."""
     from math import comb
 
     checked, sizes = [], set()
@@ -51,6 +51,8 @@ def verify_tables(cert: dict[str, Any]) -> str:
             w["rows"] == comb(n, d),
             f"instance {i}: Formulation 2 has C({n},{d}) = {comb(n, d)} rows in general position, the certificate says {w['rows']}",
         )
+        # the C(n, d) rows need general position: checked on every instance (in integers)
+        require(X.general_position(P), f"instance {i}: the points are not in general position")
         if n <= TABLES_RECOUNT.get(d, 0) and (n, d) not in sizes:
             sizes.add((n, d))
             c = _empty_count(P)

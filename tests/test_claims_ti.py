@@ -249,6 +249,19 @@ def test_tables_rows_and_columns() -> None:
     bad = copy.deepcopy(cert)
     bad["witness"]["instances"][0]["columns"] += 1
     assert rejected(bad)
+    # a point of the largest planar instance (beyond the re-count) moved onto the segment of
+    # two others, digest recomputed: the rows C(n, d) need general position, checked everywhere
+    k = max(
+        (i for i, b in enumerate(cert["configurations"]) if len(b["points"][0]) == 2),
+        key=lambda i: len(cert["configurations"][i]["points"]),
+    )
+    block = cert["configurations"][k]
+    pts = copy.deepcopy(block["points"])
+    pts[0] = [str((Fraction(pts[1][c]) + Fraction(pts[2][c])) / 2) for c in range(2)]
+    bad = copy.deepcopy(cert)
+    bad["configurations"][k] = config_entry(pts, block.get("name", ""))
+    with pytest.raises(CertificateRejected, match="general position"):
+        verify(bad)
 
 
 @pytest.mark.slow
@@ -296,3 +309,27 @@ def test_figures_delaunay_against_optima() -> None:
     w["triangulations"]["D"] = w["triangulations"]["W"]
     w["counts"]["D"] = w["counts"]["W"]
     assert rejected(bad)
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_verifier_general_position_matches_orientations(d: int) -> None:
+    """proofs.exact.general_position (integer hashing of directions / plane normals) equals
+    the definition (no d+1 points with orientation 0) on random small grids, degenerate ones
+    included."""
+    import itertools
+    import random
+
+    from proofs import exact as X  # noqa: N812
+
+    rng = random.Random(7 + d)
+    outcomes = set()
+    for _ in range(60):
+        n = rng.randint(d + 1, 9)
+        pts = {tuple(Fraction(rng.randint(0, 4), rng.choice([1, 2])) for _ in range(d)) for _ in range(n)}
+        P = sorted(pts)
+        if len(P) < d + 1:
+            continue
+        truth = all(X.orient(P, s) != 0 for s in itertools.combinations(range(len(P)), d + 1))
+        assert X.general_position(P) == truth
+        outcomes.add(truth)
+    assert outcomes == {True, False}
