@@ -74,8 +74,11 @@ __all__ = [
 #: An inner engine: ``engine(constraints, n)`` returns the vertices of a bounded H-polytope.
 Engine = Callable[[Sequence[Constraint], int], list[Vector]]
 
-#: Recurse on a tangent cone when more than ``dim + RECURSE_EXCESS`` rows are tight.
-RECURSE_EXCESS = 12
+#: Recurse on a tangent cone when more than ``dim + RECURSE_EXCESS`` rows are tight.  Above
+#: :data:`AUTO_NORMALIZ_EXCESS`, so with engine ``"auto"`` and Normaliz installed those cones
+#: go to Normaliz: on the heptagon cut polytope a threshold of 12 cost 57 s of CPU (85
+#: recursions, 8,171 subproblems) against 14 s without recursion.
+RECURSE_EXCESS = 40
 
 #: Engine ``"auto"``: tangent cones with more than ``dim + AUTO_NORMALIZ_EXCESS`` tight rows go
 #: to Normaliz (measured on the heptagon cut polytopes, docs/performance.md).
