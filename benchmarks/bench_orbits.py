@@ -163,6 +163,12 @@ def markdown(results: list[tuple[Target, dict[str, Any] | None, float]], budget:
         "lexicographic minimum of its orbit; coordinates are the edges (or triangles) in the "
         "order of `tripoly polytope NAME CONFIG --json`.",
         "",
+        "Targets run in separate processes at different times (load average 3-19 on 2 cores); "
+        "CPU s counts tripoly's process and its Normaliz runs (not the facet step of P_ind).  "
+        "'Not finished' means not within that budget under that load, not that the method "
+        "cannot do it.  Regenerate with `benchmarks/bench_orbits.py` (all targets) or "
+        "`--only KEY` then `--render`.",
+        "",
         "| target | group | vertices | integral | orbits | fractional orbits | facets (orbits) | wall s (CPU s) | note |",
         "|---|---|---|---|---|---|---|---|---|",
     ]

@@ -330,3 +330,11 @@ def test_normaliz_tangent_cones_agree(monkeypatch: pytest.MonkeyPatch) -> None:
     R = vertex_orbits(P.constraints, P.ambient_dimension, engine="auto", recurse_excess=1000)
     assert R.stats.get("normaliz", 0) > 0
     assert R.expand() == P.vertices
+
+
+@pytest.mark.slow
+def test_heptagon_p_ind_facets_by_orbit() -> None:
+    P = build_polytope("P_ind", by_name("convex:7"))
+    Fo = P.facet_orbits()
+    assert Fo.group.order == 14 and Fo.n_total == 283
+    assert Fo.expand() == P.facet_inequalities
