@@ -91,3 +91,21 @@ def test_cli_flips(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["flips", "mother"]) == 0
     assert "30 flips" in capsys.readouterr().out
     assert main(["flips", "random:4:d=3:seed=1:gp=0:bound=1"]) == 2
+
+
+def test_cli_flips_and_regularity_time_limits(capsys: pytest.CaptureFixture[str]) -> None:
+    """--max-seconds: a finished run answers as without it; a run past the limit exits 3."""
+    from tripoly.cli import main
+
+    assert main(["flips", "mother", "--json", "--max-seconds", "60"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"triangulations": 18, "flips": 30, "components": 1}
+    assert main(["flips", "grid:3x4", "--max-seconds", "0.5"]) == 3
+    assert "--max-seconds" in capsys.readouterr().err
+    from geometry.enumeration import triangulations
+    from geometry.named import mother
+    from geometry.regularity import regularity
+
+    T = next(iter(triangulations(mother())))
+    rc = main(["regularity", "mother", json.dumps(T.sorted_simplices()), "--json", "--max-seconds", "60"])
+    assert rc == 0
+    assert json.loads(capsys.readouterr().out)["regular"] == regularity(T).regular

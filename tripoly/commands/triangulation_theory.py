@@ -77,8 +77,9 @@ def triangulation_from_text(A: PointConfiguration, text: str) -> Triangulation:
 
 
 def register(subparsers: Any) -> None:
-    """Add ``tripoly regularity`` and ``tripoly flips``."""
+    """Add ``tripoly regularity``, ``flips``, ``triangulate`` and ``symmetries``."""
     from tripoly.cli import add_config_argument
+    from tripoly.timelimit import add_max_seconds_argument
 
     r = subparsers.add_parser(
         "regularity",
@@ -91,6 +92,7 @@ def register(subparsers: Any) -> None:
     r.add_argument("triangulation", metavar="TRIANGULATION", help="JSON list of simplices, or a file")
     r.add_argument("--certificate", metavar="FILE", help="write the certificate (tripoly verify FILE)")
     r.add_argument("--json", action="store_true", help="print the result as one line of JSON")
+    add_max_seconds_argument(r)
     r.set_defaults(func=cmd_regularity)
 
     f = subparsers.add_parser(
@@ -105,6 +107,7 @@ def register(subparsers: Any) -> None:
     f.add_argument(
         "--json", action="store_true", help='print {"triangulations": N, "flips": E, "components": c}'
     )
+    add_max_seconds_argument(f)
     f.set_defaults(func=cmd_flips)
 
     t = subparsers.add_parser(
@@ -139,8 +142,10 @@ def cmd_regularity(args: argparse.Namespace) -> int:
 
     A = config_from_args(args)
     A.require_full_dimension("a triangulation")
+    from tripoly.commands._limits import bounded
+
     T = triangulation_from_text(A, args.triangulation)
-    r = regularity(T, check=True)
+    r = bounded(lambda: regularity(T, check=True), args.max_seconds, "the regularity test")
     out: dict[str, Any] = {"regular": r.regular}
     if r.regular:
         out["heights"] = list(r.heights or ())
@@ -173,19 +178,24 @@ def cmd_flips(args: argparse.Namespace) -> int:
     """Handler of ``tripoly flips``."""
     from geometry.flips import flip_graph
     from tripoly.cli import config_from_args, print_json, progress_for, require_holdable
+    from tripoly.commands._limits import bounded
 
     A = config_from_args(args)
     A.require_full_dimension("a triangulation")
-    require_holdable(A, "tripoly flips", args.fine)
-    with progress_for(args, desc="flips") as bar:
-        G = flip_graph(A, fine=args.fine, regular=args.regular, progress=bar)
-    import networkx as nx
 
-    out = {
-        "triangulations": G.number_of_nodes(),
-        "flips": G.number_of_edges(),
-        "components": nx.number_connected_components(G) if G.number_of_nodes() else 0,
-    }
+    def work() -> dict[str, int]:
+        import networkx as nx
+
+        require_holdable(A, "tripoly flips", args.fine)
+        with progress_for(args, desc="flips") as bar:
+            G = flip_graph(A, fine=args.fine, regular=args.regular, progress=bar)
+        return {
+            "triangulations": G.number_of_nodes(),
+            "flips": G.number_of_edges(),
+            "components": nx.number_connected_components(G) if G.number_of_nodes() else 0,
+        }
+
+    out = bounded(work, args.max_seconds, "the flip graph")
     if args.json:
         print_json(out)
         return 0
