@@ -246,6 +246,65 @@ def _normalized(paths: set[str]) -> list[str]:
 
 
 # ---------------------------------------------------------------------- checking
+#: A configuration name is regenerated only when its numeric fields (seeds and bounds
+#: aside) stay below this, so a hostile name cannot make the check slow.
+NAMED_INSTANCE_MAX_FIELD = 400
+
+
+def _check_named_instances(cert: dict[str, Any], claim: str) -> None:
+    """Tie each configuration to its name: a block whose ``name`` is a reproducible spec of
+    :func:`geometry.named.by_name` (``convex:7``, ``random:12:seed=3:bound=1000``,
+    ``unit-cube:10:seed=0``, ...) must carry exactly those points, in that order.  Names that
+    are not specs (a user's file, an instance built by a claim) are not tied.
+
+    >>> from geometry.named import convex_polygon
+    >>> from proofs.certificate import config_from
+    >>> block = config_from(convex_polygon(5))
+    >>> _check_named_instances({"configuration": block}, "demo")
+    >>> block["points"][0] = ["7", "7"]
+    >>> _check_named_instances({"configuration": block}, "demo")
+    Traceback (most recent call last):
+    ...
+    geometry.errors.CertificateRejected: demo: configuration 'convex:5' does not carry the points of that named configuration (point 0 differs)
+    """
+    import re
+
+    from geometry.errors import InvalidConfiguration
+    from geometry.named import by_name
+
+    blocks = cert.get("configurations")
+    if not isinstance(blocks, list):
+        blocks = [cert.get("configuration")]
+    for block in blocks:
+        if not isinstance(block, dict):
+            continue
+        name, pts = block.get("name"), block.get("points")
+        if not isinstance(name, str) or not isinstance(pts, list) or not name or len(name) > 200:
+            continue
+        fields = [int(x) for x in re.findall(r"(?<![=\d])(\d+)", re.sub(r"(seed|bound)=\d+", "", name))]
+        if any(x > NAMED_INSTANCE_MAX_FIELD for x in fields):
+            continue
+        try:
+            A = by_name(name)
+        except (InvalidConfiguration, ValueError):
+            continue
+        require(
+            len(pts) == A.n,
+            f"{claim}: configuration {name!r} has {A.n} points, the certificate gives {len(pts)}",
+        )
+        for i, (p, q) in enumerate(zip(pts, A.points, strict=True)):
+            ok = isinstance(p, list) and len(p) == len(q)
+            if ok:
+                from proofs.exact import parse_rational
+
+                ok = all(parse_rational(a, f"{name} point {i}") == b for a, b in zip(p, q, strict=True))
+            require(
+                ok,
+                f"{claim}: configuration {name!r} does not carry the points of that named configuration "
+                f"(point {i} differs)",
+            )
+
+
 def check(cert: dict[str, Any]) -> Report:
     """Verify a certificate: the verdict its witness proves must be the stated one, every
     recomputable entry of ``numbers`` must agree, every witness part must be read.
@@ -276,6 +335,7 @@ def check(cert: dict[str, Any]) -> Report:
     numbers = cert.get("numbers", {})
     if not isinstance(numbers, dict):
         raise MalformedCertificate(f"{claim}: numbers must be a JSON object")
+    _check_named_instances(cert, claim)
     seen: set[str] = set()
     every: set[str] = set()
     tracked = {**cert, "witness": _track(cert["witness"], "witness", seen, every)}

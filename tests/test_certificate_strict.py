@@ -178,3 +178,21 @@ def test_file_size_limit(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Non
     monkeypatch.setattr(cmod, "MAX_BYTES", 100)
     with pytest.raises(MalformedCertificate, match="more than the limit"):
         cmod.read_certificate(f)
+
+
+def test_a_named_instance_is_tied_to_its_name(tmp_path: Path) -> None:
+    """A certificate about ``random:7:seed=2:bound=1000`` whose points were moved (digest
+    recomputed) is rejected: the name is a reproducible spec and is regenerated (#15 item 3);
+    the untouched certificate verifies."""
+    from geometry.errors import CertificateRejected
+    from proofs.verifier import verify
+
+    cert_file = tmp_path / "c.json"
+    rc = cli.main(["check", "p2-in-p0", "random:7:seed=2:bound=1000", "--certificate", str(cert_file)])
+    assert rc == 0
+    cert = json.loads(cert_file.read_text())
+    assert cert["configurations"][0]["name"] == "random:7:seed=2:bound=1000"
+    verify(cert)
+    bad = moved(cert, point=0, near=(1, 2, 3))
+    with pytest.raises(CertificateRejected, match="does not carry the points of that named configuration"):
+        verify(bad)
