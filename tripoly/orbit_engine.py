@@ -181,31 +181,14 @@ def dask_mapper(workers: int = 1, scheduler: str | None = None) -> Iterator[Call
     ``tripoly search`` uses), or the running cluster at ``scheduler`` (``tcp://HOST:PORT``).
     The system is scattered once; each call maps over one batch of orbit representatives.
     """
-    from dask.distributed import Client, LocalCluster
+    from tripoly.search.engine import dask_client
 
-    from geometry.errors import InvalidConfiguration
+    with dask_client(workers, scheduler) as client:
 
-    cluster = None
-    if scheduler:
-        try:
-            client = Client(scheduler, timeout="30s")
-        except (OSError, TimeoutError, ValueError) as e:
-            raise InvalidConfiguration(f"--scheduler {scheduler}: cannot connect ({e})") from None
-    else:
-        cluster = LocalCluster(
-            n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
-        )
-        client = Client(cluster)
+        def mapper(function: Callable[..., Any], items: Sequence[Any]) -> list[Any]:
+            return list(client.gather(client.map(function, list(items), pure=False)))
 
-    def mapper(function: Callable[..., Any], items: Sequence[Any]) -> list[Any]:
-        return list(client.gather(client.map(function, list(items), pure=False)))
-
-    try:
         yield mapper
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
 
 
 def run_orbits(

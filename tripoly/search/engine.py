@@ -35,6 +35,7 @@ import json
 import time
 import traceback
 from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -289,11 +290,13 @@ def run_batch(params: SearchParams, trials: list[int], claim: SearchClaim | None
     return [run_trial(params, i, claim) for i in trials]
 
 
-def _results_dask(
-    params: SearchParams, todo: list[int], claim: SearchClaim | None, workers: int, scheduler: str | None,
-    deadline: float | None = None, seconds: float | None = None,
-) -> Iterator[TrialRecord]:  # fmt: skip
-    from dask.distributed import Client, LocalCluster, wait
+@contextmanager
+def dask_client(workers: int = 1, scheduler: str | None = None) -> Iterator[Any]:
+    """A :class:`dask.distributed.Client`: of the running cluster at ``scheduler``
+    (``tcp://HOST:PORT``, exit 2 when it cannot be reached), or of a LocalCluster of
+    ``workers`` single-threaded processes; both are closed on exit.  Shared by the search,
+    the gap hunt and the orbit engine."""
+    from dask.distributed import Client, LocalCluster
 
     cluster = None
     if scheduler:
@@ -309,6 +312,36 @@ def _results_dask(
         )
         client = Client(cluster)
     try:
+        yield client
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def wait_first(
+    client: Any, pending: set[Any], deadline: float | None, time_up: Callable[[], None]
+) -> tuple[set[Any], set[Any]]:
+    """``(done, pending)`` once a future of ``pending`` finishes; past ``deadline`` the pending
+    futures are cancelled and ``time_up()`` raises the caller's time-limit error."""
+    from dask.distributed import wait
+
+    timeout = None if deadline is None else max(0.01, deadline - time.monotonic())
+    try:
+        done, rest = wait(pending, timeout=timeout, return_when="FIRST_COMPLETED")
+    except TimeoutError:
+        done, rest = set(), pending
+    if not done:
+        client.cancel(list(rest))
+        time_up()
+    return set(done), set(rest)
+
+
+def _results_dask(
+    params: SearchParams, todo: list[int], claim: SearchClaim | None, workers: int, scheduler: str | None,
+    deadline: float | None = None, seconds: float | None = None,
+) -> Iterator[TrialRecord]:  # fmt: skip
+    with dask_client(workers, scheduler) as client:
         nworkers = max(len(client.scheduler_info().get("workers", {})), workers if not scheduler else 1, 1)
         # small batches: few enough tasks to amortize overhead, enough to balance the load
         size = max(1, min(20, len(todo) // (6 * nworkers)))
@@ -321,24 +354,13 @@ def _results_dask(
             if len(pending) >= window:
                 break
         while pending:
-            timeout = None if deadline is None else max(0.01, deadline - time.monotonic())
-            try:
-                done, pending = wait(pending, timeout=timeout, return_when="FIRST_COMPLETED")
-            except TimeoutError:
-                done = set()
-            if not done:
-                client.cancel(list(pending))
-                _time_up(deadline, seconds)
+            done, pending = wait_first(client, pending, deadline, lambda: _time_up(deadline, seconds))
             for fut in done:
                 recs = fut.result()
                 nxt = next(it, None)
                 if nxt is not None:
                     pending.add(client.submit(run_batch, params, nxt, claim, pure=False))
                 yield from recs
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
 
 
 def search(

@@ -170,28 +170,14 @@ def _chains_inprocess(
 def _chains_dask(
     jobs: list[tuple[Any, ...]], workers: int, deadline: float | None = None, seconds: float | None = None
 ) -> Iterator[dict[str, Any]]:
-    from dask.distributed import Client, LocalCluster, wait
+    from tripoly.search.engine import dask_client, wait_first
 
-    cluster = LocalCluster(
-        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
-    )
-    client = Client(cluster)
-    try:
+    with dask_client(workers) as client:
         pending = {client.submit(run_chain, *j, pure=False) for j in jobs}
         while pending:
-            timeout = None if deadline is None else max(0.01, deadline - time.monotonic())
-            try:
-                done, pending = wait(pending, timeout=timeout, return_when="FIRST_COMPLETED")
-            except TimeoutError:
-                done = set()
-            if not done:
-                client.cancel(list(pending))
-                _time_up(deadline, seconds)
+            done, pending = wait_first(client, pending, deadline, lambda: _time_up(deadline, seconds))
             for f in done:
                 yield f.result()
-    finally:
-        client.close()
-        cluster.close()
 
 
 def gap_search(
