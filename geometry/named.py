@@ -18,6 +18,8 @@ spec                       configuration
 ``random:N``               N seeded random integer points in general position in R^2
 ``random3d:N``             the same in R^3
 ``unit-cube:N``            N random rational points in [0, 1]^3 (Tajima-Imai §4.2)
+``star-polygon:N``         N seeded random points sorted by angle around their centroid (a
+                           star-shaped simple polygon; Yousefi-Young §4.1 experiments)
 ``mother``                 the mother of all examples: 6 points, 18 triangulations, 16 regular
 ``simplex-product:K:L``    the vertices of the product of simplices Δ_K × Δ_L
 =========================  ==========================================================
@@ -75,6 +77,7 @@ __all__ = [
     "random_uniform",
     "simplex",
     "simplex_product",
+    "star_polygon",
     "unit_cube_random",
 ]
 
@@ -587,6 +590,62 @@ def unit_cube_random(
     return PointConfiguration(pts, name=":".join(fields))
 
 
+def _angular_order(vec: Sequence[tuple[Fraction, Fraction]]) -> list[int]:
+    """Indices of the nonzero vectors ``vec`` by exact angle in ``(-pi, pi]`` (the order of
+    ``atan2``): lower half-plane, positive x-axis, upper half-plane, negative x-axis, and
+    counter-clockwise by cross product within each."""
+    import functools
+
+    def part(v: tuple[Fraction, Fraction]) -> int:
+        dx, dy = v
+        if dy < 0:
+            return 0
+        if dy == 0:
+            return 1 if dx > 0 else 3
+        return 2
+
+    def cmp(i: int, j: int) -> int:
+        gi, gj = part(vec[i]), part(vec[j])
+        if gi != gj:
+            return -1 if gi < gj else 1
+        cross = vec[i][0] * vec[j][1] - vec[i][1] * vec[j][0]
+        return -1 if cross > 0 else (1 if cross < 0 else 0)
+
+    return sorted(range(len(vec)), key=functools.cmp_to_key(cmp))
+
+
+def star_polygon(n: int, seed: int = 0, bound: int = 1000) -> PointConfiguration:
+    """``n`` seeded random integer points in ``[0, bound)^2`` (general position) in the
+    counter-clockwise order of their angle around the centroid: the vertices of a simple,
+    star-shaped polygon, as in the simple-polygon experiments of Yousefi-Young §4.1.
+
+    The order is exact (half-plane and cross-product comparisons, the same order as
+    ``atan2`` from the angle just above -pi); the polygon is accepted when every turn
+    around the centroid is counter-clockwise and less than pi, otherwise the seed advances
+    by 1000.  The name carries the seed that was accepted, so ``by_name(A.name) == A``.
+
+    Examples
+    --------
+    >>> A = star_polygon(8, seed=1)
+    >>> A.n, by_name(A.name) == A, A.name.startswith("star-polygon:8:seed=")
+    (8, True, True)
+    """
+    if n < 3:
+        raise InvalidConfiguration(f"star-polygon: needs at least 3 points, got {n}")
+    while True:
+        A = random_uniform(n, 2, seed, bound, True)
+        cx = sum((p[0] for p in A.points), Fraction(0)) / n
+        cy = sum((p[1] for p in A.points), Fraction(0)) / n
+        vec = [(p[0] - cx, p[1] - cy) for p in A.points]
+
+        order = _angular_order(vec)
+        ring = [vec[i] for i in order]
+        if all(ring[i][0] * ring[(i + 1) % n][1] - ring[i][1] * ring[(i + 1) % n][0] > 0 for i in range(n)):
+            name = f"star-polygon:{n}:seed={seed}" + ("" if bound == 1000 else f":bound={bound}")
+            return PointConfiguration([A.points[i] for i in order], name=name)
+        seed += 1000
+
+
 # ---------------------------------------------------------------------- registry
 NAMED: dict[str, Callable[..., PointConfiguration]] = {
     "pentagon-center": pentagon_center,
@@ -601,6 +660,7 @@ NAMED: dict[str, Callable[..., PointConfiguration]] = {
     "random3d": random_3d,
     "unit-cube": unit_cube_random,
     "mother": mother,
+    "star-polygon": star_polygon,
     "simplex-product": simplex_product,
 }
 """The configuration families by spec name (``grid`` also covers ``grid:AxBxC``)."""
@@ -618,6 +678,7 @@ USAGE: dict[str, str] = {
     "random3d": "random3d:N[:seed=S][:bound=B][:gp=0]",
     "unit-cube": "unit-cube:N[:seed=S][:denominator=Q]",
     "mother": "mother",
+    "star-polygon": "star-polygon:N[:seed=S][:bound=B]",
     "simplex-product": "simplex-product:K:L",
 }
 """How to write each spec (shown in error messages and by the CLI)."""
@@ -629,6 +690,7 @@ _OPTIONS: dict[str, set[str]] = {
     "random": {"seed", "bound", "d", "gp"},
     "random3d": {"seed", "bound", "gp"},
     "unit-cube": {"seed", "denominator", "d"},
+    "star-polygon": {"seed", "bound"},
 }
 _POSITIONAL: dict[str, tuple[int, int]] = {
     "pentagon-center": (0, 0),
@@ -643,6 +705,7 @@ _POSITIONAL: dict[str, tuple[int, int]] = {
     "random3d": (1, 1),
     "unit-cube": (1, 1),
     "mother": (0, 0),
+    "star-polygon": (1, 1),
     "simplex-product": (2, 2),
 }
 

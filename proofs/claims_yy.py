@@ -338,26 +338,12 @@ def convex_dp_structure(A: PointConfiguration) -> bool:
 
 
 def _star_polygon(n: int, seed: int) -> tuple[PointConfiguration, list[int]]:
-    """Random points sorted by angle around their centroid: a simple (star-shaped)
-    polygon, checked exactly (every turn around the centroid is counter-clockwise and
-    less than pi); the seed is advanced until that holds."""
-    import math as _m
+    """The star-shaped polygon ``star-polygon:n:seed=S`` of :func:`geometry.named.star_polygon`
+    (a reproducible spec, so the verifier ties the certificate's points to the name) and its
+    vertex order."""
+    from geometry.named import star_polygon
 
-    from geometry.named import random_planar
-
-    while True:
-        A = random_planar(n, seed=seed, bound=BOUND)
-        cx = sum(p[0] for p in A.points) / n
-        cy = sum(p[1] for p in A.points) / n
-        order = sorted(
-            range(n), key=lambda i: _m.atan2(float(A.points[i][1] - cy), float(A.points[i][0] - cx))
-        )
-        pts = [A.points[i] for i in order]
-        cen = (Fraction(cx), Fraction(cy))
-        ok = all(_orient_pt(cen, pts[i], pts[(i + 1) % n]) > 0 for i in range(n))
-        if ok:
-            return PointConfiguration(pts, name=f"star-polygon:{n}:seed={seed}"), list(range(n))
-        seed += 1000
+    return star_polygon(n, seed=seed, bound=BOUND), list(range(n))
 
 
 def polygon_triangles(A: PointConfiguration, order: Sequence[int]) -> list[Tri]:

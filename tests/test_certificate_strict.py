@@ -196,3 +196,25 @@ def test_a_named_instance_is_tied_to_its_name(tmp_path: Path) -> None:
     bad = moved(cert, point=0, near=(1, 2, 3))
     with pytest.raises(CertificateRejected, match="does not carry the points of that named configuration"):
         verify(bad)
+
+
+def test_star_polygon_instances_are_tied_to_their_names() -> None:
+    """YY-polygon's simple polygons are ``star-polygon:N:seed=S`` specs (geometry.named), so a
+    certificate block with a moved or deleted point no longer passes as that instance."""
+    from geometry.errors import CertificateRejected
+    from geometry.named import by_name, star_polygon
+    from proofs.certificate import config_from
+    from proofs.verifier import _check_named_instances
+
+    A = star_polygon(9, seed=4)
+    assert by_name(A.name) == A
+    block = config_from(A)
+    _check_named_instances({"configuration": block}, "YY-polygon")
+    moved_block = json.loads(json.dumps(block))
+    moved_block["points"][3] = [str(int(moved_block["points"][3][0]) + 1), moved_block["points"][3][1]]
+    with pytest.raises(CertificateRejected, match=r"point 3 differs"):
+        _check_named_instances({"configuration": moved_block}, "YY-polygon")
+    short = json.loads(json.dumps(block))
+    del short["points"][-1]
+    with pytest.raises(CertificateRejected, match="has 9 points"):
+        _check_named_instances({"configuration": short}, "YY-polygon")
