@@ -1,28 +1,21 @@
-"""lrs (lrslib) as a second enumeration backend: it must agree exactly with cdd.
-
-Reference values: pentagon+center P2 has 17 vertices, 16 integral (Tajima-Imai §2.5), its
-fine P2 12 vertices; the convex hexagon's diagonal polytope with clique, odd-cycle and
-convex-polygon cuts has 45 vertices, all integral (Kyoda et al., = P_ind); the d-cube
-2^d vertices and 2d facets.  Every test compares lrs's answer with cddlib's on the same
-polytope, so either program being wrong fails it.
+"""lrs (lrslib) as a second enumeration backend: its file format, errors, time limits and
+the measured ``auto`` rule.  Its agreement with cddlib on the paper's polytopes, random
+polytopes and degenerate, unbounded and empty systems is tested, with Normaliz's, in
+tests/test_backends_agree.py.
 """
 
 from __future__ import annotations
 
-import itertools
 import os
 import stat
 from fractions import Fraction as F  # noqa: N817
 
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
 
 from geometry.errors import InvalidConfiguration, SolverFailed
-from geometry.named import convex_polygon, pentagon_center, random_3d, random_planar
+from geometry.named import convex_polygon, pentagon_center, random_planar
 from polytopes.builders import P2
-from polytopes.constraint import Constraint
-from polytopes.edge import P_ind, build
+from polytopes.edge import P_ind
 from polytopes.lrs import (
     EnumerationTimeout,
     choose_backend,
@@ -36,24 +29,11 @@ from polytopes.polytope import Polytope
 needs_lrs = pytest.mark.skipif(not lrs_available(), reason="lrs (lrslib) is not installed")
 
 
-def both(P: Polytope) -> tuple[Polytope, Polytope]:
-    return P.with_backend("cdd"), P.with_backend("lrs")
-
-
 def assert_same_vertices(P: Polytope) -> Polytope:
-    c, lr = both(P)
+    c, lr = P.with_backend("cdd"), P.with_backend("lrs")
     assert lr.backend == "lrs" and c.backend == "cdd"
     assert lr.vertices == c.vertices
     assert lr.rays == c.rays and lr.lines == c.lines
-    return lr
-
-
-def assert_same_facets(P: Polytope) -> Polytope:
-    """Facets of the V-polytope through lrs equal cdd's, and also the H side's."""
-    V = Polytope.from_v(P.labels, P.vertices, P.rays, P.lines)
-    c, lr = both(V)
-    assert lr.facets == c.facets
-    assert lr.facets == P.facets
     return lr
 
 
@@ -89,154 +69,6 @@ def test_lrs_text_round_trips_through_the_parser():
     out = parse_lrs(text)
     assert out.representation == "H" and out.linearity == frozenset({1})
     assert out.rows == tuple(tuple(F(x) for x in r) for r in rows)
-
-
-# ------------------------------------------------------------------ the paper's values
-@needs_lrs
-def test_pentagon_center_p2_17_vertices():
-    P = P2(pentagon_center())
-    lr = assert_same_vertices(P)
-    assert len(lr.vertices) == 17
-    integ = lr.is_integral()
-    assert len(integ.integral_vertices) == 16
-    assert integ.fractional_vertices and all(x in (0, F(1, 2), 1) for x in integ.fractional_vertices[0])
-    assert_same_facets(P)
-
-
-@needs_lrs
-def test_pentagon_center_fine_p2_12_vertices():
-    lr = assert_same_vertices(P2(pentagon_center(), fine=True))
-    assert len(lr.vertices) == 12 and len(lr.integral_vertices) == 11
-
-
-@needs_lrs
-def test_hexagon_edge_polytopes():
-    A = convex_polygon(6)
-    some = build("P_rel", A, cuts=["clique", "odd-cycle"])
-    lr = assert_same_vertices(some)
-    assert lr.fractional_vertices  # clique + odd-cycle cuts are not enough
-    full = build("P_rel", A, cuts=["clique", "odd-cycle", "convex-polygon"])
-    lr = assert_same_vertices(full)
-    assert len(lr.vertices) == 45 and lr.is_integral().integral
-    ind = P_ind(A).with_backend("lrs")  # V-described: lrs computes its facets
-    assert ind.facets == P_ind(A).facets
-    assert Polytope.from_h(ind.labels, ind.facets).equals(full)
-
-
-@needs_lrs
-@pytest.mark.parametrize("d", [3, 5])
-def test_cube(d):
-    labels = tuple(range(d))
-    rows = [Constraint.from_dict(labels, {i: 1}, 0, sense=">=") for i in labels]
-    rows += [Constraint.from_dict(labels, {i: 1}, 1) for i in labels]
-    P = Polytope.from_h(labels, rows)
-    lr = assert_same_vertices(P)
-    assert set(lr.vertices) == {tuple(map(F, v)) for v in itertools.product((0, 1), repeat=d)}
-    facets = assert_same_facets(P)
-    assert len(facets.facet_inequalities) == 2 * d
-
-
-@needs_lrs
-@pytest.mark.parametrize("seed", range(3))
-def test_random_configurations_p2(seed):
-    """lrs is slow on these degenerate systems (docs/performance.md): 6 points in the plane,
-    7 in space."""
-    lr = assert_same_vertices(P2(random_planar(6, seed=seed)))
-    assert len(lr.integral_vertices) >= 1
-    if seed == 2:
-        assert_same_vertices(P2(random_3d(7, seed=seed)))
-
-
-# ---------------------------------------------------------------- hypothesis properties
-points = st.integers(2, 4).flatmap(
-    lambda d: st.lists(st.tuples(*[st.integers(-4, 4)] * d), min_size=1, max_size=10)
-)
-
-
-@needs_lrs
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(points)
-def test_random_polytopes_agree(pts):
-    """V -> facets by lrs and by cdd; those facets as H -> vertices by lrs and by cdd."""
-    labels = tuple(range(len(pts[0])))
-    V = Polytope.from_v(labels, pts)
-    c, lr = both(V)
-    assert lr.facets == c.facets
-    H = Polytope.from_h(labels, lr.facets)
-    assert_same_vertices(H)
-    assert H.vertices == V.vertices
-
-
-@needs_lrs
-@settings(max_examples=30, deadline=None)
-@given(
-    st.lists(
-        st.tuples(st.integers(-3, 3), st.integers(-3, 3), st.integers(-3, 3), st.integers(-2, 4)),
-        min_size=1,
-        max_size=8,
-    )
-)
-def test_random_h_systems_agree(rows):
-    """Random H-systems in R^3: bounded, unbounded, with lines, lower-dimensional or empty."""
-    labels = ("x", "y", "z")
-    P = Polytope.from_h(labels, [Constraint(r[:3], r[3]) for r in rows])
-    assert_same_vertices(P)
-
-
-# ------------------------------------------------------------------- unbounded, degenerate
-@needs_lrs
-def test_cone_apex_and_rays():
-    labels = ("x", "y")
-    cone = Polytope.from_h(
-        labels,
-        [Constraint((F(-1), F(0)), F(0)), Constraint((F(-1), F(-1)), F(0)), Constraint((F(-2), F(-3)), F(0))],
-    )
-    lr = assert_same_vertices(cone)
-    assert lr.vertices == ((0, 0),)  # lrs lists the apex, cdd omits it; both report it
-    assert set(lr.rays) == {(F(0), F(1)), (F(3), F(-2))}
-
-
-@needs_lrs
-def test_lines_and_equations():
-    """x1 = 1 (equation), x2 >= 0, x3 free: a vertex, a ray and a line."""
-    labels = (1, 2, 3)
-    P = Polytope.from_h(
-        labels, [Constraint((F(1), F(0), F(0)), F(1), True), Constraint((F(0), F(-1), F(0)), F(0))]
-    )
-    lr = assert_same_vertices(P)
-    assert lr.lines == ((0, 0, 1),) and lr.rays == ((0, 1, 0),)
-    V = Polytope.from_v(labels, [(1, 0, 5)], rays=[(0, 2, 0)], lines=[(0, 0, -1)])
-    assert V.with_backend("lrs").facets == V.facets == P.facets
-
-
-@needs_lrs
-def test_degenerate_and_lower_dimensional():
-    """A square pyramid (4 facets through the apex), embedded in R^4 on a hyperplane."""
-    labels = tuple("abcd")
-    base = [(0, 0, 0), (2, 0, 0), (0, 2, 0), (2, 2, 0), (1, 1, 1), (1, 1, 0), (1, 0, 0)]
-    pts = [(*p, 3 - p[0]) for p in base]  # d = 3 - a: one implicit equation
-    V = Polytope.from_v(labels, pts)
-    lr = V.with_backend("lrs")
-    assert lr.facets == V.facets
-    assert len(lr.equations) == 1 and len(lr.facet_inequalities) == 5
-    assert_same_vertices(Polytope.from_h(labels, lr.facets))
-
-
-@needs_lrs
-def test_empty_polytope():
-    labels = ("x", "y")
-    P = Polytope.from_h(labels, [Constraint((F(1), F(0)), F(-1)), Constraint((F(-1), F(0)), F(0))])
-    lr = assert_same_vertices(P)
-    assert lr.vertices == () and lr.is_empty() and lr.dimension == -1
-    V = Polytope.from_v(labels, [(0, 0), (1, 1)]).with_backend("lrs")
-    assert V.dimension == 1 and len(V.equations) == 1
-
-
-@needs_lrs
-def test_whole_space():
-    P = Polytope.from_h(("x", "y"), [])
-    lr = assert_same_vertices(P)
-    assert len(lr.lines) == 2
 
 
 # ------------------------------------------------------------------- errors, time limits

@@ -1,28 +1,20 @@
-"""Normaliz as an enumeration backend: it must agree exactly with cdd.
-
-Reference values: pentagon+center P2 has 17 vertices, 16 integral (Tajima-Imai §2.5); the
-convex hexagon's P_rel with clique, odd-cycle and convex-polygon cuts has 45 vertices, all
-integral (Kyoda et al.: = P_ind); P2 of the 3x3 grid has 1,459 vertices (cddlib, issue 16);
-the d-cube has 2^d vertices and 2d facets.  Every test compares Normaliz's answer with
-cddlib's on the same polytope, so either program being wrong fails it.
+"""Normaliz as an enumeration backend: its file formats, errors, time limits and threads,
+and P2 of the 3x3 grid (1,459 vertices, cddlib), where it must agree exactly with cdd.  Its
+agreement with cddlib on the paper's smaller polytopes, random polytopes and degenerate,
+unbounded and empty systems is tested, with lrs's, in tests/test_backends_agree.py.
 """
 
 from __future__ import annotations
 
-import itertools
 import os
 import stat
 from fractions import Fraction as F  # noqa: N817
 
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
 
 from geometry.errors import InvalidConfiguration, SolverFailed
-from geometry.named import convex_polygon, grid, pentagon_center, random_planar
+from geometry.named import grid, pentagon_center
 from polytopes.builders import P2
-from polytopes.constraint import Constraint
-from polytopes.edge import P_ind, build
 from polytopes.lrs import EnumerationTimeout
 from polytopes.normaliz import normaliz_available, normaliz_input, parse_matrices, run_normaliz
 from polytopes.polytope import Polytope
@@ -81,27 +73,6 @@ def test_parse_matrices():
 
 
 # ------------------------------------------------------------------ the paper's values
-@needs_nmz
-def test_pentagon_center_p2_17_vertices():
-    P = P2(pentagon_center())
-    nz = assert_same_vertices(P)
-    assert len(nz.vertices) == 17 and len(nz.integral_vertices) == 16
-    assert_same_facets(P)
-
-
-@needs_nmz
-def test_hexagon_cut_polytopes():
-    A = convex_polygon(6)
-    some = build("P_rel", A, cuts=["clique", "odd-cycle"])
-    nz = assert_same_vertices(some)
-    assert nz.fractional_vertices  # clique + odd-cycle cuts are not enough
-    assert_same_facets(some)
-    full = build("P_rel", A, cuts=["clique", "odd-cycle", "convex-polygon"])
-    nz = assert_same_vertices(full)
-    assert len(nz.vertices) == 45 and nz.is_integral().integral
-    ind = P_ind(A).with_backend("normaliz")  # V-described: Normaliz computes its facets
-    assert ind.facets == P_ind(A).facets
-    assert Polytope.from_h(ind.labels, ind.facets).equals(full)
 
 
 @needs_nmz
@@ -114,120 +85,6 @@ def test_grid_3x3_p2_1459_vertices():
 @pytest.mark.slow
 def test_grid_3x3_p2_facets():
     assert_same_facets(P2(grid(3, 3)))
-
-
-@needs_nmz
-@pytest.mark.parametrize("d", [3, 5])
-def test_cube(d):
-    labels = tuple(range(d))
-    rows = [Constraint.from_dict(labels, {i: 1}, 0, sense=">=") for i in labels]
-    rows += [Constraint.from_dict(labels, {i: 1}, 1) for i in labels]
-    P = Polytope.from_h(labels, rows)
-    nz = assert_same_vertices(P)
-    assert set(nz.vertices) == {tuple(map(F, v)) for v in itertools.product((0, 1), repeat=d)}
-    assert len(assert_same_facets(P).facet_inequalities) == 2 * d
-
-
-@needs_nmz
-@pytest.mark.parametrize("seed", range(3))
-def test_random_configurations_p2(seed):
-    nz = assert_same_vertices(P2(random_planar(6, seed=seed)))
-    assert len(nz.integral_vertices) >= 1
-
-
-# ---------------------------------------------------------------- hypothesis properties
-points = st.integers(2, 4).flatmap(
-    lambda d: st.lists(st.tuples(*[st.integers(-4, 4)] * d), min_size=1, max_size=10)
-)
-
-
-@needs_nmz
-@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(points)
-def test_random_polytopes_agree(pts):
-    """V -> facets by Normaliz and by cdd; those facets as H -> vertices by both."""
-    labels = tuple(range(len(pts[0])))
-    V = Polytope.from_v(labels, pts)
-    nz = V.with_backend("normaliz")
-    assert nz.facets == V.with_backend("cdd").facets
-    H = Polytope.from_h(labels, nz.facets)
-    assert_same_vertices(H)
-    assert H.vertices == V.vertices
-
-
-@needs_nmz
-@settings(max_examples=15, deadline=None)
-@given(
-    st.lists(
-        st.tuples(st.integers(-3, 3), st.integers(-3, 3), st.integers(-3, 3), st.integers(-2, 4)),
-        min_size=1,
-        max_size=8,
-    )
-)
-def test_random_h_systems_agree(rows):
-    """Random H-systems in R^3: bounded, unbounded, with lines, lower-dimensional or empty."""
-    P = Polytope.from_h(("x", "y", "z"), [Constraint(r[:3], r[3]) for r in rows])
-    assert_same_vertices(P)
-
-
-# ------------------------------------------------------------------- unbounded, degenerate
-@needs_nmz
-def test_cone_apex_and_rays():
-    cone = Polytope.from_h(
-        ("x", "y"),
-        [Constraint((F(-1), F(0)), F(0)), Constraint((F(-1), F(-1)), F(0)), Constraint((F(-2), F(-3)), F(0))],
-    )
-    nz = assert_same_vertices(cone)
-    assert nz.vertices == ((0, 0),)
-    assert set(nz.rays) == {(F(0), F(1)), (F(3), F(-2))}
-
-
-@needs_nmz
-def test_lines_and_equations():
-    """x1 = 1 (equation), x2 >= 0, x3 free: a vertex, a ray and a line."""
-    labels = (1, 2, 3)
-    P = Polytope.from_h(
-        labels, [Constraint((F(1), F(0), F(0)), F(1), True), Constraint((F(0), F(-1), F(0)), F(0))]
-    )
-    nz = assert_same_vertices(P)
-    assert nz.lines == ((0, 0, 1),) and nz.rays == ((0, 1, 0),)
-    V = Polytope.from_v(labels, [(1, 0, 5)], rays=[(0, 2, 0)], lines=[(0, 0, -1)])
-    assert V.with_backend("normaliz").facets == V.facets == P.facets
-
-
-@needs_nmz
-def test_lower_dimensional_with_fractions():
-    """A square pyramid embedded in R^4 on the hyperplane d = 3 - a, scaled by 1/3."""
-    labels = tuple("abcd")
-    base = [(0, 0, 0), (2, 0, 0), (0, 2, 0), (2, 2, 0), (1, 1, 1), (1, 1, 0), (1, 0, 0)]
-    pts = [tuple(F(x, 3) for x in (*p, 3 - p[0])) for p in base]
-    V = Polytope.from_v(labels, pts)
-    nz = V.with_backend("normaliz")
-    assert nz.facets == V.facets
-    assert len(nz.equations) == 1 and len(nz.facet_inequalities) == 5
-    assert_same_vertices(Polytope.from_h(labels, nz.facets))
-
-
-@needs_nmz
-def test_points_and_affine_subspaces():
-    """Systems of equations alone (Normaliz needs the row 1 >= 0 for them)."""
-    labels = ("x", "y")
-    point = Polytope.from_h(
-        labels, [Constraint((F(1), F(0)), F(0), True), Constraint((F(0), F(1)), F(-1), True)]
-    )
-    assert assert_same_vertices(point).vertices == ((0, -1),)
-    line = assert_same_vertices(Polytope.from_h(labels, [Constraint((F(1), F(0)), F(0), True)]))
-    assert line.lines == ((0, 1),) and line.rays == ()
-    assert Polytope.from_v(labels, [(0, -1)]).with_backend("normaliz").facets == point.facets
-
-
-@needs_nmz
-def test_empty_and_whole_space():
-    labels = ("x", "y")
-    P = Polytope.from_h(labels, [Constraint((F(1), F(0)), F(-1)), Constraint((F(-1), F(0)), F(0))])
-    nz = assert_same_vertices(P)
-    assert nz.vertices == () and nz.is_empty() and nz.dimension == -1
-    assert len(assert_same_vertices(Polytope.from_h(labels, [])).lines) == 2
 
 
 # ------------------------------------------------------------------- errors, time limits
