@@ -25,8 +25,8 @@ certificate by the independent verifier, before it is stored.
                                          Outcome (see docs/search.md)
   tripoly search --list                  the built-in claims
   tripoly search show [FILE.sqlite]      the runs of a store
-  tripoly search gap [--k K,K2 --families F,F2 --restarts R --steps N --grid G
-                     --workers W --certificate FILE --record FILE]
+  tripoly search gap [--k K,K2 --families F,F2 --m M,M2 --perturb EPS --restarts R
+                     --steps N --grid G --workers W --certificate FILE --record FILE]
                                          large integrality gaps MWT / LP (YY §5):
                                          annealing chains, each best instance certified
 
@@ -84,7 +84,19 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--families",
         default="polygon",
-        help="for 'gap': start families polygon,offset,random (default polygon)",
+        help="for 'gap': start families polygon,offset,random,inner,centers (default polygon)",
+    )
+    p.add_argument(
+        "--m",
+        default="1",
+        help="for 'gap': inner polygon sizes (inner) or numbers of interior points (centers), "
+        "M or M1,M2,... (default 1)",
+    )
+    p.add_argument(
+        "--perturb",
+        type=float,
+        default=0.0,
+        help="for 'gap': move every start point by up to EPS * GRID per coordinate (default 0)",
     )
     p.add_argument("--restarts", type=int, default=1, help="for 'gap': chains per family and k (default 1)")
     p.add_argument("--steps", type=int, default=60, help="for 'gap': annealing steps per chain (default 60)")
@@ -146,6 +158,10 @@ def cmd_search(args: argparse.Namespace) -> int:
             ks = [int(v) for v in args.k.split(",")]
         except ValueError:
             raise InvalidConfiguration(f"--k: a list of integers, not {args.k!r}") from None
+        try:
+            ms = [int(v) for v in args.m.split(",")]
+        except ValueError:
+            raise InvalidConfiguration(f"--m: a list of integers, not {args.m!r}") from None
         families = [f.strip() for f in args.families.split(",") if f.strip()]
 
         def gap_work(max_seconds: float | None = None) -> dict[str, Any]:
@@ -157,6 +173,8 @@ def cmd_search(args: argparse.Namespace) -> int:
                 grid=args.grid,
                 seed=args.seed,
                 store=store,
+                ms=ms,
+                perturb=args.perturb,
                 workers=args.workers,
                 progress=None if not args.json else False,
                 max_seconds=max_seconds,

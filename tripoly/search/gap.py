@@ -44,7 +44,7 @@ from typing import Any
 import numpy as np
 
 from geometry.configuration import PointConfiguration
-from tripoly.search.gap_families import FAMILIES, IntPoints, evaluate, start, valid
+from tripoly.search.gap_families import FAMILIES, WITH_M, IntPoints, evaluate, start, valid
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS gap_chains (
@@ -60,15 +60,40 @@ def configuration(P: IntPoints, grid: int, name: str = "gap") -> PointConfigurat
     return PointConfiguration([(Fraction(x, grid), Fraction(y, grid)) for x, y in P], name=name)
 
 
-def certify(A: PointConfiguration, center: int = 0) -> dict[str, Any] | None:
-    """A ``search:gap`` certificate of ``A`` (convex polygon + ``center``), checked by the
-    verifier, or None when the LP basis could not be certified exactly.
+def _scale_tree(node: Any, factor: Fraction) -> Any:
+    """The tree with every dual and penalty multiplied by ``factor`` (grid units -> the
+    configuration's units)."""
+    if "edge" in node:
+        return {
+            "edge": node["edge"],
+            "with": _scale_tree(node["with"], factor),
+            "without": _scale_tree(node["without"], factor),
+        }
+    return {
+        "penalty": _q(Fraction(node["penalty"]) * factor),
+        "duals": [[k, _q(Fraction(v) * factor)] for k, v in node["duals"]],
+    }
 
-    ``ratio_at_least`` is the rigorous lower bound ``B / V_hi`` rounded down to 9 digits."""
+
+def _q(f: Fraction) -> str:
+    return str(f.numerator) if f.denominator == 1 else f"{f.numerator}/{f.denominator}"
+
+
+def certify(A: PointConfiguration) -> dict[str, Any] | None:
+    """A ``search:gap`` certificate of ``A``, checked by the verifier, or None when the LP
+    basis could not be certified exactly.
+
+    The LP: HiGHS' basis re-solved exactly with exact dual forms.  The MWT's lower bound:
+    for a convex polygon with one interior point the verifier's star DP (the witness names
+    the ``center``); otherwise a branch-and-bound ``tree``
+    (:func:`tripoly.search.gap_bb.branch_and_bound`, leaves at ``>= (1 - 1e-9)`` times the
+    float MWT).  ``ratio_at_least`` is the rigorous lower bound ``B / V_hi`` rounded down
+    to 9 digits."""
     from proofs.certificate import config_from, make_certificate
     from proofs.lp_certificates import triangle_lp
     from proofs.verifier import check
     from proofs.verify_gap import gap_bounds
+    from tripoly.search.gap_eval import hull
     from tripoly.search.gap_families import star_mwt
 
     T = triangle_lp(A)
@@ -76,18 +101,30 @@ def certify(A: PointConfiguration, center: int = 0) -> dict[str, Any] | None:
         return None
     grid = math.lcm(*(c.denominator for p in A.points for c in p))
     P = [(int(p[0] * grid), int(p[1] * grid)) for p in A.points]
-    _, tris = star_mwt(P, center)
-    w: dict[str, Any] = {"center": center, "lp": T.witness(), "mwt": [list(t) for t in tris]}
-    (vlo, vhi), lb, ub, support = gap_bounds([tuple(p) for p in A.points], w)
+    H = hull(P)
+    inner = sorted(set(range(len(P))) - set(H))
+    w: dict[str, Any] = {"lp": T.witness()}
+    if len(inner) == 1 and len(H) == len(P) - 1:
+        _, tris = star_mwt(P, inner[0], H)
+        w["center"] = inner[0]
+    else:
+        from tripoly.search.gap_bb import branch_and_bound
+        from tripoly.search.gap_eval import lp_data
+
+        D = lp_data(P)
+        mwt, _, _ = branch_and_bound(D)
+        _, tris, tree = branch_and_bound(D, target=mwt * (1 - 1e-9))
+        w["tree"] = _scale_tree(tree, Fraction(1, grid))
+    w["mwt"] = [list(t) for t in sorted(tuple(sorted(t)) for t in tris)]
+    (vlo, vhi), lb, ub, counts = gap_bounds([tuple(p) for p in A.points], w)
     low = lb / vhi
     r = Fraction(math.floor(low * 10**9), 10**9)
-    w["ratio_at_least"] = f"{r.numerator}/{r.denominator}" if r.denominator > 1 else str(r.numerator)
+    w["ratio_at_least"] = _q(r)
     numbers = {
         "lp_value": float((vlo + vhi) / 2),
         "mwt_weight": float(ub),
         "ratio_lower": float(low),
-        "lp_support": support,
-        "n": A.n,
+        **counts,
     }
     cert = make_certificate("search:gap", "verified", config_from(A), w, numbers)
     check(cert)
@@ -131,17 +168,26 @@ def anneal(
     return best, best_r
 
 
-def run_chain(family: str, k: int, restart: int, steps: int, grid: int, seed: int) -> dict[str, Any]:
+def chain_name(family: str, k: int, m: int, restart: int) -> str:
+    """The chain's key in the store: ``family:k:restart``, with ``m=M`` for the families
+    that have a second size."""
+    return f"{family}:{k}:m={m}:{restart}" if family in WITH_M else f"{family}:{k}:{restart}"
+
+
+def run_chain(
+    family: str, k: int, restart: int, steps: int, grid: int, seed: int, m: int = 1, perturb: float = 0.0
+) -> dict[str, Any]:
     """One chain: start, anneal, certify the best configuration."""
     t0 = time.perf_counter()
-    P = start(family, k, restart, grid)
+    P = start(family, k, restart, grid, m, perturb)
     if not valid(P):
         P = start("random", k, restart, grid)
-    best, ratio = anneal(P, steps, f"{seed}:{family}:{k}:{restart}")
-    A = configuration(best, grid, f"gap:{family}:k={k}:restart={restart}")
+    name = chain_name(family, k, m, restart)
+    best, ratio = anneal(P, steps, f"{seed}:{name}")
+    A = configuration(best, grid, f"gap:{name}")
     cert = certify(A)
     return {
-        "chain": f"{family}:{k}:{restart}",
+        "chain": name,
         "family": family,
         "k": k,
         "ratio": ratio,
@@ -188,6 +234,8 @@ def gap_search(
     grid: int = 1000,
     seed: int = 0,
     store: str | None = None,
+    ms: Sequence[int] = (1,),
+    perturb: float = 0.0,
     workers: int = 1,
     progress: bool | None = None,
     max_seconds: float | None = None,
@@ -206,17 +254,22 @@ def gap_search(
             raise InvalidConfiguration(f"unknown gap family {f!r} (one of {', '.join(FAMILIES)})")
     if any(k < 3 for k in ks) or steps < 0 or restarts < 1 or grid < 10:
         raise InvalidConfiguration("gap search: need k >= 3, steps >= 0, restarts >= 1, grid >= 10")
+    if any(m < 1 for m in ms) or not 0 <= perturb < 0.2:
+        raise InvalidConfiguration("gap search: need m >= 1 and 0 <= perturb < 0.2")
+    if grid > 10**6:
+        raise InvalidConfiguration("gap search: grid at most 10^6 (the float predicates are int64)")
     t0 = time.perf_counter()
-    key = f"gap:grid={grid}:steps={steps}:seed={seed}"
+    key = f"gap:grid={grid}:steps={steps}:seed={seed}" + (f":perturb={perturb:g}" if perturb else "")
     con = sqlite3.connect(store or ":memory:", timeout=60, isolation_level=None)
     con.executescript(SCHEMA)
     done = {r[0] for r in con.execute("SELECT chain FROM gap_chains WHERE run_key = ?", (key,))}
     jobs = [
-        (f, k, r, steps, grid, seed)
+        (f, k, r, steps, grid, seed, m, perturb)
         for f in families
         for k in ks
+        for m in (ms if f in WITH_M else (1,))
         for r in range(restarts)
-        if f"{f}:{k}:{r}" not in done
+        if chain_name(f, k, m, r) not in done
     ]
     deadline = None if max_seconds is None else time.monotonic() + max_seconds
     source = (

@@ -1,28 +1,31 @@
-"""Start families and the fast float evaluator of the integrality-gap hunt (YY §5).
+"""Start families of the integrality-gap hunt (YY §5), exact integer configurations.
 
-A configuration of the hunt is a convex polygon with one interior point (the *center*),
-on an integer grid: points ``(X / R, Y / R)`` with integers ``X, Y`` and the grid
-``R`` (so every denominator divides ``R``).  For these the MWT is the star dynamic program
-(the center's neighbours, pockets triangulated by the convex-polygon DP), and the
-(1.2) LP over the empty triangles is solved by HiGHS in floats.  Both are *search*
-values only; a record is certified exactly by :func:`tripoly.search.gap.certify`.
+A configuration of the hunt is a list of integer points ``(X, Y)`` standing for
+``(X / R, Y / R)`` on the grid ``R`` (so every denominator divides ``R``), in general
+position.  Families (:func:`start`; the outer polygon has radius ``R``, rounded to the grid):
 
-Families (:func:`start`):
+* ``polygon``: the regular k-gon + its center;
+* ``offset``: the same with the center moved by up to 15% of the inradius;
+* ``random``: a random convex k-gon near the circle (radial noise) + a point near the middle;
+* ``inner``: the regular k-gon + a regular m-gon inside, rotated and scaled (restart 0:
+  rotated by half a step of the m-gon, scale 0.1; later restarts: random rotation, scale
+  in ``[0.03, 0.5]``);
+* ``centers``: the regular k-gon + m interior points anywhere (uniform in the disk of
+  0.7 times the inradius).
 
-* ``polygon``: the regular k-gon (radius ``R``, rounded to the grid) + its center;
-* ``offset``: the same with the center moved by a fraction of the inradius;
-* ``random``: a random convex k-gon near the circle (radial noise) + a point near the middle.
-
-The sensitivities (:func:`evaluate`) are the envelope-theorem derivatives: with the
-combinatorics fixed, ``d LP / d p = sum_t x_t d c(t) / d p`` over the LP optimum ``x``
-and ``d MWT / d p = sum_{e in T} d |e| / d p`` over the optimal triangulation ``T``.
+``perturb = eps`` moves every point of any family by up to ``eps * R`` in each coordinate
+(uniform, seeded by the restart).  The float evaluation is :mod:`tripoly.search.gap_eval`;
+the MWT of one center is :func:`star_mwt` (the star dynamic program).
 
 Examples
 --------
 >>> P = start("polygon", 13, 0, grid=1000)
->>> ev = evaluate(P, 0)
+>>> ev = evaluate(P)
 >>> round(ev.ratio, 4)
 1.0018
+>>> Q = start("inner", 9, 0, grid=1000, m=3)
+>>> len(Q), valid(Q)
+(12, True)
 """
 
 from __future__ import annotations
@@ -30,22 +33,28 @@ from __future__ import annotations
 import itertools
 import math
 import random
-from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-FAMILIES = ("polygon", "offset", "random")
+if TYPE_CHECKING:
+    from tripoly.search.gap_eval import Evaluation
+
+FAMILIES = ("polygon", "offset", "random", "inner", "centers")
 """The start families of :func:`start`."""
+
+WITH_M = ("inner", "centers")
+"""The families with a second size ``m`` (inner polygon size, number of centers)."""
 
 IntPoints = list[tuple[int, int]]
 
 
-def start(family: str, k: int, seed: int, grid: int = 1000) -> IntPoints:
-    """Integer points (center first, then the polygon counter-clockwise) of a family."""
+def start(family: str, k: int, seed: int, grid: int = 1000, m: int = 1, perturb: float = 0.0) -> IntPoints:
+    """Integer points of a family (the interior points first, then the k-gon
+    counter-clockwise)."""
     if family not in FAMILIES:
         raise ValueError(f"unknown gap family {family!r} (one of {', '.join(FAMILIES)})")
-    rng = random.Random(f"gap:{family}:{k}:{seed}")
+    rng = random.Random(f"gap:{family}:{k}:{seed}" + (f":m={m}" if family in WITH_M else ""))
     pts: IntPoints = []
     for i in range(k):
         a = 2 * math.pi * i / k + math.pi / 2
@@ -53,31 +62,44 @@ def start(family: str, k: int, seed: int, grid: int = 1000) -> IntPoints:
         if family == "random":
             a += 0.3 * (rng.random() - 0.5) * 2 * math.pi / k
         pts.append((round(r * math.cos(a)), round(r * math.sin(a))))
-    c = (0, 0)
-    if family != "polygon":
-        inr = grid * math.cos(math.pi / k)
+    inr = grid * math.cos(math.pi / k)
+    inner: IntPoints = [(0, 0)]
+    if family in ("offset", "random"):
         t = rng.random() * 2 * math.pi
         s = 0.15 * rng.random() * inr
-        c = (round(s * math.cos(t)), round(s * math.sin(t)))
-    return [c, *pts]
+        inner = [(round(s * math.cos(t)), round(s * math.sin(t)))]
+    elif family == "inner":
+        rot, sc = (
+            (math.pi / m, 0.1) if seed == 0 else (rng.random() * 2 * math.pi, 0.03 + 0.47 * rng.random())
+        )
+        inner = [
+            (
+                round(sc * inr * math.cos(2 * math.pi * i / m + math.pi / 2 + rot)),
+                round(sc * inr * math.sin(2 * math.pi * i / m + math.pi / 2 + rot)),
+            )
+            for i in range(m)
+        ]
+    elif family == "centers":
+        inner = []
+        for _ in range(m):
+            t, s = rng.random() * 2 * math.pi, 0.7 * inr * math.sqrt(rng.random())
+            inner.append((round(s * math.cos(t)), round(s * math.sin(t))))
+    P = [*inner, *pts]
+    if perturb:
+        e = max(1, round(perturb * grid))
+        P = [(x + rng.randint(-e, e), y + rng.randint(-e, e)) for x, y in P]
+    return P
 
 
 def valid(P: IntPoints) -> bool:
-    """Points 1.. in strictly convex position counter-clockwise, point 0 strictly inside,
-    no three points collinear (general position)."""
+    """Distinct points in general position (no three collinear), at least one of them
+    interior to the hull (otherwise the LP is integral, YY)."""
+    from tripoly.search.gap_eval import hull
+
     Q = np.array(P, dtype=np.int64)
     n = len(P)
-    if n < 4 or len(set(P)) != n:
+    if n < 4 or len(set(P)) != n or len(hull(P)) == n:
         return False
-    k = n - 1
-    for i in range(1, n):
-        a, b = Q[i], Q[1 + i % k]
-        d = b - a
-        o = d[0] * (Q[:, 1] - a[1]) - d[1] * (Q[:, 0] - a[0])
-        o[i] = 1
-        o[1 + i % k] = 1
-        if (o <= 0).any():
-            return False
     for i, j in itertools.combinations(range(n), 2):
         d = Q[j] - Q[i]
         o = d[0] * (Q[:, 1] - Q[i][1]) - d[1] * (Q[:, 0] - Q[i][0])
@@ -87,27 +109,19 @@ def valid(P: IntPoints) -> bool:
     return True
 
 
-@dataclass
-class Evaluation:
-    """Float values of one configuration, with the ratio's gradient (per coordinate)."""
-
-    ratio: float
-    lp: float
-    mwt: float
-    grad: np.ndarray
-    triangulation: list[tuple[int, int, int]]
-
-
 def _orient(Q: Any, a: int, b: int, c: int) -> int:
     return int((Q[b][0] - Q[a][0]) * (Q[c][1] - Q[a][1]) - (Q[b][1] - Q[a][1]) * (Q[c][0] - Q[a][0]))
 
 
-def star_mwt(P: IntPoints, center: int = 0) -> tuple[float, list[tuple[int, int, int]]]:
+def star_mwt(
+    P: IntPoints, center: int = 0, order: list[int] | None = None
+) -> tuple[float, list[tuple[int, int, int]]]:
     """MWT weight and triangles of a convex polygon with one interior point (floats): the
     best star of the center, pockets by the convex-polygon DP (as
-    :func:`proofs.verify_yy.star_lower_bound`)."""
+    :func:`proofs.verify_yy.star_lower_bound`).  ``order``: the polygon counter-clockwise
+    (default: the other points in their order)."""
     Q = P  # exact Python integers (any size)
-    h = [i for i in range(len(P)) if i != center]
+    h = order if order is not None else [i for i in range(len(P)) if i != center]
     k = len(h)
 
     def ln(a: int, b: int) -> float:
@@ -157,67 +171,13 @@ def star_mwt(P: IntPoints, center: int = 0) -> tuple[float, list[tuple[int, int,
 
 def empty_triangles(P: IntPoints) -> list[tuple[int, int, int]]:
     """All empty triangles (exact integer orientations, vectorized)."""
-    Q = np.array(P, dtype=np.int64)
-    n = len(P)
-    d = Q[None, :, :] - Q[:, None, :]  # d[a, b] = Q[b] - Q[a]
-    # O[a, b, m] = orient(a, b, m) > 0
-    O = (d[:, :, None, 0] * d[:, None, :, 1] - d[:, :, None, 1] * d[:, None, :, 0]) > 0
-    T = np.array(list(itertools.combinations(range(n), 3)), dtype=np.int64)
-    a, b, c = T[:, 0], T[:, 1], T[:, 2]
-    ccw = O[a, b, c]
-    b2, c2 = np.where(ccw, b, c), np.where(ccw, c, b)
-    inside = (O[a, b2] & O[b2, c2] & O[c2, a]).any(axis=1)
-    return [tuple(int(v) for v in t) for t in T[~inside]]  # type: ignore[misc]
+    from tripoly.search.gap_eval import empty_triangles as et
+
+    return [tuple(int(v) for v in t) for t in et(np.array(P, dtype=np.int64))]  # type: ignore[misc]
 
 
-def lp_float(P: IntPoints) -> tuple[float, dict[tuple[int, int, int], float]]:
-    """The (1.2) LP with YY costs over all empty triangles, by HiGHS: value and ``x``."""
-    from scipy.optimize import linprog
-    from scipy.sparse import coo_matrix
+def evaluate(P: IntPoints) -> Evaluation:
+    """Ratio MWT / LP (floats) and its gradient (:func:`tripoly.search.gap_eval.evaluate`)."""
+    from tripoly.search.gap_eval import evaluate as ev
 
-    Q = np.array(P, dtype=np.int64)
-    k = len(P) - 1
-    hull = {tuple(sorted((1 + i, 1 + (i + 1) % k))) for i in range(k)}
-    tris = empty_triangles(P)
-    rows: dict[tuple[int, int], int] = {}
-    I, J, V = [], [], []
-    cost = np.zeros(len(tris))
-    for j, t in enumerate(tris):
-        for a, b in itertools.combinations(t, 2):
-            c = next(v for v in t if v not in (a, b))
-            e = (a, b)
-            r = rows.setdefault(e, len(rows))
-            I.append(r)
-            J.append(j)
-            V.append(1.0 if e in hull else float(np.sign(_orient(Q, a, b, c))))
-            cost[j] += math.dist(P[a], P[b]) * (1.0 if e in hull else 0.5)
-    rhs = np.array([1.0 if e in hull else 0.0 for e in sorted(rows, key=rows.__getitem__)])
-    A = coo_matrix((V, (I, J)), shape=(len(rows), len(tris))).tocsr()
-    res = linprog(cost, A_eq=A, b_eq=rhs, bounds=(0, None), method="highs")
-    if res.status != 0:
-        raise ValueError(f"the LP did not solve: {res.message}")
-    return float(res.fun), {t: float(v) for t, v in zip(tris, res.x, strict=True) if v > 1e-9}
-
-
-def _edge_grad(P: IntPoints, g: np.ndarray, a: int, b: int, w: float) -> None:
-    d = np.subtract(P[a], P[b], dtype=float)
-    L = float(np.hypot(*d))
-    g[a] += w * d / L
-    g[b] -= w * d / L
-
-
-def evaluate(P: IntPoints, center: int = 0) -> Evaluation:
-    """Ratio MWT / LP (floats) and its gradient with respect to the coordinates."""
-    lp, x = lp_float(P)
-    mwt, tris = star_mwt(P, center)
-    k = len(P) - 1
-    hull = {tuple(sorted((1 + i, 1 + (i + 1) % k))) for i in range(k)}
-    gl = np.zeros((len(P), 2))
-    for t, v in x.items():
-        for a, b in itertools.combinations(t, 2):
-            _edge_grad(P, gl, a, b, v * (1.0 if (a, b) in hull else 0.5))
-    gm = np.zeros((len(P), 2))
-    for a, b in {e for t in tris for e in itertools.combinations(t, 2)}:
-        _edge_grad(P, gm, a, b, 1.0)
-    grad = (gm * lp - mwt * gl) / lp**2
-    return Evaluation(mwt / lp, lp, mwt, grad, tris)
+    return ev(P)
