@@ -16,6 +16,7 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 from certs import moved, rejected, rejection, roundtrip
 
@@ -192,3 +193,144 @@ def test_gap_certificate_survives_the_fuzzer(grid13: dict[str, Any]) -> None:
 
     got = fuzz({"search:gap": grid13}, per_class=1, seed=13)
     assert got["total"] >= 7 and not got["failures"], got["failures"][:5]
+
+
+# ====================================================================== any number of interior points
+@pytest.fixture(scope="module")
+def tree_cert() -> dict[str, Any]:
+    """The 13-gon + center + one more interior point on the grid 1/1000: the MWT lower
+    bound is a branch-and-bound tree (two leaves), the ratio 1.00018 > 1."""
+    cert = G.certify(G.configuration([*start("polygon", 13, 0, 1000), (30, 50)], 1000))
+    assert cert is not None
+    return roundtrip(cert)
+
+
+def test_branch_and_bound_matches_the_mip_and_solve_mwt() -> None:
+    """The edge branch and bound finds the MWT of HiGHS' MIP (same rows) and of the
+    exact solver :func:`formulations.mwt.solve_mwt`, and 2n - h - 2 triangles."""
+    from formulations.mwt import solve_mwt
+    from tripoly.search.gap_bb import branch_and_bound
+    from tripoly.search.gap_eval import hull, lp_data, mwt_float
+
+    checked = 0
+    for fam, k, m, r in (
+        ("centers", 9, 3, 1),
+        ("centers", 11, 4, 2),
+        ("inner", 9, 3, 1),
+        ("inner", 11, 5, 0),
+    ):
+        P = start(fam, k, r, 1000, m, perturb=0.01)
+        if not valid(P):
+            continue
+        D = lp_data(P)
+        w, tris, nodes = branch_and_bound(D)
+        assert math.isclose(w, mwt_float(D)[0], rel_tol=1e-12)
+        sol = solve_mwt(np.array(P, dtype=np.int64))
+        assert sol["optimal"] and math.isclose(w, sol["weight"], rel_tol=1e-12)
+        assert len(tris) == 2 * len(P) - len(hull(P)) - 2 and nodes >= 1
+        checked += 1
+    assert checked >= 3
+
+
+def test_families_are_exact_configurations_of_their_shape() -> None:
+    from tripoly.search.gap_eval import hull
+
+    Q = start("inner", 15, 0, 1000, m=5)
+    assert len(Q) == 20 and valid(Q) and sorted(hull(Q)) == list(range(5, 20))
+    assert Q[5:] == start("polygon", 15, 0, 1000)[1:]  # the same outer 15-gon
+    C = start("centers", 15, 3, 1000, m=3)
+    assert C[0] == (0, 0) and len(C) == 18 and len(hull(C)) == 15
+    R = start("inner", 15, 0, 1000, m=5, perturb=0.002)
+    assert max(max(abs(a - c), abs(b - d)) for (a, b), (c, d) in zip(Q, R, strict=True)) <= 2
+    assert R != Q
+    assert not valid([(0, 0), (1, 1), (2, 2), (0, 5), (5, 0)])  # three collinear points
+
+
+def test_tree_certificate_verifies(tree_cert: dict[str, Any]) -> None:
+    rep = check(tree_cert)
+    assert rep.verdict == "verified", rep.summary
+    n = tree_cert["numbers"]
+    assert n["interior_points"] == 2 and n["tree_leaves"] >= 2 and n["n"] == 15
+    assert 1.00018 < n["ratio_lower"] < 1.00019
+    ev = evaluate([*start("polygon", 13, 0, 1000), (30, 50)])
+    assert math.isclose(n["mwt_weight"] * 1000, ev.mwt, rel_tol=1e-12)
+    assert math.isclose(n["lp_value"] * 1000, ev.lp, rel_tol=1e-9)
+    assert "center" not in tree_cert["witness"] and "edge" in tree_cert["witness"]["tree"]
+
+
+def _first_leaf(node: dict[str, Any]) -> dict[str, Any]:
+    while "edge" in node:
+        node = node["with"]
+    return node
+
+
+def test_tampered_tree_certificates_are_rejected(tree_cert: dict[str, Any]) -> None:
+    w = tree_cert["witness"]
+    cut = copy.deepcopy(tree_cert)  # drop a branch: the 'with' leaf must bound all triangulations
+    cut["witness"]["tree"] = w["tree"]["with"]
+    assert rejected(cut)
+    neg = copy.deepcopy(tree_cert)
+    _first_leaf(neg["witness"]["tree"])["penalty"] = "-1"
+    assert "negative" in (rejection(neg) or "")
+    dual = copy.deepcopy(tree_cert)
+    leaf = _first_leaf(dual["witness"]["tree"])
+    leaf["duals"][0][1] = str(Fraction(leaf["duals"][0][1]) * 2 + 1)
+    assert rejected(dual)
+    row = copy.deepcopy(tree_cert)
+    _first_leaf(row["witness"]["tree"])["duals"][0][0] = ["edge", 0, 0]
+    assert rejected(row)
+    both = copy.deepcopy(tree_cert)
+    both["witness"]["center"] = 0
+    assert "exactly one" in (rejection(both) or "")
+    star = copy.deepcopy(tree_cert)
+    del star["witness"]["tree"]
+    star["witness"]["center"] = 0  # two interior points: no star DP
+    assert "convex position" in (rejection(star) or "")
+    extra = copy.deepcopy(tree_cert)
+    extra["witness"]["tree"]["note"] = 1
+    assert rejected(extra)
+    up = copy.deepcopy(tree_cert)
+    up["witness"]["ratio_at_least"] = "5001/5000"  # 1.0002 > 1.00018
+    assert "only" in (rejection(up) or "")
+
+
+def test_tree_certificate_survives_the_fuzzer(tree_cert: dict[str, Any]) -> None:
+    from test_certificate_fuzz import fuzz
+
+    got = fuzz({"search:gap": tree_cert}, per_class=1, seed=5)
+    assert got["total"] >= 7 and not got["failures"], got["failures"][:5]
+
+
+def test_search_over_the_new_families_resumes(tmp_path: Path) -> None:
+    store = str(tmp_path / "g.sqlite")
+    args: dict[str, Any] = dict(
+        ks=[7], families=["centers", "inner"], ms=[2], steps=2, store=store, progress=False
+    )
+    r = G.gap_search(**args)
+    assert r["chains"] == 2 and r["new"] == 2
+    names = {row[0] for row in __import__("sqlite3").connect(store).execute("SELECT chain FROM gap_chains")}
+    assert names == {"centers:7:m=2:0", "inner:7:m=2:0"}
+    assert G.gap_search(**args)["new"] == 0
+    assert r["best"]["certified"] and check(r["best"]["certificate"]).verdict == "verified"
+    from geometry.errors import InvalidConfiguration
+
+    with pytest.raises(InvalidConfiguration):
+        G.gap_search(ks=[7], families=["inner"], ms=[0], store=store, progress=False)
+
+
+def test_tie_direction_raises_every_nearly_optimal_triangulation() -> None:
+    """The ascent direction of the minimum over the triangulations met: with the MWT alone
+    in the pool it is the sign of the ratio's gradient (the LP over the box), so the
+    ratio grows along it to first order; with a triangulation far above the MWT added,
+    nothing changes (it is not active)."""
+    from tripoly.search.gap_eval import edge_array, tie_direction
+
+    P = start("inner", 17, 0, 1000, m=3)
+    ev = evaluate(P)
+    assert ev.ratio > 1
+    pool = [edge_array(ev.triangulation)]
+    d = tie_direction(P, ev, pool)
+    assert d is not None and float((ev.grad * d).sum()) > 0
+    big = np.array([[i, j] for i in range(len(P)) for j in range(i + 1, len(P))])  # all edges: far above
+    d2 = tie_direction(P, ev, [*pool, big])
+    assert d2 is not None and np.allclose(d, d2)

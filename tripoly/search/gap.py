@@ -134,15 +134,34 @@ def certify(A: PointConfiguration) -> dict[str, Any] | None:
 def anneal(
     P: IntPoints, steps: int, seed: str, temperature: float = 2e-4, max_move: int = 6
 ) -> tuple[IntPoints, float]:
-    """Simulated annealing of the ratio from ``P``; the best configuration and its ratio."""
+    """Simulated annealing of the ratio from ``P``; the best configuration and its ratio.
+
+    Moves: a third along the tie-aware ascent direction
+    (:func:`tripoly.search.gap_eval.tie_direction` over the triangulations met so far), a
+    third along the gradient of the ratio (the current MWT only), a third one point moved
+    at random by up to ``max_move`` grid units (times the grid's scale)."""
+    from tripoly.search.gap_eval import edge_array, tie_direction
+
     rng = random.Random(seed)
     unit = max(1, max(abs(c) for p in P for c in p) // 1000)  # moves scale with the grid
     cur = evaluate(P)
     best, best_r = list(P), cur.ratio
+    pool: dict[bytes, np.ndarray] = {}
+
+    def remember(ev: Any) -> None:
+        E = edge_array(ev.triangulation)
+        pool.setdefault(E.tobytes(), E)
+        while len(pool) > 64:
+            pool.pop(next(iter(pool)))
+
+    remember(cur)
     for s in range(steps):
         T = temperature * (1 - s / max(steps, 1))
-        if rng.random() < 0.5:
-            g = cur.grad
+        u = rng.random()
+        if u < 2 / 3:
+            g = tie_direction(P, cur, list(pool.values())) if u < 1 / 3 else cur.grad
+            if g is None:
+                g = cur.grad
             gmax = float(np.abs(g).max())
             if gmax == 0:
                 continue
@@ -160,6 +179,7 @@ def anneal(
             ev = evaluate(Q)
         except ValueError:
             continue
+        remember(ev)
         d = ev.ratio - cur.ratio
         if d >= 0 or (T > 0 and rng.random() < math.exp(d / T)):
             P, cur = Q, ev

@@ -44,6 +44,7 @@ class Evaluation:
     mwt: float
     grad: np.ndarray
     triangulation: list[tuple[int, int, int]]
+    lp_grad: np.ndarray | None = None
 
 
 def hull(P: IntPoints) -> list[int]:
@@ -182,6 +183,52 @@ def _grad(P: IntPoints, D: LPData, weight: np.ndarray) -> np.ndarray:
     return g
 
 
+def tie_direction(
+    P: IntPoints, ev: Evaluation, pool: list[np.ndarray], tol: float = 2e-4
+) -> np.ndarray | None:
+    """The move of the points that raises the ratio fastest against *every* nearly optimal
+    triangulation of ``pool`` (edge arrays of triangulations met before), not only the
+    current MWT: at a symmetric configuration many triangulations tie and the gradient of
+    one of them is no ascent direction of their minimum.
+
+    ``max t`` s.t. ``g_T . d >= t`` for each ``T`` with ``w_T <= (1 + tol) MWT`` and
+    ``|d| <= 1`` (a small LP, HiGHS), with ``g_T`` the gradient of ``w_T / LP`` (the LP's
+    sensitivity from :func:`evaluate`).  None when no direction improves them all."""
+    from scipy.optimize import linprog
+
+    if ev.lp_grad is None:
+        return None
+    Q = np.array(P, dtype=float)
+    G = []
+    for E in pool:
+        d = Q[E[:, 0]] - Q[E[:, 1]]
+        L = np.hypot(d[:, 0], d[:, 1])
+        w = float(L.sum())
+        if w > (1 + tol) * ev.mwt:
+            continue
+        g = np.zeros_like(Q)
+        u = d / L[:, None]
+        np.add.at(g, E[:, 0], u)
+        np.add.at(g, E[:, 1], -u)
+        G.append(((g * ev.lp - w * ev.lp_grad) / ev.lp**2).ravel())
+    if not G:
+        return None
+    N = Q.size
+    A = np.hstack([-np.array(G), np.ones((len(G), 1))])
+    c = np.zeros(N + 1)
+    c[-1] = -1.0
+    res = linprog(c, A_ub=A, b_ub=np.zeros(len(G)), bounds=[(-1, 1)] * N + [(None, 1)], method="highs")
+    if res.status != 0 or -res.fun <= 0:
+        return None
+    return np.asarray(res.x[:N]).reshape(Q.shape)
+
+
+def edge_array(tris: list[tuple[int, int, int]]) -> np.ndarray:
+    """The edges of a triangulation, ``(m, 2)``."""
+    E = {(t[i], t[j]) for t in tris for i, j in ((0, 1), (0, 2), (1, 2))}
+    return np.array(sorted(E), dtype=np.int64)
+
+
 def evaluate(P: IntPoints) -> Evaluation:
     """Ratio MWT / LP (floats) and its gradient with respect to the coordinates."""
     from tripoly.search.gap_families import star_mwt
@@ -209,4 +256,4 @@ def evaluate(P: IntPoints) -> Evaluation:
     np.add.at(wm, D.tri_edges.ravel(), np.repeat(y, 3) * ew[D.tri_edges.ravel()])
     gl, gm = _grad(P, D, wl), _grad(P, D, wm)
     grad = (gm * lp - mwt * gl) / lp**2
-    return Evaluation(mwt / lp, lp, mwt, grad, tris)  # type: ignore[arg-type]
+    return Evaluation(mwt / lp, lp, mwt, grad, tris, gl)  # type: ignore[arg-type]

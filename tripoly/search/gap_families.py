@@ -10,8 +10,9 @@ position.  Families (:func:`start`; the outer polygon has radius ``R``, rounded 
 * ``inner``: the regular k-gon + a regular m-gon inside, rotated and scaled (restart 0:
   rotated by half a step of the m-gon, scale 0.1; later restarts: random rotation, scale
   in ``[0.03, 0.5]``);
-* ``centers``: the regular k-gon + m interior points anywhere (uniform in the disk of
-  0.7 times the inradius).
+* ``centers``: the regular k-gon + its center + ``m - 1`` more interior points anywhere
+  (uniform in the disk of 0.7 times the inradius; random points alone almost always give
+  an integral LP, the center is the one known source of a gap).
 
 ``perturb = eps`` moves every point of any family by up to ``eps * R`` in each coordinate
 (uniform, seeded by the restart).  The float evaluation is :mod:`tripoly.search.gap_eval`;
@@ -80,8 +81,7 @@ def start(family: str, k: int, seed: int, grid: int = 1000, m: int = 1, perturb:
             for i in range(m)
         ]
     elif family == "centers":
-        inner = []
-        for _ in range(m):
+        for _ in range(m - 1):
             t, s = rng.random() * 2 * math.pi, 0.7 * inr * math.sqrt(rng.random())
             inner.append((round(s * math.cos(t)), round(s * math.sin(t))))
     P = [*inner, *pts]
