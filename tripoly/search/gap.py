@@ -6,15 +6,21 @@ Yousefi-Young ask how large MWT / LP can be (Kirsanov's 13-gon + center: 1.0019)
 
 The hunt runs *chains*: one chain starts from a family member
 (:func:`tripoly.search.gap_families.start`: the regular k-gon + center, an off-center
-point, a random convex k-gon + a point) on the integer grid ``R`` (every coordinate is
-``X / R``), and anneals: a move is either a step along the gradient of the ratio (the LP
-sensitivity ``d LP / d p = sum_t x_t d c(t) / d p`` from the LP optimum and
-``d MWT / d p`` from the optimal triangulation's edges) rounded to the grid, or a random
-move of one point by a few grid units; a worse ratio is accepted with the Metropolis
-probability at a temperature falling linearly to 0.  A chain's best configuration is
-certified exactly (:func:`certify`: the LP basis re-solved exactly with exact duals, the
-star DP lower bound of the MWT, the ratio as a rigorous lower bound) and the certificate
-is re-checked by the independent verifier (:mod:`proofs.verify_gap`).
+point, a random convex k-gon + a point, the k-gon + an inner m-gon, the k-gon + center +
+m - 1 more interior points; any of them perturbed) on the integer grid ``R`` (every
+coordinate is ``X / R``), and anneals.  A move is a step along the tie-aware ascent
+direction (:func:`tripoly.search.gap_eval.tie_direction`: the max-min over the nearly
+optimal triangulations met so far, from the LP sensitivity
+``d LP / d p = sum_t x_t d c(t) / d p`` at the LP optimum and ``d w_T / d p`` of each
+triangulation's edges), or along the gradient of the ratio for the current MWT alone,
+rounded to the grid, or a random move of one point by a few grid units; a worse ratio is
+accepted with the Metropolis probability at a temperature falling linearly to 0.  The
+evaluation (:mod:`tripoly.search.gap_eval`) is HiGHS on the LP and the star DP (one
+interior point) or the edge branch and bound (:mod:`tripoly.search.gap_bb`) for the MWT.
+A chain's best configuration is certified exactly (:func:`certify`: the LP basis
+re-solved exactly with exact duals; the MWT bounded below by the star DP or by a
+branch-and-bound tree with rational leaf duals; the ratio as a rigorous lower bound) and
+the certificate is re-checked by the independent verifier (:mod:`proofs.verify_gap`).
 
 Chains run in this process or on a local Dask cluster (``workers > 1``); each finished
 chain is committed to the SQLite store (table ``gap_chains``) in its own transaction, so
@@ -260,7 +266,10 @@ def gap_search(
     progress: bool | None = None,
     max_seconds: float | None = None,
 ) -> dict[str, Any]:
-    """Run (or resume) the chains ``families x ks x restarts``; the best certified record.
+    """Run (or resume) the chains ``families x ks x ms x restarts``; the best certified
+    record.  ``ms`` (inner polygon sizes, numbers of interior points) applies to the
+    families ``inner`` and ``centers`` only; ``perturb`` moves every start point by up to
+    ``perturb * grid`` (part of the run key).
 
     With ``max_seconds``, :class:`tripoly.timelimit.TimeLimitReached` is raised once that
     much wall time has passed (checked between chains in this process, while waiting for
