@@ -91,10 +91,12 @@ fig
 # %% [markdown]
 # ## The integrality-gap frontier: the record of `tripoly search gap`
 #
-# YY §5 ask how large MWT / LP can be.  `tripoly search gap` anneals convex polygons with one
-# interior point on a grid (moves along the LP / MWT sensitivities, see `docs/search.md`); its
-# best instance so far is the 17-gon + center on the grid 1/100000, stored with its
-# certificate in `docs/`.  Here the certificate is only checked (the search is not re-run):
+# YY §5 ask how large MWT / LP can be.  `tripoly search gap` anneals exact configurations on
+# a grid -- the k-gon + center, perturbed, off-center, with an inner m-gon or several interior
+# points -- with moves along the LP / MWT sensitivities (see `docs/search.md`, which lists the
+# families and sizes searched and the best certified ratio of each); several interior points
+# are certified by a checked branch-and-bound tree.  The best instance so far is still the
+# 17-gon + center on the grid 1/100000, stored with its certificate in `docs/`.  Here the certificate is only checked (the search is not re-run):
 # the independent verifier recomputes the LP from the points, checks its exact duals, the
 # triangulation, the star lower bound of the MWT and the ratio's rigorous lower bound.
 
