@@ -146,6 +146,9 @@ def test_cli_gap_bad_input_and_record(tmp_path: Path, capsys: pytest.CaptureFixt
     store = str(tmp_path / "g.sqlite")
     assert cli.main(["search", "gap", "--k", "x", "--store", store]) == 2
     assert cli.main(["search", "gap", "--families", "nope", "--store", store]) == 2
+    assert cli.main(["search", "gap", "--families", "inner", "--m", "3,x", "--store", store]) == 2
+    assert cli.main(["search", "gap", "--perturb", "0.5", "--store", store]) == 2
+    assert cli.main(["search", "gap", "--grid", "10000000", "--store", store]) == 2
     assert (
         cli.main(["search", "gap", "--k", "17", "--steps", "500", "--store", store, "--max-seconds", "1"])
         == 3
