@@ -24,7 +24,7 @@ Examples
 >>> P = [(0, 0), (100, 0), (100, 100), (0, 100), (30, 40), (60, 55)]
 >>> w, tris, nodes = branch_and_bound(lp_data(P))
 >>> round(w, 6), len(tris)
-(558.393432, 8)
+(834.460962, 6)
 """
 
 from __future__ import annotations
