@@ -203,58 +203,95 @@ def count_fronts(
 
 
 # ---------------------------------------------------------------------- numba engine
-class _Table:
-    """One layer of fronts: dense entries and a hash index (:func:`front_kernels.insert`)."""
+class _Layer:
+    """One layer of fronts: :data:`front_kernels.SHARDS` hash tables (the shards' index,
+    keys and counts, passed to :func:`front_kernels.insert` as tuples)."""
 
-    def __init__(self, width: int, limbs: int, dtype: Any, sent: int, cap: int = 1 << 12) -> None:
-        self.slots = np.zeros(2 * cap, dtype=np.int64 if cap >= 1 << 30 else np.int32)
-        self.hashes = np.empty(cap, dtype=np.uint64)
-        self.keys = np.empty((cap, width), dtype=dtype)
-        self.counts = np.empty((cap, limbs), dtype=np.uint64)
-        self.size = 0
+    def __init__(self, width: int, limbs: int, dtype: Any, sent: int, cap: int = 1 << 10) -> None:
+        """Shards of room for ``cap`` fronts each (entries are allocated untouched, so
+        room costs no memory until used)."""
+        from geometry.front_kernels import SHARDS
+
+        self.slots = [np.zeros(_pow2(cap), dtype=np.uint64) for _ in range(SHARDS)]
+        self.keys = [np.empty((cap, width), dtype=dtype) for _ in range(SHARDS)]
+        self.counts = [np.empty((cap, limbs), dtype=np.uint64) for _ in range(SHARDS)]
+        self.sizes = np.zeros(SHARDS, dtype=np.int64)
         self.sent = sent
 
-    def grow(self) -> None:
-        """Make room: more entries (x 1.5) and, when the index is 3/4 full, twice the index."""
+    def grow(self, s: int) -> None:
+        """Make room in shard ``s``: more entries (x 1.5) and, when its index is 3/4 full,
+        twice the index."""
         from geometry.front_kernels import reindex
 
-        n = self.size
-        if n >= self.keys.shape[0]:
-            cap = self.keys.shape[0] + self.keys.shape[0] // 2 + 1
-            for name in ("hashes", "keys", "counts"):
-                old = getattr(self, name)
-                new = np.empty((cap, *old.shape[1:]), dtype=old.dtype)
-                new[:n] = old[:n]
-                setattr(self, name, new)
-                del old, new
-        if 4 * n >= 3 * self.slots.shape[0]:
-            size = 2 * self.slots.shape[0]
-            self.slots = np.zeros(size, dtype=np.int64 if size >= 1 << 31 else np.int32)
-            reindex(self.slots, self.hashes, n)
+        n = int(self.sizes[s])
+        keys, counts = self.keys[s], self.counts[s]
+        if n >= keys.shape[0]:
+            cap = keys.shape[0] + keys.shape[0] // 2 + 1
+            new = np.empty((cap, keys.shape[1]), dtype=keys.dtype)
+            new[:n] = keys[:n]
+            self.keys[s] = new
+            del keys, new
+            new = np.empty((cap, counts.shape[1]), dtype=np.uint64)
+            new[:n] = counts[:n]
+            self.counts[s] = new
+            del counts, new
+        if 4 * n >= 3 * self.slots[s].shape[0]:
+            self.slots[s] = np.zeros(0, dtype=np.uint64)
+            slots = np.zeros(2 * _pow2(max(n, 1)), dtype=np.uint64)
+            reindex(slots, self.keys[s], n, self.sent)
+            self.slots[s] = slots
 
-    def add(self, rows: np.ndarray, counts: np.ndarray, sel: np.ndarray) -> None:
-        """Insert ``rows[sel]`` with their counts, growing as needed."""
+    def add(
+        self,
+        rows: np.ndarray,
+        counts: np.ndarray,
+        hashes: np.ndarray,
+        vols: np.ndarray,
+        n_rows: np.ndarray,
+        vol: int,
+    ) -> None:
+        """Insert the rows of volume index ``vol`` (blocks of ``len(rows) // len(n_rows)``
+        rows, block ``b`` filled up to ``n_rows[b]``), growing shards as needed."""
         from geometry.front_kernels import insert
 
-        q = 0
+        S = self.sizes.shape[0]
+        progress = np.zeros(S, dtype=np.int64)
+        status = np.ones(S, dtype=np.int64)
         while True:
-            self.size, q, status = insert(
-                self.slots, self.hashes, self.keys, self.counts, self.size, rows, counts, sel, q, self.sent
-            )
-            if status == -1:
+            insert(
+                tuple(self.slots), tuple(self.keys), tuple(self.counts), self.sizes, rows, counts,
+                hashes, vols, n_rows, vol, progress, status, self.sent,
+            )  # fmt: skip
+            if (status == -1).any():
                 raise _Overflow
-            if status == 0:
+            full = np.flatnonzero(status == 1)
+            if full.size == 0:
                 return
-            self.grow()
+            for s in full:
+                self.grow(int(s))
 
     def widen(self, width: int) -> None:
-        pad = np.full((self.keys.shape[0], width - self.keys.shape[1]), self.sent, self.keys.dtype)
-        self.keys = np.concatenate([self.keys, pad], axis=1)
+        for s in range(len(self.keys)):
+            keys = self.keys[s]
+            pad = np.full((keys.shape[0], width - keys.shape[1]), self.sent, keys.dtype)
+            self.keys[s] = np.concatenate([keys, pad], axis=1)
 
-    def entries(self) -> tuple[np.ndarray, np.ndarray]:
-        """The fronts and their counts (the index is dropped)."""
-        self.slots = np.zeros(0, dtype=np.int32)
-        return self.keys[: self.size], self.counts[: self.size]
+    def __len__(self) -> int:
+        return int(self.sizes.sum())
+
+    def release(self, s: int) -> tuple[np.ndarray, np.ndarray]:
+        """The fronts and counts of shard ``s``; the shard is emptied (its memory is freed
+        once the caller drops them)."""
+        keys, counts = self.keys[s][: self.sizes[s]], self.counts[s][: self.sizes[s]]
+        self.slots[s] = np.zeros(0, dtype=np.uint64)
+        self.keys[s] = np.empty((0, keys.shape[1]), dtype=keys.dtype)
+        self.counts[s] = np.empty((0, counts.shape[1]), dtype=np.uint64)
+        return keys, counts
+
+
+def _pow2(n: int) -> int:
+    """The smallest power of two ``>= 4 n / 3``."""
+    return 1 << max(1, (4 * n + 2) // 3 - 1).bit_length()
 
 
 class _Overflow(Exception):
@@ -304,8 +341,24 @@ def _numba_sweep(S: FrontSystem, layers: dict[int, dict[int, int]], prog: _Volum
             limbs *= 2
 
 
+class _Buffers:
+    """The children of one call of :func:`front_kernels.expand`: ``blocks`` blocks of
+    ``stride`` rows."""
+
+    def __init__(self, blocks: int, stride: int, width: int, limbs: int, dtype: Any) -> None:
+        self.keys = np.empty((blocks * stride, width), dtype=dtype)
+        self.counts = np.empty((blocks * stride, limbs), dtype=np.uint64)
+        self.vols = np.zeros(blocks * stride, dtype=np.int64)
+        self.hashes = np.empty(blocks * stride, dtype=np.uint64)
+        self.n = np.zeros(blocks, dtype=np.int64)
+        self.status = np.zeros(blocks, dtype=np.int64)
+        self.done = np.zeros((blocks, limbs), dtype=np.uint64)
+
+
 def _numba_run(S: FrontSystem, py_layers: dict[int, dict[int, int]], prog: _Volume, limbs: int) -> int:
-    from geometry.front_kernels import expand, longest
+    import numba
+
+    from geometry.front_kernels import expand, hash_rows, longest
 
     nbits = 2 * S.n_facets
     dtype: Any = np.uint16 if nbits < 0xFFFF else np.int32
@@ -326,89 +379,96 @@ def _numba_run(S: FrontSystem, py_layers: dict[int, dict[int, int]], prog: _Volu
     vol_of = {v: i for i, v in enumerate(vols)}
     vol_idx = np.array([vol_of[v] for v in S.volumes], dtype=np.int64)
     max_cands = max((len(c) for c in S.cands), default=1) or 1
+    blocks = numba.get_num_threads()
 
     width = 8
-    for layer in py_layers.values():
-        for front in layer:
+    for py_layer in py_layers.values():
+        for front in py_layer:
             width = max(width, front.bit_count())
     width = 4 * ((width + 3) // 4)
-    tables: dict[int, _Table] = {}
+    tables: dict[int, _Layer] = {}
     heap: list[int] = []
-    for V, layer in py_layers.items():
-        T = _Table(width, limbs, dtype, sent)
-        rows = np.full((len(layer), width), sent, dtype=dtype)
-        cnts = np.zeros((len(layer), limbs), dtype=np.uint64)
-        for r, (front, c) in enumerate(layer.items()):
+    for V, py_layer in py_layers.items():
+        n = len(py_layer)
+        rows = np.full((n, width), sent, dtype=dtype)
+        cnts = np.zeros((n, limbs), dtype=np.uint64)
+        for r, (front, c) in enumerate(py_layer.items()):
             bits = _bits(front)
             rows[r, : len(bits)] = bits
             cnts[r] = _int_to_limbs(c, limbs)
-        T.add(rows, cnts, np.arange(len(layer), dtype=np.int64))
-        tables[V] = T
+        hashes = np.empty(n, dtype=np.uint64)
+        hash_rows(rows, n, sent, hashes)
+        T = tables[V] = _Layer(width, limbs, dtype, sent)
+        T.add(rows, cnts, hashes, np.zeros(n, dtype=np.int64), np.array([n], dtype=np.int64), 0)
         heapq.heappush(heap, V)
-    done = np.zeros(limbs, dtype=np.uint64)
-    chunk = max(1, _CHUNK_ROWS // max_cands)
-    out_keys = np.empty((chunk * max_cands, width), dtype=dtype)
-    out_counts = np.empty((chunk * max_cands, limbs), dtype=np.uint64)
-    out_vol = np.empty(chunk * max_cands, dtype=np.int64)
+    done = 0
+    per_block = max(1, _CHUNK_ROWS // max_cands)
+    buf = _Buffers(blocks, per_block * max_cands, width, limbs, dtype)
     while heap:
         V = heapq.heappop(heap)
         prog.to(V)
-        keys, counts = tables.pop(V).entries()
-        LAST_SWEEP["fronts"] += keys.shape[0]
-        LAST_SWEEP["max_layer"] = max(LAST_SWEEP["max_layer"], keys.shape[0])
-        LAST_SWEEP["longest"] = max(LAST_SWEEP.get("longest", 0), longest(keys, keys.shape[0], sent))
-        if keys.shape[1] < width:
-            keys = np.concatenate(
-                [keys, np.full((keys.shape[0], width - keys.shape[1]), sent, dtype)], axis=1
-            )
-        r, n = 0, keys.shape[0]
-        while r < n:
-            stop = min(n, r + chunk)
-            n_out, r, status = expand(
-                keys, counts, r, stop, cand_ptr, cand_idx, own_ptr, own_bits, bad, vol_idx,
-                out_keys, out_counts, out_vol, done, sent,
-            )  # fmt: skip
-            if status == -1:
-                raise _Overflow
-            _distribute(
-                tables, heap, V, vols, out_keys, out_counts, out_vol, n_out, width, limbs, dtype, sent
-            )
-            if status == -2:
-                width += 8
-                for T in tables.values():
-                    T.widen(width)
-                keys = np.concatenate([keys, np.full((n, 8), sent, dtype)], axis=1)
-                out_keys = np.empty((chunk * max_cands, width), dtype=dtype)
-        del keys, counts
-    LAST_SWEEP.update(engine="numba", width=width, limbs=limbs)
-    return _limbs_to_int(done)
+        layer = tables.pop(V)
+        hint = max(1 << 10, (5 * len(layer)) // (4 * len(layer.keys)))  # room per new shard
+        LAST_SWEEP["fronts"] += len(layer)
+        LAST_SWEEP["max_layer"] = max(LAST_SWEEP["max_layer"], len(layer))
+        for s in range(len(layer.keys)):
+            keys, counts = layer.release(s)
+            LAST_SWEEP["longest"] = max(LAST_SWEEP.get("longest", 0), longest(keys, keys.shape[0], sent))
+            if keys.shape[1] < width:
+                pad = np.full((keys.shape[0], width - keys.shape[1]), sent, dtype)
+                keys = np.concatenate([keys, pad], axis=1)
+            r, n = 0, keys.shape[0]
+            while r < n:
+                stop = min(n, r + blocks * per_block)
+                expand(
+                    keys, counts, r, stop, cand_ptr, cand_idx, own_ptr, own_bits, bad, vol_idx,
+                    buf.keys, buf.counts, buf.vols, buf.hashes, buf.n, buf.status, buf.done, sent,
+                )  # fmt: skip
+                if (buf.status == -1).any():
+                    raise _Overflow
+                if (buf.status == -2).any():  # a child is longer than the rows: widen, redo
+                    width += 8
+                    for T in tables.values():
+                        T.widen(width)
+                    keys = np.concatenate([keys, np.full((n, 8), sent, dtype)], axis=1)
+                    buf = _Buffers(blocks, per_block * max_cands, width, limbs, dtype)
+                    continue
+                done += sum(_limbs_to_int(x) for x in buf.done)
+                _distribute(tables, heap, V, vols, buf, width, limbs, dtype, sent, hint)
+                r = stop
+            del keys, counts
+    LAST_SWEEP.update(engine="numba", width=width, limbs=limbs, threads=blocks)
+    return done
 
 
 def _distribute(
-    tables: dict[int, _Table],
+    tables: dict[int, _Layer],
     heap: list[int],
     V: int,
     vols: Sequence[int],
-    out_keys: np.ndarray,
-    out_counts: np.ndarray,
-    out_vol: np.ndarray,
-    n_out: int,
+    buf: _Buffers,
     width: int,
     limbs: int,
     dtype: Any,
     sent: int,
+    hint: int,
 ) -> None:
-    if n_out == 0:
+    """Insert the children in ``buf`` into the layers of their covered volumes (a new
+    layer gets room for ``hint`` fronts per shard)."""
+    if not buf.n.any():
         return
-    ov = out_vol[:n_out]
-    first = int(ov[0])
-    groups = [(first, np.arange(n_out, dtype=np.int64))] if (ov == first).all() else [
-        (int(i), np.flatnonzero(ov == i).astype(np.int64)) for i in np.unique(ov)
-    ]  # fmt: skip
-    for i, sel in groups:
+    if len(vols) == 1:
+        present = [0]
+    else:
+        used = np.zeros(len(vols), dtype=bool)
+        stride = buf.vols.shape[0] // buf.n.shape[0]
+        for b, k in enumerate(buf.n):
+            used[buf.vols[b * stride : b * stride + k]] = True
+        present = [int(i) for i in np.flatnonzero(used)]
+    for i in present:
         w = V + vols[i]
         T = tables.get(w)
         if T is None:
-            T = tables[w] = _Table(width, limbs, dtype, sent)
+            T = tables[w] = _Layer(width, limbs, dtype, sent, hint)
             heapq.heappush(heap, w)
-        T.add(out_keys, out_counts, sel)
+        T.add(buf.keys, buf.counts, buf.hashes, buf.vols, buf.n, i)

@@ -245,14 +245,26 @@ class _Fronts:
 
 
 def _diagonal_key(A: PointConfiguration) -> Callable[[Simplex], tuple[Any, ...]]:
-    """Facets by the sum of all coordinates of their vertices, then by the sums of the
-    last, second-last, ... coordinate (a sweep along the main diagonal).
+    """Facets by the sum of all coordinates of their vertices, then (in the plane) by the
+    distance of their coordinate sums from the main diagonal, ``|sum x - sum y|``, then
+    by the sums of the last, second-last, ... coordinate (a sweep along the main diagonal,
+    each antidiagonal from its middle outwards).
 
-    Measured on grids, this order reaches about 10x fewer fronts than the lexicographic
-    one (grid:6x6, fine: 2.05 M against 19.9 M), see docs/performance.md.
+    Measured on grids, the diagonal order reaches about 10x fewer fronts than the
+    lexicographic one (grid:6x6, fine: 2.05 M against 19.9 M), and taking each antidiagonal
+    from the middle 19% fewer again (1.66 M); in higher dimensions the middle-out step
+    costs fronts (4-cube +29%, Δ3×Δ3 +9%), so it is planar only (docs/performance.md).
     """
     P = A.int_array  # the points scaled by a positive integer: the same order
     W = [P.sum(axis=1).tolist(), *(P[:, c].tolist() for c in range(A.d - 1, 0, -1))]
+    if A.d == 2:
+        X, Y = P[:, 0].tolist(), P[:, 1].tolist()
+
+        def key2(f: Simplex) -> tuple[Any, ...]:
+            sx, sy = sum(X[v] for v in f), sum(Y[v] for v in f)
+            return (sx + sy, abs(sx - sy), sy, f)
+
+        return key2
 
     def key(f: Simplex) -> tuple[Any, ...]:
         return (*(sum(col[v] for v in f) for col in W), f)

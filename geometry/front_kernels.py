@@ -6,9 +6,13 @@ unsigned integers of ``K`` 64-bit limbs (little-endian); every addition checks f
 overflow, and the caller retries with more limbs if one occurs, so no count is ever
 reduced modulo anything.
 
-Layers of fronts live in hash tables: dense entries (``hashes``, ``keys``, ``counts``)
-and an open-addressing index over them (linear probing).  Hashes stop at the sentinel,
-so widening the rows (more sentinel columns) keeps every hash.
+A layer of fronts lives in :data:`SHARDS` hash tables, chosen by the top bits of the row
+hash: dense entries (``keys``, ``counts``) and an open-addressing index over them (linear
+probing; a slot holds the upper half of the hash, so a probe reads a key only when the
+hash halves agree).  Hashes stop at the sentinel, so widening the rows (more sentinel
+columns) keeps every hash.  The fronts of a layer are expanded in parallel blocks and the
+children inserted in parallel, one thread per shard (``numba.prange``; the number of
+threads is numba's, ``NUMBA_NUM_THREADS``).
 
 Examples
 --------
@@ -20,10 +24,27 @@ Examples
 
 from __future__ import annotations
 
-import numpy as np
-from numba import njit
+from typing import Any
 
-__all__ = ["add_limbs", "bareiss_determinants", "expand", "insert", "longest", "reindex", "row_hash"]
+import numpy as np
+from numba import njit, prange
+
+__all__ = [
+    "SHARDS",
+    "add_limbs",
+    "bareiss_determinants",
+    "expand",
+    "hash_rows",
+    "insert",
+    "longest",
+    "reindex",
+    "row_hash",
+]
+
+_SHARD_BITS = 4
+SHARDS = 1 << _SHARD_BITS
+"""Hash tables per layer (by the top bits of the row hash): inserted in parallel, grown and
+freed one at a time."""
 
 _FNV_OFFSET = np.uint64(0xCBF29CE484222325)
 _FNV_PRIME = np.uint64(0x100000001B3)
@@ -63,75 +84,133 @@ def row_hash(row: np.ndarray, sent: int) -> np.uint64:
     return h
 
 
-@njit(cache=True)
-def insert(
+@njit(cache=True, inline="always")
+def _probe_add(
     slots: np.ndarray,
-    hashes: np.ndarray,
     keys: np.ndarray,
     counts: np.ndarray,
     size: int,
+    row: np.ndarray,
+    rcount: np.ndarray,
+    h: np.uint64,
+    sent: int,
+) -> tuple[int, bool]:
+    """Add one row to a shard (room guaranteed): ``(size, overflow)``."""
+    mask = np.uint64(slots.shape[0] - 1)
+    tag = h >> np.uint64(32)
+    i = h & mask
+    L = keys.shape[1]
+    while True:
+        e = slots[i]
+        if e == np.uint64(0):
+            slots[i] = (tag << np.uint64(32)) | np.uint64(size + 1)
+            for t in range(L):
+                keys[size, t] = row[t]
+            for k in range(counts.shape[1]):
+                counts[size, k] = rcount[k]
+            return size + 1, False
+        if (e >> np.uint64(32)) == tag:
+            x = np.int64(e & np.uint64(0xFFFFFFFF)) - 1
+            same = True
+            for t in range(L):
+                if keys[x, t] != row[t]:
+                    same = False
+                    break
+                if row[t] == sent:
+                    break
+            if same:
+                return size, add_limbs(counts[x], rcount)
+        i = (i + np.uint64(1)) & mask
+
+
+@njit(cache=True, parallel=True)
+def insert(
+    slots_l: Any,
+    keys_l: Any,
+    counts_l: Any,
+    sizes: np.ndarray,
     rows: np.ndarray,
     rcounts: np.ndarray,
-    sel: np.ndarray,
-    start: int,
+    rhash: np.ndarray,
+    rvol: np.ndarray,
+    n_rows: np.ndarray,
+    vol: int,
+    progress: np.ndarray,
+    status: np.ndarray,
     sent: int,
-) -> tuple[int, int, int]:
-    """Add the rows ``sel[start:]`` (with their counts) to a table of ``size`` entries.
+) -> None:
+    """Add rows to a layer of ``S`` shards (one thread per shard at a time).
 
-    The table is dense (``hashes``, ``keys``, ``counts``: one entry per front, in order of
-    insertion) with an index of ``slots`` (entry + 1, ``0`` = empty; a power of two, linear
-    probing).  Returns ``(size, next, status)``: status ``0`` when all rows are in, ``1``
-    when the entries or the index are full (``next`` is the first row not inserted: grow
-    and call again), ``-1`` when a count overflowed its limbs.
+    ``rows`` holds ``len(n_rows)`` blocks of ``len(rows) // len(n_rows)`` rows, block ``b``
+    filled up to ``n_rows[b]``; only the rows of volume index ``vol`` are taken, each into
+    the shard of the top bits of its hash ``rhash`` (the rows are first bucketed by shard).
+    Shard ``s`` is dense (``keys_l[s]``, ``counts_l[s]``: ``sizes[s]`` entries in order of
+    insertion) with an index ``slots_l[s]`` (a power of two, linear probing; a slot holds
+    the upper 32 bits of the hash and entry + 1, ``0`` = empty).  On return ``status[s]``
+    is ``0`` when all rows of shard ``s`` are in, ``1`` when it is full (grow it and call
+    again: ``progress[s]`` counts the rows of the shard already in), ``-1`` when a count
+    overflowed its limbs.
     """
-    cap = slots.shape[0]
-    mask = np.uint64(cap - 1)
-    limit = min(keys.shape[0], (cap * 3) // 4)
-    L = rows.shape[1]
-    for q in range(start, sel.shape[0]):
-        if size >= limit:
-            return size, q, 1
-        r = sel[q]
-        row = rows[r]
-        h = row_hash(row, sent)
-        i = h & mask
-        while True:
-            e = slots[i]
-            if e == 0:
-                slots[i] = size + 1
-                hashes[size] = h
-                for t in range(L):
-                    keys[size, t] = row[t]
-                for k in range(counts.shape[1]):
-                    counts[size, k] = rcounts[r, k]
-                size += 1
+    S = sizes.shape[0]
+    stride = rows.shape[0] // n_rows.shape[0]
+    shift = np.uint64(64 - _SHARD_BITS)
+    ptr = np.zeros(S + 1, dtype=np.int64)
+    for b in range(n_rows.shape[0]):
+        for q in range(b * stride, b * stride + n_rows[b]):
+            if rvol[q] == vol:
+                ptr[np.int64(rhash[q] >> shift) + 1] += 1
+    for s in range(S):
+        ptr[s + 1] += ptr[s]
+    order = np.empty(ptr[S], dtype=np.int64)
+    fill = ptr[:S].copy()
+    for b in range(n_rows.shape[0]):
+        for q in range(b * stride, b * stride + n_rows[b]):
+            if rvol[q] == vol:
+                sh = np.int64(rhash[q] >> shift)
+                order[fill[sh]] = q
+                fill[sh] += 1
+    for s in prange(S):
+        if status[s] == 0:
+            continue
+        slots = slots_l[s]
+        keys = keys_l[s]
+        counts = counts_l[s]
+        size = sizes[s]
+        limit = min(keys.shape[0], (slots.shape[0] * 3) // 4)
+        st = 0
+        a = ptr[s] + progress[s]
+        while a < ptr[s + 1]:
+            if size >= limit:
+                st = 1
                 break
-            e -= 1
-            if hashes[e] == h:
-                same = True
-                for t in range(L):
-                    if keys[e, t] != row[t]:
-                        same = False
-                        break
-                    if row[t] == sent:
-                        break
-                if same:
-                    if add_limbs(counts[e], rcounts[r]):
-                        return size, q, -1
-                    break
-            i = (i + np.uint64(1)) & mask
-    return size, sel.shape[0], 0
+            q = order[a]
+            size, over = _probe_add(slots, keys, counts, size, rows[q], rcounts[q], rhash[q], sent)
+            if over:
+                st = -1
+                break
+            a += 1
+        sizes[s] = size
+        progress[s] = a - ptr[s]
+        status[s] = st
 
 
 @njit(cache=True)
-def reindex(slots: np.ndarray, hashes: np.ndarray, size: int) -> None:
+def reindex(slots: np.ndarray, keys: np.ndarray, size: int, sent: int) -> None:
     """Rebuild the index ``slots`` (all zero on entry) of the first ``size`` entries."""
     mask = np.uint64(slots.shape[0] - 1)
     for e in range(size):
-        i = hashes[e] & mask
-        while slots[i] != 0:
+        h = row_hash(keys[e], sent)
+        i = h & mask
+        while slots[i] != np.uint64(0):
             i = (i + np.uint64(1)) & mask
-        slots[i] = e + 1
+        slots[i] = ((h >> np.uint64(32)) << np.uint64(32)) | np.uint64(e + 1)
+
+
+@njit(cache=True, parallel=True)
+def hash_rows(rows: np.ndarray, n: int, sent: int, out: np.ndarray) -> None:
+    """``out[r] = row_hash(rows[r])`` for the first ``n`` rows."""
+    for r in prange(n):
+        out[r] = row_hash(rows[r], sent)
 
 
 @njit(cache=True)
@@ -149,7 +228,7 @@ def longest(keys: np.ndarray, size: int, sent: int) -> int:
 
 
 @njit(cache=True)
-def expand(
+def _expand_rows(
     keys: np.ndarray,
     counts: np.ndarray,
     start: int,
@@ -163,49 +242,49 @@ def expand(
     out_keys: np.ndarray,
     out_counts: np.ndarray,
     out_vol: np.ndarray,
+    out_hash: np.ndarray,
+    base: int,
     done: np.ndarray,
     sent: int,
-) -> tuple[int, int, int]:
-    """Children of the fronts ``keys[start:stop]``: ``(children, next row, status)``.
-
-    For each front, the candidates of its smallest bit are the simplices on the uncovered
-    side of that facet; a candidate is kept if it crosses no front facet improperly
-    (``bad``: per simplex, a bitset over facets) and covers no front facet from the
-    covered side.  Its child front drops the facets it closes and adds its other interior
-    facets.  Children with an empty front (complete triangulations) are added to
-    ``done``; the others go to ``out_*`` with their count and the index of the simplex's
-    volume.  Status ``0``: all rows done; ``-1``: ``done`` overflowed; ``-2``: a child is
-    longer than the rows (``next row`` is the first row not expanded, its children are not
-    in the output).
-    """
+) -> tuple[int, int]:
+    """The children of ``keys[start:stop]`` from ``out_*[base]`` on: ``(children, status)``."""
     L = keys.shape[1]
     K = counts.shape[1]
-    n_out = 0
+    words = bad.shape[1]
+    n_out = base
     st = np.zeros(64, dtype=np.int8)
-    acc = np.zeros(K, dtype=np.uint64)
+    fb = np.zeros(words, dtype=np.uint64)
     for r in range(start, stop):
         row = keys[r]
         ln = 0
         while ln < L and row[ln] != sent:
             ln += 1
+        dense = words < ln  # test ``bad`` against the front as a bitset, else bit by bit
+        if dense:
+            for t in range(ln):
+                f = row[t] >> 1
+                fb[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
         b0 = row[0]
-        row_start = n_out
-        for k in range(K):
-            acc[k] = 0
         for c in range(cand_ptr[b0], cand_ptr[b0 + 1]):
             j = cand_idx[c]
+            ok = True
+            if dense:
+                for w in range(words):
+                    if bad[j, w] & fb[w]:
+                        ok = False
+                        break
+            else:
+                for t in range(ln):
+                    f = row[t] >> 1
+                    if (bad[j, f >> 6] >> np.uint64(f & 63)) & np.uint64(1):
+                        ok = False
+                        break
+            if not ok:
+                continue
             o0 = own_ptr[j]
             nown = own_ptr[j + 1] - o0
             for k in range(nown):
                 st[k] = 0
-            ok = True
-            for t in range(ln):
-                f = row[t] >> 1
-                if (bad[j, f >> 6] >> np.uint64(f & 63)) & np.uint64(1):
-                    ok = False
-                    break
-            if not ok:
-                continue
             # own bits against the row, both sorted: a facet covered from the same side is
             # a conflict, from the other side it closes (st = 1)
             t = 0
@@ -245,7 +324,7 @@ def expand(
                 if i >= ln and k >= nown:
                     break
                 if p >= L:
-                    return row_start, r, -2
+                    return n_out, -2
                 if k >= nown or (i < ln and row[i] < own_bits[o0 + k]):
                     out_keys[n_out, p] = row[i]
                     i += 1
@@ -254,18 +333,71 @@ def expand(
                     k += 1
                 p += 1
             if p == 0:
-                if add_limbs(acc, counts[r]):
-                    return n_out, r, -1
+                if add_limbs(done, counts[r]):
+                    return n_out, -1
                 continue
             for t in range(p, L):
                 out_keys[n_out, t] = sent
             for kk in range(K):
                 out_counts[n_out, kk] = counts[r, kk]
             out_vol[n_out] = vol_idx[j]
+            out_hash[n_out] = row_hash(out_keys[n_out], sent)
             n_out += 1
-        if add_limbs(done, acc):
-            return n_out, r + 1, -1
-    return n_out, stop, 0
+        if dense:
+            for w in range(words):
+                fb[w] = 0
+    return n_out, 0
+
+
+@njit(cache=True, parallel=True)
+def expand(
+    keys: np.ndarray,
+    counts: np.ndarray,
+    start: int,
+    stop: int,
+    cand_ptr: np.ndarray,
+    cand_idx: np.ndarray,
+    own_ptr: np.ndarray,
+    own_bits: np.ndarray,
+    bad: np.ndarray,
+    vol_idx: np.ndarray,
+    out_keys: np.ndarray,
+    out_counts: np.ndarray,
+    out_vol: np.ndarray,
+    out_hash: np.ndarray,
+    n_out: np.ndarray,
+    status: np.ndarray,
+    done: np.ndarray,
+    sent: int,
+) -> None:
+    """Children of the fronts ``keys[start:stop]``, split into ``B = len(n_out)`` blocks
+    expanded in parallel.
+
+    For each front, the candidates of its smallest bit are the simplices on the uncovered
+    side of that facet; a candidate is kept if it crosses no front facet improperly
+    (``bad``: per simplex, a bitset over facets, tested against the front's facets as a
+    bitset) and covers no front facet from the covered side.  Its child front drops the
+    facets it closes and adds its other interior facets.  Block ``b`` writes its children
+    to ``out_*[b * stride ...]`` (``stride = len(out_vol) // B``, room for every child),
+    ``n_out[b]`` of them, with their count, the index of the simplex's volume and the row
+    hash; the counts of children with an empty front (complete triangulations) are summed
+    in ``done[b]``.  ``status[b]``: ``0`` done, ``-1`` ``done[b]`` overflowed, ``-2`` a
+    child is longer than the rows (the caller widens and redoes the whole call).
+    """
+    B = n_out.shape[0]
+    stride = out_vol.shape[0] // B
+    per = (stop - start + B - 1) // B
+    for b in prange(B):
+        lo = min(stop, start + b * per)
+        hi = min(stop, lo + per)
+        for k in range(done.shape[1]):
+            done[b, k] = 0
+        n, s = _expand_rows(
+            keys, counts, lo, hi, cand_ptr, cand_idx, own_ptr, own_bits, bad, vol_idx,
+            out_keys, out_counts, out_vol, out_hash, b * stride, done[b], sent,
+        )  # fmt: skip
+        n_out[b] = n - b * stride
+        status[b] = s
 
 
 @njit(cache=True)
