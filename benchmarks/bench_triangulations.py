@@ -6,9 +6,13 @@ in-memory cache of tripoly is cold; numba's compiled kernels come from its disk 
 as in any second run), timed inside the process for tripoly and as the wall time of the
 subprocess for TOPCOM (start-up included); CPU times too (``time.process_time`` around
 the call for tripoly, user + system time from GNU time for TOPCOM), which are what to
-compare on a loaded machine.  The peak memory of each process (maximum resident set
-size, from GNU time) is recorded next to the times.  Best of ``K`` runs for the times,
-largest peak.
+compare on a loaded machine.  What the numbers include: TOPCOM's are whole processes
+(its fixed cost, measured on a single triangle, is printed first: a few ms); tripoly's
+"cpu" is the call alone (configuration built, interpreter and imports done), its
+"process cpu" the whole process (Python start, numpy/numba imports: about 0.3-1 s that a
+long-lived session pays once).  The ratio compares tripoly's call with TOPCOM's process.
+The peak memory of each process (maximum resident set size, from GNU time) is recorded
+next to the times.  Best of ``K`` runs for the times, largest peak.
 
 - counting: ``count_triangulations(A)`` vs ``topcom-points2nalltriangs``, and the fine
   variants vs ``topcom-points2nallfinetriangs``;
@@ -17,14 +21,13 @@ largest peak.
 
 The numbers must agree.  The script prints the ratio tripoly / TOPCOM per row (goal:
 <= 1 for counting, <= 3 for listing) and the load average before and after: the
-machine may be shared.  ``--big`` adds the fine triangulations of the 6x6 and 7x7 grids
-(tripoly only; TOPCOM would list 10^14 and more triangulations one by one).
+machine may be shared.  ``--big`` adds the fine triangulations of the 6x6, 6x7 and 7x7
+grids (tripoly only; TOPCOM would list 10^14 and more triangulations one by one).
 """
 
 from __future__ import annotations
 
 import argparse
-import itertools
 import json
 import os
 import random
@@ -42,25 +45,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 from topcom import available, homogeneous  # noqa: E402  (tests/topcom.py)
 
 from geometry.configuration import PointConfiguration  # noqa: E402
-
-
-def grid(*sizes: int) -> PointConfiguration:
-    """The grid of ``sizes[0] x sizes[1] x ...`` points."""
-    return PointConfiguration([list(p) for p in itertools.product(*(range(k) for k in sizes))])
-
-
-def simplex_product(a: int, b: int) -> PointConfiguration:
-    """``Δa × Δb``: the points ``(e_i, f_j)`` in ``R^(a+b)`` (``e_0 = f_0 = 0``)."""
-    pts = []
-    for i in range(a + 1):
-        for j in range(b + 1):
-            v = [0] * (a + b)
-            if i:
-                v[i - 1] = 1
-            if j:
-                v[a + j - 1] = 1
-            pts.append(v)
-    return PointConfiguration(pts)
+from geometry.named import by_name  # noqa: E402
 
 
 def _random_planar() -> PointConfiguration:
@@ -73,22 +58,27 @@ def _random_spatial() -> PointConfiguration:
     return PointConfiguration([[rng.randint(0, 1000) for _ in range(3)] for _ in range(10)])
 
 
+def _named(spec: str) -> Callable[[], PointConfiguration]:
+    return lambda: by_name(spec)
+
+
 # name -> (builder, tasks); tasks among "all", "fine", "list"
 CONFIGURATIONS: dict[str, tuple[Callable[[], PointConfiguration], tuple[str, ...]]] = {
     "12 random planar points": (_random_planar, ("all", "fine", "list")),
-    "3x4 grid": (lambda: grid(3, 4), ("all", "fine", "list")),
+    "3x4 grid": (_named("grid:3x4"), ("all", "fine", "list")),
     "10 random points in R^3": (_random_spatial, ("all", "fine", "list")),
-    "3x2x2 grid (R^3)": (lambda: grid(3, 2, 2), ("all", "list")),
-    "4x4 grid": (lambda: grid(4, 4), ("all", "fine")),
-    "Δ2×Δ2": (lambda: simplex_product(2, 2), ("all", "list")),
-    "Δ3×Δ2": (lambda: simplex_product(3, 2), ("all",)),
-    "Δ4×Δ2": (lambda: simplex_product(4, 2), ("all",)),
-    "Δ3×Δ3": (lambda: simplex_product(3, 3), ("all",)),
-    "4-cube": (lambda: grid(2, 2, 2, 2), ("all",)),
+    "3x2x2 grid (R^3)": (_named("grid:3x2x2"), ("all", "list")),
+    "4x4 grid": (_named("grid:4x4"), ("all", "fine")),
+    "Δ2×Δ2": (_named("simplex-product:2:2"), ("all", "list")),
+    "Δ3×Δ2": (_named("simplex-product:3:2"), ("all",)),
+    "Δ4×Δ2": (_named("simplex-product:4:2"), ("all",)),
+    "Δ3×Δ3": (_named("simplex-product:3:3"), ("all",)),
+    "4-cube": (_named("cube:4"), ("all",)),
 }
 BIG: dict[str, tuple[Callable[[], PointConfiguration], tuple[str, ...]]] = {
-    "6x6 grid": (lambda: grid(6, 6), ("fine",)),
-    "7x7 grid": (lambda: grid(7, 7), ("fine",)),
+    "6x6 grid": (_named("grid:6x6"), ("fine",)),
+    "6x7 grid": (_named("grid:6x7"), ("fine",)),
+    "7x7 grid": (_named("grid:7x7"), ("fine",)),
 }
 PROGRAMS = {
     "all": "topcom-points2nalltriangs",
@@ -140,18 +130,23 @@ Run = tuple[int | None, float, float, float]
 """``(value, wall seconds, CPU seconds, peak MB)``; value ``None`` on failure or timeout."""
 
 
-def run_tripoly(name: str, task: str, timeout: float) -> Run:
-    """One tripoly run in a fresh process (times taken inside it, around the call)."""
+def run_tripoly(name: str, task: str, timeout: float) -> tuple[Run, float, float]:
+    """One tripoly run in a fresh process: the times taken inside it around the call, and
+    the wall and CPU time of the whole process (interpreter start, imports and the
+    configuration's construction included), the measure comparable to TOPCOM's."""
     cmd = ["timeout", str(timeout), sys.executable, __file__, "--child", name, task]
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    t0 = time.perf_counter()
     proc, rss = _popen(cmd, stdout=subprocess.PIPE, env=env)
     assert proc.stdout is not None
     out = proc.stdout.read()
-    code, peak, _ = _wait(proc, rss)
+    code, peak, proc_cpu = _wait(proc, rss)
+    proc_wall = time.perf_counter() - t0
     if code != 0:
-        return None, float("inf"), float("inf"), peak
+        return (None, float("inf"), float("inf"), peak), proc_wall, proc_cpu
     result = json.loads(out.decode().strip().splitlines()[-1])
-    return int(result["value"]), float(result["seconds"]), float(result["cpu"]), peak
+    run = int(result["value"]), float(result["seconds"]), float(result["cpu"]), peak
+    return run, proc_wall, proc_cpu
 
 
 def run_topcom(A: PointConfiguration, task: str, timeout: float) -> Run:
@@ -203,15 +198,23 @@ def main() -> None:
     names = [n for n in table if not args.only or n in args.only]
     load0 = os.getloadavg()
     print(f"load average at start: {load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f}", flush=True)
+    start = [run_topcom(by_name("simplex:2"), "all", args.topcom_timeout) for _ in range(args.repeat)]
+    print(
+        f"TOPCOM's fixed cost (one triangle): {min(r[1] for r in start):.3f} s "
+        f"(cpu {min(r[2] for r in start):.3f}), {max(r[3] for r in start):.1f} MB",
+        flush=True,
+    )
     rows: list[dict[str, object]] = []
     ratios: list[tuple[float, str]] = []
     for name in names:
         builder, tasks = table[name]
         A = builder()
         for task in tasks:
-            ours = [run_tripoly(name, task, args.timeout) for _ in range(args.repeat)]
+            runs = [run_tripoly(name, task, args.timeout) for _ in range(args.repeat)]
+            ours = [r[0] for r in runs]
             n_ours = ours[0][0]
             t_ours, c_ours, m_ours = min(r[1] for r in ours), min(r[2] for r in ours), max(r[3] for r in ours)
+            pw_ours, pc_ours = min(r[1] for r in runs), min(r[2] for r in runs)
             theirs = (
                 [] if name in BIG else [run_topcom(A, task, args.topcom_timeout) for _ in range(args.repeat)]
             )
@@ -224,6 +227,8 @@ def main() -> None:
                 "count": n_ours,
                 "tripoly_s": t_ours,
                 "tripoly_cpu_s": c_ours,
+                "tripoly_process_s": pw_ours,
+                "tripoly_process_cpu_s": pc_ours,
                 "tripoly_MB": m_ours,
             }
             if n_theirs is None:
@@ -234,13 +239,13 @@ def main() -> None:
                 m_theirs = max(r[3] for r in theirs)
                 row.update(topcom_s=t_theirs, topcom_cpu_s=c_theirs, topcom_MB=m_theirs)
                 other = f"TOPCOM {t_theirs:8.3f} s (cpu {c_theirs:8.3f}) {m_theirs:7.1f} MB"
-                ratio = f"ratio {t_ours / t_theirs:5.2f} (cpu {c_ours / max(c_theirs, 0.01):5.2f})"
+                ratio = f"ratio cpu {c_ours / max(c_theirs, 0.01):5.2f} (process {pc_ours / max(c_theirs, 0.01):5.2f})"
                 if task != "list":
                     ratios.append((c_ours / max(c_theirs, 0.01), name))
             rows.append(row)
             print(
                 f"{name:24s} {task:5s} {n_ours!s:>22s}   tripoly {t_ours:8.3f} s (cpu {c_ours:8.3f}) "
-                f"{m_ours:7.1f} MB   {other}   {ratio}",
+                f"{m_ours:7.1f} MB, process cpu {pc_ours:7.3f}   {other}   {ratio}",
                 flush=True,
             )
     load1 = os.getloadavg()

@@ -57,8 +57,8 @@ __all__ = ["FrontSystem", "count_fronts"]
 SWITCH_FRONTS = 10_000
 """Live fronts above which the Python engine hands over to the numba kernels."""
 
-_CHUNK_ROWS = 1 << 20
-"""Rows of children produced per kernel call (bounds the output buffer)."""
+_CHUNK_ROWS = 1 << 18
+"""Rows of children produced per block of a kernel call (bounds the output buffers)."""
 
 LAST_SWEEP: dict[str, Any] = {}
 """Statistics of the last sweep: ``engine``, ``fronts`` (all fronts processed),

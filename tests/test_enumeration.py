@@ -19,6 +19,7 @@ from geometry.enumeration import count_triangulations, generic_interior_point, t
 from geometry.errors import InvalidConfiguration
 from geometry.hull import hull_volume
 from geometry.intersection import incompatibility_masks
+from geometry.named import simplex_product
 from geometry.simplices import simplices
 from geometry.triangulation import Triangulation
 
@@ -261,21 +262,6 @@ def grid(*sizes: int) -> PointConfiguration:
     return PointConfiguration([list(p) for p in itertools.product(*(range(k) for k in sizes))])
 
 
-def simplex_product(a: int, b: int) -> PointConfiguration:
-    """Δa × Δb as the points (e_i, f_j) of R^(a+b), e_0 = f_0 = 0 (TOPCOM's Dnxk up to an
-    affine map: every count is affinely invariant)."""
-    pts = []
-    for i in range(a + 1):
-        for j in range(b + 1):
-            v = [0] * (a + b)
-            if i:
-                v[i - 1] = 1
-            if j:
-                v[a + j - 1] = 1
-            pts.append(v)
-    return PointConfiguration(pts)
-
-
 def monotone_path_count(nx: int, ny: int) -> int:
     """Unimodular triangulations of the ``nx x ny`` grid of points by an independent
     algorithm: Alvarez-Seidel's sweep of x-monotone paths ("A simple aggregative algorithm
@@ -339,6 +325,39 @@ def test_grid_counts_equal_monotone_path_sweep(sizes: tuple[int, int]) -> None:
     expected = monotone_path_count(a, b)
     assert count_triangulations(grid(a, b), fine=True) == expected
     assert count_triangulations(grid(b, a), fine=True) == expected
+
+
+# OEIS A082640, the triangle T(m, n) of unimodular (= fine) triangulations of the grid of
+# (m + 1) x (n + 1) points, rows m = 1..6 (Kaibel-Ziegler, "Counting lattice
+# triangulations", 2003; oeis/oeisdata seq/A082/A082640.seq)
+A082640 = [
+    [2],
+    [6, 64],
+    [20, 852, 46456],
+    [70, 12170, 2822648, 736983568],
+    [252, 182132, 182881520, 208902766788, 260420548144996],
+    [924, 2801708, 12244184472, 61756221742966, 341816489625522032, 1999206934751133055518],
+]
+
+
+@pytest.mark.parametrize(
+    ("m", "n"),
+    [(m, n) for m in range(1, 6) for n in range(1, m + 1) if (m + 1) * (n + 1) <= 30] + [(6, 1), (6, 2)],
+    ids=lambda v: str(v),
+)
+def test_grid_counts_are_oeis_a082640(m: int, n: int) -> None:
+    """The fine triangulations of the (m+1) x (n+1) grids up to 30 points (and the 7 x 2,
+    7 x 3 strips) are the entries of OEIS A082640."""
+    assert count_triangulations(grid(m + 1, n + 1), fine=True) == A082640[m - 1][n - 1]
+
+
+@pytest.mark.slow
+def test_grid_6x7_and_7x7() -> None:
+    """The 6 x 7 and 7 x 7 grids: 341,816,489,625,522,032 and 1,999,206,934,751,133,055,518
+    fine triangulations (OEIS A082640, T(6, 5) and T(6, 6)).  The 7 x 7 grid takes about
+    400 s of CPU and 3 GB (docs/performance.md)."""
+    assert count_triangulations(grid(7, 6), fine=True) == A082640[5][4]
+    assert count_triangulations(grid(7, 7), fine=True) == A082640[5][5]
 
 
 @pytest.mark.slow
