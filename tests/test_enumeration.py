@@ -438,6 +438,18 @@ def test_numba_engine_widens_counts_and_rows() -> None:
     assert LAST_SWEEP["limbs"] == 4 and LAST_SWEEP["longest"] == 20
 
 
+def test_numba_engine_with_wide_front_bits() -> None:
+    """Beyond 65,535 front bits the rows are int32 (sentinel 2^31 - 1): the unit square's
+    two triangulations with its diagonals numbered 39,998 and 39,999."""
+    k = 39998
+    a, b = 2 * k, 2 * (k + 1)
+    square = FrontSystem(
+        k + 2, [(a,), (a + 1,), (b,), (b + 1,)], [1 << (k + 1), 1 << (k + 1), 1 << k, 1 << k], [1] * 4, [0, 2]
+    )
+    assert count_fronts(square, engine="python") == count_fronts(square, engine="numba") == 2
+    assert LAST_SWEEP["engine"] == "numba"
+
+
 @settings(max_examples=30, deadline=None)
 @given(seed=st.integers(0, 10**6), d=st.integers(4, 7), a=st.integers(1, 4))
 def test_int64_bareiss_determinants_are_exact(seed: int, d: int, a: int) -> None:
