@@ -24,9 +24,10 @@ Two engines run the same sweep:
 
 - Python, fronts as integer bitmasks in dictionaries (small instances: no start-up cost);
 - numba (:mod:`geometry.front_kernels`), fronts as sorted rows of ``uint16`` front bits
-  (``int32`` beyond 65,535 bits) in dense layer tables with a hash index, counts as
-  exact multi-limb integers; the Python engine hands over as soon as the live fronts
-  exceed :data:`SWITCH_FRONTS`.
+  (``int32`` beyond 65,535 bits), each layer in 16 hash shards that are filled in
+  parallel (one thread per shard) from fronts expanded in parallel blocks, and freed
+  one by one as the layer is read; counts as exact multi-limb integers.  The Python
+  engine hands over as soon as the live fronts exceed :data:`SWITCH_FRONTS`.
 
 Counts are exact: Python ints, or limbs that are widened and recomputed on overflow.
 
