@@ -120,7 +120,7 @@ def pair_system(P: Polytope) -> PairSystem | None:
                 lower.add(i)
             elif a > 0 and b == a:
                 upper.add(i)
-            elif a > 0 and b > a or a < 0 and b > 0:
+            elif (a > 0 and b > a) or (a < 0 and b > 0):
                 continue  # implied by the bounds (x_s <= b/a with b/a > 1, x_s >= b/a < 0)
             else:
                 return None
@@ -319,7 +319,7 @@ class _Search:
             if kind:
                 continue
             for s in _bits(R & ~H):  # one free node at a = M/w(s) < 1/2
-                if M2 < self.W[s]:
+                if self.W[s] > M2:
                     yield self.point(O, H, 1 << s, 0, Fraction(M2, 2 * self.W[s]))
 
 

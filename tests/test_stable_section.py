@@ -1,0 +1,89 @@
+"""The combinatorial vertex enumeration of pair systems (polytopes/stable_section.py).
+
+Every test compares with plain cddlib (GMP) on the same polytope: P0 of the square with its
+center (129 vertices) and its fine P0, of the convex pentagon ``convex:5`` (2,156, slow),
+and random pair systems (random graph, positive weights, volume) drawn by
+hypothesis; and the independent checker must reject non-vertices and infeasible points.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction as F  # noqa: N817
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from geometry.configuration import PointConfiguration
+from geometry.named import by_name
+from polytopes.builders import P0, P2
+from polytopes.constraint import Constraint
+from polytopes.polytope import Polytope
+from polytopes.stable_section import PairSystem, check_vertices, pair_system, section_vertices
+
+
+def _same_as_cdd(P: Polytope) -> int:
+    S = pair_system(P)
+    assert S is not None
+    ours = section_vertices(S)
+    assert len(set(ours)) == len(ours)
+    assert tuple(sorted(ours)) == P.vertices  # cdd's canonical, sorted vertex tuple
+    check_vertices(P.constraints, P.ambient_dimension, ours)
+    return len(ours)
+
+
+def test_square_center_p0_equals_cdd() -> None:
+    A = PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]])
+    assert _same_as_cdd(P0(A)) == 129
+
+
+def test_fine_square_center_p0_equals_cdd() -> None:
+    A = PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]])
+    P = P0(A, fine=True)
+    assert _same_as_cdd(P) == len(P.vertices) > 0
+
+
+@pytest.mark.slow
+def test_convex_pentagon_p0_equals_cdd() -> None:
+    assert _same_as_cdd(P0(by_name("convex:5"))) == 2156
+
+
+def _system(n: int, edges: set[tuple[int, int]], w: list[int], V: F) -> Polytope:
+    I = [[F(int(i == j)) for j in range(n)] for i in range(n)]
+    rows = [Constraint(tuple(-x for x in I[i]), F(0)) for i in range(n)]
+    rows += [Constraint(tuple(I[i]), F(1)) for i in range(n)]
+    rows += [Constraint(tuple(I[s][k] + I[t][k] for k in range(n)), F(1)) for s, t in sorted(edges)]
+    rows.append(Constraint(tuple(F(x) for x in w), V, True))
+    return Polytope.from_h(range(n), rows)
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    n=st.integers(2, 7),
+    data=st.data(),
+)
+def test_random_pair_systems_equal_cdd(n: int, data: st.DataObject) -> None:
+    pairs = [(s, t) for s in range(n) for t in range(s + 1, n)]
+    edges = set(data.draw(st.lists(st.sampled_from(pairs), max_size=len(pairs), unique=True)))
+    w = data.draw(st.lists(st.integers(1, 6), min_size=n, max_size=n))
+    V = F(data.draw(st.integers(1, 2 * sum(w))), 2)
+    P = _system(n, edges, w, V)
+    S = pair_system(P)
+    assert PairSystem(n, tuple(sorted(edges)), tuple(F(x) for x in w), V) == S
+    ours = section_vertices(S)
+    assert tuple(sorted(ours)) == P.vertices
+    check_vertices(P.constraints, n, ours)
+
+
+def test_not_a_pair_system() -> None:
+    assert pair_system(P2(by_name("pentagon-center"))) is None
+
+
+def test_checker_rejects_non_vertices() -> None:
+    P = P0(PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]]))
+    v = P.vertices
+    mid = tuple((x + y) / 2 for x, y in zip(v[0], v[1], strict=True))
+    with pytest.raises(AssertionError, match=r"not a vertex|tight rows"):
+        check_vertices(P.constraints, P.ambient_dimension, [mid])
+    with pytest.raises(AssertionError, match="violates"):
+        check_vertices(P.constraints, P.ambient_dimension, [tuple(F(1) for _ in v[0])])
