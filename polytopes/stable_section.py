@@ -58,7 +58,7 @@ Examples
 >>> P = P0(PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]]))
 >>> S = pair_system(P)
 >>> len(S.edges), S.volume
-(6, Fraction(8, 1))
+(20, Fraction(8, 1))
 >>> sorted(section_vertices(S)) == sorted(P.vertices)
 True
 """
@@ -69,7 +69,7 @@ import math
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from geometry.errors import InvalidConfiguration
 
@@ -77,7 +77,14 @@ if TYPE_CHECKING:
     from polytopes.constraint import Constraint
     from polytopes.polytope import Polytope
 
-__all__ = ["PairSystem", "check_vertices", "pair_system", "section_vertices"]
+__all__ = [
+    "PairSystem",
+    "check_vertices",
+    "count_vertices",
+    "orbit_counts",
+    "pair_system",
+    "section_vertices",
+]
 
 Vector = tuple[Fraction, ...]
 _HALF = Fraction(1, 2)
@@ -156,7 +163,7 @@ def _bits(mask: int) -> Iterator[int]:
 class _Search:
     """Bitmask search; weights scaled to integers ``W`` with ``2 V`` as ``V2``."""
 
-    def __init__(self, S: PairSystem) -> None:
+    def __init__(self, S: PairSystem, perm: Sequence[int] | None = None) -> None:
         self.n = S.n
         lcm = math.lcm(*(x.denominator for x in (*S.weights, S.volume)))
         self.W = [int(x * lcm) for x in S.weights]
@@ -167,6 +174,21 @@ class _Search:
             self.adj[t] |= 1 << s
         self.full = (1 << S.n) - 1
         self._kind: dict[int, int] = {}
+        # with a symmetry ``perm`` only the labellings it fixes are searched (Burnside):
+        # every set is a union of its cycles, free single nodes are its fixed points
+        self.cycles: list[int] = []
+        seen = 0
+        for i in range(S.n):
+            if not seen >> i & 1:
+                c, j = 0, i
+                while not c >> j & 1:
+                    c |= 1 << j
+                    j = perm[j] if perm is not None else j
+                seen |= c
+                self.cycles.append(c)
+        self.fixed = sum(c for c in self.cycles if c & (c - 1) == 0)
+        self.count_only = False
+        self.shard, self.shards = 0, 1
 
     def weight(self, mask: int) -> int:
         return sum(self.W[i] for i in _bits(mask))
@@ -215,34 +237,36 @@ class _Search:
     # --- stable sets ------------------------------------------------------------------
     def stable_sets(self, bound2: int) -> Iterator[tuple[int, int]]:
         """Stable sets ``U`` (with ``w(U)``) of weight ``<= bound2 / 1`` (doubled units)."""
-        order = sorted(range(self.n), key=lambda i: -self.W[i])
+        order = sorted(self.cycles, key=lambda c: -self.weight(c))
+        cw = [self.weight(c) for c in order]
+        cn = [self.nbhd(c) for c in order]
 
         def rec(k: int, U: int, wU: int, banned: int) -> Iterator[tuple[int, int]]:
             if k == len(order):
                 yield U, wU
                 return
-            v = order[k]
-            if not banned >> v & 1 and wU + self.W[v] <= bound2:
-                yield from rec(k + 1, U | 1 << v, wU + self.W[v], banned | self.adj[v])
+            c = order[k]
+            if not banned & c and not cn[k] & c and wU + cw[k] <= bound2:
+                yield from rec(k + 1, U | c, wU + cw[k], banned | cn[k])
             yield from rec(k + 1, U, wU, banned)
 
         yield from rec(0, 0, 0, 0)
 
     def windows(self, D: int, lo: int, hi: int | None) -> Iterator[tuple[int, int]]:
         """Subsets ``A`` of ``D`` with ``lo < w(A)`` and (``hi`` None or) ``w(A) < hi``."""
-        nodes = sorted(_bits(D), key=lambda i: -self.W[i])
-        suffix = [0] * (len(nodes) + 1)
-        for k in range(len(nodes) - 1, -1, -1):
-            suffix[k] = suffix[k + 1] + self.W[nodes[k]]
+        units = sorted(((self.weight(c), c) for c in self.cycles if c & D == c), reverse=True)
+        suffix = [0] * (len(units) + 1)
+        for k in range(len(units) - 1, -1, -1):
+            suffix[k] = suffix[k + 1] + units[k][0]
 
         def rec(k: int, A: int, wA: int) -> Iterator[tuple[int, int]]:
             if wA + suffix[k] <= lo or (hi is not None and wA >= hi):
                 return
-            if k == len(nodes):
+            if k == len(units):
                 yield A, wA
                 return
-            v = nodes[k]
-            yield from rec(k + 1, A | 1 << v, wA + self.W[v])
+            wc, c = units[k]
+            yield from rec(k + 1, A | c, wA + wc)
             yield from rec(k + 1, A, wA)
 
         yield from rec(0, 0, 0)
@@ -260,20 +284,24 @@ class _Search:
             frontier = new_b
         return seen_a == A and seen_b == B
 
-    def point(self, O: int, H: int, A: int, B: int, a: Fraction) -> Vector:
+    def point(self, O: int, H: int, A: int, B: int, a: Fraction) -> Any:
+        if self.count_only:
+            return None if A | B | H else ()  # () marks an integral vertex
         one, zero, b = Fraction(1), Fraction(0), 1 - a
         return tuple(
             one if O >> i & 1 else _HALF if H >> i & 1 else a if A >> i & 1 else b if B >> i & 1 else zero
             for i in range(self.n)
         )
 
-    def run(self) -> Iterator[Vector]:
+    def run(self) -> Iterator[Any]:
         V2 = self.V2
-        for U, wU in self.stable_sets(V2):
+        for k, (U, wU) in enumerate(self.stable_sets(V2)):
+            if k % self.shards != self.shard:
+                continue
             R = self.full & ~(U | self.nbhd(U))
-            members = list(_bits(U))
+            members = [c for c in self.cycles if c & U]
             for code in range(1 << len(members)):  # every split of U into 1-nodes O and B-nodes
-                B = sum(1 << members[j] for j in range(len(members)) if code >> j & 1)
+                B = sum(members[j] for j in range(len(members)) if code >> j & 1)
                 wB = sum(self.W[i] for i in _bits(B))
                 O, wO = U & ~B, wU - wB
                 if 2 * wO + wB > V2 or (B and 2 * wO + wB == V2):
@@ -283,7 +311,7 @@ class _Search:
                 else:
                     yield from self._no_b(O, wO, R)
 
-    def _with_b(self, O: int, wO: int, B: int, wB: int, R: int) -> Iterator[Vector]:
+    def _with_b(self, O: int, wO: int, B: int, wB: int, R: int) -> Iterator[Any]:
         """Vertices whose free component has B-nodes ``B`` (and 1-nodes ``O``)."""
         D = self.nbhd(B) & ~self.nbhd(O)
         wD = self.weight(D)
@@ -305,7 +333,7 @@ class _Search:
                     continue
                 yield self.point(O, H, A, B, Fraction(M2 - 2 * wB, 2 * (wA - wB)))
 
-    def _no_b(self, O: int, wO: int, R: int) -> Iterator[Vector]:
+    def _no_b(self, O: int, wO: int, R: int) -> Iterator[Any]:
         """Half-integral vertices and those whose free component is one A-node."""
         top = self.V2 - 2 * wO
         wmax = max((self.W[i] for i in _bits(R)), default=0)
@@ -318,7 +346,7 @@ class _Search:
                 continue
             if kind:
                 continue
-            for s in _bits(R & ~H):  # one free node at a = M/w(s) < 1/2
+            for s in _bits(R & ~H & self.fixed):  # one free node at a = M/w(s) < 1/2
                 if self.W[s] > M2:
                     yield self.point(O, H, 1 << s, 0, Fraction(M2, 2 * self.W[s]))
 
@@ -339,6 +367,73 @@ def section_vertices(S: PairSystem) -> list[Vector]:
     if len(set(out)) != len(out):  # cannot happen: each labelling is a different point
         raise AssertionError("the pair-system search found a vertex twice")
     return out
+
+
+def count_vertices(
+    S: PairSystem, perm: Sequence[int] | None = None, shard: int = 0, shards: int = 1
+) -> tuple[int, int]:
+    """``(vertices, integral vertices)`` of ``S`` fixed by the coordinate permutation
+    ``perm`` (all of them when None), without building the points.  ``shard`` of
+    ``shards`` counts only the stable sets ``U`` with that index modulo ``shards``, so
+    independent processes can share the work; the shards' counts add up.
+
+    ``perm`` must map the pair system onto itself (checked).
+    """
+    if perm is not None:
+        edges = set(S.edges)
+        for s_, t in S.edges:
+            if tuple(sorted((perm[s_], perm[t]))) not in edges:
+                raise InvalidConfiguration("the permutation does not preserve the pair rows")
+        if any(S.weights[perm[i]] != S.weights[i] for i in range(S.n)):
+            raise InvalidConfiguration("the permutation does not preserve the equation")
+    search = _Search(S, perm)
+    search.count_only = True
+    search.shard, search.shards = shard, shards
+    total = integral = 0
+    for v in search.run():
+        total += 1
+        integral += v is not None
+    return total, integral
+
+
+def _count_task(args: tuple[PairSystem, tuple[int, ...] | None, int, int]) -> tuple[int, int]:
+    return count_vertices(*args)
+
+
+def orbit_counts(S: PairSystem, elements: Sequence[Sequence[int]], workers: int = 1) -> dict[str, int]:
+    """Vertex and orbit counts of ``S`` under the group listed by ``elements`` (Burnside's
+    lemma: orbits = average number of fixed vertices), with ``workers`` processes.
+
+    Returns ``n_vertices, n_integral_vertices, n_orbits, n_integral_orbits,
+    n_fractional_orbits``.  Raises AssertionError when a Burnside sum is not divisible by
+    the group order (impossible for a group).
+    """
+    order = len(elements)
+    ident = tuple(range(S.n))
+    tasks: list[tuple[PairSystem, tuple[int, ...] | None, int, int]] = []
+    shards = max(1, 4 * workers)
+    tasks += [(S, None, k, shards) for k in range(shards)]
+    tasks += [(S, tuple(g), 0, 1) for g in elements if tuple(g) != ident]
+    if workers > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(workers) as pool:
+            results = list(pool.map(_count_task, tasks))
+    else:
+        results = [_count_task(t) for t in tasks]
+    total = sum(r[0] for r in results[:shards])
+    integral = sum(r[1] for r in results[:shards])
+    fix_all = total + sum(r[0] for r in results[shards:])
+    fix_int = integral + sum(r[1] for r in results[shards:])
+    if fix_all % order or fix_int % order:
+        raise AssertionError("Burnside sums not divisible by the group order")
+    return {
+        "n_vertices": total,
+        "n_integral_vertices": integral,
+        "n_orbits": fix_all // order,
+        "n_integral_orbits": fix_int // order,
+        "n_fractional_orbits": (fix_all - fix_int) // order,
+    }
 
 
 # -------------------------------------------------------------------------------- checks

@@ -87,3 +87,25 @@ def test_checker_rejects_non_vertices() -> None:
         check_vertices(P.constraints, P.ambient_dimension, [mid])
     with pytest.raises(AssertionError, match="violates"):
         check_vertices(P.constraints, P.ambient_dimension, [tuple(F(1) for _ in v[0])])
+
+
+def test_burnside_counts_equal_explicit_orbits() -> None:
+    """Orbit counts by Burnside (fixed labellings per group element) equal the orbits of
+    cdd's vertex set under the H-system symmetry group (square+center P0: order 192)."""
+    from polytopes.stable_section import count_vertices, orbit_counts
+    from polytopes.symmetry import h_symmetry_group
+
+    A = PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]])
+    P = P0(A)
+    S = pair_system(P)
+    assert S is not None
+    G = h_symmetry_group(P.constraints, P.ambient_dimension)
+    assert G.order == 192  # the H-system has more symmetries than the square
+    got = orbit_counts(S, G.elements())
+    verts = P.vertices
+    orbits = {G.canonical(v) for v in verts}
+    integral = [v for v in verts if all(x.denominator == 1 for x in v)]
+    assert got["n_vertices"] == len(verts) == sum(count_vertices(S, None, k, 3)[0] for k in range(3))
+    assert got["n_integral_vertices"] == len(integral)
+    assert got["n_orbits"] == len(orbits)
+    assert got["n_integral_orbits"] == len({G.canonical(v) for v in integral})
