@@ -109,3 +109,26 @@ def test_burnside_counts_equal_explicit_orbits() -> None:
     assert got["n_integral_vertices"] == len(integral)
     assert got["n_orbits"] == len(orbits)
     assert got["n_integral_orbits"] == len({G.canonical(v) for v in integral})
+
+
+def test_cli_symmetry_on_p0_uses_the_pair_search(
+    tmp_path: pytest.TempPathFactory, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``tripoly polytope P0 FILE --symmetry --json``: the pair-system path; its counts and
+    orbit list equal cdd's vertex set grouped by the same symmetry group."""
+    import json
+
+    from polytopes.symmetry import h_symmetry_group
+    from tripoly.cli import main
+
+    path = tmp_path / "sqc.txt"  # type: ignore[operator]
+    path.write_text("0 0\n2 0\n2 2\n0 2\n1 1\n")
+    assert main(["polytope", "P0", str(path), "--symmetry", "--json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info["engine"] == "pair-system" and info["orbits_listed"] is True
+    P = P0(PointConfiguration([[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]]))
+    G = h_symmetry_group(P.constraints, P.ambient_dimension)
+    orbits = {G.canonical(v) for v in P.vertices}
+    assert info["n_vertices"] == len(P.vertices) == sum(o["size"] for o in info["orbits"])
+    assert info["n_orbits"] == len(orbits) == len(info["orbits"])
+    assert {tuple(F(x) for x in o["representative"]) for o in info["orbits"]} == orbits

@@ -93,6 +93,14 @@ so a killed run resumes; ``--workers K`` runs the subproblems on a Dask LocalClu
 processes, ``--scheduler tcp://HOST:PORT`` on a running cluster.  ``--max-seconds S`` stops
 with exit code 3 and keeps the checkpoint.
 
+A *pair system* (``P0``: bounds, ``x_s + x_t <= 1``, one volume row) goes instead, when
+neither ``--facets``, ``--checkpoint`` nor ``--scheduler`` is given, to the combinatorial
+search of :mod:`polytopes.stable_section` (orbits counted by Burnside's lemma in
+``--workers`` processes; ``"engine": "pair-system"``): P0 of pentagon+center has
+10,359,233 vertices, beyond every enumeration engine.  Up to
+:data:`PAIR_ORBIT_LIST_LIMIT` vertices the orbits are listed as above, beyond only counted
+(``"orbits": []``, ``"orbits_listed": false``).
+
 Exit codes: 0 success, 2 bad input or options, 3 the time limit of ``--max-seconds`` was
 reached, 1 a solver failed (e.g. ``--backend lrs`` without lrs installed).
 
@@ -503,6 +511,62 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+#: ``--symmetry`` on a pair system lists the orbits up to this many vertices (counts only above)
+PAIR_ORBIT_LIST_LIMIT = 200_000
+
+
+def pair_symmetry_json(P: Any, name: str, workers: int = 1) -> dict[str, Any] | None:
+    """The ``--symmetry`` JSON of a pair system (TI's P0: bounds, pair rows, one volume
+    row) by :mod:`polytopes.stable_section`, or None when ``P`` is not one.
+
+    The counts come from the combinatorial search and Burnside's lemma (``workers``
+    processes); the orbit list (lexicographically least representatives) only when there
+    are at most :data:`PAIR_ORBIT_LIST_LIMIT` vertices, else ``"orbits": []`` and
+    ``"orbits_listed": false`` (P0 of pentagon+center has 10,359,233 vertices).
+    """
+    from polytopes.stable_section import orbit_counts, pair_system, section_vertices
+    from polytopes.symmetry import h_symmetry_group
+
+    S = pair_system(P)
+    if S is None:
+        return None
+    G = h_symmetry_group(P.constraints, P.ambient_dimension)
+    counts = orbit_counts(S, G.elements(), workers=workers)
+    orbits: list[dict[str, Any]] = []
+    listed = counts["n_vertices"] <= PAIR_ORBIT_LIST_LIMIT
+    if listed:
+        sizes: dict[Any, int] = {}
+        for v in section_vertices(S):
+            c = G.canonical(v)
+            sizes[c] = sizes.get(c, 0) + 1
+        if len(sizes) != counts["n_orbits"] or sum(sizes.values()) != counts["n_vertices"]:
+            raise AssertionError("the orbit list disagrees with the Burnside counts")
+        orbits = [
+            {
+                "representative": [format_fraction(x) for x in rep],
+                "size": k,
+                "integral": all(x.denominator == 1 for x in rep),
+            }
+            for rep, k in sorted(sizes.items())
+        ]
+    return {
+        "polytope": name,
+        "ambient_dimension": P.ambient_dimension,
+        "coordinates": [_label(lab) for lab in P.labels],
+        "dimension": P.dimension,
+        "group_order": G.order,
+        "group_generators": [list(g) for g in G.generators],
+        "n_vertices": counts["n_vertices"],
+        "n_integral_vertices": counts["n_integral_vertices"],
+        "n_orbits": counts["n_orbits"],
+        "n_fractional_orbits": counts["n_fractional_orbits"],
+        "orbits": orbits,
+        "orbits_listed": listed,
+        "orbit_stats": {"method": "pair-system search (polytopes.stable_section), orbits by Burnside"},
+        "engine": "pair-system",
+    }
+
+
 def _run_symmetry(args: argparse.Namespace, A: PointConfiguration, cuts: Sequence[str]) -> int:
     """``--symmetry``: orbits by :mod:`polytopes.orbits`, JSON by :mod:`tripoly.orbit_engine`."""
     import json
@@ -526,6 +590,11 @@ def _run_symmetry(args: argparse.Namespace, A: PointConfiguration, cuts: Sequenc
             shown[0] = done
             bar.set_postfix_str(f"{found} found")
 
+        if not args.facets and args.checkpoint is None and args.scheduler is None:
+            pair = pair_symmetry_json(P, args.name, args.workers)
+            if pair is not None:
+                bar.close()
+                return pair
         try:
             return symmetry_json(
                 P,
@@ -583,6 +652,8 @@ def _run_symmetry(args: argparse.Namespace, A: PointConfiguration, cuts: Sequenc
         for o in sorted(info["orbits"], key=lambda o: o["integral"])
     ]
     print_items(lines, args.limit, "orbits")
+    if not info.get("orbits_listed", True):
+        print(f"  (more than {PAIR_ORBIT_LIST_LIMIT:,} vertices: orbits counted, not listed)")
     if args.facets:
         print(
             f"facets: {info['n_facets']} in {info['n_facet_orbits']} orbits, {len(info['equations'])} equations"
