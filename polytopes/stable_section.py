@@ -12,9 +12,10 @@ normalized volumes :math:`w` and the volume :math:`V` of the configuration: the 
 section ``w.x = V`` of the fractional stable-set polytope :math:`Q = \\mathrm{FSTAB}(G)`.
 Its vertices are the vertices of :math:`Q` on the hyperplane and the points where the
 hyperplane crosses an edge of :math:`Q`, and both have a combinatorial description, so
-:func:`section_vertices` lists them without any double description (cdd, lrs and
-Normaliz do not finish P0 of ``pentagon-center`` in 10 minutes: their intermediate
-systems explode, see docs/performance.md).
+:func:`section_vertices` lists them without any double description.  P0 of
+``pentagon-center`` has 10,359,233 vertices: Normaliz does not finish it in 10 minutes (its
+intermediate cone passes a million hyperplanes) and lrs lists ~18,000 vertices a minute,
+see docs/performance.md.
 
 Which points are vertices
     Let ``x`` be a point of ``P``, ``T`` the tight pair rows (``x_s + x_t = 1``).  On a
