@@ -58,7 +58,7 @@ from scipy.spatial import ConvexHull, Delaunay
 
 from formulations.mwt import kernels
 from formulations.mwt.exact import cross, dot, orient, scaled_less
-from formulations.mwt.grid import Grid
+from formulations.mwt.grid import Grid, unique_ints
 from geometry.errors import InvalidConfiguration, NotInGeneralPosition, SolverFailed
 
 __all__ = [
@@ -213,7 +213,7 @@ def delaunay(P: np.ndarray, Pf: np.ndarray, hull: np.ndarray) -> DelaunayData:
         raise SolverFailed(f"Qhull's Delaunay triangulation failed the exact check: {rep[1]}")
     E = np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]])
     E.sort(axis=1)
-    keys = np.unique(E[:, 0].astype(np.int64) * n + E[:, 1])
+    keys = unique_ints(E[:, 0].astype(np.int64) * n + E[:, 1])
     edges = np.stack([keys // n, keys % n], axis=1).astype(np.intp)
     flat = tri.ravel()
     order = np.argsort(flat, kind="stable")

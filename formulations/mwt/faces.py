@@ -34,7 +34,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from formulations.mwt.exact import cross
+from formulations.mwt.exact import cross, dot
 
 __all__ = ["Faces", "build_faces"]
 
@@ -210,7 +210,7 @@ def _in_sector(
 
     def half(x: np.ndarray, y: np.ndarray) -> np.ndarray:
         c = np.sign(cross(ax, ay, x, y))
-        d = np.sign(np.asarray(ax * x + ay * y, dtype=object)).astype(np.int64)
+        d = np.sign(dot(ax, ay, x, y)).astype(np.int64)  # exact: int64 or Python ints
         return ~((c > 0) | ((c == 0) & (d > 0)))
 
     hw, hb = half(wx, wy), half(bx, by)

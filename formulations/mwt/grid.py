@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-__all__ = ["Grid", "ragged_arange", "spatial_order"]
+__all__ = ["Grid", "ragged_arange", "spatial_order", "unique_ints"]
 
 
 def ragged_arange(counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -35,6 +35,23 @@ def ragged_arange(counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     start = np.cumsum(counts) - counts
     off = np.arange(total, dtype=np.int64) - np.repeat(start, counts)
     return row, off
+
+
+def unique_ints(keys: np.ndarray) -> np.ndarray:
+    """The sorted distinct values of an integer array, by one sort (``np.unique`` of
+    numpy 2 hashes integers first: about 10x slower on the edge keys ``i * n + j`` of
+    10^6 points, 8.6 s against 0.8 s for 6 * 10^6 keys).
+
+    >>> unique_ints(np.array([5, 1, 5, 3, 1])).tolist()
+    [1, 3, 5]
+    """
+    s = np.sort(np.asarray(keys).ravel())
+    if s.size < 2:
+        return s
+    keep = np.empty(s.size, dtype=bool)
+    keep[0] = True
+    np.not_equal(s[1:], s[:-1], out=keep[1:])
+    return s[keep]
 
 
 def spatial_order(P: np.ndarray) -> np.ndarray:

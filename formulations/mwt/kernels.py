@@ -240,9 +240,12 @@ def _triangles_blocks(P, Pc, ptr, nb, eid, cell_ptr, cell_pts, cx, cy, gy):  # t
         counts[i + 1] += counts[i]
     tri = np.empty((counts[nblk], 3), dtype=np.int32)
     te = np.empty((counts[nblk], 3), dtype=np.int32)
-    for bi in prange(nblk):
+    empty = np.empty((0, 3), dtype=np.int32)
+    for bi in range(nblk):  # serial, releasing each block once copied: peak ~1x, not 2x
         tri[counts[bi] : counts[bi + 1]] = tparts[bi]
         te[counts[bi] : counts[bi + 1]] = eparts[bi]
+        tparts[bi] = empty
+        eparts[bi] = empty
     return tri, te
 
 
@@ -291,31 +294,37 @@ def _triangles_range(P, Pc, ptr, nb, eid, p_lo, p_hi, cap, cell_ptr, cell_pts, c
 
 # ------------------------------------------------------------------------------ LMT
 @njit(cache=True)
-def side_lists(edges, tri, te, m):  # type: ignore[no-untyped-def]
-    """CSR ``(start, inc_t, inc_r)``: the triangles on side ``s`` of edge ``e`` (``0`` left
-    of ``i -> j``, ``1`` right) are ``inc_t[start[2e+s]:start[2e+s+1]]``, their third
-    vertices ``inc_r``."""
+def side_lists(edges, tri, te, start, inc):  # type: ignore[no-untyped-def]
+    """Fill the CSR ``(start, inc)`` of the triangles at each side of each edge: side ``s``
+    of edge ``e`` (``0`` left of ``i -> j``, ``1`` right) holds the incidences
+    ``inc[start[2e+s]:start[2e+s+1]]``, packed as ``3 t + k`` with ``te[t, k] = e``
+    (triangle ``t = inc // 3``, its third vertex ``tri[t, (k + 2) % 3]``: one array
+    instead of two).  ``start`` (``2 m + 1`` zeros) and ``inc`` (``3 T``) come from the
+    caller, int32 when ``3 T < 2^31``."""
     T = tri.shape[0]
-    start = np.zeros(2 * m + 1, dtype=np.int64)
+    m2 = start.shape[0] - 1
     for t in range(T):
         for k in range(3):
             e = te[t, k]
             side = 0 if tri[t, k] == edges[e, 0] else 1
             start[2 * e + side + 1] += 1
-    for i in range(2 * m):
+    for i in range(m2):
         start[i + 1] += start[i]
     fill = start[:-1].copy()
-    inc_t = np.empty(3 * T, dtype=np.int32)
-    inc_r = np.empty(3 * T, dtype=np.int32)
     for t in range(T):
         for k in range(3):
             e = te[t, k]
             side = 0 if tri[t, k] == edges[e, 0] else 1
             j = fill[2 * e + side]
-            inc_t[j] = t
-            inc_r[j] = tri[t, (k + 2) % 3]
+            inc[j] = 3 * t + k
             fill[2 * e + side] += 1
-    return start, inc_t, inc_r
+
+
+@njit(cache=True, inline="always")
+def _third(tri, x):  # type: ignore[no-untyped-def]
+    # the vertex opposite the edge of the packed incidence ``x = 3 t + k``
+    t = x // 3
+    return tri[t, (x - 3 * t + 2) % 3]
 
 
 @njit(cache=True, inline="always")
@@ -329,7 +338,7 @@ def _lm(P, p, q, rL, rR):  # type: ignore[no-untyped-def]
 
 @njit(cache=True)
 def _push_around(
-    edges, tri, te, tri_alive, start, inc_t, al, is_hull, tri_mode, dead, nd, est, einq, ne, tst, tinq, nt
+    edges, tri, te, tri_alive, start, inc, al, is_hull, tri_mode, dead, nd, est, einq, ne, tst, tinq, nt
 ):  # type: ignore[no-untyped-def]
     # the edges of the dead triangles, and (triangle rule) the live triangles across them,
     # may have lost their support: put them on the worklists
@@ -345,7 +354,7 @@ def _push_around(
                 side = 0 if tri[t, k] == edges[e, 0] else 1
                 o = 2 * e + 1 - side
                 for j in range(start[o], start[o + 1]):
-                    t2 = inc_t[j]
+                    t2 = inc[j] // 3
                     if tri_alive[t2] and not tinq[t2]:
                         tst[nt] = t2
                         tinq[t2] = True
@@ -354,7 +363,7 @@ def _push_around(
 
 
 @njit(cache=True)
-def lmt_fixpoint(P, edges, tri, te, tri_alive, start, inc_t, inc_r, al, is_hull, tri_mode, full):  # type: ignore[no-untyped-def]
+def lmt_fixpoint(P, edges, tri, te, tri_alive, start, inc, al, is_hull, tri_mode, full):  # type: ignore[no-untyped-def]
     """The LMT rule to its fixpoint by worklists; ``al`` (edges) and ``tri_alive`` are
     updated in place, the edges killed here are returned as a mask.
 
@@ -369,13 +378,14 @@ def lmt_fixpoint(P, edges, tri, te, tri_alive, start, inc_t, inc_r, al, is_hull,
     m = edges.shape[0]
     T = tri.shape[0]
     killed = np.zeros(m, dtype=np.bool_)
-    est = np.empty(m, dtype=np.int64)
+    # int32 worklists: edge and triangle ids are below 2^31 (``tri``/``te`` are int32)
+    est = np.empty(m, dtype=np.int32)
     einq = np.zeros(m, dtype=np.bool_)
     ne = 0
-    tst = np.empty(T, dtype=np.int64)
+    tst = np.empty(T, dtype=np.int32)
     tinq = np.zeros(T, dtype=np.bool_)
     nt = 0
-    dead = np.empty(max(T, 1), dtype=np.int64)
+    dead = np.empty(max(T, 1), dtype=np.int32)
     nd = 0
     if full:
         for e in range(m - 1, -1, -1):
@@ -401,7 +411,7 @@ def lmt_fixpoint(P, edges, tri, te, tri_alive, start, inc_t, inc_r, al, is_hull,
             te,
             tri_alive,
             start,
-            inc_t,
+            inc,
             al,
             is_hull,
             tri_mode,
@@ -433,7 +443,7 @@ def lmt_fixpoint(P, edges, tri, te, tri_alive, start, inc_t, inc_r, al, is_hull,
                 p, q = edges[e, 0], edges[e, 1]
                 found = False
                 for j in range(start[o], start[o + 1]):
-                    if tri_alive[inc_t[j]] and _lm(P, p, q, r, inc_r[j]):
+                    if tri_alive[inc[j] // 3] and _lm(P, p, q, r, _third(tri, inc[j])):
                         found = True
                         break
                 if not found:
@@ -453,10 +463,11 @@ def lmt_fixpoint(P, edges, tri, te, tri_alive, start, inc_t, inc_r, al, is_hull,
             p, q = edges[e, 0], edges[e, 1]
             found = False
             for i in range(start[2 * e], start[2 * e + 1]):
-                if not tri_alive[inc_t[i]]:
+                if not tri_alive[inc[i] // 3]:
                     continue
+                ri = _third(tri, inc[i])
                 for j in range(start[2 * e + 1], start[2 * e + 2]):
-                    if tri_alive[inc_t[j]] and _lm(P, p, q, inc_r[i], inc_r[j]):
+                    if tri_alive[inc[j] // 3] and _lm(P, p, q, ri, _third(tri, inc[j])):
                         found = True
                         break
                 if found:
@@ -466,7 +477,7 @@ def lmt_fixpoint(P, edges, tri, te, tri_alive, start, inc_t, inc_r, al, is_hull,
             al[e] = False
             killed[e] = True
             for i in range(start[2 * e], start[2 * e + 2]):
-                t = inc_t[i]
+                t = inc[i] // 3
                 if tri_alive[t]:
                     tri_alive[t] = False
                     dead[nd] = t
@@ -477,7 +488,7 @@ def lmt_fixpoint(P, edges, tri, te, tri_alive, start, inc_t, inc_r, al, is_hull,
             te,
             tri_alive,
             start,
-            inc_t,
+            inc,
             al,
             is_hull,
             tri_mode,
@@ -539,17 +550,32 @@ def _edge_id(keys, n, u, v):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True)
+def _grow1(a, need):  # type: ignore[no-untyped-def]
+    # a 1-D array with room for ``need`` entries (1.5x growth: the first capacity is an
+    # estimate close to the final size)
+    if need <= a.shape[0]:
+        return a
+    b = np.empty(max(need, a.shape[0] + a.shape[0] // 2 + 16), dtype=a.dtype)
+    b[: a.shape[0]] = a
+    return b
+
+
+@njit(cache=True)
 def walk(P, tri, nbr, edge_keys, vt_ptr, vt_tri, seg, is_dt):  # type: ignore[no-untyped-def]
     """Walk every segment through the triangulation ``(tri, nbr)``, one after the other.
 
-    Returns ``(valid, trav (k, 2) [segment, triangle], cross (l, 2) [segment, edge])`` with
-    the records of :func:`formulations.mwt.walk.walk_segments` (in another order).
+    Returns ``(valid, trav_seg, trav_tri, kt, cross_seg, cross_dte, kc)``: the records of
+    :func:`formulations.mwt.walk.walk_segments` (in another order) in the first ``kt``
+    and ``kc`` entries of int32 arrays (no trimmed copies: the capacities are estimates
+    about 7% above the counts of uniform points, 4.2 and 3.0 records per segment).
     """
     n = P.shape[0]
     m = seg.shape[0]
     valid = np.ones(m, dtype=np.bool_)
-    trav = np.empty((8 * m + 16, 2), dtype=np.int32)
-    cross = np.empty((4 * m + 16, 2), dtype=np.int32)
+    ts = np.empty(4 * m + m // 2 + 16, dtype=np.int32)
+    tt = np.empty(ts.shape[0], dtype=np.int32)
+    cs = np.empty(3 * m + m // 4 + 16, dtype=np.int32)
+    ce = np.empty(cs.shape[0], dtype=np.int32)
     kt = 0
     kc = 0
     for s in range(m):
@@ -559,10 +585,11 @@ def walk(P, tri, nbr, edge_keys, vt_ptr, vt_tri, seg, is_dt):  # type: ignore[no
             for i in range(vt_ptr[p], vt_ptr[p + 1]):
                 t = vt_tri[i]
                 if tri[t, 0] == q or tri[t, 1] == q or tri[t, 2] == q:
-                    if kt >= trav.shape[0]:
-                        trav = _grow2(trav, kt + 1)
-                    trav[kt, 0] = s
-                    trav[kt, 1] = t
+                    if kt >= ts.shape[0]:
+                        ts = _grow1(ts, kt + 1)
+                        tt = _grow1(tt, kt + 1)
+                    ts[kt] = s
+                    tt[kt] = t
                     kt += 1
             continue
         first = -1
@@ -596,15 +623,17 @@ def walk(P, tri, nbr, edge_keys, vt_ptr, vt_tri, seg, is_dt):  # type: ignore[no
         cur = first
         R = fa
         L = fb
-        if kt + 1 >= trav.shape[0]:
-            trav = _grow2(trav, kt + 2)
-        trav[kt, 0] = s
-        trav[kt, 1] = cur
+        if kt + 1 >= ts.shape[0]:
+            ts = _grow1(ts, kt + 2)
+            tt = _grow1(tt, kt + 2)
+        ts[kt] = s
+        tt[kt] = cur
         kt += 1
-        if kc >= cross.shape[0]:
-            cross = _grow2(cross, kc + 1)
-        cross[kc, 0] = s
-        cross[kc, 1] = _edge_id(edge_keys, n, L, R)
+        if kc >= cs.shape[0]:
+            cs = _grow1(cs, kc + 1)
+            ce = _grow1(ce, kc + 1)
+        cs[kc] = s
+        ce[kc] = _edge_id(edge_keys, n, L, R)
         kc += 1
         guard = 0
         while True:
@@ -619,10 +648,11 @@ def walk(P, tri, nbr, edge_keys, vt_ptr, vt_tri, seg, is_dt):  # type: ignore[no
                     break
             nt = nbr[cur, kx]
             c = tri[nt, 0] + tri[nt, 1] + tri[nt, 2] - L - R
-            if kt >= trav.shape[0]:
-                trav = _grow2(trav, kt + 1)
-            trav[kt, 0] = s
-            trav[kt, 1] = nt
+            if kt >= ts.shape[0]:
+                ts = _grow1(ts, kt + 1)
+                tt = _grow1(tt, kt + 1)
+            ts[kt] = s
+            tt[kt] = nt
             kt += 1
             if c == q:
                 break
@@ -634,13 +664,14 @@ def walk(P, tri, nbr, edge_keys, vt_ptr, vt_tri, seg, is_dt):  # type: ignore[no
                 L = c
             else:
                 R = c
-            if kc >= cross.shape[0]:
-                cross = _grow2(cross, kc + 1)
-            cross[kc, 0] = s
-            cross[kc, 1] = _edge_id(edge_keys, n, L, R)
+            if kc >= cs.shape[0]:
+                cs = _grow1(cs, kc + 1)
+                ce = _grow1(ce, kc + 1)
+            cs[kc] = s
+            ce[kc] = _edge_id(edge_keys, n, L, R)
             kc += 1
             cur = nt
-    return valid, trav[:kt].copy(), cross[:kc].copy()
+    return valid, ts, tt, kt, cs, ce, kc
 
 
 # ------------------------------------------------------------------------------ beta

@@ -43,7 +43,7 @@ import numpy as np
 from formulations.mwt import kernels
 from formulations.mwt.candidates import DelaunayData
 from formulations.mwt.exact import cross, dot, orient, scaled_less, sqdist
-from formulations.mwt.grid import Grid, ragged_arange
+from formulations.mwt.grid import Grid, ragged_arange, unique_ints
 from formulations.mwt.walk import Walk, group_pairs, segments_cross_mask
 from geometry.errors import SolverFailed
 
@@ -180,7 +180,7 @@ def mutual_nearest_neighbours(P: np.ndarray, E: np.ndarray, grid: Grid | None = 
             keep = (z != p[qi]) & (z != q[qi])
             qi, z = qi[keep], z[keep]
             closer = np.asarray(sqdist(P, p[qi], z) <= L[ids][qi], dtype=bool)
-            mask[ids[np.unique(qi[closer])]] = False
+            mask[ids[unique_ints(qi[closer])]] = False
     return mask
 
 
@@ -387,6 +387,7 @@ def closure(
     heuristics: tuple[str, ...] = ("beta", "yxy", "mnn", "lmt"),
     lmt: str = "edge",
     use_kernels: bool | None = None,
+    consume_walk: bool = False,
 ) -> Skeleton:
     """The logical closure of the Yousefi-Young §4 rules on the candidate edges.
 
@@ -407,6 +408,9 @@ def closure(
     use_kernels : run the triangle enumeration and the LMT fixpoint in the compiled
         kernels of :mod:`formulations.mwt.kernels` (worklists instead of array rounds; the
         same fixpoint).  Default: :func:`formulations.mwt.kernels.auto`.
+    consume_walk : release the walk's record arrays once they are copied into the
+        closure's own structures (the pipeline: the records of 10^6 points are ~1 GB);
+        ``walk`` keeps only ``valid``, ``is_dt`` and ``dt_edge`` then.
     """
     n = P.shape[0]
     m = edges.shape[0]
@@ -427,7 +431,7 @@ def closure(
     is_hull[hpos] = True
     fixed_in |= is_hull
     rule_in["hull"] = is_hull.copy()
-    cand_of_dt = np.full(D.edges.shape[0], -1)
+    cand_of_dt = np.full(D.edges.shape[0], -1, dtype=np.int32 if m < 2**31 else np.int64)
     dti = np.flatnonzero(walk.is_dt)
     cand_of_dt[walk.dt_edge[dti]] = dti
     dt_cands = dti
@@ -453,10 +457,18 @@ def closure(
     cg = cand_of_dt[walk.cross_dte]
     okr = cg >= 0
     cseg, cg = cseg[okr], cg[okr]
+    del okr
+    tt: tuple[np.ndarray, np.ndarray] | None = None
+    if kern:
+        tt = _triangle_records(walk)
+    if consume_walk:
+        if kern:  # the numpy path reads the traversal records in every round
+            walk.trav_seg = walk.trav_tri = np.zeros(0, dtype=np.int32)
+        walk.cross_seg = walk.cross_dte = np.zeros(0, dtype=np.int32)
     # YXY record test (static): |g|^2 < min of the four distances
     yxy_ok = np.ones(cseg.size, dtype=bool)
     if "yxy" in heuristics and cseg.size and kern:
-        yxy_ok = kernels.yxy_records(P, edges64, sqlen, cseg.astype(np.int64), cg.astype(np.int64))
+        yxy_ok = kernels.yxy_records(P, edges64, sqlen, cseg, cg)
     elif "yxy" in heuristics and cseg.size:
         u, v = edges[cseg, 0], edges[cseg, 1]
         x, y = edges[cg, 0], edges[cg, 1]
@@ -468,7 +480,6 @@ def closure(
     te = np.zeros((0, 3), dtype=np.intp)
     tri_alive = np.zeros(0, dtype=bool)
     pairs = None
-    tt: tuple[np.ndarray, np.ndarray] | None = None
     out_reason.update({"independence": 0, "lmt": 0})
     fixed_in_edge_stage: np.ndarray | None = None
     edge_stage_out: dict[str, int] = {}
@@ -508,12 +519,17 @@ def closure(
             continue
         if pairs is None:
             tri, te = candidate_triangles(P, grid, edges, keys, alive, use_kernels=kern)
-            pairs = kernels.side_lists(edges64, tri, te, m) if kern else _lm_pairs(P, edges, tri, te, m)
+            if kern:
+                idt = np.int32 if 3 * tri.shape[0] < 2**31 else np.int64
+                pairs = (np.zeros(2 * m + 1, dtype=idt), np.empty(3 * tri.shape[0], dtype=idt))
+                kernels.side_lists(edges64, tri, te, *pairs)
+            else:
+                pairs = _lm_pairs(P, edges, tri, te, m)
             tri_alive = np.ones(tri.shape[0], dtype=bool)
         tri_rule = lmt == "triangle" or (lmt == "advanced" and fixed_in_edge_stage is not None)
         if kern:
             al = alive.copy()
-            start, inc_t, inc_r = pairs
+            start, inc = pairs
             k_lmt = kernels.lmt_fixpoint(
                 P,
                 edges64,
@@ -521,8 +537,7 @@ def closure(
                 te,
                 tri_alive,
                 start,
-                inc_t,
-                inc_r,
+                inc,
                 al,
                 is_hull,
                 tri_rule,
@@ -627,7 +642,7 @@ def _crossed_alive(P, edges, walk: Walk, alive, cseg, cg):
     nd = alive[walk.trav_seg] & ~walk.is_dt[walk.trav_seg]
     a, b = group_pairs(walk.trav_tri[nd], walk.trav_seg[nd])
     if a.size:
-        key = np.unique(np.minimum(a, b).astype(np.int64) * m + np.maximum(a, b))
+        key = unique_ints(np.minimum(a, b).astype(np.int64) * m + np.maximum(a, b))
         a, b = key // m, key % m
         x = segments_cross_mask(P, edges[a], edges[b])
         crossed[a[x]] = True
@@ -644,7 +659,7 @@ def _triangle_records(walk: Walk) -> tuple[np.ndarray, np.ndarray]:
     T = int(t.max(initial=-1)) + 1
     ptr = np.zeros(T + 1, dtype=np.int64)
     np.cumsum(np.bincount(t, minlength=T), out=ptr[1:])
-    return ptr, seg[order].astype(np.int64)
+    return ptr, seg[order].astype(np.int32)
 
 
 def _crossed_alive_kernel(

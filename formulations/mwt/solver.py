@@ -62,7 +62,7 @@ from formulations.mwt.dp import triangulate_polygons_csr
 from formulations.mwt.exact import reduced_array, reduced_points, sqdist
 from formulations.mwt.faces import Faces, build_faces
 from formulations.mwt.fallbacks import convex_position_dp, exact_general, other_objective
-from formulations.mwt.grid import Grid, spatial_order
+from formulations.mwt.grid import Grid, spatial_order, unique_ints
 from formulations.mwt.lp import certify_region, solve_region
 from formulations.mwt.relax import lp_fields, lp_relaxation
 from formulations.mwt.skeleton import candidate_triangles, closure
@@ -102,7 +102,7 @@ def weight_interval(P: np.ndarray, tri: np.ndarray) -> tuple[float, float, int]:
     n = P.shape[0]
     u = np.concatenate([tri[:, 0], tri[:, 1], tri[:, 2]]).astype(np.int64)
     v = np.concatenate([tri[:, 1], tri[:, 2], tri[:, 0]]).astype(np.int64)
-    keys = np.unique(np.minimum(u, v) * n + np.maximum(u, v))
+    keys = unique_ints(np.minimum(u, v) * n + np.maximum(u, v))
     a, b = (keys // n).astype(np.intp), (keys % n).astype(np.intp)
     s = np.asarray(sqdist(P, a, b), dtype=float)
     r = np.sqrt(s)
@@ -143,7 +143,7 @@ def _unscale(res: dict[str, Any], scale: int | Fraction) -> dict[str, Any]:
 def _edge_keys(tri: np.ndarray, n: int) -> np.ndarray:
     u = np.concatenate([tri[:, 0], tri[:, 1], tri[:, 2]]).astype(np.int64)
     v = np.concatenate([tri[:, 1], tri[:, 2], tri[:, 0]]).astype(np.int64)
-    return np.unique(np.minimum(u, v) * n + np.maximum(u, v))
+    return unique_ints(np.minimum(u, v) * n + np.maximum(u, v))
 
 
 def mwt_skeleton(
@@ -421,7 +421,8 @@ def _pipeline(
     t = tick("candidates", t)
     W = walk_segments(P, D, edges)
     t = tick("walk", t)
-    S = closure(P, D, grid, edges, keys, W, H, heuristics=tuple(heur), lmt=lmt)
+    S = closure(P, D, grid, edges, keys, W, H, heuristics=tuple(heur), lmt=lmt, consume_walk=True)
+    del W, D  # the walk records and the Delaunay structure are consumed: release them
     t = tick("skeleton", t)
     F = build_faces(P, edges[S.fixed_in])
     t = tick("faces", t)

@@ -275,7 +275,7 @@ def _walk_kernel(P: np.ndarray, D: DelaunayData, segments: np.ndarray) -> Walk:
     pos[pos >= D.edge_keys.size] = 0
     is_dt = D.edge_keys[pos] == keys
     dt_edge = np.where(is_dt, pos, -1)
-    valid, trav, crs = kernels.walk(
+    valid, ts, tt, kt, cs, ce, kc = kernels.walk(
         P,
         np.ascontiguousarray(D.tri, dtype=np.int64),
         np.ascontiguousarray(D.nbr, dtype=np.int64),
@@ -289,14 +289,20 @@ def _walk_kernel(P: np.ndarray, D: DelaunayData, segments: np.ndarray) -> Walk:
         valid=valid,
         is_dt=is_dt,
         dt_edge=dt_edge,
-        cross_seg=crs[:, 0].copy(),
-        cross_dte=crs[:, 1].copy(),
-        trav_seg=trav[:, 0].copy(),
-        trav_tri=trav[:, 1].copy(),
+        cross_seg=_trim(cs, kc),
+        cross_dte=_trim(ce, kc),
+        trav_seg=_trim(ts, kt),
+        trav_tri=_trim(tt, kt),
         segments=seg,
     )
     W._P = P
     return W
+
+
+def _trim(a: np.ndarray, k: int) -> np.ndarray:
+    """The first ``k`` entries of a kernel's record array: a view when the slack is small
+    (no second copy of 10^7 records at its peak), else a trimmed copy."""
+    return a[:k] if 10 * k >= 9 * a.size else a[:k].copy()
 
 
 def _cat(parts: list[np.ndarray]) -> np.ndarray:
