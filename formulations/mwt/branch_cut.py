@@ -125,9 +125,9 @@ def solve_face_edges(
     families: tuple[str, ...] = ("clique", "odd-cycle", "convex-polygon"),
 ) -> EdgeSolution:
     """Branch and cut on face ``f`` of ``F`` with the empty triangles ``tri`` inside it."""
-    cyc = [int(F.face_outer[f]), *F.face_holes[f]]
+    cyc = [int(F.face_outer[f]), *F.face_holes.get(f, [])]
     corners = [F.cycle_halfedges(c).size for c in cyc]
-    T = (corners[0] - 2) + sum(c + 2 for c in corners[1:]) + 2 * len(F.face_points[f])
+    T = (corners[0] - 2) + sum(c + 2 for c in corners[1:]) + 2 * len(F.face_points.get(f, []))
     B = sum(corners)
     return solve_edge_region(
         P,

@@ -63,7 +63,9 @@ class Faces:
     face_of_cycle : bounded face id of each cycle (``-1`` for the outer face)
     out_ptr, out_he : CSR of the half-edges leaving each vertex, counter-clockwise
     isolated_face : face id of each point with no edge (``-1`` otherwise)
-    face_outer : outer (ccw) cycle of each face; ``face_holes`` list of hole cycles per face
+    face_outer : outer (ccw) cycle of each face
+    face_holes, face_points : the hole cycles and the isolated points of the faces that
+        have any (sparse: ``face_holes.get(f, [])``; no Python list per face)
     """
 
     P: np.ndarray
@@ -78,8 +80,8 @@ class Faces:
     out_he: np.ndarray
     isolated_face: np.ndarray
     face_outer: np.ndarray
-    face_holes: list[list[int]] = field(default_factory=list)
-    face_points: list[list[int]] = field(default_factory=list)
+    face_holes: dict[int, list[int]] = field(default_factory=dict)
+    face_points: dict[int, list[int]] = field(default_factory=dict)
     cyc_ptr: np.ndarray = field(default_factory=lambda: np.zeros(1, dtype=np.int64))
     cyc_he: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
 
@@ -91,8 +93,8 @@ class Faces:
         """Boolean mask of the simple faces (vectorized :meth:`is_simple`)."""
         nf = self.n_faces
         ok = np.ones(nf, dtype=bool)
-        holed = [f for f, h in enumerate(self.face_holes) if h]
-        holed += [f for f, p in enumerate(self.face_points) if p]
+        holed = [f for f, h in self.face_holes.items() if h]
+        holed += [f for f, p in self.face_points.items() if p]
         ok[np.array(holed, dtype=np.int64)] = False
         oc = self.face_outer
         sz = self.cyc_ptr[oc + 1] - self.cyc_ptr[oc]
@@ -115,7 +117,7 @@ class Faces:
 
     def is_simple(self, f: int) -> bool:
         """Face ``f`` is a simple polygon with no holes and no isolated points inside."""
-        if self.face_holes[f] or self.face_points[f]:
+        if self.face_holes.get(f) or self.face_points.get(f):
             return False
         v = self.cycle_vertices(int(self.face_outer[f]))
         return bool(np.unique(v).size == v.size)
@@ -294,8 +296,8 @@ def build_faces(P: np.ndarray, edges: np.ndarray) -> Faces:
         out_he=out_he,
         isolated_face=np.full(n, -1, dtype=np.int64),
         face_outer=ccw,
-        face_holes=[[] for _ in range(ccw.size)],
-        face_points=[[] for _ in range(ccw.size)],
+        face_holes={},
+        face_points={},
         cyc_ptr=cyc_ptr,
         cyc_he=cyc_he,
     )
@@ -391,10 +393,10 @@ def _locate_holes(F: Faces, comp: np.ndarray, ncomp: int) -> None:
     for c, (v, cyc) in pending.items():
         f = face_of(c)
         if cyc >= 0:
-            F.face_holes[f].append(cyc)
+            F.face_holes.setdefault(f, []).append(cyc)
             F.face_of_cycle[cyc] = f
         else:
-            F.face_points[f].append(v)
+            F.face_points.setdefault(f, []).append(v)
             F.isolated_face[v] = f
     del outer_cycles
 

@@ -66,6 +66,7 @@ __all__ = [
     "diamond_survivors_parallel",
     "enabled",
     "lmt_fixpoint",
+    "records_by_triangle",
     "set_threads",
     "side_lists",
     "triangles",
@@ -516,6 +517,30 @@ def yxy_records(P, edges, sqlen, cseg, cg):  # type: ignore[no-untyped-def]
         L = sqlen[cg[i]]
         ok[i] = min(_sqd(P, u, x), _sqd(P, u, y), _sqd(P, v, x), _sqd(P, v, y)) > L
     return ok
+
+
+@njit(cache=True)
+def records_by_triangle(seg, tri, is_dt):  # type: ignore[no-untyped-def]
+    """Counting sort of the traversal records ``(seg[i], tri[i])`` of the segments that are
+    not Delaunay edges by triangle: ``(ptr, segs)``, int32 segments, stable (an argsort of
+    ~3 * 10^7 records and its int64 permutation at 10^6 points otherwise)."""
+    T = 0
+    for i in range(tri.shape[0]):
+        if tri[i] + 1 > T:
+            T = tri[i] + 1
+    ptr = np.zeros(T + 1, dtype=np.int64)
+    for i in range(tri.shape[0]):
+        if not is_dt[seg[i]]:
+            ptr[tri[i] + 1] += 1
+    for t in range(T):
+        ptr[t + 1] += ptr[t]
+    out = np.empty(ptr[T], dtype=np.int32)
+    fill = ptr[:-1].copy()
+    for i in range(tri.shape[0]):
+        if not is_dt[seg[i]]:
+            out[fill[tri[i]]] = seg[i]
+            fill[tri[i]] += 1
+    return ptr, out
 
 
 @njit(cache=True)

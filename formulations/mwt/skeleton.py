@@ -73,9 +73,10 @@ class Skeleton:
     edges : (m, 2) candidate edges ``i < j``
     alive : (m,) not proved out
     fixed_in : (m,) proved in every MWT
-    tri : (T, 3) counter-clockwise empty candidate triangles; ``tri_edges`` their edge ids
-    tri_alive : (T,) triangles whose edges are all alive (and, with ``lmt="triangle"``,
-        that survived the triangle rule)
+    tri : (T, 3) counter-clockwise empty candidate triangles whose three edges are alive
+        at the end; ``tri_edges`` their edge ids
+    tri_alive : (T,) the triangles that, with ``lmt="triangle"``/``"advanced"``, also
+        survived the triangle rule (all of them with ``lmt="edge"``)
     reason_in, reason_out : per-rule counts
     fixed_in_edge_stage : with ``lmt="advanced"``, ``fixed_in`` after the edge-level
         closure (Yousefi-Young's rules only), before the triangle rule
@@ -575,7 +576,11 @@ def closure(
             continue
         if not changed:
             break
-    tri_alive &= alive[te].all(axis=1) if te.size else tri_alive
+    if te.size:  # keep only the triangles whose edges all survived (the faces' LP/IP
+        # columns): at 10^6 points 3.4 * 10^7 triangles, most of them dead by now
+        keep = alive[te].all(axis=1)
+        tri, te, tri_alive = tri[keep], te[keep], tri_alive[keep]
+        del keep
     for k, v in rule_in.items():
         in_counts[k] = int(v.sum())
     return Skeleton(
@@ -651,15 +656,9 @@ def _crossed_alive(P, edges, walk: Walk, alive, cseg, cg):
 
 
 def _triangle_records(walk: Walk) -> tuple[np.ndarray, np.ndarray]:
-    """CSR of the walk's traversal records by triangle: ``(ptr, segments)``."""
-    nd = ~walk.is_dt[walk.trav_seg]
-    seg = walk.trav_seg[nd]
-    t = walk.trav_tri[nd]
-    order = np.argsort(t, kind="stable")
-    T = int(t.max(initial=-1)) + 1
-    ptr = np.zeros(T + 1, dtype=np.int64)
-    np.cumsum(np.bincount(t, minlength=T), out=ptr[1:])
-    return ptr, seg[order].astype(np.int32)
+    """CSR of the walk's traversal records by triangle: ``(ptr, segments)`` (the records
+    of the segments that are not Delaunay edges, each triangle's in record order)."""
+    return kernels.records_by_triangle(walk.trav_seg, walk.trav_tri, walk.is_dt)
 
 
 def _crossed_alive_kernel(

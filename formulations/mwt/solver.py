@@ -512,7 +512,7 @@ def _pipeline(
                 {
                     "nt_fixed": getattr(r, "fixed_by_nt", 0),
                     "face": f,
-                    "vertices": int(np.unique(bnd).size + len(F.face_points[f])),
+                    "vertices": int(np.unique(bnd).size + len(F.face_points.get(f, []))),
                     "columns": r.columns,
                     "lp_integral": r.lp_integral,
                     "nodes": r.mip_nodes,
@@ -650,6 +650,6 @@ def _relaxation_only(A: PointConfiguration | np.ndarray, t_start: float, c_start
 
 
 def _face_boundary(F: Faces, f: int) -> np.ndarray:
-    cyc = [int(F.face_outer[f]), *F.face_holes[f]]
+    cyc = [int(F.face_outer[f]), *F.face_holes.get(f, [])]
     hs = np.concatenate([F.cycle_halfedges(c) for c in cyc])
     return np.stack([F.hu[hs], F.hv[hs]], axis=1)
