@@ -35,7 +35,8 @@ to a temporary directory unless ``--files`` are given).  It reports wall time, C
 peak memory (``wait4`` rusage of the child) of both, the ratios tripoly / C++, whether the
 two edge sets are identical (matched by coordinates: the peer renumbers the points), the
 edges each fixed before the faces and the faces with holes.  ``--cores 1`` pins both to
-one core (``taskset``), ``--cores 2`` to two.  Without ``--peer`` (or when the file is missing) the peer is
+one core (``taskset``), ``--cores 2`` to two; ``--threads K`` runs tripoly with ``K`` numba
+threads (its 1- against 2-thread speed-up).  Without ``--peer`` (or when the file is missing) the peer is
 skipped; CI never needs it.
 
 Building the peer (Debian 12; its source is not part of tripoly)::
@@ -131,7 +132,9 @@ def _edge_set_from_peer(d: dict[str, Any]) -> set[tuple[int, int, int, int]]:
     return out
 
 
-def peer_compare(files: list[str], peer: str | None, cores: int | None, workdir: str) -> list[dict[str, Any]]:
+def peer_compare(
+    files: list[str], peer: str | None, cores: int | None, workdir: str, threads: int | None = None
+) -> list[dict[str, Any]]:
     """``tripoly mwt`` against the C++ solver on the same files (see the module docstring)."""
     rows = []
     have_peer = peer is not None and os.path.isfile(peer) and os.access(peer, os.X_OK)
@@ -140,7 +143,10 @@ def peer_compare(files: list[str], peer: str | None, cores: int | None, workdir:
     for f in files:
         row: dict[str, Any] = {"file": f, "load_before": [round(x, 2) for x in os.getloadavg()]}
         tout = os.path.join(workdir, "tripoly.json")
-        row["tripoly"] = run_child([sys.executable, "-m", "tripoly", "mwt", f, "--json"], tout, cores)
+        cmd = [sys.executable, "-m", "tripoly", "mwt", f, "--json"]
+        if threads is not None:
+            cmd += ["--threads", str(threads)]
+        row["tripoly"] = run_child(cmd, tout, cores)
         with open(tout) as fh:
             res = json.load(fh)
         if f.endswith(".npy"):
@@ -156,6 +162,7 @@ def peer_compare(files: list[str], peer: str | None, cores: int | None, workdir:
             read_seconds=res.get("read_seconds"),
             fixed_in=res.get("fixed_in_total"),
             faces_with_holes=res.get("faces_with_holes"),
+            timings=res.get("timings"),
         )
         if have_peer:
             assert peer is not None
@@ -214,6 +221,7 @@ def main() -> None:
     ap.add_argument("--peer-sizes", type=int, nargs="*", default=[100000], help="instance sizes for --peer")
     ap.add_argument("--files", nargs="*", help="point files for --peer instead of generated ones")
     ap.add_argument("--cores", type=int, default=None, help="--peer: pin both solvers to this many cores")
+    ap.add_argument("--threads", type=int, default=None, help="--peer: tripoly's --threads (numba threads)")
     args = ap.parse_args()
     if args.peer is not None or args.files:
         with tempfile.TemporaryDirectory() as wd:
@@ -222,7 +230,7 @@ def main() -> None:
                 for n in args.peer_sizes
                 for s in range(args.seeds)
             ]
-            rows = peer_compare(files, args.peer, args.cores, wd)
+            rows = peer_compare(files, args.peer, args.cores, wd, args.threads)
         if args.json:
             with open(args.json, "w") as fh:
                 json.dump(rows, fh, indent=1)

@@ -205,8 +205,8 @@ def triangles(P, Pc, edges, alive, cell_ptr, cell_pts, cx, cy, gy, parallel=Fals
             ptr[edges[e, 0] + 1] += 1
     for i in range(n):
         ptr[i + 1] += ptr[i]
-    nb = np.empty(ptr[n], dtype=np.int64)
-    eid = np.empty(ptr[n], dtype=np.int64)
+    nb = np.empty(ptr[n], dtype=np.int32)  # point and edge ids below 2^31
+    eid = np.empty(ptr[n], dtype=np.int32)
     fill = ptr[:-1].copy()
     for e in range(m):
         if alive[e]:
@@ -591,15 +591,16 @@ def walk(P, tri, nbr, edge_keys, vt_ptr, vt_tri, seg, is_dt):  # type: ignore[no
 
     Returns ``(valid, trav_seg, trav_tri, kt, cross_seg, cross_dte, kc)``: the records of
     :func:`formulations.mwt.walk.walk_segments` (in another order) in the first ``kt``
-    and ``kc`` entries of int32 arrays (no trimmed copies: the capacities are estimates
-    about 7% above the counts of uniform points, 4.2 and 3.0 records per segment).
+    and ``kc`` entries of int32 arrays (no trimmed copies).
     """
     n = P.shape[0]
     m = seg.shape[0]
     valid = np.ones(m, dtype=np.bool_)
-    ts = np.empty(4 * m + m // 2 + 16, dtype=np.int32)
+    # generous capacities: the pages beyond the counts are never touched, so they cost
+    # address space, not memory (uniform points: 4.2 and 3.0 records per segment)
+    ts = np.empty(8 * m + 16, dtype=np.int32)
     tt = np.empty(ts.shape[0], dtype=np.int32)
-    cs = np.empty(3 * m + m // 4 + 16, dtype=np.int32)
+    cs = np.empty(5 * m + 16, dtype=np.int32)
     ce = np.empty(cs.shape[0], dtype=np.int32)
     kt = 0
     kc = 0

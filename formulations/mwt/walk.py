@@ -300,9 +300,10 @@ def _walk_kernel(P: np.ndarray, D: DelaunayData, segments: np.ndarray) -> Walk:
 
 
 def _trim(a: np.ndarray, k: int) -> np.ndarray:
-    """The first ``k`` entries of a kernel's record array: a view when the slack is small
-    (no second copy of 10^7 records at its peak), else a trimmed copy."""
-    return a[:k] if 10 * k >= 9 * a.size else a[:k].copy()
+    """The first ``k`` entries of a kernel's record array, as a view: the untouched pages
+    of its slack are not resident, and a trimmed copy would double the peak (10^7
+    records at 10^6 points)."""
+    return a[:k]
 
 
 def _cat(parts: list[np.ndarray]) -> np.ndarray:
