@@ -162,6 +162,7 @@ def peer_compare(
             read_seconds=res.get("read_seconds"),
             fixed_in=res.get("fixed_in_total"),
             faces_with_holes=res.get("faces_with_holes"),
+            faces_lp=res.get("faces_lp"),
             timings=res.get("timings"),
         )
         if have_peer:
@@ -188,7 +189,10 @@ def peer_compare(
         rows.append(row)
         t = row["tripoly"]
         msg = f"{os.path.basename(f)}: tripoly {t['wall']} s wall, {t['cpu']} s CPU, {t['peak_mb']} MB"
-        msg += f", optimal={t['optimal']}, fixed_in={t['fixed_in']}, holed faces={t['faces_with_holes']}"
+        msg += (
+            f", optimal={t['optimal']}, fixed_in={t['fixed_in']}, non-simple faces={t['faces_with_holes']}"
+            f" (by LP/IP: {t['faces_lp']})"
+        )
         if have_peer:
             q = row["peer"]
             msg += (

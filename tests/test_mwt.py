@@ -488,3 +488,20 @@ def test_convex_position_beyond_53_bits_by_dp(n: int) -> None:
     lo, hi = r["weight_interval"]
     assert ref.value.compare(Fraction(lo)) >= 0 and ref.value.compare(Fraction(hi)) <= 0
     assert _exact_weight(A, r["triangulation"]).compare(ref.value) == 0
+
+
+def test_weakly_simple_face_by_dp() -> None:
+    """A face of the advanced LMT-skeleton whose boundary walk repeats a vertex (an antenna
+    or a pinch, no hole): the DP solves it on the walk (no LP), with the same triangulation
+    as the LP/IP of the edge-level run; it still counts as a face with holes for Yousefi-
+    Young Prop. 4.1, so no LP value is claimed."""
+    rng = np.random.default_rng(123)
+    P = np.unique(rng.integers(0, 2**27, size=(3100, 2)), axis=0)[:3000]
+    adv = solve_mwt(P, lmt="advanced", triangles="array")
+    assert adv["faces_weakly_simple"] == 1 and adv["faces_lp"] == 0 and adv["faces_with_holes"] == 1
+    assert adv["optimal"] and adv["guarantee_level"] == "certified-bound"
+    assert adv["lp_source"] == "not-computed"
+    edge = solve_mwt(P, lmt="edge", triangles="array")
+    assert edge["faces_lp"] == edge["faces_with_holes"] >= 1 and edge["faces_weakly_simple"] == 0
+    assert np.array_equal(adv["triangulation"], edge["triangulation"])
+    assert adv["weight_interval"] == edge["weight_interval"]

@@ -89,13 +89,21 @@ class Faces:
         """Half-edges of cycle ``c`` in order."""
         return self.cyc_he[self.cyc_ptr[c] : self.cyc_ptr[c + 1]]
 
-    def simple_mask(self) -> np.ndarray:
-        """Boolean mask of the simple faces (vectorized :meth:`is_simple`)."""
+    def simple_mask(self, allow_repeated: bool = False) -> np.ndarray:
+        """Boolean mask of the simple faces (vectorized :meth:`is_simple`).
+
+        With ``allow_repeated`` also the *weakly simple* faces: no hole and no isolated
+        point, but a vertex repeated along the boundary (an antenna -- an edge with the
+        face on both sides -- or a pinch vertex); the dynamic program solves them on the
+        boundary walk (:func:`formulations.mwt.solver`), as the peer's simple-face DP does.
+        """
         nf = self.n_faces
         ok = np.ones(nf, dtype=bool)
         holed = [f for f, h in self.face_holes.items() if h]
         holed += [f for f, p in self.face_points.items() if p]
         ok[np.array(holed, dtype=np.int64)] = False
+        if allow_repeated:
+            return ok
         oc = self.face_outer
         sz = self.cyc_ptr[oc + 1] - self.cyc_ptr[oc]
         fid = np.repeat(np.arange(nf), sz)

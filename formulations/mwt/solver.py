@@ -10,7 +10,12 @@ Haas 2018 for the large-scale version):
    with ``lmt="advanced"`` (the CLI's default) the triangle-level LMT rule (the analogue of
    the "advanced LMT" of Haas' C++ solver) so that faces with holes become rare;
 4. the faces of the edges proved in (:mod:`formulations.mwt.faces`): simple polygons by the
-   dynamic program (:mod:`formulations.mwt.dp`), the others by the LP/IP over their empty
+   dynamic program (:mod:`formulations.mwt.dp`) -- with ``lmt="advanced"``/``"triangle"``
+   also the weakly simple ones (a vertex repeated on the boundary walk: an antenna or a
+   pinch, no hole; the DP runs on the walk, each diagonal at the occurrence whose wedge
+   holds it, as the simple-face DP of Haas' solver), which still count in
+   ``faces_with_holes`` (the premise of Yousefi-Young Prop. 4.1) but not in ``faces_lp`` --,
+   the others by the LP/IP over their empty
    triangles (:mod:`formulations.mwt.lp`) or, with ``formulation="edge"``, by branch and cut
    on the edge formulation (:mod:`formulations.mwt.branch_cut`);
 5. the union is checked exactly to be a spanning triangulation
@@ -428,7 +433,12 @@ def _pipeline(
     t = tick("faces", t)
     free = np.flatnonzero(S.alive & ~S.fixed_in)
     # ---------------------------------------------------------------- simple faces: DP
-    simple = F.simple_mask()
+    simple = F.simple_mask()  # strict: the premise of Yousefi-Young Prop. 4.1
+    n_nonsimple = int((~simple).sum())
+    if lmt != "edge":
+        # weakly simple faces (a repeated boundary vertex, no hole) by the DP on the
+        # boundary walk too; with lmt="edge" they stay with the LP, whose value is reported
+        simple = F.simple_mask(allow_repeated=True)
     sf = np.flatnonzero(simple)
     oc = F.face_outer[sf]
     lens = F.cyc_ptr[oc + 1] - F.cyc_ptr[oc]
@@ -448,16 +458,22 @@ def _pipeline(
         order = np.argsort(pkey)
         pkey, pposs = pkey[order], ppos[order]
 
-        def position(rows: np.ndarray, v: np.ndarray) -> np.ndarray:
+        def position(rows: np.ndarray, v: np.ndarray, w: np.ndarray) -> np.ndarray:
             k = rows.astype(np.int64) * n + v
             at = np.searchsorted(pkey, k)
             at[at >= pkey.size] = 0
             if (pkey[at] != k).any():
                 raise CertificateRejected("a diagonal endpoint is not on its face")
-            return pposs[at]
+            out = pposs[at]
+            nxt = np.minimum(at + 1, pkey.size - 1)
+            for i in np.flatnonzero((nxt > at) & (pkey[nxt] == k)).tolist():
+                # v is repeated on a weakly simple face: the occurrence whose interior
+                # wedge holds the direction v -> w (exact)
+                out[i] = _occurrence(P, pptr, vert, int(rows[i]), pposs, pkey, int(at[i]), int(w[i]))
+            return out
 
-        pi = position(drow, edges[dsel, 0])
-        pj = position(drow, edges[dsel, 1])
+        pi = position(drow, edges[dsel, 0], edges[dsel, 1])
+        pj = position(drow, edges[dsel, 1], edges[dsel, 0])
         a, b = np.minimum(pi, pj), np.maximum(pi, pj)
         dl = np.sqrt(np.asarray(S.sqlen[dsel], dtype=float))
         tri_dp, cost_dp, err_dp = triangulate_polygons_csr(pptr, vert, drow, a, b, dl)
@@ -529,8 +545,10 @@ def _pipeline(
         "fixed_in_total": int(S.fixed_in.sum()),
         "fixed_out": {"diamond": int(n * (n - 1) // 2 - edges.shape[0]), **S.reason_out},
         "undetermined_edges": int(free.size),
-        "faces_simple": int(simple.sum()),
-        "faces_with_holes": int(holed.size),
+        "faces_simple": int(F.n_faces) - n_nonsimple,
+        "faces_with_holes": n_nonsimple,
+        "faces_weakly_simple": n_nonsimple - int(holed.size),
+        "faces_lp": int(holed.size),
         "largest_simple_face": int(lens.max(initial=0)),
         "holed_faces": face_stats,
         "columns": columns,
@@ -568,13 +586,13 @@ def _pipeline(
     t = tick("verify", t)
     gap = math.nextafter(float(err_dp.sum()) + float(gap_faces), math.inf)
     proven = gap <= GAP_RTOL * max(hi, 1.0)
-    if holed.size == 0:
+    if n_nonsimple == 0:
         lp_value = (lo + hi) / 2  # Prop. 4.1: the LP value is the weight
     edge_stage_simple = None
     if lmt == "advanced" and S.fixed_in_edge_stage is not None:
         fe = S.fixed_in_edge_stage
         res["fixed_in_edge_stage"] = int(fe.sum())
-        if holed.size:  # adding diagonals keeps simple faces simple, so YY's stage had holes too
+        if n_nonsimple:  # adding diagonals keeps simple faces simple, so YY's stage had holes too
             edge_stage_simple = False
         elif (fe == S.fixed_in).all():
             edge_stage_simple = True
@@ -582,9 +600,7 @@ def _pipeline(
             edge_stage_simple = bool(build_faces(P, edges[fe]).simple_mask().all())
         t = tick("edge_stage_faces", t)
     res.update(
-        lp_fields(
-            int(holed.size), lp_value, lp_integral, columns, rows, (lo - gap, hi), lmt, edge_stage_simple
-        )
+        lp_fields(n_nonsimple, lp_value, lp_integral, columns, rows, (lo - gap, hi), lmt, edge_stage_simple)
     )
     res.update(
         weight=(lo + hi) / 2,
@@ -622,6 +638,58 @@ def _pipeline(
             }
             return ex
     return _unscale(res, scale)
+
+
+def _occurrence(
+    P: np.ndarray,
+    pptr: np.ndarray,
+    vert: np.ndarray,
+    row: int,
+    pposs: np.ndarray,
+    pkey: np.ndarray,
+    at: int,
+    w: int,
+) -> int:
+    """The position of a repeated vertex ``v`` on the boundary walk of the weakly simple
+    face ``row`` at which the diagonal ``v -> w`` leaves into the face: the occurrence
+    whose interior wedge, counter-clockwise from the next boundary vertex to the previous
+    one, holds the direction strictly (exact integer test)."""
+    key = int(pkey[at])
+    lo, size = int(pptr[row]), int(pptr[row + 1] - pptr[row])
+    v = int(vert[lo + int(pposs[at])])
+    px, py = int(P[v, 0]), int(P[v, 1])
+
+    def d(u: int) -> tuple[int, int]:
+        return int(P[u, 0]) - px, int(P[u, 1]) - py
+
+    def half(d0: tuple[int, int], x: tuple[int, int]) -> int:
+        # 0 if x is in the half-turn [0, pi) counter-clockwise from d0, else 1
+        c = d0[0] * x[1] - d0[1] * x[0]
+        return 0 if c > 0 or (c == 0 and d0[0] * x[0] + d0[1] * x[1] > 0) else 1
+
+    def before(d0: tuple[int, int], x: tuple[int, int], y: tuple[int, int]) -> bool:
+        # x strictly before y, counter-clockwise from d0
+        hx, hy = half(d0, x), half(d0, y)
+        return hx < hy or (hx == hy and x[0] * y[1] - x[1] * y[0] > 0)
+
+    dw = d(w)
+    hits = []
+    i = at
+    while i < pkey.size and int(pkey[i]) == key:
+        p = int(pposs[i])
+        b = int(vert[lo + (p + 1) % size])  # next along the ccw walk
+        a = int(vert[lo + (p - 1) % size])  # previous
+        d0, d1 = d(b), d(a)
+        same = d0[0] * d1[1] - d0[1] * d1[0] == 0 and d0[0] * d1[0] + d0[1] * d1[1] > 0
+        inside = (dw[0] * d0[1] - dw[1] * d0[0] != 0 or d0[0] * dw[0] + d0[1] * dw[1] < 0) and (
+            same or before(d0, dw, d1)
+        )
+        if inside:
+            hits.append(p)
+        i += 1
+    if len(hits) != 1:
+        raise CertificateRejected(f"diagonal {v}-{w} meets {len(hits)} wedges of its weakly simple face")
+    return hits[0]
 
 
 def _threads_in_use() -> int:
