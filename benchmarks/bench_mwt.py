@@ -26,6 +26,7 @@ Against the C++ solver (``--peer``)
 
     .venv/bin/python benchmarks/bench_mwt.py --peer /path/to/solve_mwt --peer-sizes 100000 1000000
     .venv/bin/python benchmarks/bench_mwt.py --peer /path/to/solve_mwt --files pts.json --cores 1
+    .venv/bin/python benchmarks/bench_mwt.py --stages pts.json --threads 1   # time and memory per stage
 
 runs the exact C++ solver of ``phillip-keldenich/minimum-weight-triangulation`` (Haas,
 SoCG 2018, and its follow-up: CGAL, TBB, diamond filter, LMT and advanced LMT, DP on simple
@@ -204,6 +205,52 @@ def peer_compare(
     return rows
 
 
+def _vm(key: str) -> float:
+    """``VmRSS`` / ``VmHWM`` of this process in GB (Linux)."""
+    with open("/proc/self/status") as fh:
+        for line in fh:
+            if line.startswith(key + ":"):
+                return int(line.split()[1]) / 2**20
+    return float("nan")
+
+
+def stage_profile(path: str, threads: int | None = None) -> list[tuple[str, float, float, float, float]]:
+    """``--stages FILE``: ``solve_mwt(lmt="advanced")`` in this process, one row per stage:
+    wall s, CPU s, RSS after and peak RSS during the stage (GB; the peak is reset between
+    stages through ``/proc/self/clear_refs``, Linux only)."""
+    from formulations.mwt.points_io import read_integer_points
+
+    rows: list[tuple[str, float, float, float, float]] = []
+    last = [time.perf_counter(), time.process_time()]
+
+    def rec(name: str) -> None:
+        w, c = time.perf_counter(), time.process_time()
+        rows.append(
+            (
+                name,
+                round(w - last[0], 2),
+                round(c - last[1], 2),
+                round(_vm("VmRSS"), 2),
+                round(_vm("VmHWM"), 2),
+            )
+        )
+        print(*rows[-1], flush=True)
+        with open("/proc/self/clear_refs", "w") as fh:
+            fh.write("5")
+        last[0], last[1] = time.perf_counter(), time.process_time()
+
+    rec("start")
+    got = read_integer_points(path)
+    if got is None:
+        raise SystemExit(f"{path}: not an integer point file")
+    rec("read")
+    r = solve_mwt(got[0], progress=rec, lmt="advanced", triangles="array", threads=threads)
+    rec("output")
+    keys = ("optimal", "fixed_in_total", "faces_with_holes", "faces_weakly_simple", "faces_lp", "threads")
+    print({k: r.get(k) for k in keys}, flush=True)
+    return rows
+
+
 def instance(n: int, seed: int) -> PointConfiguration:
     rng = np.random.default_rng(seed)
     pts = rng.integers(0, 2**31, size=(n, 2))
@@ -226,7 +273,11 @@ def main() -> None:
     ap.add_argument("--files", nargs="*", help="point files for --peer instead of generated ones")
     ap.add_argument("--cores", type=int, default=None, help="--peer: pin both solvers to this many cores")
     ap.add_argument("--threads", type=int, default=None, help="--peer: tripoly's --threads (numba threads)")
+    ap.add_argument("--stages", help="per-stage wall, CPU and peak memory of one point file (in-process)")
     args = ap.parse_args()
+    if args.stages:
+        stage_profile(args.stages, args.threads)
+        return
     if args.peer is not None or args.files:
         with tempfile.TemporaryDirectory() as wd:
             files = args.files or [
