@@ -26,6 +26,7 @@ Against the C++ solver (``--peer``)
 
     .venv/bin/python benchmarks/bench_mwt.py --peer /path/to/solve_mwt --peer-sizes 100000 1000000
     .venv/bin/python benchmarks/bench_mwt.py --peer /path/to/solve_mwt --files pts.json --cores 1
+    .venv/bin/python benchmarks/bench_mwt.py --stages pts.json --threads 1   # time and memory per stage
 
 runs the exact C++ solver of ``phillip-keldenich/minimum-weight-triangulation`` (Haas,
 SoCG 2018, and its follow-up: CGAL, TBB, diamond filter, LMT and advanced LMT, DP on simple
@@ -35,7 +36,8 @@ to a temporary directory unless ``--files`` are given).  It reports wall time, C
 peak memory (``wait4`` rusage of the child) of both, the ratios tripoly / C++, whether the
 two edge sets are identical (matched by coordinates: the peer renumbers the points), the
 edges each fixed before the faces and the faces with holes.  ``--cores 1`` pins both to
-one core (``taskset``), ``--cores 2`` to two.  Without ``--peer`` (or when the file is missing) the peer is
+one core (``taskset``), ``--cores 2`` to two; ``--threads K`` runs tripoly with ``K`` numba
+threads (its 1- against 2-thread speed-up).  Without ``--peer`` (or when the file is missing) the peer is
 skipped; CI never needs it.
 
 Building the peer (Debian 12; its source is not part of tripoly)::
@@ -131,7 +133,9 @@ def _edge_set_from_peer(d: dict[str, Any]) -> set[tuple[int, int, int, int]]:
     return out
 
 
-def peer_compare(files: list[str], peer: str | None, cores: int | None, workdir: str) -> list[dict[str, Any]]:
+def peer_compare(
+    files: list[str], peer: str | None, cores: int | None, workdir: str, threads: int | None = None
+) -> list[dict[str, Any]]:
     """``tripoly mwt`` against the C++ solver on the same files (see the module docstring)."""
     rows = []
     have_peer = peer is not None and os.path.isfile(peer) and os.access(peer, os.X_OK)
@@ -140,7 +144,10 @@ def peer_compare(files: list[str], peer: str | None, cores: int | None, workdir:
     for f in files:
         row: dict[str, Any] = {"file": f, "load_before": [round(x, 2) for x in os.getloadavg()]}
         tout = os.path.join(workdir, "tripoly.json")
-        row["tripoly"] = run_child([sys.executable, "-m", "tripoly", "mwt", f, "--json"], tout, cores)
+        cmd = [sys.executable, "-m", "tripoly", "mwt", f, "--json"]
+        if threads is not None:
+            cmd += ["--threads", str(threads)]
+        row["tripoly"] = run_child(cmd, tout, cores)
         with open(tout) as fh:
             res = json.load(fh)
         if f.endswith(".npy"):
@@ -156,6 +163,8 @@ def peer_compare(files: list[str], peer: str | None, cores: int | None, workdir:
             read_seconds=res.get("read_seconds"),
             fixed_in=res.get("fixed_in_total"),
             faces_with_holes=res.get("faces_with_holes"),
+            faces_lp=res.get("faces_lp"),
+            timings=res.get("timings"),
         )
         if have_peer:
             assert peer is not None
@@ -181,7 +190,10 @@ def peer_compare(files: list[str], peer: str | None, cores: int | None, workdir:
         rows.append(row)
         t = row["tripoly"]
         msg = f"{os.path.basename(f)}: tripoly {t['wall']} s wall, {t['cpu']} s CPU, {t['peak_mb']} MB"
-        msg += f", optimal={t['optimal']}, fixed_in={t['fixed_in']}, holed faces={t['faces_with_holes']}"
+        msg += (
+            f", optimal={t['optimal']}, fixed_in={t['fixed_in']}, non-simple faces={t['faces_with_holes']}"
+            f" (by LP/IP: {t['faces_lp']})"
+        )
         if have_peer:
             q = row["peer"]
             msg += (
@@ -190,6 +202,52 @@ def peer_compare(files: list[str], peer: str | None, cores: int | None, workdir:
                 f"memory {row['memory_ratio']}; same edge set: {row['same_edges']}"
             )
         print(msg + f" (load {row['load_before']} -> {row['load_after']})", flush=True)
+    return rows
+
+
+def _vm(key: str) -> float:
+    """``VmRSS`` / ``VmHWM`` of this process in GB (Linux)."""
+    with open("/proc/self/status") as fh:
+        for line in fh:
+            if line.startswith(key + ":"):
+                return int(line.split()[1]) / 2**20
+    return float("nan")
+
+
+def stage_profile(path: str, threads: int | None = None) -> list[tuple[str, float, float, float, float]]:
+    """``--stages FILE``: ``solve_mwt(lmt="advanced")`` in this process, one row per stage:
+    wall s, CPU s, RSS after and peak RSS during the stage (GB; the peak is reset between
+    stages through ``/proc/self/clear_refs``, Linux only)."""
+    from formulations.mwt.points_io import read_integer_points
+
+    rows: list[tuple[str, float, float, float, float]] = []
+    last = [time.perf_counter(), time.process_time()]
+
+    def rec(name: str) -> None:
+        w, c = time.perf_counter(), time.process_time()
+        rows.append(
+            (
+                name,
+                round(w - last[0], 2),
+                round(c - last[1], 2),
+                round(_vm("VmRSS"), 2),
+                round(_vm("VmHWM"), 2),
+            )
+        )
+        print(*rows[-1], flush=True)
+        with open("/proc/self/clear_refs", "w") as fh:
+            fh.write("5")
+        last[0], last[1] = time.perf_counter(), time.process_time()
+
+    rec("start")
+    got = read_integer_points(path)
+    if got is None:
+        raise SystemExit(f"{path}: not an integer point file")
+    rec("read")
+    r = solve_mwt(got[0], progress=rec, lmt="advanced", triangles="array", threads=threads)
+    rec("output")
+    keys = ("optimal", "fixed_in_total", "faces_with_holes", "faces_weakly_simple", "faces_lp", "threads")
+    print({k: r.get(k) for k in keys}, flush=True)
     return rows
 
 
@@ -214,7 +272,12 @@ def main() -> None:
     ap.add_argument("--peer-sizes", type=int, nargs="*", default=[100000], help="instance sizes for --peer")
     ap.add_argument("--files", nargs="*", help="point files for --peer instead of generated ones")
     ap.add_argument("--cores", type=int, default=None, help="--peer: pin both solvers to this many cores")
+    ap.add_argument("--threads", type=int, default=None, help="--peer: tripoly's --threads (numba threads)")
+    ap.add_argument("--stages", help="per-stage wall, CPU and peak memory of one point file (in-process)")
     args = ap.parse_args()
+    if args.stages:
+        stage_profile(args.stages, args.threads)
+        return
     if args.peer is not None or args.files:
         with tempfile.TemporaryDirectory() as wd:
             files = args.files or [
@@ -222,7 +285,7 @@ def main() -> None:
                 for n in args.peer_sizes
                 for s in range(args.seeds)
             ]
-            rows = peer_compare(files, args.peer, args.cores, wd)
+            rows = peer_compare(files, args.peer, args.cores, wd, args.threads)
         if args.json:
             with open(args.json, "w") as fh:
                 json.dump(rows, fh, indent=1)
