@@ -57,6 +57,7 @@ from functools import partial
 from typing import Any
 
 from geometry.errors import InvalidConfiguration, SolverFailed
+from polytopes.cone_dd import cone_extreme_rays
 from polytopes.constraint import Constraint, Vector, _primitive, exact_rank, exact_rref, exact_solve
 from polytopes.symmetry import SymmetryGroup, h_symmetry_group, v_symmetry_group
 
@@ -211,6 +212,8 @@ class _System:
                 self.ineq.append((p[:-1], p[-1]))
         self.sparse = [tuple((j, a) for j, a in enumerate(row) if a) for row, _ in self.ineq]
         self._np: Any = None
+        self._rhs: Any = None
+        self.max_rhs = max((abs(b) for _, b in self.ineq), default=0)
 
     def constraints(self, keep: Iterable[int] | None = None) -> list[Constraint]:
         idx = range(len(self.ineq)) if keep is None else keep
@@ -227,9 +230,30 @@ class _System:
             self._np = np.array([row for row, _ in self.ineq], dtype=np.int64) if big < 2**20 else False
         return self._np if self._np is not False else None
 
+    def rhs_array(self) -> Any:
+        """The right-hand sides as int64 numpy array (used when :attr:`max_rhs` is small)."""
+        if self._rhs is None:
+            import numpy as np
+
+            self._rhs = np.array([b for _, b in self.ineq], dtype=np.int64)
+        return self._rhs
+
+
+#: numpy int64 is used while every product stays below this bound (checked before each use)
+_SAFE = 2**62
+
 
 def _tight(S: _System, q: int, V: tuple[int, ...]) -> tuple[list[int], list[int]]:
     """Indices of tight rows at ``v = V/q`` and the scaled slacks ``b q - a.V`` of all rows."""
+    A = S.matrix()
+    if A is not None and len(V) and q < 2**30 and max(map(abs, V)) < 2**30 and S.max_rhs < 2**20:
+        import numpy as np
+
+        sl = S.rhs_array() * q - A @ np.array(V, dtype=np.int64)  # |a.V| < n 2^50
+        if (sl < 0).any():
+            i = int(np.nonzero(sl < 0)[0][0])
+            raise SolverFailed(f"point {V}/{q} violates row {i}")
+        return np.nonzero(sl == 0)[0].tolist(), sl.tolist()
     tight, slack = [], []
     for i, ((_, b), sp) in enumerate(zip(S.ineq, S.sparse, strict=True)):
         s = b * q - sum(a * V[j] for j, a in sp)
@@ -241,48 +265,82 @@ def _tight(S: _System, q: int, V: tuple[int, ...]) -> tuple[list[int], list[int]
     return tight, slack
 
 
+def _step_exact(q: int, V: tuple[int, ...], s: int, ad: int, D: Sequence[int]) -> tuple[int, tuple[int, ...]]:
+    """The point ``V/q + (s / (q ad)) D = (ad V + s D) / (q ad)`` in lowest terms."""
+    den = q * ad
+    W = [ad * x + s * d for x, d in zip(V, D, strict=True)]
+    g = math.gcd(den, *W)
+    return den // g, tuple(w // g for w in W)
+
+
 def _step(
-    S: _System, q: int, V: tuple[int, ...], slack: list[int], rays: list[tuple[int, ...]]
+    S: _System, q: int, V: tuple[int, ...], slack: Sequence[int], rays: list[tuple[int, ...]]
 ) -> list[tuple[int, tuple[int, ...]]]:
     """Follow each integer ray ``D`` from ``v = V/q`` to the next vertex, exactly; returns the
     neighbours as (denominator, numerators).  ``slack`` holds ``q (b - a.v)``, so the step
-    along D is ``min slack_i / (q a_i.D)``."""
-    out = []
-    A = S.matrix()
-    bound = max((abs(x) for D in rays for x in D), default=0)
-    use_np = A is not None and bound < 2**20 and len(rays) > 0
-    if use_np:
-        import numpy as np
+    along D is ``min slack_i / (q a_i.D)`` over the rows with ``a_i.D > 0``.
 
-        AD = A @ np.array(rays, dtype=np.int64).T  # m x r, |entries| < 2^20 * 2^20 * n
-        sl = np.array(slack, dtype=np.float64)
-    for r, D in enumerate(rays):
-        if use_np:
-            col = AD[:, r]
-            pos = np.nonzero(col > 0)[0]
-            if len(pos) == 0:
-                raise SolverFailed("unbounded edge: the polyhedron is not a polytope")
-            ratio = sl[pos] / col[pos]
-            lo = ratio.min()
-            cand = [int(i) for i in pos[ratio <= lo * (1 + 1e-9) + 1e-300]]
-            best = min(Fraction(slack[i], q * int(AD[i, r])) for i in cand)
-        else:
-            best_f: Fraction | None = None
-            for i, sp in enumerate(S.sparse):
-                ad = sum(a * D[j] for j, a in sp)
-                if ad > 0:
-                    t = Fraction(slack[i], q * ad)
-                    if best_f is None or t < best_f:
-                        best_f = t
-            if best_f is None:
-                raise SolverFailed("unbounded edge: the polyhedron is not a polytope")
-            best = best_f
-        # w = V/q + best * D = (V * best.den + best.num * q * D) / (q * best.den)
-        den = q * best.denominator
-        W = [x * best.denominator + best.numerator * q * d for x, d in zip(V, D, strict=True)]
-        g = math.gcd(den, *W)
-        out.append((den // g, tuple(w // g for w in W)))
-    return out
+    Vectorized: the products ``a_i.D`` for all rows and rays at once (int64), the minimum
+    ratio preselected in floats and then *verified exactly* by integer cross-multiplication
+    against every row (``s_i ad* >= s* ad_i``); a ray whose float choice fails the check, or
+    data too large for int64, goes through exact Python integers."""
+    if not rays:
+        return []
+    import numpy as np
+
+    A = S.matrix()
+    dmax = max(abs(x) for D in rays for x in D)
+    smax = max(slack) if len(slack) else 0
+    vmax = max(map(abs, V)) if V else 0
+    if A is None or dmax >= 2**20 or smax >= 2**40 or vmax >= 2**40 or q >= 2**40:
+        return [_step_python(S, q, V, slack, D) for D in rays]
+    Dm = np.array(rays, dtype=np.int64)
+    AD = A @ Dm.T  # m x r, |entries| < n 2^40
+    sl = np.array(slack, dtype=np.int64)
+    pos = AD > 0
+    if not pos.any(axis=0).all():
+        raise SolverFailed("unbounded edge: the polyhedron is not a polytope")
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.where(pos, sl[:, None] / np.where(pos, AD, 1), np.inf)
+    best = ratio.argmin(axis=0)  # r
+    cols = np.arange(len(rays))
+    s_best, ad_best = sl[best], AD[best, cols]
+    admax = int(np.abs(AD).max())
+    out: list[tuple[int, tuple[int, ...]] | None] = [None] * len(rays)
+    if smax * admax < _SAFE:
+        # exact check: s_i / ad_i >= s* / ad* for every row with ad_i > 0
+        bad = (pos & (sl[:, None] * ad_best[None, :] < s_best[None, :] * AD)).any(axis=0)
+    else:
+        bad = np.ones(len(rays), dtype=bool)
+    if admax * vmax + smax * dmax < _SAFE and q * admax < _SAFE:
+        W = ad_best[:, None] * np.array(V, dtype=np.int64)[None, :] + s_best[:, None] * Dm
+        den = q * ad_best
+        g = np.gcd(np.gcd.reduce(W, axis=1), den)
+        Wl, dl = (W // g[:, None]).tolist(), (den // g).tolist()
+        for r in np.nonzero(~bad)[0].tolist():
+            out[r] = (dl[r], tuple(Wl[r]))
+    else:
+        for r in np.nonzero(~bad)[0].tolist():
+            out[r] = _step_exact(q, V, int(s_best[r]), int(ad_best[r]), rays[r])
+    for r in np.nonzero(bad)[0].tolist():
+        out[r] = _step_python(S, q, V, slack, rays[r])
+    return out  # type: ignore[return-value]
+
+
+def _step_python(
+    S: _System, q: int, V: tuple[int, ...], slack: Sequence[int], D: Sequence[int]
+) -> tuple[int, tuple[int, ...]]:
+    """One ray of :func:`_step` in exact Python integers (no size limit)."""
+    best: tuple[int, int] | None = None  # (s, ad) with the least s / ad
+    for i, sp in enumerate(S.sparse):
+        ad = sum(a * D[j] for j, a in sp)
+        if ad > 0:
+            s = int(slack[i])
+            if best is None or s * best[1] < best[0] * ad:
+                best = (s, ad)
+    if best is None:
+        raise SolverFailed("unbounded edge: the polyhedron is not a polytope")
+    return _step_exact(q, V, best[0], best[1], D)
 
 
 def _slice(S: _System, tight: list[int]) -> list[Constraint]:
@@ -298,11 +356,16 @@ def _slice(S: _System, tight: list[int]) -> list[Constraint]:
 
 
 def _primitive_int(v: Sequence[Any]) -> tuple[int, ...]:
-    """A rational vector (Fractions or flint fmpq) scaled to coprime integers."""
-    fr = [Fraction(int(x.p), int(x.q)) if hasattr(x, "q") else Fraction(x) for x in v]
-    _, W = _scaled(fr)
+    """A rational vector (ints, Fractions or flint fmpq) scaled to coprime integers, read from
+    numerators and denominators directly (no Fraction is built)."""
+    if v and hasattr(v[0], "q"):  # flint fmpq
+        nd = [(int(x.p), int(x.q)) for x in v]
+    else:
+        nd = [(x.numerator, x.denominator) for x in v]
+    q = math.lcm(*(d for _, d in nd)) if nd else 1
+    W = [a * (q // d) for a, d in nd] if q != 1 else [a for a, _ in nd]
     g = math.gcd(*W)
-    return tuple(w // g for w in W) if g > 1 else W
+    return tuple(w // g for w in W) if g > 1 else tuple(W)
 
 
 def _simplicial_rays(S: _System, tight: list[int]) -> list[tuple[int, ...]] | None:
@@ -353,7 +416,7 @@ def normaliz_available() -> bool:
     return shutil.which("normaliz") is not None
 
 
-def _normaliz_cone_rays(S: _System, tight: list[int]) -> list[tuple[int, ...]]:
+def _normaliz_cone_rays(S: _System, tight: list[int], threads: int = 1) -> list[tuple[int, ...]]:
     """The extreme rays of the tangent cone by Normaliz (exact integers; ``--ext`` file).
 
     Normaliz's primal algorithm with pyramid decomposition is much faster than the double
@@ -376,7 +439,7 @@ def _normaliz_cone_rays(S: _System, tight: list[int]) -> list[tuple[int, ...]]:
                     fh.write(" ".join(map(str, a)) + "\n")
             fh.write("ExtremeRays\n")
         run = subprocess.run(
-            ["normaliz", "-x=1", "--ext", base + ".in"], capture_output=True, text=True, check=False
+            ["normaliz", f"-x={threads}", "--ext", base + ".in"], capture_output=True, text=True, check=False
         )
         if run.returncode != 0 or not os.path.exists(base + ".ext"):
             raise SolverFailed(f"normaliz failed on a tangent cone: {run.stderr.strip()[-200:]}")
@@ -463,45 +526,176 @@ def _remove_redundant(S: _System, group: SymmetryGroup, stats: dict[str, Any]) -
 
 
 # ------------------------------------------------------------------ the decomposition
+Key = tuple[int, tuple[int, ...]]  # a vertex V/q as (q, V), V in canonical form
+
+
+def _cone_rays(
+    S: _System,
+    tight: list[int],
+    engine: Engine,
+    depth: int,
+    options: dict[str, Any],
+    stats: dict[str, Any],
+) -> list[tuple[int, ...]]:
+    """The extreme rays of the tangent cone at a vertex with tight rows ``tight``, as coprime
+    integer vectors: exact inverse for a simplicial cone, Normaliz for a very degenerate one
+    (engine ``"auto"``), recursion, cddlib or the given engine otherwise."""
+    n = S.n
+    dim = n - len(S.eq)
+    rays = _simplicial_rays(S, tight) if len(tight) == dim else None
+    if rays is not None:
+        stats["simplicial"] = stats.get("simplicial", 0) + 1
+        return rays
+    if engine is _auto_engine and len(tight) > dim + AUTO_NORMALIZ_EXCESS and normaliz_available():
+        stats["normaliz"] = stats.get("normaliz", 0) + 1
+        return _normaliz_cone_rays(S, tight, int(options.get("normaliz_threads") or 1))
+    if depth < options["max_depth"] and len(tight) > dim + options["recurse_excess"]:
+        stats["recursions"] = stats.get("recursions", 0) + 1
+        sub = _decompose(_slice(S, tight), n, None, engine, depth + 1, options, stats)
+        verts = list(sub.expand())
+    elif engine is _auto_engine and not S.eq:
+        got = cone_extreme_rays([S.ineq[i][0] for i in tight], n)  # int64 double description
+        if got is not None:
+            stats["dd"] = stats.get("dd", 0) + 1
+            return got
+        return _cdd_cone_rays(S, tight)
+    elif engine is _cdd_engine or engine is _auto_engine:
+        return _cdd_cone_rays(S, tight)
+    else:
+        verts = engine(_slice(S, tight), n)
+    return [_primitive_int(d) for d in verts if any(d)]
+
+
+def _one_per_stabilizer_orbit(
+    group: SymmetryGroup, V: tuple[int, ...], rays: list[tuple[int, ...]], stats: dict[str, Any]
+) -> list[tuple[int, ...]]:
+    """One ray per orbit of the stabilizer of ``V`` on the rays ([BDS] §4): the stabilizer
+    maps the tangent cone at ``v`` onto itself, so it permutes its (primitive, integer)
+    extreme rays, and the neighbours along ``g D`` are the images ``g w`` of those along
+    ``D``, which have the same canonical form."""
+    if not group.generators or len(rays) < 2 or not group._small():
+        return rays
+    stab = group.stabilizer_elements(V)
+    if len(stab) == 1:
+        return rays
+    import numpy as np
+
+    sub = SymmetryGroup(group.degree, tuple(g for g in stab if g != tuple(range(group.degree))))
+    if max(abs(x) for D in rays for x in D) < 2**62:
+        C, _ = sub.canonical_batch(np.array(rays, dtype=np.int64))
+        reps = list(dict.fromkeys(map(tuple, C.tolist())))
+    else:
+        reps = list(dict.fromkeys(sub.canonical(D) for D in rays))
+    stats["rays_skipped_by_stabilizer"] = stats.get("rays_skipped_by_stabilizer", 0) + len(rays) - len(reps)
+    return reps
+
+
+def _canonical_keys(group: SymmetryGroup, points: list[Key]) -> list[tuple[Key, int]]:
+    """Canonical forms and orbit sizes of vertices ``(q, V)``, batched through numpy when the
+    numerators fit (:meth:`SymmetryGroup.canonical_batch`), else one by one (exact either
+    way)."""
+    if not points:
+        return []
+    if not group.generators:
+        return [(p, 1) for p in points]
+    if group._small() and max(abs(x) for _, V in points for x in V) < 2**62:
+        import numpy as np
+
+        C, sizes = group.canonical_batch(np.array([V for _, V in points], dtype=np.int64))
+        return [
+            ((q, tuple(c)), int(z)) for (q, _), c, z in zip(points, C.tolist(), sizes.tolist(), strict=True)
+        ]
+    out = []
+    for q, V in points:
+        c = tuple(group.canonical(V))
+        out.append(((q, c), group.orbit_size(c)))
+    return out
+
+
 def _neighbours(
     S: _System,
+    group: SymmetryGroup,
     q: int,
     V: tuple[int, ...],
     engine: Engine,
     depth: int,
     options: dict[str, Any],
     stats: dict[str, Any],
-) -> list[tuple[int, tuple[int, ...]]]:
-    """The vertices adjacent to ``v = V/q``: rays of the tangent cone, followed exactly."""
+) -> list[tuple[Key, int]]:
+    """The vertices adjacent to ``v = V/q`` (rays of the tangent cone, followed exactly), in
+    canonical form with their orbit sizes, one per stabilizer orbit of rays."""
     tight, slack = _tight(S, q, V)
-    n = S.n
-    dim = n - len(S.eq)
     stats["subproblems"] = stats.get("subproblems", 0) + 1
-    rays = _simplicial_rays(S, tight) if len(tight) == dim else None
-    if rays is not None:
-        stats["simplicial"] = stats.get("simplicial", 0) + 1
-        return _step(S, q, V, slack, rays)
-    if engine is _auto_engine and len(tight) > dim + AUTO_NORMALIZ_EXCESS and normaliz_available():
-        stats["normaliz"] = stats.get("normaliz", 0) + 1
-        return _step(S, q, V, slack, _normaliz_cone_rays(S, tight))
-    if depth < options["max_depth"] and len(tight) > dim + options["recurse_excess"]:
-        stats["recursions"] = stats.get("recursions", 0) + 1
-        sub = _decompose(_slice(S, tight), n, None, engine, depth + 1, options, stats)
-        verts = list(sub.expand())
-    elif engine is _cdd_engine or engine is _auto_engine:
-        return _step(S, q, V, slack, _cdd_cone_rays(S, tight))
-    else:
-        verts = engine(_slice(S, tight), n)
-    rays = [_scaled(d)[1] for d in verts]
-    rays = [tuple(x // g for x in D) for D in rays if (g := math.gcd(*D))]
-    return _step(S, q, V, slack, rays)
+    rays = _cone_rays(S, tight, engine, depth, options, stats)
+    rays = _one_per_stabilizer_orbit(group, V, rays, stats)
+    return _canonical_keys(group, _step(S, q, V, slack, rays))
+
+
+#: the state of a local worker process (set once by :func:`_pool_init`, inherited by fork)
+_POOL: dict[str, Any] = {}
+
+
+def _pool_init(state: dict[str, Any]) -> None:
+    _POOL.clear()
+    _POOL.update(state)
+
+
+def _pool_task(key: Key, threads: int = 1) -> tuple[list[tuple[Key, int]], dict[str, Any]]:
+    """One subproblem in a local worker process: the neighbours of one orbit representative."""
+    stats: dict[str, Any] = {}
+    opts = dict(_POOL["options"], normaliz_threads=threads)
+    got = _neighbours(_POOL["S"], _POOL["group"], key[0], key[1], _POOL["engine"], 0, opts, stats)
+    return got, stats
 
 
 def _neighbour_task(
-    S: _System, engine: Engine, options: dict[str, Any], qV: tuple[int, tuple[int, ...]]
-) -> list[tuple[int, tuple[int, ...]]]:
+    S: _System, group: SymmetryGroup, engine: Engine, options: dict[str, Any], qV: Key
+) -> list[tuple[Key, int]]:
     """One subproblem, for a parallel ``mapper``: the neighbours of one orbit representative."""
-    return _neighbours(S, qV[0], qV[1], engine, 0, options, {})
+    return _neighbours(S, group, qV[0], qV[1], engine, 0, options, {})
+
+
+def _merge_stats(stats: dict[str, Any], more: dict[str, Any]) -> None:
+    for k, v in more.items():
+        if isinstance(v, int | float) and not isinstance(v, bool):
+            stats[k] = stats.get(k, 0) + v
+
+
+def _walk_off(
+    S: _System, group: SymmetryGroup, first: Key, dim: int, stats: dict[str, Any]
+) -> list[tuple[Key, int]]:
+    """Vertices reached from a degenerate first vertex along edges found by exact LPs (one
+    vertex of the slice of the tangent cone, i.e. one extreme ray, per step), until a simple
+    vertex (``dim`` tight rows) or four steps: processing can start at the least degenerate
+    of them, so the costly first tangent cone may be skipped by the Balinski rule."""
+    out: list[tuple[Key, int]] = []
+    q, V = first
+    for _ in range(4):
+        tight, slack = _tight(S, q, V)
+        if len(tight) <= dim:
+            break
+        sub = _System(_slice(S, tight), S.n)
+        _, D = _first_vertex(sub, stats)
+        D = tuple(x // g for x in D) if (g := math.gcd(*D)) > 1 else D
+        (w,) = _canonical_keys(group, _step(S, q, V, slack, [D]))
+        out.append(w)
+        q, V = w[0]
+    return out
+
+
+def _reserve(cands: dict[Key, tuple[int, int]], dim: int) -> set[Key]:
+    """Balinski's rule ([BDS] §4.2): the graph of a ``dim``-polytope stays connected when
+    fewer than ``dim`` vertices are removed.  So when every found orbit but a set U with
+    fewer than ``dim`` vertices in total is processed, nothing is missing.  Greedy choice of
+    U among the unprocessed degenerate orbits ``cands`` (key -> (tight rows, orbit size)):
+    the most degenerate (costliest tangent cones) first."""
+    out: set[Key] = set()
+    total = 0
+    for key, (_, size) in sorted(cands.items(), key=lambda kv: (-kv[1][0], kv[1][1], kv[0])):
+        if total + size < dim:
+            out.add(key)
+            total += size
+    return out
 
 
 def _decompose(
@@ -525,80 +719,213 @@ def _decompose(
             group, tuple(Orbit(v, 1, all(x.denominator == 1 for x in v)) for v in engine(constraints, n))
         )
     deadline = options.get("deadline")
-
-    def canon(qV: tuple[int, tuple[int, ...]]) -> tuple[int, tuple[int, ...]]:
-        return qV[0], tuple(group.canonical(qV[1]))
-
     top = depth == 0
     store = options.get("store") if top else None
     mapper = options.get("mapper") if top else None
+    workers = int(options.get("workers") or 1) if top and mapper is None else 1
     batch = max(1, int(options.get("batch") or 1)) if mapper is not None else 1
-    found: dict[tuple[int, tuple[int, ...]], None] = {}
-    pending: list[tuple[int, tuple[int, ...]]] = []
+    balinski = options.get("balinski", True) and top
+    dim = _dimension(S) if balinski else S.n - len(S.eq)
+    sizes: dict[Key, int] = {}  # every orbit found -> its size
+    pending: list[Key] = []
+    resumed_done = 0
     if store is not None:
         from polytopes.orbit_store import fingerprint
 
         store.check(fingerprint(S.ineq, S.eq, group.generators))
         got, pending = store.load()
-        found = dict.fromkeys(got)
+        for k, z in _canonical_keys(group, list(got)):
+            sizes[k] = z
         stats["resumed_orbits"] = len(got)
-    if not found:
-        first = canon(_first_vertex(S, stats))
-        found[first] = None
+        resumed_done = len(got) - len(pending)
+    if not sizes:
+        ((first, z),) = _canonical_keys(group, [_first_vertex(S, stats)])
+        sizes[first] = z
         pending = [first]
+        start = _walk_off(S, group, first, dim, stats) if balinski else []
+        for k, z in start:
+            if k not in sizes:
+                sizes[k] = z
+                pending.append(k)
         if store is not None:
-            store.add([first], None)
-    # least degenerate orbits first: the most degenerate ones (the costly tangent cones) come
-    # last, where the Balinski criterion may make them unnecessary
-    todo: list[tuple[int, int, tuple[int, ...]]] = []
+            store.add(pending, None)
+    # order: most degenerate first (the costly cones start early, next to the cheap ones on
+    # the other workers), except the Balinski reserve, which waits to the end and is skipped
+    todo: list[tuple[int, Key]] = []
+    ntight: dict[Key, int] = {}
+    cands: dict[Key, tuple[int, int]] = {}  # unstarted degenerate orbits
+    reserved: set[Key] = set()
+    held: list[Key] = []
+    dirty = False  # a new candidate since the reserve was chosen
 
-    def push(key: tuple[int, tuple[int, ...]]) -> None:
-        heapq.heappush(todo, (len(_tight(S, key[0], key[1])[0]), key[0], key[1]))
+    def push(key: Key) -> None:
+        nonlocal dirty
+        t = len(_tight(S, key[0], key[1])[0])
+        ntight[key] = t
+        heapq.heappush(todo, (-t, key))
+        if balinski and t > dim:
+            cands[key] = (t, sizes[key])
+            dirty = True
 
     for key in pending:
         push(key)
-    balinski = options.get("balinski", True) and top
-    dim = _dimension(S) if balinski else 0
-    left = sum(group.orbit_size(V) for _, _, V in todo) if balinski else 0
     progress = options.get("progress") if top else None
     task_options = {k: options[k] for k in ("recurse_excess", "max_depth", "reduce")}
-    while todo:
-        if deadline is not None and time.monotonic() > deadline:
-            raise OrbitTimeout("the orbit enumeration reached its time limit")
-        if balinski and left < dim and len(found) > len(todo):
-            # Balinski: the graph of a d-polytope stays connected after removing fewer than d
-            # vertices U (the unprocessed ones), so a path from a processed vertex to any
-            # vertex avoids U, and its first unfound vertex would have been found: nothing is
-            # missing and U needs no neighbourhood ([BDS] §4.2)
-            stats["skipped_by_balinski"] = len(todo)
-            break
-        chunk = [heapq.heappop(todo)[1:] for _ in range(min(batch, len(todo)))]
-        if balinski:
-            left -= sum(group.orbit_size(V) for _, V in chunk)
-        if mapper is None:
-            results = [_neighbours(S, q, V, engine, depth, options, stats) for q, V in chunk]
-        else:
-            results = list(mapper(partial(_neighbour_task, S, engine, task_options), chunk))
-            stats["subproblems"] = stats.get("subproblems", 0) + len(chunk)
+    processed = resumed_done
+
+    def take(count: int) -> list[Key]:
+        nonlocal reserved, held, dirty
+        if balinski and dirty:
+            dirty = False  # removing an unchosen candidate never changes the greedy choice
+            new_reserve = _reserve(cands, dim)
+            if new_reserve != reserved:
+                for k in held:
+                    if k not in new_reserve:
+                        heapq.heappush(todo, (-ntight[k], k))
+                held = [k for k in held if k in new_reserve]
+                reserved = new_reserve
+        out: list[Key] = []
+        while todo and len(out) < count:
+            _, k = heapq.heappop(todo)
+            if k in reserved:
+                held.append(k)
+                continue
+            cands.pop(k, None)
+            out.append(k)
+        return out
+
+    def finish_or_release() -> bool:
+        """Nothing but the reserve is left: True when Balinski's rule skips it."""
+        nonlocal balinski, dirty
+        left = sum(sizes[k] for k in held)
+        if balinski and processed == 0 and held:
+            # nothing processed yet: the rule needs one processed vertex, so the least
+            # degenerate reserved orbit is processed (and never reserved again)
+            k = min(held, key=lambda h: (ntight[h], h))
+            held.remove(k)
+            reserved.discard(k)
+            cands.pop(k, None)
+            dirty = True
+            heapq.heappush(todo, (-ntight[k], k))
+            return False
+        if balinski and processed > 0 and left < dim:
+            # the graph stays connected without the reserve U (fewer than dim vertices): a
+            # path from a processed vertex to any vertex avoids U, and its first unfound
+            # vertex would have been found, so nothing is missing ([BDS] §4.2)
+            stats["skipped_by_balinski"] = len(held)
+            stats["skipped_vertices"] = left
+            return True
+        balinski = False  # pragma: no cover - the reserve has fewer than dim vertices
+        for k in held:
+            heapq.heappush(todo, (-ntight[k], k))
+        held.clear()
+        reserved.clear()
+        return not todo
+
+    def absorb(done: list[Key], results: list[list[tuple[Key, int]]]) -> None:
+        nonlocal processed
         new = []
         for nbrs in results:
-            for w in nbrs:
-                c = canon(w)
-                if c not in found:
-                    found[c] = None
+            for c, z in nbrs:
+                if c not in sizes:
+                    sizes[c] = z
                     push(c)
                     new.append(c)
-                    if balinski:
-                        left += group.orbit_size(c[1])
+        processed += len(done)
         if store is not None:
-            store.add(new, chunk)
+            store.add(new, done)
         if progress is not None:
-            progress(len(found) - len(todo), len(found))
+            progress(processed, len(sizes))
+
+    def check_deadline() -> None:
+        if deadline is not None and time.monotonic() > deadline:
+            raise OrbitTimeout("the orbit enumeration reached its time limit")
+
+    if workers > 1:
+        _run_pool(
+            S,
+            group,
+            engine,
+            task_options,
+            workers,
+            take,
+            absorb,
+            finish_or_release,
+            check_deadline,
+            lambda: any(k not in reserved for _, k in todo),
+            stats,
+        )
+    else:
+        while True:
+            check_deadline()
+            chunk = take(batch)
+            if not chunk:
+                if finish_or_release():
+                    break
+                continue
+            if mapper is None:
+                results = [_neighbours(S, group, q, V, engine, depth, options, stats) for q, V in chunk]
+            else:
+                results = list(mapper(partial(_neighbour_task, S, group, engine, task_options), chunk))
+                stats["subproblems"] = stats.get("subproblems", 0) + len(chunk)
+            absorb(chunk, results)
     orbits = []
-    for q, V in sorted(found, key=lambda k: tuple(Fraction(x, k[0]) for x in k[1])):
+    for q, V in sorted(sizes, key=lambda k: tuple(Fraction(x, k[0]) for x in k[1])):
         rep = tuple(Fraction(x, q) for x in V)
-        orbits.append(Orbit(rep, group.orbit_size(V), q == 1))
+        orbits.append(Orbit(rep, sizes[(q, V)], q == 1))
     return OrbitResult(group, tuple(orbits), stats)
+
+
+def _run_pool(
+    S: _System,
+    group: SymmetryGroup,
+    engine: Engine,
+    task_options: dict[str, Any],
+    workers: int,
+    take: Callable[[int], list[Key]],
+    absorb: Callable[[list[Key], list[list[tuple[Key, int]]]], None],
+    finish_or_release: Callable[[], bool],
+    check_deadline: Callable[[], None],
+    has_more: Callable[[], bool],
+    stats: dict[str, Any],
+) -> None:
+    """The subproblems on ``workers`` local processes (fork, no Dask): up to two tasks per
+    worker in flight, the most degenerate first; a tangent cone started while nothing else
+    waits gets all the workers' threads in Normaliz."""
+    import concurrent.futures as cf
+    import multiprocessing
+
+    state = {"S": S, "group": group, "engine": engine, "options": task_options}
+    pool = cf.ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=multiprocessing.get_context("fork"),
+        initializer=_pool_init,
+        initargs=(state,),
+    )
+    running: dict[Any, Key] = {}
+    try:
+        while True:
+            check_deadline()
+            keys = take(2 * workers - len(running))
+            # a lone task (nothing else running or waiting) gets every worker's thread
+            threads = workers if len(keys) == 1 and not running and not has_more() else 1
+            for key in keys:
+                running[pool.submit(_pool_task, key, threads)] = key
+            if not running:
+                if finish_or_release():
+                    break
+                continue
+            done, _ = cf.wait(list(running), timeout=1.0, return_when=cf.FIRST_COMPLETED)
+            for fut in done:
+                key = running.pop(fut)
+                got, more = fut.result()
+                _merge_stats(stats, more)
+                absorb([key], [got])
+    finally:
+        for proc in list(getattr(pool, "_processes", {}).values()):
+            if proc.is_alive() and running:
+                proc.terminate()  # a time limit or an error: stop the workers we started
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
 def _children_cpu() -> float:
@@ -621,6 +948,7 @@ def vertex_orbits(
     store: Any = None,
     mapper: Callable[..., Iterable[Any]] | None = None,
     batch: int = 0,
+    workers: int = 1,
 ) -> OrbitResult:
     """The orbits of the vertices of the polytope ``{x : constraints}`` under ``group``.
 
@@ -642,6 +970,8 @@ def vertex_orbits(
     mapper : ``mapper(function, items)`` returning the results in order (e.g. a Dask
         client's map and gather, :mod:`tripoly.orbit_engine`): the neighbourhoods of up to
         ``batch`` orbit representatives are computed by it at a time
+    workers : without a ``mapper``, run the subproblems on this many local processes (a
+        fork-based process pool, no Dask); the most degenerate tangent cones start first
 
     Examples
     --------
@@ -664,6 +994,7 @@ def vertex_orbits(
         "store": store,
         "mapper": mapper,
         "batch": batch or (16 if mapper is not None else 1),
+        "workers": workers,
     }
     stats: dict[str, Any] = {}
     t0, c0, k0 = time.perf_counter(), time.process_time(), _children_cpu()

@@ -190,6 +190,55 @@ class SymmetryGroup:
             return min(tuple(x[k] for k in inv) for inv in self._cache["element_inverses"])
         return min(self.orbit(x))
 
+    def canonical_batch(self, X: Any) -> tuple[Any, Any]:
+        """The canonical forms of the rows of an integer matrix at once (numpy, small groups).
+
+        ``X`` is a ``k x degree`` int64 array; returns ``(C, sizes)``: row ``i`` of ``C`` is
+        the lexicographic minimum of the orbit of row ``i`` of ``X`` (as :meth:`canonical`)
+        and ``sizes[i]`` its orbit size (group order over stabilizer order).  Every element
+        is applied to every row (a ``k x |G| x degree`` array); the minimum is found column by
+        column, keeping the elements that tie.  Exact: integers only.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> G = SymmetryGroup(3, ((1, 2, 0),))
+        >>> C, sizes = G.canonical_batch(np.array([[3, 1, 2], [5, 5, 5]]))
+        >>> C.tolist(), sizes.tolist()
+        ([[1, 2, 3], [5, 5, 5]], [3, 1])
+        """
+        import numpy as np
+
+        X = np.asarray(X, dtype=np.int64)
+        if not self.generators or len(X) == 0:
+            return X.copy(), np.ones(len(X), dtype=np.int64)
+        if not self._small():
+            rows = [self.canonical(tuple(int(v) for v in x)) for x in X]
+            return np.array(rows, dtype=np.int64), np.array(
+                [self.orbit_size(r) for r in rows], dtype=np.int64
+            )
+        inv = self._cache.get("inverse_array")
+        if inv is None:
+            inv = self._cache["inverse_array"] = np.array(self._cache["element_inverses"], dtype=np.intp)
+        Y = X[:, inv]  # Y[i, g] = the image of row i under element g
+        alive = np.ones(Y.shape[:2], dtype=bool)
+        top = np.iinfo(np.int64).max
+        for j in range(self.degree):
+            col = np.where(alive, Y[:, :, j], top)
+            alive &= col == col.min(axis=1, keepdims=True)
+        C = Y[np.arange(len(X)), alive.argmax(axis=1)]
+        stab = (X[:, None, :] == Y).all(axis=2).sum(axis=1)
+        return C, len(inv) // stab
+
+    def stabilizer_elements(self, x: Sequence[Any]) -> list[Perm]:
+        """The elements fixing the vector ``x`` (identity included; small groups only)."""
+        x = tuple(x)
+        return [
+            p
+            for p, inv in zip(self.elements(), self._cache["element_inverses"], strict=True)
+            if tuple(x[k] for k in inv) == x
+        ]
+
     def orbit_size(self, x: Sequence[Any]) -> int:
         """The number of vectors in the orbit of ``x``."""
         return len(self.orbit(x)) if self.generators else 1

@@ -199,10 +199,17 @@ def run_orbits(
     max_seconds: float | None = None,
     progress: Any = None,
     engine: Any = "auto",
+    dask: bool = False,
 ) -> Any:
-    """Vertex orbits of ``P`` with a checkpoint (``checkpoint`` path), on ``workers`` local
-    Dask processes or a ``scheduler``; ``workers=1`` without a scheduler runs in-process.
-    Raises :class:`polytopes.orbits.OrbitTimeout` after ``max_seconds`` (the checkpoint keeps what was done)."""
+    """Vertex orbits of ``P`` with a checkpoint (``checkpoint`` path).
+
+    ``workers > 1`` without a ``scheduler`` runs the subproblems on a local fork-based
+    process pool (:func:`polytopes.orbits.vertex_orbits` ``workers``; no Dask start-up, so it
+    pays even on small polytopes), or with ``dask=True`` on a Dask LocalCluster of
+    ``workers`` processes; a ``scheduler`` (``tcp://HOST:PORT``) always means Dask.
+    ``workers=1`` without a scheduler runs in-process.  Raises
+    :class:`polytopes.orbits.OrbitTimeout` after ``max_seconds`` (the checkpoint keeps what
+    was done)."""
     from polytopes.orbit_store import OrbitStore
 
     store = OrbitStore(checkpoint) if checkpoint else None
@@ -210,9 +217,11 @@ def run_orbits(
     if progress is not None:
         options["progress"] = progress
     try:
-        if workers > 1 or scheduler:
+        if scheduler or (dask and workers > 1):
             with dask_mapper(workers, scheduler) as mapper:
                 return P.vertex_orbits(engine=engine, mapper=mapper, decompose_trivial=True, **options)
+        if workers > 1:
+            return P.vertex_orbits(engine=engine, workers=workers, decompose_trivial=True, **options)
         return P.vertex_orbits(engine=engine, decompose_trivial=store is not None, **options)
     finally:
         if store is not None:

@@ -89,8 +89,8 @@ lexicographic minimum of its orbit) and ``orbit_stats``.  With ``--facets``: ``n
 ``odd-cycle``, ``convex-polygon``, ``dominance``, the input row's family, or ``new``, see
 :mod:`tripoly.orbit_engine`).  The text output summarizes (``--limit N``); ``--output FILE``
 writes the complete JSON.  ``--checkpoint FILE`` records orbits found and done in SQLite,
-so a killed run resumes; ``--workers K`` runs the subproblems on a Dask LocalCluster of K
-processes, ``--scheduler tcp://HOST:PORT`` on a running cluster.  ``--max-seconds S`` stops
+so a killed run resumes; ``--workers K`` runs the subproblems on K local processes (a fork
+process pool), ``--scheduler tcp://HOST:PORT`` on a running Dask cluster.  ``--max-seconds S`` stops
 with exit code 3 and keeps the checkpoint.
 
 Exit codes: 0 success, 2 bad input or options, 3 the time limit of ``--max-seconds`` was
@@ -190,7 +190,7 @@ def register(subparsers: Any) -> None:
     p.add_argument(
         "--output", metavar="FILE", default=None, help="--symmetry: write the complete JSON to FILE"
     )
-    p.add_argument("--workers", type=int, default=1, metavar="K", help="--symmetry: K local Dask workers")
+    p.add_argument("--workers", type=int, default=1, metavar="K", help="--symmetry: K local worker processes")
     p.add_argument(
         "--scheduler", default=None, metavar="ADDRESS", help="--symmetry: a running Dask scheduler"
     )

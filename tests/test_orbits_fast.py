@@ -1,0 +1,129 @@
+"""The fast paths of the orbit method (issue #11 item 7) agree with the exact reference.
+
+Reference values: cddlib's GMP double description for cone rays (``_cdd_cone_rays``) and
+vertex sets (``Polytope.vertices``); the pure-Python canonical form
+(:meth:`SymmetryGroup.canonical`, a tuple minimum over the listed group); the exact Python
+ray step (``_step_python``).  Property-based inputs come from hypothesis.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from geometry.named import by_name
+from polytopes import Constraint
+from polytopes.cone_dd import cone_extreme_rays
+from polytopes.orbits import _cdd_cone_rays, _step, _step_python, _System, _tight, vertex_orbits
+from polytopes.symmetry import SymmetryGroup
+from tripoly.commands.polytope import build_polytope
+
+F = Fraction
+ALL = ["clique", "odd-cycle", "convex-polygon"]
+
+
+def cone_system(rows: list[tuple[int, ...]], n: int) -> _System:
+    return _System([Constraint(tuple(map(F, r)), F(0)) for r in rows], n)
+
+
+@st.composite
+def pointed_cones(draw: st.DrawFn) -> tuple[list[tuple[int, ...]], int]:
+    """Rows ``-e_i`` (so the cone lies in the orthant: pointed) plus random integer rows."""
+    n = draw(st.integers(2, 6))
+    extra = draw(st.lists(st.tuples(*[st.integers(-3, 3)] * n), min_size=1, max_size=10))
+    rows = [tuple(-(i == j) for j in range(n)) for i in range(n)] + [r for r in extra if any(r)]
+    return list(dict.fromkeys(rows)), n
+
+
+@settings(max_examples=150, deadline=None)
+@given(pointed_cones())
+def test_double_description_equals_cddlib(cone: tuple[list[tuple[int, ...]], int]) -> None:
+    rows, n = cone
+    S = cone_system(rows, n)
+    ref = sorted(_cdd_cone_rays(S, list(range(len(S.ineq)))))
+    got = cone_extreme_rays([r for r, _ in S.ineq], n)
+    assert got is not None
+    assert sorted(got) == ref
+
+
+def test_double_description_refuses_what_it_cannot_do() -> None:
+    assert cone_extreme_rays([(1, 0), (2, 0)], 2) is None  # rank 1: not pointed
+    big = [(-1, 0), (0, -1), (-(2**40), 1)]
+    assert cone_extreme_rays(big, 2) is None  # would leave int64: the caller uses cddlib
+
+
+def test_double_description_on_heptagon_tangent_cones() -> None:
+    """Every tangent cone met at the vertices of P_rel(convex:6) with all cuts, against cdd."""
+    P = build_polytope("P_rel", by_name("convex:6"), None, ["clique", "odd-cycle", "convex-polygon"])
+    S = _System(P.constraints, P.ambient_dimension)
+    checked = 0
+    for v in P.vertices:
+        q = 1
+        for x in v:
+            q = q * x.denominator // np.gcd(q, x.denominator)
+        V = tuple(int(x * q) for x in v)
+        tight, _ = _tight(S, q, V)
+        if len(tight) > S.n:
+            got = cone_extreme_rays([S.ineq[i][0] for i in tight], S.n)
+            assert got is not None and sorted(got) == sorted(_cdd_cone_rays(S, tight))
+            checked += 1
+    assert checked > 10
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.tuples(*[st.integers(-4, 4)] * 6), min_size=1, max_size=12))
+def test_canonical_batch_equals_canonical(vectors: list[tuple[int, ...]]) -> None:
+    G = SymmetryGroup(6, ((1, 2, 3, 4, 5, 0), (5, 4, 3, 2, 1, 0)))  # dihedral, order 12
+    C, sizes = G.canonical_batch(np.array(vectors, dtype=np.int64))
+    assert [tuple(c) for c in C.tolist()] == [G.canonical(v) for v in vectors]
+    assert sizes.tolist() == [G.orbit_size(v) for v in vectors]
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.integers(1, 6), st.lists(st.tuples(*[st.integers(-5, 5)] * 3), min_size=1, max_size=6))
+def test_vectorized_step_is_exact(q: int, rays: list[tuple[int, ...]]) -> None:
+    """From the centre of the cube [0, 4]^3 (as V/q) along any ray: numpy and Python agree,
+    including ties between rows."""
+    rays = [r for r in rays if any(r)]
+    if not rays:
+        return
+    rows = [Constraint(tuple(F(i == j) for j in range(3)), F(4)) for i in range(3)]
+    rows += [Constraint(tuple(F(-(i == j)) for j in range(3)), F(0)) for i in range(3)]
+    rows += [Constraint((F(1), F(1), F(1)), F(9))]
+    S = _System(rows, 3)
+    V = (2 * q, 2 * q, q)
+    _, slack = _tight(S, q, V)
+    assert _step(S, q, V, slack, rays) == [_step_python(S, q, V, slack, D) for D in rays]
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_local_pool(workers: int) -> None:
+    P = build_polytope("P_rel", by_name("convex:6"), None, ["clique", "odd-cycle", "convex-polygon"])
+    R = vertex_orbits(P.constraints, P.ambient_dimension, workers=workers)
+    assert R.expand() == P.vertices and R.n_total == 45 and R.group.order == 12
+
+
+@pytest.mark.parametrize(("config", "cuts"), [("convex:6", ALL), ("convex:6", ["clique", "odd-cycle"])])
+def test_balinski_skips_fewer_than_dim_vertices(config: str, cuts: list[str]) -> None:
+    """The skipped orbits total fewer vertices than the dimension, and what is found is
+    exactly cdd's vertex set; the most degenerate first vertex is not processed first."""
+    P = build_polytope("P_rel", by_name(config), None, cuts)
+    R = vertex_orbits(P.constraints, P.ambient_dimension)
+    assert R.expand() == P.vertices
+    assert R.stats["skipped_by_balinski"] >= 1
+    assert 0 < R.stats["skipped_vertices"] < P.dimension
+
+
+def test_stabilizer_keeps_one_ray_per_orbit() -> None:
+    """The cube [0,1]^3 under its coordinate permutations (order 6): the origin's
+    stabilizer is the whole group, its three edges form one orbit, so two rays are skipped."""
+    labels = ("x", "y", "z")
+    cube = [Constraint.from_dict(labels, {v: 1}, 1) for v in labels]
+    cube += [Constraint.from_dict(labels, {v: 1}, 0, sense=">=") for v in labels]
+    R = vertex_orbits(cube, 3, reduce=False)
+    assert R.n_total == 8 and [o.size for o in R.orbits] == [1, 3, 3, 1]
+    assert R.stats["rays_skipped_by_stabilizer"] >= 2
