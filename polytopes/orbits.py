@@ -410,48 +410,27 @@ def _dimension(S: _System) -> int:
 
 
 def normaliz_available() -> bool:
-    """Whether Normaliz's ``normaliz`` program is on the PATH."""
-    import shutil
+    """Whether the Normaliz program is on the PATH (:func:`polytopes.normaliz.normaliz_available`)."""
+    from polytopes.normaliz import normaliz_available as available
 
-    return shutil.which("normaliz") is not None
+    return available()
 
 
 def _normaliz_cone_rays(S: _System, tight: list[int], threads: int = 1) -> list[tuple[int, ...]]:
-    """The extreme rays of the tangent cone by Normaliz (exact integers; ``--ext`` file).
+    """The extreme rays of the tangent cone by Normaliz (exact integers), through the driver
+    of :mod:`polytopes.normaliz` (``run_normaliz`` with a homogeneous cone input).
 
     Normaliz's primal algorithm with pyramid decomposition is much faster than the double
     description of cddlib on the very degenerate cones at the integral vertices of the cut
-    polytopes (2,197 rays from 92 rows in R^14: 2.7 s against 20 s of CPU).
+    polytopes (2,197 rays from 80 rows in R^14: 4.3 s against 27 s of CPU).
     """
-    import os
-    import subprocess
-    import tempfile
+    from polytopes.normaliz import run_normaliz
 
-    with tempfile.TemporaryDirectory(prefix="tripoly-nmz-") as tmp:
-        base = os.path.join(tmp, "cone")
-        with open(base + ".in", "w") as fh:
-            fh.write(f"amb_space {S.n}\ninequalities {len(tight)}\n")
-            for i in tight:
-                fh.write(" ".join(str(-a) for a in S.ineq[i][0]) + "\n")
-            if S.eq:
-                fh.write(f"equations {len(S.eq)}\n")
-                for a, _ in S.eq:
-                    fh.write(" ".join(map(str, a)) + "\n")
-            fh.write("ExtremeRays\n")
-        run = subprocess.run(
-            ["normaliz", f"-x={threads}", "--ext", base + ".in"], capture_output=True, text=True, check=False
-        )
-        if run.returncode != 0 or not os.path.exists(base + ".ext"):
-            raise SolverFailed(f"normaliz failed on a tangent cone: {run.stderr.strip()[-200:]}")
-        with open(base + ".ext") as fh:
-            nums = fh.read().split()
-    count, width = int(nums[0]), int(nums[1])
-    if width != S.n:
-        raise SolverFailed(f"normaliz returned rays of length {width}, expected {S.n}")
-    vals = [int(x) for x in nums[2:]]
-    if len(vals) != count * width:
-        raise SolverFailed("normaliz's .ext file is truncated")
-    return [_primitive_int(vals[k * width : (k + 1) * width]) for k in range(count)]
+    rows = [[0, *(-a for a in S.ineq[i][0])] for i in tight]
+    rows += [[0, *(-a for a in e)] for e, _ in S.eq]
+    lin = set(range(len(tight), len(rows)))
+    out = run_normaliz("cone", rows, lin, S.n, threads=threads)
+    return [_primitive_int(r[:-1]) for r in out["ext"]]
 
 
 def _is_vertex(S: _System, tight: list[int]) -> bool:

@@ -5,25 +5,27 @@ The computation is :meth:`polytopes.polytope.Polytope.vertex_orbits` /
 turns the result into the one-line JSON of the CLI and names each facet orbit's family.
 
 Facet families
-    :func:`classify_facet` names the family of a facet: ``bound`` (``x >= 0``, ``x <= 1``),
-    ``crossing``, ``clique``, ``odd-cycle``, ``convex-polygon``, ``dominance``,
-    ``polygon-face`` for the edge polytopes (KITT §3-§5), the family prefix of the input row
-    that defines it for other H-polytopes (e.g. ``cocircuit``), or ``new`` when no known
-    row defines it.  A facet is recognized by comparing canonical forms (reduced modulo
-    the polytope's equations, coprime integers), so it is exact.  This is a small local
-    classifier behind one function; it is meant to be replaced by
-    ``polytopes.classify.classify_facet`` once that module is merged.
+    :func:`facet_classifier` names the family of a facet with the one classifier of tripoly,
+    :func:`polytopes.classify.classify_facet`: ``bound`` (``x >= 0``, ``x <= 1``),
+    ``crossing``, ``clique``, ``odd-cycle``, ``convex-polygon``, ``polygon-face``,
+    ``dominance`` on edge coordinates (:func:`polytopes.classify.edge_context`, KITT
+    §3-§5), the same and ``cocircuit`` on triangle coordinates
+    (:func:`polytopes.classify.triangle_context`), the family prefix of the input row that
+    defines it for other H-polytopes, or ``new`` when no known row defines it.  A facet is
+    recognized by comparing canonical forms (reduced modulo the polytope's equations,
+    coprime integers), so it is exact.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
+from functools import partial
 from typing import Any
 
 from geometry.configuration import PointConfiguration, format_fraction
 
-__all__ = ["classify_facet", "dask_mapper", "facet_classifier", "run_orbits", "symmetry_json"]
+__all__ = ["dask_mapper", "facet_classifier", "run_orbits", "symmetry_json"]
 
 
 def _label(lab: Any) -> Any:
@@ -44,53 +46,79 @@ def _family_of_name(name: str | None) -> str | None:
     return head or None
 
 
+def _contexts(P: Any, A: PointConfiguration | None, equations: Sequence[Any]) -> list[Any]:
+    """The :class:`polytopes.classify.FacetContext` s that apply to ``P``: the cut families
+    on ``A``'s edge or triangle coordinates (when P's coordinates are those of
+    :func:`~polytopes.classify.edge_context` / :func:`~polytopes.classify.triangle_context`
+    for some choice of ``fine`` and ``hull_edges``), then P's own named input rows."""
+    from polytopes.classify import FacetContext, edge_context, triangle_context
+
+    labels = tuple(P.labels)
+    eqs = tuple(equations)
+    out = []
+    if A is not None and A.d == 2 and labels and all(isinstance(lab, tuple) for lab in labels):
+        sizes = {len(lab) for lab in labels}
+        tries: list[Callable[[], Any]] = []
+        if sizes == {2}:
+            tries = [
+                partial(edge_context, A, fine=fine, hull_edges=hull, equations=eqs)
+                for fine in (True, False)
+                for hull in (False, True)
+            ]
+        elif sizes == {3}:
+            tries = [partial(triangle_context, A, fine=fine, equations=eqs) for fine in (False, True)]
+        for make in tries:
+            try:
+                ctx = make()
+            except Exception:  # a coordinate system this configuration does not have
+                continue
+            if tuple(ctx.labels) == labels:
+                out.append(ctx)
+                break
+    if P.given == "H":
+        named: dict[str, list[Any]] = {}
+        for c in P.constraints:
+            fam = _family_of_name(c.name)
+            if fam is not None and not c.equality:
+                named.setdefault(fam, []).append(c)
+        if named:
+            out.append(FacetContext.from_rows(labels, list(named.items()), eqs))
+    return out
+
+
 def facet_classifier(
     P: Any, A: PointConfiguration | None = None, equations: Sequence[Any] | None = None
 ) -> Callable[[Any], str]:
-    """A function ``facet -> family`` for the facets of ``P`` (see the module docstring).
+    """A function ``facet -> family`` for the facets of ``P`` (see the module docstring),
+    by :func:`polytopes.classify.classify_facet`.
 
-    For a polytope on edge coordinates of a planar ``A``, the rows of P_rel with every cut
-    family of :data:`polytopes.cuts.EDGE_FAMILIES` are the reference; otherwise the named
-    rows of P's own H-representation.  ``equations`` are P's implicit equations in canonical
-    form (computed by an exact LP when not given, for an H-polytope).
+    For a polytope on the edge (or triangle) coordinates of a planar ``A``, the reference is
+    :func:`polytopes.classify.edge_context` (or ``triangle_context``); for other
+    H-polytopes, and for rows those contexts do not know, the named rows of P's own
+    H-representation.  ``equations`` are P's implicit equations in canonical form (computed
+    by an exact LP when not given, for an H-polytope).
+
+    Examples
+    --------
+    >>> from geometry.named import convex_polygon
+    >>> from polytopes.edge import P_rel
+    >>> P = P_rel(convex_polygon(5))
+    >>> classify = facet_classifier(P, convex_polygon(5))
+    >>> sorted({classify(f) for f in P.facet_inequalities})
+    ['bound', 'crossing']
     """
-    from polytopes.polytope import _canonical_h
+    from polytopes.classify import classify_facet as classify_row
 
-    n = P.ambient_dimension
     if equations is None:
         equations = _equations_of(P) if P.given == "H" else [c for c in P.facets if c.equality]
-    eqs = [(c.coeffs, c.rhs) for c in equations]
-    known: dict[tuple[Any, ...], str] = {}
-
-    def learn(rows: Sequence[Any]) -> None:
-        for c in rows:
-            fam = _family_of_name(c.name)
-            if fam is None or c.equality:
-                continue
-            canon = _canonical_h(eqs, [(c.coeffs, c.rhs, None)], n)
-            for r in canon or ():
-                if not r.equality:
-                    known.setdefault((r.coeffs, r.rhs), fam)
-
-    edge_coords = bool(P.labels) and all(isinstance(lab, tuple) and len(lab) == 2 for lab in P.labels)
-    if A is not None and A.d == 2 and edge_coords:
-        from polytopes.cuts import EDGE_FAMILIES
-        from polytopes.edge import P_rel
-
-        for fine in (True, False):
-            for hull in (False, True):
-                try:
-                    R = P_rel(A, list(EDGE_FAMILIES), hull_edges=hull, fine=fine)
-                except Exception:
-                    continue
-                if tuple(R.labels) == tuple(P.labels):
-                    learn(R.constraints)
-                    break
-    if P.given == "H":
-        learn(P.constraints)
+    contexts = _contexts(P, A, equations)
 
     def classify(facet: Any) -> str:
-        return known.get((facet.coeffs, facet.rhs), "new")
+        for ctx in contexts:
+            fam = classify_row(facet, ctx)
+            if fam != "new":
+                return str(fam)
+        return "new"
 
     return classify
 
@@ -102,20 +130,6 @@ def _equations_of(P: Any) -> list[Any]:
     rows = [Constraint(P.constraints[i].coeffs, P.constraints[i].rhs, True) for i in sorted(implicit)]
     out = _canonical_h([(c.coeffs, c.rhs) for c in rows], [], P.ambient_dimension)
     return list(out or ())
-
-
-def classify_facet(facet: Any, P: Any, A: PointConfiguration | None = None) -> str:
-    """The family of one facet of ``P`` (``new`` when no known cut family gives it).
-
-    Examples
-    --------
-    >>> from geometry.named import convex_polygon
-    >>> from polytopes.edge import P_rel
-    >>> P = P_rel(convex_polygon(5))
-    >>> sorted({classify_facet(f, P, convex_polygon(5)) for f in P.facet_inequalities})
-    ['bound', 'crossing']
-    """
-    return facet_classifier(P, A)(facet)
 
 
 def _vec(v: Sequence[Any]) -> list[str]:
