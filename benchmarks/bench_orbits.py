@@ -7,8 +7,16 @@ per target); targets that do not finish are listed as such.  Where plain cddlib 
     .venv/bin/python benchmarks/bench_orbits.py [--budget 480] [--only NAME] [--out docs/polytopes.md]
     .venv/bin/python benchmarks/bench_orbits.py --workers 1,2 --only heptagon-all   # speed-up
 
-With ``--workers`` the chosen targets are timed with each worker count (the Dask driver of
-``tripoly/orbit_engine.py``) and a table for docs/performance.md is printed instead.
+With ``--workers`` the chosen targets are timed with each worker count and a table for
+docs/performance.md is printed instead: ``K`` runs on K local processes (the fork pool of
+:func:`polytopes.orbits.vertex_orbits`), ``daskK`` on a Dask LocalCluster of K workers
+(``tripoly/orbit_engine.py``).  Each row gives the wall time of the whole child process
+(start-up and imports included, as for the CLI), the wall time of the orbit enumeration,
+the CPU time of the process and all its children (workers, Normaliz), and the 1-minute load
+average before the run (other jobs on the machine inflate the wall times).  The command the
+issue #11 target is measured with::
+
+    .venv/bin/python benchmarks/bench_orbits.py --workers 1,2,4,dask2 --only heptagon-all,p2-grid33
 """
 
 from __future__ import annotations
@@ -96,7 +104,15 @@ def _config(name: str) -> PointConfiguration:
     return by_name(name)
 
 
-def run_target(t: Target, workers: int = 1) -> dict[str, Any]:
+def _cpu_all() -> float:
+    """CPU seconds of this process and of its finished children (workers, Normaliz)."""
+    import resource
+
+    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return float(me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime)
+
+
+def run_target(t: Target, workers: int = 1, dask: bool = False) -> dict[str, Any]:
     """One target, in this process: the --symmetry JSON plus timings."""
     from tripoly.commands.polytope import build_polytope
     from tripoly.orbit_engine import symmetry_json
@@ -104,9 +120,10 @@ def run_target(t: Target, workers: int = 1) -> dict[str, Any]:
     A = _config(t.config)
     P = build_polytope(t.polytope, A, t.fine, list(t.cuts))
     t0, c0 = time.perf_counter(), time.process_time()
-    info = symmetry_json(P, t.polytope, A, facets=t.facets, workers=workers)
+    info = symmetry_json(P, t.polytope, A, facets=t.facets, workers=workers, dask=dask)
     info["wall_seconds"] = round(time.perf_counter() - t0, 2)
     info["cpu_seconds_main"] = round(time.process_time() - c0, 2)
+    info["cpu_seconds_all"] = round(_cpu_all(), 2)
     if t.check:
         t1 = time.perf_counter()
         plain = P.vertices
@@ -117,11 +134,18 @@ def run_target(t: Target, workers: int = 1) -> dict[str, Any]:
     return info
 
 
-def _child(key: str, workers: int) -> None:  # pragma: no cover - run as a subprocess
+def _workers(spec: str) -> tuple[int, bool]:
+    """``"2"`` -> 2 local processes, ``"dask2"`` -> a Dask LocalCluster of 2."""
+    dask = spec.startswith("dask")
+    return int(spec[4:] if dask else spec), dask
+
+
+def _child(key: str, spec: str) -> None:  # pragma: no cover - run as a subprocess
     import json
 
     t = next(x for x in TARGETS if x.key == key)
-    text = json.dumps(run_target(t, workers), default=str)
+    workers, dask = _workers(spec)
+    text = json.dumps(run_target(t, workers, dask), default=str)
     if workers == 1:  # the cache that --render reads
         os.makedirs(CACHE, exist_ok=True)
         with open(os.path.join(CACHE, key + ".json"), "w") as fh:
@@ -129,20 +153,24 @@ def _child(key: str, workers: int) -> None:  # pragma: no cover - run as a subpr
     print(text)
 
 
-def run_limited(t: Target, seconds: float, workers: int = 1) -> dict[str, Any] | None:
+def run_limited(t: Target, seconds: float, workers: int | str = 1) -> dict[str, Any] | None:
     import json
 
     cmd = [sys.executable, os.path.abspath(__file__), "--child", t.key, "--workers", str(workers)]
     env = {**os.environ, "PYTHONPATH": os.path.dirname(os.path.dirname(os.path.abspath(__file__)))}
+    t0 = time.perf_counter()
     try:
         out = subprocess.run(cmd, capture_output=True, text=True, timeout=seconds, env=env, check=False)
     except subprocess.TimeoutExpired:
         return None
+    process_wall = round(time.perf_counter() - t0, 2)
     if out.returncode != 0:
         return {
             "error": out.stderr.strip().splitlines()[-1] if out.stderr.strip() else f"exit {out.returncode}"
         }
-    return dict(json.loads(out.stdout.strip().splitlines()[-1]))
+    got = dict(json.loads(out.stdout.strip().splitlines()[-1]))
+    got["process_wall_seconds"] = process_wall
+    return got
 
 
 def _sparse(coords: list[Any], v: list[str]) -> str:
@@ -242,19 +270,29 @@ def main() -> int:
     ap.add_argument("--render", action="store_true", help="only rebuild --out from the cached targets")
     args = ap.parse_args()
     if args.child:
-        _child(args.child, int(args.workers))
+        _child(args.child, args.workers)
         return 0
     chosen = [t for t in TARGETS if not args.only or t.key in args.only.split(",")]
-    counts = [int(w) for w in args.workers.split(",")]
-    if len(counts) > 1:
-        print("| target | workers | wall s | orbits |")
-        print("|---|---|---|---|")
+    specs = args.workers.split(",")
+    for spec in specs:
+        _workers(spec)  # a bad spec fails before anything runs
+    if len(specs) > 1 or specs[0] != "1":
+        print(
+            "| target | workers | process wall s | orbits wall s | CPU s (all processes) | orbits | load before |"
+        )
+        print("|---|---|---|---|---|---|---|")
         for t in chosen:
-            for w in counts:
-                r = run_limited(t, args.budget * t.budget, w)
-                wall = "timeout" if r is None else r.get("wall_seconds", r.get("error"))
+            for spec in specs:
+                load = os.getloadavg()[0]
+                r = run_limited(t, args.budget * t.budget, spec)
+                if r is None or "error" in r:
+                    why = "timeout" if r is None else r["error"]
+                    print(f"| {t.title} | {spec} | {why} | | | | {load:.2f} |", flush=True)
+                    continue
+                label = f"{spec[4:]} (Dask LocalCluster)" if spec.startswith("dask") else spec
                 print(
-                    f"| {t.title} | {w} | {wall} | {'' if not r or 'error' in r else r['n_orbits']} |",
+                    f"| {t.title} | {label} | {r['process_wall_seconds']} | {r['wall_seconds']} | "
+                    f"{r['cpu_seconds_all']} | {r['n_orbits']} | {load:.2f} |",
                     flush=True,
                 )
         return 0
@@ -276,7 +314,7 @@ def main() -> int:
     results = []
     for t in chosen:
         limit = args.budget * t.budget
-        r = run_limited(t, limit, counts[0])
+        r = run_limited(t, limit, specs[0])
         print(
             t.key,
             "timeout"

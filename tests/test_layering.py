@@ -37,10 +37,13 @@ UPWARD: dict[str, str] = {
 """Modules allowed to import a higher layer (:mod:`formulations` only), and why."""
 
 CYCLES_ALLOWED: dict[frozenset[str], str] = {
-    frozenset({"polytopes.polytope", "polytopes.orbits"}): (
+    frozenset(
+        {"polytopes.polytope", "polytopes.orbits", "polytopes.orbit_cones", "polytopes.orbit_facets"}
+    ): (
         "Polytope.vertex_orbits / facet_orbits are convenience methods that import polytopes.orbits "
-        "lazily; orbits builds on Polytope and its private row helpers (lazy imports on both sides, "
-        "so importing either module alone works)"
+        "lazily; orbits (with its parts orbit_cones, the integer plumbing, and orbit_facets, which "
+        "calls vertex_orbits lazily) builds on Polytope and its private row helpers (lazy imports "
+        "on both sides, so importing any of these modules alone works)"
     ),
 }
 """Import cycles tolerated inside a package, with their justification."""

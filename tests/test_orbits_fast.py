@@ -18,7 +18,8 @@ from hypothesis import strategies as st
 from geometry.named import by_name
 from polytopes import Constraint
 from polytopes.cone_dd import cone_extreme_rays
-from polytopes.orbits import _cdd_cone_rays, _step, _step_python, _System, _tight, vertex_orbits
+from polytopes.orbit_cones import _cdd_cone_rays, _step, _step_python, _System, _tight
+from polytopes.orbits import vertex_orbits
 from polytopes.symmetry import SymmetryGroup
 from tripoly.commands.polytope import build_polytope
 

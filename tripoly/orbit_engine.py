@@ -146,7 +146,7 @@ def symmetry_json(
 ) -> dict[str, Any]:
     """The ``--symmetry`` description: group, vertex orbits (and facet orbits) with totals.
 
-    ``run`` goes to :func:`run_orbits` (``workers``, ``scheduler``, ``checkpoint``,
+    ``run`` goes to :func:`run_orbits` (``workers``, ``dask``, ``scheduler``, ``checkpoint``,
     ``max_seconds``, ``progress``)."""
     out: dict[str, Any] = {
         "polytope": name,
