@@ -39,11 +39,43 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-__all__ = ["cone_extreme_rays"]
+__all__ = ["cone_extreme_rays", "cone_extreme_rays_in"]
 
 #: a row is added only while ``max |ray entry| * max row 1-norm`` stays below this bound, so
 #: every product of the step (at most twice that, squared terms excluded) fits in int64
 _BOUND = 2**30
+
+
+def cone_extreme_rays_in(
+    rows: Sequence[Sequence[int]], equations: Sequence[Sequence[int]], n: int
+) -> list[tuple[int, ...]] | None:
+    """The extreme rays of ``{d : a.d <= 0 (rows), e.d = 0 (equations)}``: the cone is
+    written in an integer basis ``N`` of the equations' null space (``d = N y``, exact,
+    python-flint), enumerated there by :func:`cone_extreme_rays`, and mapped back.  The
+    map ``y -> N y`` is injective, so extreme rays correspond one to one.
+
+    >>> sorted(cone_extreme_rays_in([(-1, 0, 0), (0, -1, 0)], [(1, 1, -1)], 3))
+    [(0, 1, 1), (1, 0, 1)]
+    """
+    if not equations:
+        return cone_extreme_rays(rows, n)
+    import flint
+
+    X, k = flint.fmpz_mat([list(map(int, e)) for e in equations]).nullspace()
+    cols = [[int(X[i, j]) for i in range(n)] for j in range(k)]  # a basis of the null space
+    if k == 0:
+        return []
+    N = [[c[i] for c in cols] for i in range(n)]  # n x k
+    sub = [tuple(sum(a[i] * N[i][j] for i in range(n)) for j in range(k)) for a in rows]
+    got = cone_extreme_rays(sub, k)
+    if got is None:
+        return None
+    out = []
+    for y in got:
+        d = [sum(N[i][j] * y[j] for j in range(k)) for i in range(n)]
+        g = math.gcd(*d)
+        out.append(tuple(x // g for x in d))
+    return out
 
 
 def cone_extreme_rays(rows: Sequence[Sequence[int]], n: int) -> list[tuple[int, ...]] | None:

@@ -57,7 +57,7 @@ from functools import partial
 from typing import Any
 
 from geometry.errors import InvalidConfiguration, SolverFailed
-from polytopes.cone_dd import cone_extreme_rays
+from polytopes.cone_dd import cone_extreme_rays_in
 from polytopes.constraint import Constraint, Vector
 from polytopes.orbit_cones import (
     _cdd_cone_rays,
@@ -303,8 +303,8 @@ def _cone_rays(
         stats["recursions"] = stats.get("recursions", 0) + 1
         sub = _decompose(_slice(S, tight), n, None, engine, depth + 1, options, stats)
         verts = list(sub.expand())
-    elif engine is _auto_engine and not S.eq:
-        got = cone_extreme_rays([S.ineq[i][0] for i in tight], n)  # int64 double description
+    elif engine is _auto_engine:
+        got = cone_extreme_rays_in([S.ineq[i][0] for i in tight], [e for e, _ in S.eq], n)  # int64 DD
         if got is not None:
             stats["dd"] = stats.get("dd", 0) + 1
             return got
@@ -646,6 +646,12 @@ def _run_pool(
     import multiprocessing
 
     state = {"S": S, "group": group, "engine": engine, "options": task_options}
+    # a daemonic process (the forked child of tripoly's --max-seconds) may not start
+    # processes; the workers are shut down below (and on a time limit tripoly kills the
+    # child's whole process group, workers included), so the flag is lifted meanwhile
+    config: dict[str, Any] = multiprocessing.current_process()._config  # type: ignore[attr-defined]
+    was_daemon = bool(config.get("daemon"))
+    config["daemon"] = False
     pool = cf.ProcessPoolExecutor(
         max_workers=workers,
         mp_context=multiprocessing.get_context("fork"),
@@ -676,6 +682,7 @@ def _run_pool(
             if proc.is_alive() and running:
                 proc.terminate()  # a time limit or an error: stop the workers we started
         pool.shutdown(wait=True, cancel_futures=True)
+        config["daemon"] = was_daemon
 
 
 def _children_cpu() -> float:

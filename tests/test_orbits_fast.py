@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 from geometry.named import by_name
 from polytopes import Constraint
-from polytopes.cone_dd import cone_extreme_rays
+from polytopes.cone_dd import cone_extreme_rays, cone_extreme_rays_in
 from polytopes.orbit_cones import _cdd_cone_rays, _step, _step_python, _System, _tight
 from polytopes.orbits import vertex_orbits
 from polytopes.symmetry import SymmetryGroup
@@ -49,6 +49,35 @@ def test_double_description_equals_cddlib(cone: tuple[list[tuple[int, ...]], int
     got = cone_extreme_rays([r for r, _ in S.ineq], n)
     assert got is not None
     assert sorted(got) == ref
+
+
+@settings(max_examples=100, deadline=None)
+@given(pointed_cones(), st.lists(st.integers(-2, 2), min_size=6, max_size=6))
+def test_double_description_with_an_equation_equals_cddlib(
+    cone: tuple[list[tuple[int, ...]], int], eq: list[int]
+) -> None:
+    rows, n = cone
+    e = tuple(eq[:n])
+    if not any(e):
+        return
+    S = _System(
+        [Constraint(tuple(map(F, r)), F(0)) for r in rows] + [Constraint(tuple(map(F, e)), F(0), True)], n
+    )
+    ref = sorted(_cdd_cone_rays(S, list(range(len(S.ineq)))))
+    got = cone_extreme_rays_in([r for r, _ in S.ineq], [a for a, _ in S.eq], n)
+    assert got is not None and sorted(got) == ref
+
+
+def test_cli_workers_under_a_time_limit(capsys: pytest.CaptureFixture[str]) -> None:
+    """--workers 2 with --max-seconds: the pool starts inside the time-limited child."""
+    import json
+
+    from tripoly.cli import main
+
+    args = ["polytope", "P_rel", "convex:6", "--cuts", "clique,odd-cycle", "--symmetry", "--json"]
+    assert main([*args, "--workers", "2", "--max-seconds", "120"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info["n_vertices"] == 65 and info["n_orbits"] == 14
 
 
 def test_double_description_refuses_what_it_cannot_do() -> None:
