@@ -215,10 +215,10 @@ def _lp(constraints: Sequence[Constraint], n: int, objective: Sequence[Fraction]
     return Polytope.from_h(tuple(range(n)), constraints).optimize(tuple(objective), "max", method="auto")
 
 
-def _first_vertex(S: _System, stats: dict[str, Any]) -> tuple[int, tuple[int, ...]]:
-    """A vertex by exact LPs: maximize random objectives, restricting to the optimal face
-    until the tight rows have full rank."""
-    rng = random.Random(20091)
+def _first_vertex(S: _System, stats: dict[str, Any], seed: int = 20091) -> tuple[int, tuple[int, ...]]:
+    """A vertex by exact LPs: maximize random objectives (seeded), restricting to the optimal
+    face until the tight rows have full rank."""
+    rng = random.Random(seed)
     cons = S.constraints()
     for _ in range(S.n + 2):
         c = tuple(Fraction(rng.randint(1, 10**6)) for _ in range(S.n))
@@ -420,12 +420,12 @@ def _walk_off(
     of them, so the costly first tangent cone may be skipped by the Balinski rule."""
     out: list[tuple[Key, int]] = []
     q, V = first
-    for _ in range(4):
+    for step in range(4):
         tight, slack = _tight(S, q, V)
         if len(tight) <= dim:
             break
         sub = _System(_slice(S, tight), S.n)
-        _, D = _first_vertex(sub, stats)
+        _, D = _first_vertex(sub, stats, seed=20092 + step)  # a new objective each step
         D = tuple(x // g for x in D) if (g := math.gcd(*D)) > 1 else D
         (w,) = _canonical_keys(group, _step(S, q, V, slack, [D]))
         out.append(w)
