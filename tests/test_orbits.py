@@ -312,11 +312,13 @@ def test_checkpoint_survives_kill_9(tmp_path: object) -> None:
 
 
 @pytest.mark.slow
-def test_two_dask_workers_give_the_same_orbits() -> None:
+@pytest.mark.parametrize("dask", [True, False])
+def test_two_workers_give_the_same_orbits(dask: bool) -> None:
+    """Two workers on a Dask LocalCluster and on the local fork pool."""
     from tripoly.orbit_engine import run_orbits
 
     P = build_polytope("P_rel", by_name("convex:6"), None, ["clique", "odd-cycle"])
-    R = run_orbits(P, workers=2)
+    R = run_orbits(P, workers=2, dask=dask)
     assert R.expand() == P.vertices and R.group.order == 12
 
 
