@@ -11,18 +11,26 @@ orbit:
 3. for every new orbit representative ``v``: the edges of P at ``v`` are the extreme rays of
    the tangent cone ``C = {d : a_i.d <= 0 (i tight at v), e_k.d = 0}``.  They are the vertices
    of the slice ``Q = C ∩ {f.d = 1}`` with ``f = -sum of the tight a_i`` (positive on C minus
-   0, and fixed by the stabilizer of v).  Q is enumerated by the *inner engine* (cdd, lrs,
-   Normaliz or any callable), or -- when many rows are tight (a degenerate vertex) -- by the
-   same decomposition applied recursively to Q with Q's own symmetry group;
-4. each ray ``d`` is followed exactly to the next vertex ``v + t d``,
-   ``t = min (b_i - a_i.v)/(a_i.d)`` over the rows with ``a_i.d > 0``; the neighbour is
-   brought to its canonical form (the lexicographic minimum of its orbit) and, if new, is
-   queued.
+   0, and fixed by the stabilizer of v).  With engine ``"auto"``: one exact inverse for a
+   simplicial cone, the int64 double description of :mod:`polytopes.cone_dd` for the
+   others, Normaliz above ``dim + AUTO_NORMALIZ_EXCESS`` tight rows; or the *inner engine*
+   (cdd, lrs, Normaliz or any callable), or -- when many rows are tight -- the same
+   decomposition applied recursively to Q with Q's own symmetry group;
+4. only one ray per orbit of the stabilizer of ``v`` is followed (its images lead to the
+   same orbits); each is followed exactly to the next vertex ``v + t d``,
+   ``t = min (b_i - a_i.v)/(a_i.d)`` over the rows with ``a_i.d > 0``; the neighbours are
+   brought to canonical form (the lexicographic minimum of the orbit, numpy-batched) and,
+   if new, queued.
 
 The graph of a polytope is connected, and the neighbours of ``g v`` are the images under g
-of those of v, so every orbit is found.  Everything is exact: integer arithmetic on rows
-scaled to coprime integers and on vertices scaled by their common denominator; floats only
-pre-select the candidate rows of a ray step, whose minimum is then taken exactly.
+of those of v, so every orbit is found.  Balinski's theorem (the graph of a d-polytope is
+d-connected, [BDS] §4.2) lets the search skip a reserve of found orbits with fewer than d
+vertices in total: the costliest degenerate ones, processed last and then skipped.  The
+orbits run most degenerate first (the costly cones start early), in-process, on a local
+fork process pool (``workers``) or through a ``mapper`` (Dask).  Everything is exact:
+integer arithmetic on rows scaled to coprime integers and on vertices scaled by their
+common denominator (:mod:`polytopes.orbit_cones`); floats only pre-select the row of a ray
+step, whose minimum is then verified exactly.
 
 Facets are found by duality (:func:`facet_orbits_from_points`): the facets of ``conv(V)``
 are the vertices of its polar about the centroid, taken inside the affine hull.
