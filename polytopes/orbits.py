@@ -11,18 +11,26 @@ orbit:
 3. for every new orbit representative ``v``: the edges of P at ``v`` are the extreme rays of
    the tangent cone ``C = {d : a_i.d <= 0 (i tight at v), e_k.d = 0}``.  They are the vertices
    of the slice ``Q = C ∩ {f.d = 1}`` with ``f = -sum of the tight a_i`` (positive on C minus
-   0, and fixed by the stabilizer of v).  Q is enumerated by the *inner engine* (cdd, lrs,
-   Normaliz or any callable), or -- when many rows are tight (a degenerate vertex) -- by the
-   same decomposition applied recursively to Q with Q's own symmetry group;
-4. each ray ``d`` is followed exactly to the next vertex ``v + t d``,
-   ``t = min (b_i - a_i.v)/(a_i.d)`` over the rows with ``a_i.d > 0``; the neighbour is
-   brought to its canonical form (the lexicographic minimum of its orbit) and, if new, is
-   queued.
+   0, and fixed by the stabilizer of v).  With engine ``"auto"``: one exact inverse for a
+   simplicial cone, the int64 double description of :mod:`polytopes.cone_dd` for the
+   others, Normaliz above ``dim + AUTO_NORMALIZ_EXCESS`` tight rows; or the *inner engine*
+   (cdd, lrs, Normaliz or any callable), or -- when many rows are tight -- the same
+   decomposition applied recursively to Q with Q's own symmetry group;
+4. only one ray per orbit of the stabilizer of ``v`` is followed (its images lead to the
+   same orbits); each is followed exactly to the next vertex ``v + t d``,
+   ``t = min (b_i - a_i.v)/(a_i.d)`` over the rows with ``a_i.d > 0``; the neighbours are
+   brought to canonical form (the lexicographic minimum of the orbit, numpy-batched) and,
+   if new, queued.
 
 The graph of a polytope is connected, and the neighbours of ``g v`` are the images under g
-of those of v, so every orbit is found.  Everything is exact: integer arithmetic on rows
-scaled to coprime integers and on vertices scaled by their common denominator; floats only
-pre-select the candidate rows of a ray step, whose minimum is then taken exactly.
+of those of v, so every orbit is found.  Balinski's theorem (the graph of a d-polytope is
+d-connected, [BDS] §4.2) lets the search skip a reserve of found orbits with fewer than d
+vertices in total: the costliest degenerate ones, processed last and then skipped.  The
+orbits run most degenerate first (the costly cones start early), in-process, on a local
+fork process pool (``workers``) or through a ``mapper`` (Dask).  Everything is exact:
+integer arithmetic on rows scaled to coprime integers and on vertices scaled by their
+common denominator (:mod:`polytopes.orbit_cones`); floats only pre-select the row of a ray
+step, whose minimum is then verified exactly.
 
 Facets are found by duality (:func:`facet_orbits_from_points`): the facets of ``conv(V)``
 are the vertices of its polar about the centroid, taken inside the affine hull.
@@ -57,17 +65,47 @@ from functools import partial
 from typing import Any
 
 from geometry.errors import InvalidConfiguration, SolverFailed
-from polytopes.constraint import Constraint, Vector, _primitive, exact_rank, exact_rref, exact_solve
-from polytopes.symmetry import SymmetryGroup, h_symmetry_group, v_symmetry_group
+from polytopes.cone_dd import cone_extreme_rays_in
+from polytopes.constraint import Constraint, Vector
+from polytopes.orbit_cones import (
+    _cdd_cone_rays,
+    _dimension,
+    _is_vertex,
+    _normaliz_cone_rays,
+    _primitive_int,
+    _scaled,
+    _simplicial_rays,
+    _slice,
+    _step,
+    _System,
+    _tight,
+    normaliz_available,
+)
+from polytopes.orbit_facets import (
+    FacetOrbit,
+    FacetOrbitResult,
+    facet_constraint,
+    facet_orbits_from_points,
+    polytope_facet_orbits,
+    polytope_vertex_orbits,
+    project_normal,
+)
+from polytopes.symmetry import SymmetryGroup, h_symmetry_group
 
 __all__ = [
     "RECURSE_EXCESS",
     "Engine",
+    "FacetOrbit",
+    "FacetOrbitResult",
     "Orbit",
     "OrbitResult",
     "OrbitTimeout",
+    "facet_constraint",
     "facet_orbits_from_points",
     "get_engine",
+    "polytope_facet_orbits",
+    "polytope_vertex_orbits",
+    "project_normal",
     "vertex_orbits",
 ]
 
@@ -179,233 +217,16 @@ class OrbitResult:
         return tuple(sorted(out))
 
 
-# ------------------------------------------------------------------ integer plumbing
-def _scaled(v: Sequence[Fraction]) -> tuple[int, tuple[int, ...]]:
-    """``v = V / q`` with q the lcm of the denominators: (q, V)."""
-    q = math.lcm(*(x.denominator for x in v)) if v else 1
-    return q, tuple(x.numerator * (q // x.denominator) for x in v)
-
-
-class _System:
-    """Inequalities ``A x <= b`` (coprime integer rows) and equations, as integer data."""
-
-    def __init__(self, constraints: Sequence[Constraint], n: int) -> None:
-        self.n = n
-        self.ineq: list[tuple[tuple[int, ...], int]] = []
-        self.eq: list[tuple[tuple[int, ...], int]] = []
-        seen: set[tuple[int, ...]] = set()
-        for c in constraints:
-            if len(c.coeffs) != n:
-                raise InvalidConfiguration(
-                    f"constraint {c.name or c} has {len(c.coeffs)} coefficients, expected {n}"
-                )
-            p = tuple(int(x) for x in _primitive((*c.coeffs, c.rhs)))
-            if not any(p[:-1]):
-                if p[-1] < 0 or (c.equality and p[-1] != 0):
-                    raise InvalidConfiguration(f"the constraint {c} makes the polytope empty")
-                continue
-            if c.equality:
-                self.eq.append((p[:-1], p[-1]))
-            elif p not in seen:
-                seen.add(p)
-                self.ineq.append((p[:-1], p[-1]))
-        self.sparse = [tuple((j, a) for j, a in enumerate(row) if a) for row, _ in self.ineq]
-        self._np: Any = None
-
-    def constraints(self, keep: Iterable[int] | None = None) -> list[Constraint]:
-        idx = range(len(self.ineq)) if keep is None else keep
-        out = [Constraint(tuple(map(Fraction, self.ineq[i][0])), Fraction(self.ineq[i][1])) for i in idx]
-        out += [Constraint(tuple(map(Fraction, a)), Fraction(b), True) for a, b in self.eq]
-        return out
-
-    def matrix(self) -> Any:
-        """The inequality matrix as int64 numpy array, or None when entries are too large."""
-        if self._np is None:
-            import numpy as np
-
-            big = max((abs(a) for row, _ in self.ineq for a in row), default=0)
-            self._np = np.array([row for row, _ in self.ineq], dtype=np.int64) if big < 2**20 else False
-        return self._np if self._np is not False else None
-
-
-def _tight(S: _System, q: int, V: tuple[int, ...]) -> tuple[list[int], list[int]]:
-    """Indices of tight rows at ``v = V/q`` and the scaled slacks ``b q - a.V`` of all rows."""
-    tight, slack = [], []
-    for i, ((_, b), sp) in enumerate(zip(S.ineq, S.sparse, strict=True)):
-        s = b * q - sum(a * V[j] for j, a in sp)
-        if s < 0:
-            raise SolverFailed(f"point {V}/{q} violates row {i}")
-        slack.append(s)
-        if s == 0:
-            tight.append(i)
-    return tight, slack
-
-
-def _step(
-    S: _System, q: int, V: tuple[int, ...], slack: list[int], rays: list[tuple[int, ...]]
-) -> list[tuple[int, tuple[int, ...]]]:
-    """Follow each integer ray ``D`` from ``v = V/q`` to the next vertex, exactly; returns the
-    neighbours as (denominator, numerators).  ``slack`` holds ``q (b - a.v)``, so the step
-    along D is ``min slack_i / (q a_i.D)``."""
-    out = []
-    A = S.matrix()
-    bound = max((abs(x) for D in rays for x in D), default=0)
-    use_np = A is not None and bound < 2**20 and len(rays) > 0
-    if use_np:
-        import numpy as np
-
-        AD = A @ np.array(rays, dtype=np.int64).T  # m x r, |entries| < 2^20 * 2^20 * n
-        sl = np.array(slack, dtype=np.float64)
-    for r, D in enumerate(rays):
-        if use_np:
-            col = AD[:, r]
-            pos = np.nonzero(col > 0)[0]
-            if len(pos) == 0:
-                raise SolverFailed("unbounded edge: the polyhedron is not a polytope")
-            ratio = sl[pos] / col[pos]
-            lo = ratio.min()
-            cand = [int(i) for i in pos[ratio <= lo * (1 + 1e-9) + 1e-300]]
-            best = min(Fraction(slack[i], q * int(AD[i, r])) for i in cand)
-        else:
-            best_f: Fraction | None = None
-            for i, sp in enumerate(S.sparse):
-                ad = sum(a * D[j] for j, a in sp)
-                if ad > 0:
-                    t = Fraction(slack[i], q * ad)
-                    if best_f is None or t < best_f:
-                        best_f = t
-            if best_f is None:
-                raise SolverFailed("unbounded edge: the polyhedron is not a polytope")
-            best = best_f
-        # w = V/q + best * D = (V * best.den + best.num * q * D) / (q * best.den)
-        den = q * best.denominator
-        W = [x * best.denominator + best.numerator * q * d for x, d in zip(V, D, strict=True)]
-        g = math.gcd(den, *W)
-        out.append((den // g, tuple(w // g for w in W)))
-    return out
-
-
-def _slice(S: _System, tight: list[int]) -> list[Constraint]:
-    """The tangent cone at a vertex cut by ``f.d = 1``, ``f = -sum of the tight rows``."""
-    f = [0] * S.n
-    for i in tight:
-        for j, a in S.sparse[i]:
-            f[j] -= a
-    cone = [Constraint(tuple(map(Fraction, S.ineq[i][0])), _ZERO) for i in tight]
-    cone += [Constraint(tuple(map(Fraction, a)), _ZERO, True) for a, _ in S.eq]
-    cone.append(Constraint(tuple(map(Fraction, f)), Fraction(1), True))
-    return cone
-
-
-def _primitive_int(v: Sequence[Any]) -> tuple[int, ...]:
-    """A rational vector (Fractions or flint fmpq) scaled to coprime integers."""
-    fr = [Fraction(int(x.p), int(x.q)) if hasattr(x, "q") else Fraction(x) for x in v]
-    _, W = _scaled(fr)
-    g = math.gcd(*W)
-    return tuple(w // g for w in W) if g > 1 else W
-
-
-def _simplicial_rays(S: _System, tight: list[int]) -> list[tuple[int, ...]] | None:
-    """The rays of a simplicial tangent cone (as many independent tight rows as the
-    dimension): the columns of ``-M^{-1}`` for ``M`` = tight rows over the equations, exact
-    (python-flint).  None when the rows are dependent."""
-    import flint
-
-    n = S.n
-    rows = [S.ineq[i][0] for i in tight] + [a for a, _ in S.eq]
-    if len(rows) != n:
-        return None
-    M = flint.fmpz_mat(rows)
-    if M.det() == 0:
-        return None
-    inv = flint.fmpq_mat(M).inv()
-    return [_primitive_int([-inv[r, k] for r in range(n)]) for k in range(len(tight))]
-
-
-def _cdd_cone_rays(S: _System, tight: list[int]) -> list[tuple[int, ...]]:
-    """The extreme rays of ``{d : a_i.d <= 0 (i tight), e.d = 0}`` by cddlib (GMP), as
-    coprime integer vectors; the apex is dropped."""
-    import cdd
-    import cdd.gmp
-
-    rows = [[0, *(-a for a in S.ineq[i][0])] for i in tight]
-    lin = set(range(len(rows), len(rows) + len(S.eq)))
-    rows += [[0, *(-a for a in e)] for e, _ in S.eq]
-    mat = cdd.gmp.matrix_from_array(rows, lin_set=lin, rep_type=cdd.RepType.INEQUALITY)
-    gen = cdd.gmp.copy_generators(cdd.gmp.polyhedron_from_matrix(mat))
-    if gen.lin_set:
-        raise SolverFailed("the tangent cone has lines: the point is not a vertex")
-    return [_primitive_int(row[1:]) for row in gen.array if row[0] == 0 and any(row[1:])]
-
-
-def _dimension(S: _System) -> int:
-    """The dimension of the polytope: ``n`` minus the rank of its given and implicit
-    equations (cddlib's exact LP, :meth:`Polytope.dimension`)."""
-    from polytopes.polytope import Polytope
-
-    return Polytope.from_h(tuple(range(S.n)), S.constraints()).dimension
-
-
-def normaliz_available() -> bool:
-    """Whether Normaliz's ``normaliz`` program is on the PATH."""
-    import shutil
-
-    return shutil.which("normaliz") is not None
-
-
-def _normaliz_cone_rays(S: _System, tight: list[int]) -> list[tuple[int, ...]]:
-    """The extreme rays of the tangent cone by Normaliz (exact integers; ``--ext`` file).
-
-    Normaliz's primal algorithm with pyramid decomposition is much faster than the double
-    description of cddlib on the very degenerate cones at the integral vertices of the cut
-    polytopes (2,197 rays from 92 rows in R^14: 2.7 s against 20 s of CPU).
-    """
-    import os
-    import subprocess
-    import tempfile
-
-    with tempfile.TemporaryDirectory(prefix="tripoly-nmz-") as tmp:
-        base = os.path.join(tmp, "cone")
-        with open(base + ".in", "w") as fh:
-            fh.write(f"amb_space {S.n}\ninequalities {len(tight)}\n")
-            for i in tight:
-                fh.write(" ".join(str(-a) for a in S.ineq[i][0]) + "\n")
-            if S.eq:
-                fh.write(f"equations {len(S.eq)}\n")
-                for a, _ in S.eq:
-                    fh.write(" ".join(map(str, a)) + "\n")
-            fh.write("ExtremeRays\n")
-        run = subprocess.run(
-            ["normaliz", "-x=1", "--ext", base + ".in"], capture_output=True, text=True, check=False
-        )
-        if run.returncode != 0 or not os.path.exists(base + ".ext"):
-            raise SolverFailed(f"normaliz failed on a tangent cone: {run.stderr.strip()[-200:]}")
-        with open(base + ".ext") as fh:
-            nums = fh.read().split()
-    count, width = int(nums[0]), int(nums[1])
-    if width != S.n:
-        raise SolverFailed(f"normaliz returned rays of length {width}, expected {S.n}")
-    vals = [int(x) for x in nums[2:]]
-    if len(vals) != count * width:
-        raise SolverFailed("normaliz's .ext file is truncated")
-    return [_primitive_int(vals[k * width : (k + 1) * width]) for k in range(count)]
-
-
-def _is_vertex(S: _System, tight: list[int]) -> bool:
-    rows = [tuple(map(Fraction, S.ineq[i][0])) for i in tight] + [tuple(map(Fraction, a)) for a, _ in S.eq]
-    return exact_rank(rows) == S.n if rows else S.n == 0
-
-
 def _lp(constraints: Sequence[Constraint], n: int, objective: Sequence[Fraction]) -> Any:
     from polytopes.polytope import Polytope
 
     return Polytope.from_h(tuple(range(n)), constraints).optimize(tuple(objective), "max", method="auto")
 
 
-def _first_vertex(S: _System, stats: dict[str, Any]) -> tuple[int, tuple[int, ...]]:
-    """A vertex by exact LPs: maximize random objectives, restricting to the optimal face
-    until the tight rows have full rank."""
-    rng = random.Random(20091)
+def _first_vertex(S: _System, stats: dict[str, Any], seed: int = 20091) -> tuple[int, tuple[int, ...]]:
+    """A vertex by exact LPs: maximize random objectives (seeded), restricting to the optimal
+    face until the tight rows have full rank."""
+    rng = random.Random(seed)
     cons = S.constraints()
     for _ in range(S.n + 2):
         c = tuple(Fraction(rng.randint(1, 10**6)) for _ in range(S.n))
@@ -463,45 +284,176 @@ def _remove_redundant(S: _System, group: SymmetryGroup, stats: dict[str, Any]) -
 
 
 # ------------------------------------------------------------------ the decomposition
+Key = tuple[int, tuple[int, ...]]  # a vertex V/q as (q, V), V in canonical form
+
+
+def _cone_rays(
+    S: _System,
+    tight: list[int],
+    engine: Engine,
+    depth: int,
+    options: dict[str, Any],
+    stats: dict[str, Any],
+) -> list[tuple[int, ...]]:
+    """The extreme rays of the tangent cone at a vertex with tight rows ``tight``, as coprime
+    integer vectors: exact inverse for a simplicial cone, Normaliz for a very degenerate one
+    (engine ``"auto"``), recursion, cddlib or the given engine otherwise."""
+    n = S.n
+    dim = n - len(S.eq)
+    rays = _simplicial_rays(S, tight) if len(tight) == dim else None
+    if rays is not None:
+        stats["simplicial"] = stats.get("simplicial", 0) + 1
+        return rays
+    if engine is _auto_engine and len(tight) > dim + AUTO_NORMALIZ_EXCESS and normaliz_available():
+        stats["normaliz"] = stats.get("normaliz", 0) + 1
+        return _normaliz_cone_rays(S, tight, int(options.get("normaliz_threads") or 1))
+    if depth < options["max_depth"] and len(tight) > dim + options["recurse_excess"]:
+        stats["recursions"] = stats.get("recursions", 0) + 1
+        sub = _decompose(_slice(S, tight), n, None, engine, depth + 1, options, stats)
+        verts = list(sub.expand())
+    elif engine is _auto_engine:
+        got = cone_extreme_rays_in([S.ineq[i][0] for i in tight], [e for e, _ in S.eq], n)  # int64 DD
+        if got is not None:
+            stats["dd"] = stats.get("dd", 0) + 1
+            return got
+        return _cdd_cone_rays(S, tight)
+    elif engine is _cdd_engine or engine is _auto_engine:
+        return _cdd_cone_rays(S, tight)
+    else:
+        verts = engine(_slice(S, tight), n)
+    return [_primitive_int(d) for d in verts if any(d)]
+
+
+def _one_per_stabilizer_orbit(
+    group: SymmetryGroup, V: tuple[int, ...], rays: list[tuple[int, ...]], stats: dict[str, Any]
+) -> list[tuple[int, ...]]:
+    """One ray per orbit of the stabilizer of ``V`` on the rays ([BDS] §4): the stabilizer
+    maps the tangent cone at ``v`` onto itself, so it permutes its (primitive, integer)
+    extreme rays, and the neighbours along ``g D`` are the images ``g w`` of those along
+    ``D``, which have the same canonical form."""
+    if not group.generators or len(rays) < 2 or not group._small():
+        return rays
+    stab = group.stabilizer_elements(V)
+    if len(stab) == 1:
+        return rays
+    import numpy as np
+
+    sub = SymmetryGroup(group.degree, tuple(g for g in stab if g != tuple(range(group.degree))))
+    if max(abs(x) for D in rays for x in D) < 2**62:
+        C, _ = sub.canonical_batch(np.array(rays, dtype=np.int64))
+        reps = list(dict.fromkeys(map(tuple, C.tolist())))
+    else:
+        reps = list(dict.fromkeys(sub.canonical(D) for D in rays))
+    stats["rays_skipped_by_stabilizer"] = stats.get("rays_skipped_by_stabilizer", 0) + len(rays) - len(reps)
+    return reps
+
+
+def _canonical_keys(group: SymmetryGroup, points: list[Key]) -> list[tuple[Key, int]]:
+    """Canonical forms and orbit sizes of vertices ``(q, V)``, batched through numpy when the
+    numerators fit (:meth:`SymmetryGroup.canonical_batch`), else one by one (exact either
+    way)."""
+    if not points:
+        return []
+    if not group.generators:
+        return [(p, 1) for p in points]
+    if group._small() and max(abs(x) for _, V in points for x in V) < 2**62:
+        import numpy as np
+
+        C, sizes = group.canonical_batch(np.array([V for _, V in points], dtype=np.int64))
+        return [
+            ((q, tuple(c)), int(z)) for (q, _), c, z in zip(points, C.tolist(), sizes.tolist(), strict=True)
+        ]
+    out = []
+    for q, V in points:
+        c = tuple(group.canonical(V))
+        out.append(((q, c), group.orbit_size(c)))
+    return out
+
+
 def _neighbours(
     S: _System,
+    group: SymmetryGroup,
     q: int,
     V: tuple[int, ...],
     engine: Engine,
     depth: int,
     options: dict[str, Any],
     stats: dict[str, Any],
-) -> list[tuple[int, tuple[int, ...]]]:
-    """The vertices adjacent to ``v = V/q``: rays of the tangent cone, followed exactly."""
+) -> list[tuple[Key, int]]:
+    """The vertices adjacent to ``v = V/q`` (rays of the tangent cone, followed exactly), in
+    canonical form with their orbit sizes, one per stabilizer orbit of rays."""
     tight, slack = _tight(S, q, V)
-    n = S.n
-    dim = n - len(S.eq)
     stats["subproblems"] = stats.get("subproblems", 0) + 1
-    rays = _simplicial_rays(S, tight) if len(tight) == dim else None
-    if rays is not None:
-        stats["simplicial"] = stats.get("simplicial", 0) + 1
-        return _step(S, q, V, slack, rays)
-    if engine is _auto_engine and len(tight) > dim + AUTO_NORMALIZ_EXCESS and normaliz_available():
-        stats["normaliz"] = stats.get("normaliz", 0) + 1
-        return _step(S, q, V, slack, _normaliz_cone_rays(S, tight))
-    if depth < options["max_depth"] and len(tight) > dim + options["recurse_excess"]:
-        stats["recursions"] = stats.get("recursions", 0) + 1
-        sub = _decompose(_slice(S, tight), n, None, engine, depth + 1, options, stats)
-        verts = list(sub.expand())
-    elif engine is _cdd_engine or engine is _auto_engine:
-        return _step(S, q, V, slack, _cdd_cone_rays(S, tight))
-    else:
-        verts = engine(_slice(S, tight), n)
-    rays = [_scaled(d)[1] for d in verts]
-    rays = [tuple(x // g for x in D) for D in rays if (g := math.gcd(*D))]
-    return _step(S, q, V, slack, rays)
+    rays = _cone_rays(S, tight, engine, depth, options, stats)
+    rays = _one_per_stabilizer_orbit(group, V, rays, stats)
+    return _canonical_keys(group, _step(S, q, V, slack, rays))
+
+
+#: the state of a local worker process (set once by :func:`_pool_init`, inherited by fork)
+_POOL: dict[str, Any] = {}
+
+
+def _pool_init(state: dict[str, Any]) -> None:
+    _POOL.clear()
+    _POOL.update(state)
+
+
+def _pool_task(key: Key, threads: int = 1) -> tuple[list[tuple[Key, int]], dict[str, Any]]:
+    """One subproblem in a local worker process: the neighbours of one orbit representative."""
+    stats: dict[str, Any] = {}
+    opts = dict(_POOL["options"], normaliz_threads=threads)
+    got = _neighbours(_POOL["S"], _POOL["group"], key[0], key[1], _POOL["engine"], 0, opts, stats)
+    return got, stats
 
 
 def _neighbour_task(
-    S: _System, engine: Engine, options: dict[str, Any], qV: tuple[int, tuple[int, ...]]
-) -> list[tuple[int, tuple[int, ...]]]:
+    S: _System, group: SymmetryGroup, engine: Engine, options: dict[str, Any], qV: Key
+) -> list[tuple[Key, int]]:
     """One subproblem, for a parallel ``mapper``: the neighbours of one orbit representative."""
-    return _neighbours(S, qV[0], qV[1], engine, 0, options, {})
+    return _neighbours(S, group, qV[0], qV[1], engine, 0, options, {})
+
+
+def _merge_stats(stats: dict[str, Any], more: dict[str, Any]) -> None:
+    for k, v in more.items():
+        if isinstance(v, int | float) and not isinstance(v, bool):
+            stats[k] = stats.get(k, 0) + v
+
+
+def _walk_off(
+    S: _System, group: SymmetryGroup, first: Key, dim: int, stats: dict[str, Any]
+) -> list[tuple[Key, int]]:
+    """Vertices reached from a degenerate first vertex along edges found by exact LPs (one
+    vertex of the slice of the tangent cone, i.e. one extreme ray, per step), until a simple
+    vertex (``dim`` tight rows) or four steps: processing can start at the least degenerate
+    of them, so the costly first tangent cone may be skipped by the Balinski rule."""
+    out: list[tuple[Key, int]] = []
+    q, V = first
+    for step in range(4):
+        tight, slack = _tight(S, q, V)
+        if len(tight) <= dim:
+            break
+        sub = _System(_slice(S, tight), S.n)
+        _, D = _first_vertex(sub, stats, seed=20092 + step)  # a new objective each step
+        D = tuple(x // g for x in D) if (g := math.gcd(*D)) > 1 else D
+        (w,) = _canonical_keys(group, _step(S, q, V, slack, [D]))
+        out.append(w)
+        q, V = w[0]
+    return out
+
+
+def _reserve(cands: dict[Key, tuple[int, int]], dim: int) -> set[Key]:
+    """Balinski's rule ([BDS] §4.2): the graph of a ``dim``-polytope stays connected when
+    fewer than ``dim`` vertices are removed.  So when every found orbit but a set U with
+    fewer than ``dim`` vertices in total is processed, nothing is missing.  Greedy choice of
+    U among the unprocessed degenerate orbits ``cands`` (key -> (tight rows, orbit size)):
+    the most degenerate (costliest tangent cones) first."""
+    out: set[Key] = set()
+    total = 0
+    for key, (_, size) in sorted(cands.items(), key=lambda kv: (-kv[1][0], kv[1][1], kv[0])):
+        if total + size < dim:
+            out.add(key)
+            total += size
+    return out
 
 
 def _decompose(
@@ -525,80 +477,220 @@ def _decompose(
             group, tuple(Orbit(v, 1, all(x.denominator == 1 for x in v)) for v in engine(constraints, n))
         )
     deadline = options.get("deadline")
-
-    def canon(qV: tuple[int, tuple[int, ...]]) -> tuple[int, tuple[int, ...]]:
-        return qV[0], tuple(group.canonical(qV[1]))
-
     top = depth == 0
     store = options.get("store") if top else None
     mapper = options.get("mapper") if top else None
+    workers = int(options.get("workers") or 1) if top and mapper is None else 1
     batch = max(1, int(options.get("batch") or 1)) if mapper is not None else 1
-    found: dict[tuple[int, tuple[int, ...]], None] = {}
-    pending: list[tuple[int, tuple[int, ...]]] = []
+    balinski = options.get("balinski", True) and top
+    dim = _dimension(S) if balinski else S.n - len(S.eq)
+    sizes: dict[Key, int] = {}  # every orbit found -> its size
+    pending: list[Key] = []
+    resumed_done = 0
     if store is not None:
         from polytopes.orbit_store import fingerprint
 
         store.check(fingerprint(S.ineq, S.eq, group.generators))
         got, pending = store.load()
-        found = dict.fromkeys(got)
+        for k, z in _canonical_keys(group, list(got)):
+            sizes[k] = z
         stats["resumed_orbits"] = len(got)
-    if not found:
-        first = canon(_first_vertex(S, stats))
-        found[first] = None
+        resumed_done = len(got) - len(pending)
+    if not sizes:
+        ((first, z),) = _canonical_keys(group, [_first_vertex(S, stats)])
+        sizes[first] = z
         pending = [first]
+        start = _walk_off(S, group, first, dim, stats) if balinski else []
+        for k, z in start:
+            if k not in sizes:
+                sizes[k] = z
+                pending.append(k)
         if store is not None:
-            store.add([first], None)
-    # least degenerate orbits first: the most degenerate ones (the costly tangent cones) come
-    # last, where the Balinski criterion may make them unnecessary
-    todo: list[tuple[int, int, tuple[int, ...]]] = []
+            store.add(pending, None)
+    # order: most degenerate first (the costly cones start early, next to the cheap ones on
+    # the other workers), except the Balinski reserve, which waits to the end and is skipped
+    todo: list[tuple[int, Key]] = []
+    ntight: dict[Key, int] = {}
+    cands: dict[Key, tuple[int, int]] = {}  # unstarted degenerate orbits
+    reserved: set[Key] = set()
+    held: list[Key] = []
+    dirty = False  # a new candidate since the reserve was chosen
 
-    def push(key: tuple[int, tuple[int, ...]]) -> None:
-        heapq.heappush(todo, (len(_tight(S, key[0], key[1])[0]), key[0], key[1]))
+    def push(key: Key) -> None:
+        nonlocal dirty
+        t = len(_tight(S, key[0], key[1])[0])
+        ntight[key] = t
+        heapq.heappush(todo, (-t, key))
+        if balinski and t > dim:
+            cands[key] = (t, sizes[key])
+            dirty = True
 
     for key in pending:
         push(key)
-    balinski = options.get("balinski", True) and top
-    dim = _dimension(S) if balinski else 0
-    left = sum(group.orbit_size(V) for _, _, V in todo) if balinski else 0
     progress = options.get("progress") if top else None
     task_options = {k: options[k] for k in ("recurse_excess", "max_depth", "reduce")}
-    while todo:
-        if deadline is not None and time.monotonic() > deadline:
-            raise OrbitTimeout("the orbit enumeration reached its time limit")
-        if balinski and left < dim and len(found) > len(todo):
-            # Balinski: the graph of a d-polytope stays connected after removing fewer than d
-            # vertices U (the unprocessed ones), so a path from a processed vertex to any
-            # vertex avoids U, and its first unfound vertex would have been found: nothing is
-            # missing and U needs no neighbourhood ([BDS] §4.2)
-            stats["skipped_by_balinski"] = len(todo)
-            break
-        chunk = [heapq.heappop(todo)[1:] for _ in range(min(batch, len(todo)))]
-        if balinski:
-            left -= sum(group.orbit_size(V) for _, V in chunk)
-        if mapper is None:
-            results = [_neighbours(S, q, V, engine, depth, options, stats) for q, V in chunk]
-        else:
-            results = list(mapper(partial(_neighbour_task, S, engine, task_options), chunk))
-            stats["subproblems"] = stats.get("subproblems", 0) + len(chunk)
+    processed = resumed_done
+
+    def take(count: int) -> list[Key]:
+        nonlocal reserved, held, dirty
+        if balinski and dirty:
+            dirty = False  # removing an unchosen candidate never changes the greedy choice
+            new_reserve = _reserve(cands, dim)
+            if new_reserve != reserved:
+                for k in held:
+                    if k not in new_reserve:
+                        heapq.heappush(todo, (-ntight[k], k))
+                held = [k for k in held if k in new_reserve]
+                reserved = new_reserve
+        out: list[Key] = []
+        while todo and len(out) < count:
+            _, k = heapq.heappop(todo)
+            if k in reserved:
+                held.append(k)
+                continue
+            cands.pop(k, None)
+            out.append(k)
+        return out
+
+    def finish_or_release() -> bool:
+        """Nothing but the reserve is left: True when Balinski's rule skips it."""
+        nonlocal balinski, dirty
+        left = sum(sizes[k] for k in held)
+        if balinski and processed == 0 and held:
+            # nothing processed yet: the rule needs one processed vertex, so the least
+            # degenerate reserved orbit is processed (and never reserved again)
+            k = min(held, key=lambda h: (ntight[h], h))
+            held.remove(k)
+            reserved.discard(k)
+            cands.pop(k, None)
+            dirty = True
+            heapq.heappush(todo, (-ntight[k], k))
+            return False
+        if balinski and processed > 0 and left < dim:
+            # the graph stays connected without the reserve U (fewer than dim vertices): a
+            # path from a processed vertex to any vertex avoids U, and its first unfound
+            # vertex would have been found, so nothing is missing ([BDS] §4.2)
+            stats["skipped_by_balinski"] = len(held)
+            stats["skipped_vertices"] = left
+            return True
+        balinski = False  # pragma: no cover - the reserve has fewer than dim vertices
+        for k in held:
+            heapq.heappush(todo, (-ntight[k], k))
+        held.clear()
+        reserved.clear()
+        return not todo
+
+    def absorb(done: list[Key], results: list[list[tuple[Key, int]]]) -> None:
+        nonlocal processed
         new = []
         for nbrs in results:
-            for w in nbrs:
-                c = canon(w)
-                if c not in found:
-                    found[c] = None
+            for c, z in nbrs:
+                if c not in sizes:
+                    sizes[c] = z
                     push(c)
                     new.append(c)
-                    if balinski:
-                        left += group.orbit_size(c[1])
+        processed += len(done)
         if store is not None:
-            store.add(new, chunk)
+            store.add(new, done)
         if progress is not None:
-            progress(len(found) - len(todo), len(found))
+            progress(processed, len(sizes))
+
+    def check_deadline() -> None:
+        if deadline is not None and time.monotonic() > deadline:
+            raise OrbitTimeout("the orbit enumeration reached its time limit")
+
+    if workers > 1:
+        _run_pool(
+            S,
+            group,
+            engine,
+            task_options,
+            workers,
+            take,
+            absorb,
+            finish_or_release,
+            check_deadline,
+            lambda: any(k not in reserved for _, k in todo),
+            stats,
+        )
+    else:
+        while True:
+            check_deadline()
+            chunk = take(batch)
+            if not chunk:
+                if finish_or_release():
+                    break
+                continue
+            if mapper is None:
+                results = [_neighbours(S, group, q, V, engine, depth, options, stats) for q, V in chunk]
+            else:
+                results = list(mapper(partial(_neighbour_task, S, group, engine, task_options), chunk))
+                stats["subproblems"] = stats.get("subproblems", 0) + len(chunk)
+            absorb(chunk, results)
     orbits = []
-    for q, V in sorted(found, key=lambda k: tuple(Fraction(x, k[0]) for x in k[1])):
+    for q, V in sorted(sizes, key=lambda k: tuple(Fraction(x, k[0]) for x in k[1])):
         rep = tuple(Fraction(x, q) for x in V)
-        orbits.append(Orbit(rep, group.orbit_size(V), q == 1))
+        orbits.append(Orbit(rep, sizes[(q, V)], q == 1))
     return OrbitResult(group, tuple(orbits), stats)
+
+
+def _run_pool(
+    S: _System,
+    group: SymmetryGroup,
+    engine: Engine,
+    task_options: dict[str, Any],
+    workers: int,
+    take: Callable[[int], list[Key]],
+    absorb: Callable[[list[Key], list[list[tuple[Key, int]]]], None],
+    finish_or_release: Callable[[], bool],
+    check_deadline: Callable[[], None],
+    has_more: Callable[[], bool],
+    stats: dict[str, Any],
+) -> None:
+    """The subproblems on ``workers`` local processes (fork, no Dask): up to two tasks per
+    worker in flight, the most degenerate first; a tangent cone started while nothing else
+    waits gets all the workers' threads in Normaliz."""
+    import concurrent.futures as cf
+    import multiprocessing
+
+    state = {"S": S, "group": group, "engine": engine, "options": task_options}
+    # a daemonic process (the forked child of tripoly's --max-seconds) may not start
+    # processes; the workers are shut down below (and on a time limit tripoly kills the
+    # child's whole process group, workers included), so the flag is lifted meanwhile
+    config: dict[str, Any] = multiprocessing.current_process()._config  # type: ignore[attr-defined]
+    was_daemon = bool(config.get("daemon"))
+    config["daemon"] = False
+    pool = cf.ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=multiprocessing.get_context("fork"),
+        initializer=_pool_init,
+        initargs=(state,),
+    )
+    running: dict[Any, Key] = {}
+    try:
+        while True:
+            check_deadline()
+            keys = take(2 * workers - len(running))
+            # a lone task (nothing else running or waiting) gets every worker's thread
+            threads = workers if len(keys) == 1 and not running and not has_more() else 1
+            for key in keys:
+                running[pool.submit(_pool_task, key, threads)] = key
+            if not running:
+                if finish_or_release():
+                    break
+                continue
+            done, _ = cf.wait(list(running), timeout=1.0, return_when=cf.FIRST_COMPLETED)
+            for fut in done:
+                key = running.pop(fut)
+                got, more = fut.result()
+                _merge_stats(stats, more)
+                absorb([key], [got])
+    finally:
+        for proc in list(getattr(pool, "_processes", {}).values()):
+            if proc.is_alive() and running:
+                proc.terminate()  # a time limit or an error: stop the workers we started
+        pool.shutdown(wait=True, cancel_futures=True)
+        config["daemon"] = was_daemon
 
 
 def _children_cpu() -> float:
@@ -621,6 +713,7 @@ def vertex_orbits(
     store: Any = None,
     mapper: Callable[..., Iterable[Any]] | None = None,
     batch: int = 0,
+    workers: int = 1,
 ) -> OrbitResult:
     """The orbits of the vertices of the polytope ``{x : constraints}`` under ``group``.
 
@@ -642,6 +735,8 @@ def vertex_orbits(
     mapper : ``mapper(function, items)`` returning the results in order (e.g. a Dask
         client's map and gather, :mod:`tripoly.orbit_engine`): the neighbourhoods of up to
         ``batch`` orbit representatives are computed by it at a time
+    workers : without a ``mapper``, run the subproblems on this many local processes (a
+        fork-based process pool, no Dask); the most degenerate tangent cones start first
 
     Examples
     --------
@@ -664,6 +759,7 @@ def vertex_orbits(
         "store": store,
         "mapper": mapper,
         "batch": batch or (16 if mapper is not None else 1),
+        "workers": workers,
     }
     stats: dict[str, Any] = {}
     t0, c0, k0 = time.perf_counter(), time.process_time(), _children_cpu()
@@ -672,281 +768,3 @@ def vertex_orbits(
     stats["cpu_seconds"] = round(time.process_time() - c0, 3)
     stats["child_cpu_seconds"] = round(_children_cpu() - k0, 3)  # Normaliz / lrs runs
     return res
-
-
-# ----------------------------------------------------------------------------- facets
-def _nullspace(rows: Sequence[Sequence[Fraction]], n: int) -> list[Vector]:
-    """A basis of ``{y : r.y = 0 for all rows}``."""
-    basis, pivots = exact_rref(list(rows)) if rows else ([], [])
-    free = [j for j in range(n) if j not in pivots]
-    out = []
-    for fj in free:
-        y = [_ZERO] * n
-        y[fj] = Fraction(1)
-        for row, p in zip(basis, pivots, strict=True):
-            y[p] = -row[fj]
-        out.append(tuple(y))
-    return out
-
-
-def project_normal(a: Sequence[Fraction], equations: Sequence[Sequence[Fraction]]) -> Vector:
-    """The orthogonal projection of ``a`` onto ``{d : e.d = 0 for every equation e}``:
-    a normal form of an inequality modulo the equations that commutes with every coordinate
-    permutation preserving the equations' span."""
-    if not equations:
-        return tuple(a)
-    E = [tuple(e) for e in equations]
-    gram = [[sum((x * y for x, y in zip(e, f, strict=True)), _ZERO) for f in E] for e in E]
-    rhs = [sum((x * y for x, y in zip(e, a, strict=True)), _ZERO) for e in E]
-    lam = exact_solve(gram, rhs)
-    if lam is None:  # dependent equations: use an independent subset
-        basis, _ = exact_rref(E)
-        return project_normal(a, basis)
-    return tuple(x - sum((lk * e[j] for lk, e in zip(lam, E, strict=True)), _ZERO) for j, x in enumerate(a))
-
-
-def facet_orbits_from_points(
-    points: Sequence[Sequence[Fraction]],
-    group: SymmetryGroup | None = None,
-    engine: str | Engine = "auto",
-    **options: Any,
-) -> tuple[OrbitResult, list[Vector], Vector]:
-    """The facet orbits of ``conv(points)`` by the adjacency decomposition of its polar.
-
-    With ``c`` the centroid and ``L`` the linear span of ``points - c``, the polar
-    ``{y in L : (p - c).y <= 1}`` has one vertex ``y`` per facet ``y.x <= 1 + y.c``; ``y`` is
-    the facet normal projected onto L, so the orbit of a facet is the orbit of ``y``.  Returns
-    the orbits of the normals ``y``, the equations of the affine hull (a basis of L's
-    orthogonal complement) and ``c``.  ``group`` defaults to the group of the point set.
-
-    Examples
-    --------
-    >>> F = Fraction
-    >>> R, eqs, c = facet_orbits_from_points([(F(0), F(0)), (F(1), F(0)), (F(0), F(1))])
-    >>> R.group.order, R.n_total, [o.size for o in R.orbits], eqs
-    (2, 3, [2, 1], [])
-    """
-    pts = list(dict.fromkeys(tuple(Fraction(x) for x in p) for p in points))
-    if not pts:
-        raise InvalidConfiguration("no points: the empty polytope has no facets")
-    n = len(pts[0])
-    if group is None:
-        group = v_symmetry_group(pts)
-    m = len(pts)
-    c = tuple(sum((p[j] for p in pts), _ZERO) / m for j in range(n))
-    diffs = [tuple(x - y for x, y in zip(p, c, strict=True)) for p in pts]
-    span, _ = exact_rref(diffs)
-    equations = _nullspace(span, n)
-    if not span:
-        raise InvalidConfiguration("a single point has no facets")
-    rows = [Constraint(d, Fraction(1)) for d in diffs if any(d)]
-    rows += [Constraint(e, _ZERO, True) for e in equations]
-    res = vertex_orbits(rows, n, group=group, engine=engine, **options)
-    return res, equations, c
-
-
-def facet_constraint(y: Sequence[Fraction], c: Sequence[Fraction]) -> Constraint:
-    """The facet ``y.x <= 1 + y.c`` of a polar vertex ``y`` (centroid ``c``), coprime integers."""
-    b = 1 + sum((a * x for a, x in zip(y, c, strict=True)), _ZERO)
-    p = _primitive((*y, b))
-    return Constraint(p[:-1], p[-1])
-
-
-__all__ += ["facet_constraint", "project_normal"]
-
-
-# ------------------------------------------------------------------ Polytope level
-@dataclass(frozen=True)
-class FacetOrbit:
-    """One facet orbit: ``representative`` in the canonical form of :attr:`Polytope.facets`
-    (its normal, projected onto the affine hull's direction, is the lexicographic minimum of
-    the orbit), the orbit ``size`` and the ``name`` of an input row defining it (if any)."""
-
-    representative: Constraint
-    size: int
-    name: str | None = None
-
-
-@dataclass(frozen=True)
-class FacetOrbitResult:
-    """The facet orbits of a polytope; ``equations`` are its implicit equations (canonical)."""
-
-    group: SymmetryGroup
-    orbits: tuple[FacetOrbit, ...]
-    equations: tuple[Constraint, ...]
-    stats: dict[str, Any] = field(default_factory=dict, compare=False)
-
-    @property
-    def n_total(self) -> int:
-        return sum(o.size for o in self.orbits)
-
-    def expand(self) -> tuple[Constraint, ...]:
-        """Every facet inequality, canonical and sorted as in :attr:`Polytope.facets`."""
-        from polytopes.polytope import _canonical_h
-
-        n = self.group.degree
-        eqs = [(c.coeffs, c.rhs) for c in self.equations]
-        ineqs: list[tuple[Vector, Fraction, str | None]] = []
-        for o in self.orbits:
-            r = o.representative
-            for a, b in {(self.group.act(g, r.coeffs), r.rhs) for g in _elements(self.group, r.coeffs)}:
-                ineqs.append((a, b, None))
-        out = _canonical_h(eqs, ineqs, n)
-        if out is None:  # pragma: no cover - the equations are those of a non-empty polytope
-            raise SolverFailed("inconsistent equations")
-        return tuple(c for c in out if not c.equality)
-
-
-def _elements(group: SymmetryGroup, x: Sequence[Any]) -> list[tuple[int, ...]]:
-    """Group elements whose images of ``x`` cover the orbit (all elements of a small group;
-    for a large one, one transversal element per image)."""
-    if group._small():
-        return list(group.elements())
-    x = tuple(x)
-    seen = {x: tuple(range(group.degree))}
-    todo = [x]
-    while todo:
-        y = todo.pop()
-        for g in group.generators:
-            z = group.act(g, y)
-            if z not in seen:
-                seen[z] = tuple(g[k] for k in seen[y])
-                todo.append(z)
-    return list(seen.values())
-
-
-def _affine_normal(
-    a: Sequence[Fraction], b: Fraction, equations: Sequence[Constraint]
-) -> tuple[Vector, Fraction]:
-    """``a.x <= b`` on ``{E x = c}`` rewritten with ``a`` projected orthogonally onto the
-    direction space of the equations (a permutation-equivariant normal form), then scaled to
-    coprime integers."""
-    E = [e.coeffs for e in equations]
-    aL = project_normal(a, E)
-    # a - aL lies in span(E): a - aL = sum lam_k e_k, so (a - aL).x = sum lam_k c_k on the hull
-    diff = [x - y for x, y in zip(a, aL, strict=True)]
-    shift = _ZERO
-    if any(diff):
-        basis, pivots = exact_rref([(*e.coeffs, e.rhs) for e in equations])
-        row = [*diff, _ZERO]
-        for brow, p in zip(basis, pivots, strict=True):  # express diff in the RREF basis
-            if row[p]:
-                f = row[p]
-                shift += f * brow[-1]
-                row = [x - f * y for x, y in zip(row, brow, strict=True)]
-    p_ = _primitive((*aL, b - shift))
-    return p_[:-1], p_[-1]
-
-
-def polytope_vertex_orbits(
-    P: Any, group: SymmetryGroup | None = None, engine: str | Engine = "auto", **options: Any
-) -> OrbitResult:
-    """The vertex orbits of a :class:`~polytopes.polytope.Polytope` (see
-    :meth:`Polytope.vertex_orbits`): the adjacency decomposition for an H-polytope, the
-    split of the known vertices into orbits for a V-polytope."""
-    n = P.ambient_dimension
-    if P.given == "H":
-        if group is None:
-            group = h_symmetry_group(P.constraints, n)
-        if group.is_trivial() and not options.pop("decompose_trivial", False):
-            t0 = time.perf_counter()
-            verts = P.vertices if engine in ("cdd", "auto") else get_engine(engine)(P.constraints, n)
-            orbits = tuple(Orbit(tuple(v), 1, all(x.denominator == 1 for x in v)) for v in sorted(verts))
-            return OrbitResult(group, orbits, {"plain": True, "seconds": round(time.perf_counter() - t0, 3)})
-        options.pop("decompose_trivial", None)
-        return vertex_orbits(P.constraints, n, group=group, engine=engine, **options)
-    if group is None:
-        group = v_symmetry_group(P._points, P._rays)
-    seen: dict[Vector, int] = {}
-    for v in P.vertices:
-        c = tuple(group.canonical(v))
-        if c not in seen:
-            seen[c] = group.orbit_size(c)
-    orbits = tuple(Orbit(c, s, all(x.denominator == 1 for x in c)) for c, s in sorted(seen.items()))
-    return OrbitResult(group, orbits, {"from": "vertices"})
-
-
-def polytope_facet_orbits(
-    P: Any, group: SymmetryGroup | None = None, engine: str | Engine = "auto", **options: Any
-) -> FacetOrbitResult:
-    """The facet orbits of a :class:`~polytopes.polytope.Polytope` (see
-    :meth:`Polytope.facet_orbits`).
-
-    An H-polytope: its implicit equations by cddlib's exact LP, then one exact redundancy LP
-    per row orbit (a row is a facet unless the rows outside its class of equal rows imply
-    it).  A V-polytope: the adjacency decomposition of the polar
-    (:func:`facet_orbits_from_points`).
-    """
-    from polytopes.polytope import _canonical_h
-
-    n = P.ambient_dimension
-    stats: dict[str, Any] = {}
-    t0 = time.perf_counter()
-    if P.given == "V":
-        if P._rays or P._lines:
-            raise InvalidConfiguration("facet orbits need a polytope (no rays or lines)")
-        pts = P.vertices if options.pop("vertices_first", False) else P._points
-        res, eqs_raw, c = facet_orbits_from_points(pts, group, engine, **options)
-        group = res.group
-        canon_eqs = (
-            _canonical_h(
-                [(e, _ZERO + sum((x * y for x, y in zip(e, c, strict=True)), _ZERO)) for e in eqs_raw], [], n
-            )
-            or ()
-        )
-        equations = tuple(canon_eqs)
-        orbits = []
-        for o in res.orbits:
-            fc = facet_constraint(o.representative, c)
-            rep = _canonical_h([(e.coeffs, e.rhs) for e in equations], [(fc.coeffs, fc.rhs, None)], n)
-            orbits.append(FacetOrbit(next(r for r in rep or () if not r.equality), o.size))
-        stats.update(res.stats)
-        stats["seconds"] = round(time.perf_counter() - t0, 3)
-        return FacetOrbitResult(group, tuple(orbits), equations, stats)
-    if group is None:
-        group = h_symmetry_group(P.constraints, n)
-    if P.is_empty():
-        raise InvalidConfiguration("the polytope is empty: it has no facets")
-    implicit = P.implicit_equations()
-    eq_rows = [P.constraints[i] for i in sorted(implicit)]
-    eq_cons = [Constraint(c.coeffs, c.rhs, True) for c in eq_rows]
-    canon_eqs = _canonical_h([(c.coeffs, c.rhs) for c in eq_cons], [], n) or ()
-    equations = tuple(canon_eqs)
-    # inequality rows in the equivariant normal form, merged when equal
-    forms: dict[tuple[Vector, Fraction], str | None] = {}
-    for i, c in enumerate(P.constraints):
-        if i in implicit or c.equality:
-            continue
-        a, b = _affine_normal(c.coeffs, c.rhs, equations)
-        if not any(a):
-            continue  # 0 <= b with b >= 0 on a non-empty polytope
-        if (a, b) not in forms or forms[(a, b)] is None:
-            forms[(a, b)] = c.name
-    keys = list(forms)
-    index = {k: i for i, k in enumerate(keys)}
-    done: set[int] = set()
-    orbits = []
-    for i, (a, b) in enumerate(keys):
-        if i in done:
-            continue
-        orbit = {(y, b) for y in group.orbit(a)}
-        members = {index[k] for k in orbit if k in index}
-        if len(members) != len(orbit):
-            raise InvalidConfiguration("the group does not map the rows onto themselves")
-        done |= members
-        rest = [Constraint(keys[j][0], keys[j][1]) for j in range(len(keys)) if j != i] + list(equations)
-        from polytopes.polytope import Polytope
-
-        lp = Polytope.from_h(P.labels, rest).optimize(a, "max", method="auto")
-        stats["lps"] = stats.get("lps", 0) + 1
-        if lp.status == "optimal" and lp.value is not None and lp.value <= b:
-            continue  # implied by the other rows: not a facet
-        rep_a = min(y for y, _ in orbit)
-        rep = _canonical_h([(e.coeffs, e.rhs) for e in equations], [(rep_a, b, forms[(a, b)])], n)
-        orbits.append(FacetOrbit(next(r for r in rep or () if not r.equality), len(orbit), forms[(a, b)]))
-    stats["seconds"] = round(time.perf_counter() - t0, 3)
-    orbits.sort(key=lambda o: (tuple(o.representative.coeffs), o.representative.rhs))
-    return FacetOrbitResult(group, tuple(orbits), equations, stats)
-
-
-__all__ += ["FacetOrbit", "FacetOrbitResult", "polytope_facet_orbits", "polytope_vertex_orbits"]
