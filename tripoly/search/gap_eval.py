@@ -3,7 +3,7 @@
 The hunt's inner loop: for integer points in general position, the (1.2) LP of
 Yousefi-Young over *all* empty triangles (YY costs: hull edges at full length, the others
 at half) is built with numpy (:func:`lp_data`, no Python loop over the triangles) and
-solved by HiGHS; the MWT is found by branch and bound over edges on the same LP
+solved by HiGHS; :func:`tripoly.search.gap_families.evaluate` finds the MWT by branch and bound over edges on the same LP
 (:func:`tripoly.search.gap_bb.branch_and_bound`; HiGHS' MIP on the same rows,
 :func:`mwt_float`, is 20-30 times slower here), or the star dynamic program
 (:func:`tripoly.search.gap_families.star_mwt`) when there is one interior point.  These are
@@ -17,7 +17,7 @@ gradient of the ratio follows.
 
 Examples
 --------
->>> from tripoly.search.gap_families import start
+>>> from tripoly.search.gap_families import evaluate, start
 >>> ev = evaluate(start("polygon", 13, 0, grid=1000))
 >>> round(ev.ratio, 4), len(ev.triangulation)
 (1.0018, 13)
@@ -32,7 +32,7 @@ from scipy.sparse import csr_matrix
 
 IntPoints = list[tuple[int, int]]
 
-__all__ = ["Evaluation", "LPData", "evaluate", "hull", "lp_data", "lp_float", "mwt_float"]
+__all__ = ["Evaluation", "LPData", "hull", "lp_data", "lp_float", "mwt_float"]
 
 
 @dataclass
@@ -227,33 +227,3 @@ def edge_array(tris: list[tuple[int, int, int]]) -> np.ndarray:
     """The edges of a triangulation, ``(m, 2)``."""
     E = {(t[i], t[j]) for t in tris for i, j in ((0, 1), (0, 2), (1, 2))}
     return np.array(sorted(E), dtype=np.int64)
-
-
-def evaluate(P: IntPoints) -> Evaluation:
-    """Ratio MWT / LP (floats) and its gradient with respect to the coordinates."""
-    from tripoly.search.gap_families import star_mwt
-
-    D = lp_data(P)
-    lp, x = lp_float(D)
-    H = hull(P)
-    inner = [i for i in range(len(P)) if i not in set(H)]
-    if len(inner) == 1 and len(H) == len(P) - 1:
-        mwt, tris = star_mwt(P, inner[0], H)
-        pos = {tuple(t): j for j, t in enumerate(D.tris.tolist())}
-        y = np.zeros(len(D.tris))
-        y[[pos[t] for t in tris]] = 1
-    else:
-        from tripoly.search.gap_bb import branch_and_bound
-
-        mwt, tris, _ = branch_and_bound(D)
-        pos = {tuple(t): j for j, t in enumerate(D.tris.tolist())}
-        y = np.zeros(len(D.tris))
-        y[[pos[t] for t in tris]] = 1
-    ew = np.where(D.hull_row, 1.0, 0.5)
-    wl = np.zeros(len(D.edges))
-    np.add.at(wl, D.tri_edges.ravel(), np.repeat(x, 3) * ew[D.tri_edges.ravel()])
-    wm = np.zeros(len(D.edges))
-    np.add.at(wm, D.tri_edges.ravel(), np.repeat(y, 3) * ew[D.tri_edges.ravel()])
-    gl, gm = _grad(P, D, wl), _grad(P, D, wm)
-    grad = (gm * lp - mwt * gl) / lp**2
-    return Evaluation(mwt / lp, lp, mwt, grad, tris, gl)  # type: ignore[arg-type]

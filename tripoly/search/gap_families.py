@@ -177,7 +177,32 @@ def empty_triangles(P: IntPoints) -> list[tuple[int, int, int]]:
 
 
 def evaluate(P: IntPoints) -> Evaluation:
-    """Ratio MWT / LP (floats) and its gradient (:func:`tripoly.search.gap_eval.evaluate`)."""
-    from tripoly.search.gap_eval import evaluate as ev
+    """Ratio MWT / LP (floats) and its gradient with respect to the coordinates: the star
+    DP (:func:`star_mwt`) for a polygon around one interior point, otherwise the branch and
+    bound of :mod:`tripoly.search.gap_bb` on the LP of :mod:`tripoly.search.gap_eval`."""
+    from tripoly.search.gap_eval import Evaluation, _grad, hull, lp_data, lp_float
 
-    return ev(P)
+    D = lp_data(P)
+    lp, x = lp_float(D)
+    H = hull(P)
+    inner = [i for i in range(len(P)) if i not in set(H)]
+    if len(inner) == 1 and len(H) == len(P) - 1:
+        mwt, tris = star_mwt(P, inner[0], H)
+        pos = {tuple(t): j for j, t in enumerate(D.tris.tolist())}
+        y = np.zeros(len(D.tris))
+        y[[pos[t] for t in tris]] = 1
+    else:
+        from tripoly.search.gap_bb import branch_and_bound
+
+        mwt, tris, _ = branch_and_bound(D)
+        pos = {tuple(t): j for j, t in enumerate(D.tris.tolist())}
+        y = np.zeros(len(D.tris))
+        y[[pos[t] for t in tris]] = 1
+    ew = np.where(D.hull_row, 1.0, 0.5)
+    wl = np.zeros(len(D.edges))
+    np.add.at(wl, D.tri_edges.ravel(), np.repeat(x, 3) * ew[D.tri_edges.ravel()])
+    wm = np.zeros(len(D.edges))
+    np.add.at(wm, D.tri_edges.ravel(), np.repeat(y, 3) * ew[D.tri_edges.ravel()])
+    gl, gm = _grad(P, D, wl), _grad(P, D, wm)
+    grad = (gm * lp - mwt * gl) / lp**2
+    return Evaluation(mwt / lp, lp, mwt, grad, tris, gl)  # type: ignore[arg-type]
