@@ -602,9 +602,19 @@ class Polytope:
 
     def facet_orbits(self, group: Any = None, engine: Any = "auto", **options: Any) -> Any:
         """The facets up to symmetry: a :class:`polytopes.orbits.FacetOrbitResult`
-        (:func:`polytopes.orbits.polytope_facet_orbits`)."""
+        (:func:`polytopes.orbits.polytope_facet_orbits`).  A V-polytope whose points are a
+        down-closed 0/1 set (a stable-set polytope such as ``P_ind``) goes, with engine
+        ``"auto"``, to :func:`polytopes.facet_orbits.antiblocking_facet_orbits` (the walk on
+        the polar about 0)."""
         from polytopes.orbits import polytope_facet_orbits
 
+        pts = self._points
+        if pts is not None and self.given == "V" and engine == "auto" and not self._rays and not self._lines:
+            from polytopes.facet_orbits import antiblocking_facet_orbits, is_down_closed
+
+            if is_down_closed(pts):
+                keep = {k: options[k] for k in ("max_seconds", "progress") if k in options}
+                return antiblocking_facet_orbits(pts, group, **keep)
         return polytope_facet_orbits(self, group, engine, **options)
 
     # ------------------------------------------------------------------ H side

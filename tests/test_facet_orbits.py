@@ -1,0 +1,120 @@
+"""Facets of down-monotone 0/1 polytopes by the walk on the polar about 0
+(:mod:`polytopes.facet_orbits`), checked against cddlib's complete facet list.
+
+P_ind of the convex n-gon (the dissections; KITT §5): 11 facets (n = 5), 35 in 8 orbits
+(n = 6) and 283 in 34 orbits (n = 7, group D7), as cddlib gives them; stable-set polytopes
+of odd cycles (n + 1 facets beyond x >= 0: the n edges and the odd-cycle row), the Petersen
+graph and random graphs.
+"""
+
+from __future__ import annotations
+
+import itertools
+from fractions import Fraction
+
+import networkx as nx
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from geometry.errors import InvalidConfiguration
+from geometry.named import convex_polygon
+from polytopes import Polytope
+from polytopes.classify import classify_facet, edge_context
+from polytopes.edge import P_ind
+from polytopes.facet_orbits import antiblocking_facet_orbits, is_down_closed
+
+
+def stable_sets(G: nx.Graph) -> list[tuple[int, ...]]:
+    nodes = sorted(G.nodes())
+    out = []
+    for r in range(len(nodes) + 1):
+        for S in itertools.combinations(nodes, r):
+            if not any(G.has_edge(u, v) for u, v in itertools.combinations(S, 2)):
+                out.append(tuple(int(v in S) for v in nodes))
+    return out
+
+
+def cdd_facets(points: list[tuple[int, ...]]) -> tuple[object, ...]:
+    P = Polytope.from_v(tuple(range(len(points[0]))), [tuple(map(Fraction, p)) for p in points])
+    return P.facet_inequalities
+
+
+@pytest.mark.parametrize(("n", "n_facets", "n_orbits"), [(5, 11, 3), (6, 35, 8), (7, 283, 34)])
+def test_p_ind_facets_equal_cddlib(n: int, n_facets: int, n_orbits: int) -> None:
+    P = P_ind(convex_polygon(n))
+    R = antiblocking_facet_orbits(P.vertices)
+    assert R.group.order == 2 * n  # the dihedral group acts on the diagonals
+    assert (R.n_total, len(R.orbits)) == (n_facets, n_orbits)
+    assert R.expand() == P.facet_inequalities
+    assert all(R.group.canonical(o.representative.coeffs) == o.representative.coeffs for o in R.orbits)
+
+
+def test_polytope_facet_orbits_uses_the_walk_for_p_ind() -> None:
+    P = P_ind(convex_polygon(6))
+    Fo = P.facet_orbits()
+    assert "nontrivial_orbits" in Fo.stats  # the walk of polytopes.facet_orbits
+    ctx = edge_context(convex_polygon(6))
+    fams: dict[str, int] = {}
+    for o in Fo.orbits:
+        f = classify_facet(o.representative, ctx)
+        fams[f] = fams.get(f, 0) + o.size
+    assert fams == {"bound": 9, "crossing": 12, "odd-cycle": 12, "clique": 1, "convex-polygon": 1}
+
+
+@pytest.mark.parametrize("k", [5, 7, 9])
+def test_odd_cycle_stable_set_polytope(k: int) -> None:
+    R = antiblocking_facet_orbits(stable_sets(nx.cycle_graph(k)))
+    assert R.group.order == 2 * k
+    # x >= 0, the k edges and the odd-cycle row: three orbits
+    assert sorted(o.size for o in R.orbits) == [1, k, k]
+    assert R.n_total == 2 * k + 1
+    assert R.expand() == cdd_facets(stable_sets(nx.cycle_graph(k)))
+
+
+def test_petersen_stable_set_polytope() -> None:
+    X = stable_sets(nx.petersen_graph())
+    R = antiblocking_facet_orbits(X)
+    assert R.group.order == 120
+    assert R.expand() == cdd_facets(X)
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.integers(3, 7), st.integers(0, 2**21 - 1))
+def test_random_graphs_match_cddlib(k: int, bits: int) -> None:
+    G = nx.Graph()
+    G.add_nodes_from(range(k))
+    for t, (u, v) in enumerate(itertools.combinations(range(k), 2)):
+        if bits >> t & 1:
+            G.add_edge(u, v)
+    X = stable_sets(G)
+    R = antiblocking_facet_orbits(X)
+    assert R.expand() == cdd_facets(X)
+    assert R.n_total == sum(o.size for o in R.orbits)
+
+
+def test_not_down_closed_is_refused() -> None:
+    assert not is_down_closed([(0, 0), (1, 1)])
+    assert not is_down_closed([(0, 0), (1, 0)])  # e_1 missing: not full-dimensional
+    assert not is_down_closed([(0, 0), (2, 0), (0, 1)])
+    with pytest.raises(InvalidConfiguration, match="down-closed"):
+        antiblocking_facet_orbits([(0, 0), (1, 1), (1, 0)])
+
+
+@pytest.mark.slow
+def test_octagon_facets_each_checked_exactly() -> None:
+    """n = 8 (903 dissections in R^20, D8): every listed facet is valid on every dissection
+    and its tight dissections have rank 20 (affinely independent, as the rhs is > 0)."""
+    import flint
+
+    P = P_ind(convex_polygon(8))
+    X = [tuple(int(x) for x in v) for v in P.vertices]
+    R = antiblocking_facet_orbits(P.vertices)
+    assert R.group.order == 16
+    for f in R.expand():
+        a = [int(x) for x in f.coeffs]
+        vals = [sum(x * y for x, y in zip(a, p, strict=True)) for p in X]
+        assert max(vals) == f.rhs
+        tight = [[*p, 1] for p, v in zip(X, vals, strict=True) if v == f.rhs]
+        assert flint.fmpz_mat(tight).rank() == 20
+    assert R.n_total == len(R.expand())
