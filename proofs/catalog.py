@@ -21,6 +21,7 @@ CLAIM_IDS: tuple[str, ...] = (
     "TI-prop1", "TI-prop2", "TI-prop3", "TI-lemma1", "TI-pentagon", "TI-conj1", "TI-affine",
     "TI-chambers", "TI-integral-weights", "TI-tables", "TI-figures",
     "KITT-pmax-face", "KITT-thm1", "KITT-prop2", "KITT-cor3", "KITT-hexagon", "KITT-heptagon",
+    "KITT-pind-facets",
     "KITT-ellipse", "KITT-nt", "KITT-prop4",
     "YY-forms", "YY-polygon", "YY-forced", "YY-prop41", "YY-kirsanov", "YY-circle",
 )  # fmt: skip
@@ -43,6 +44,7 @@ _MODULES = (
     "proofs.claims_ti_experiments",
     "proofs.claims_kitt",
     "proofs.claims_kitt_lp",
+    "proofs.claims_pind",
     "proofs.claims_yy",
 )
 

@@ -121,6 +121,11 @@ STATEMENTS: dict[str, dict[str, str]] = {
         "instances": "convex 7-gon",
         "paper": "true",
     },
+    "KITT-pind-facets": {
+        "statement": "Convex n-gon, diagonals only, n = 6, 7: the facets of P_ind (the convex hull of the dissections, the stable-set polytope of the crossing graph) fall into the listed dihedral orbits, each classified as bound, crossing, clique, odd-cycle, convex-polygon or new (no cut family of KITT gives it: the missing cuts). Each listed row is valid on every dissection and has N affinely independent tight dissections; orbit sizes, totals and families are recomputed. Completeness: the orbits come from the walk on the polar about 0 (the graph of its vertices and bounded edges is connected) and their expansion equals cddlib's facet list; the verifier re-proves it by double description for n = 6.",
+        "instances": "convex 6-gon and 7-gon",
+        "paper": "open",
+    },
     "KITT-ellipse": {
         "statement": "Eight points on an ellipse of axis ratio 3/4 exist for which the min-weight LP over P_rel ∩ {sum x = M} with clique, odd-cycle and convex polygon cuts has a fractional optimum; the paper's has x14 = x58 = 2/3 and 1/3 on the other nonzero diagonals. Find such a rational instance (rational points on the ellipse) and report its optimum exactly.",
         "instances": "search",

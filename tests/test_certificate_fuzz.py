@@ -18,7 +18,15 @@ import pytest
 from certs import result, roundtrip
 from fuzz_certs import CLASSES, mutants, outcome, still_true
 
-FAST = ("TI-pentagon", "TI-prop2", "KITT-hexagon", "KITT-ellipse", "YY-kirsanov", "KITT-cor3")
+FAST = (
+    "TI-pentagon",
+    "TI-prop2",
+    "KITT-hexagon",
+    "KITT-ellipse",
+    "YY-kirsanov",
+    "KITT-cor3",
+    "KITT-pind-facets",
+)
 
 
 def _search_certificates() -> dict[str, dict[str, Any]]:
