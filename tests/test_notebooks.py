@@ -53,7 +53,7 @@ def _code(cell_source: str) -> str:
 
 def test_every_notebook_is_a_pair():
     assert sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb")) == NAMES
-    assert len(NAMES) == 7
+    assert len(NAMES) == 8
     assert not (ROOT / "tools" / "make_notebooks.py").exists()
 
 
