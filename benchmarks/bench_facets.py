@@ -99,6 +99,7 @@ def render(results: list[dict[str, Any]]) -> str:
         "|---|---|---|---|---|---|---|---|---|",
     ]
     schroeder = {5: 11, 6: 45, 7: 197, 8: 903, 9: 4279}
+    notes: list[str] = []
     for r in results:
         n = r["n"]
         if "timeout" in r:
@@ -106,6 +107,8 @@ def render(results: list[dict[str, Any]]) -> str:
                 f"| {n} | {schroeder.get(n, '')} | {2 * n} | | | | | > {r['timeout']:.0f} (not finished) "
                 f"| {r['load']:.1f} |"
             )
+            if r.get("note"):
+                notes.append(f"n = {n}: {r['note']}")
             continue
         fams: dict[str, int] = {}
         for o in r["orbits"]:
@@ -117,6 +120,8 @@ def render(results: list[dict[str, Any]]) -> str:
             f"| {n} | {r['stats']['points']} | {r['group_order']} | {total} | {len(r['orbits'])} | {fam} | "
             f"{new} | {r['wall']} ({r['cpu']}) | {r['load']:.1f} |"
         )
+    if notes:
+        lines += ["", *notes]
     for r in results:
         if "timeout" in r:
             continue
