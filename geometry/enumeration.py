@@ -66,8 +66,8 @@ from geometry.counting import FrontSystem, count_fronts
 from geometry.empty import empty_simplices
 from geometry.errors import InvalidConfiguration
 from geometry.hull import placing_triangulation
-from geometry.intersection import incompatibility_masks
-from geometry.predicates import combinations_array, determinants
+from geometry.intersection import incompatibility_masks, incompatibility_rows
+from geometry.predicates import combinations_array, determinants, hyperplanes
 from geometry.simplices import simplices as all_simplices
 from geometry.triangulation import Triangulation
 
@@ -147,6 +147,25 @@ def _generic_weights(A: PointConfiguration, seed: int = 0) -> tuple[tuple[int, .
     raise ArithmeticError("no generic interior point found")  # pragma: no cover
 
 
+def _point_values(
+    A: PointConfiguration, normal: np.ndarray, offset: np.ndarray, base: tuple[int, ...], w: tuple[int, ...]
+) -> np.ndarray:
+    """``sign(normal . Q + offset W)`` for the generic point ``q = Q / W`` (``Q = sum_b w_b
+    A[b]``, ``W = sum_b w_b`` in integer coordinates): the sign of each hyperplane's
+    functional at ``q``, exactly (int64 when provably in range, else Python integers)."""
+    P: Any = A.int_array
+    W = sum(w)
+    Q = [sum(wi * int(P[b][c]) for wi, b in zip(w, base, strict=True)) for c in range(A.d)]
+    if normal.shape[0] == 0:
+        return np.zeros(0, dtype=np.int8)
+    big = max(int(np.abs(normal).max()), int(np.abs(offset).max()), 1)
+    if normal.dtype == np.int64 and big * (A.d + 1) * max(W, *map(abs, Q)) < 2**62:
+        val = normal @ np.array(Q, dtype=np.int64) + offset * W
+    else:
+        val = normal.astype(object) @ np.array(Q, dtype=object) + offset.astype(object) * W
+    return np.sign(val).astype(np.int8)
+
+
 def _point_signs(
     A: PointConfiguration, rows: np.ndarray, slots: Sequence[int], base: tuple[int, ...], w: tuple[int, ...]
 ) -> np.ndarray:
@@ -154,56 +173,49 @@ def _point_signs(
     replaced by the generic point ``q = sum_b w_b A[b] / W``, exactly; one row of the
     result per slot.
 
-    ``det`` is affine in each point and the weights sum to ``W > 0``, so
-    ``W det(.., q, ..) = sum_b w_b det(.., A[b], ..)``: small integer determinants of ``A``
-    (int64 when they provably fit), all in one batch, instead of determinants over
-    ``q``'s denominators.
+    Moving ``q`` from position ``i`` to the end changes the sign by ``(-1)^(d - i)``, and
+    ``det(f, q)`` for the facet ``f`` (the row without position ``i``) is the affine
+    functional of :func:`geometry.predicates.hyperplanes` at ``q``: ``d`` small minors
+    per facet, then one exact dot product with ``q``'s integer numerator.
     """
-    m, k = rows.shape[0], len(base)
-    idx = np.repeat(rows[None, None, :, :], len(slots), axis=0).repeat(k, axis=1)
-    for a, slot in enumerate(slots):
-        idx[a, :, :, slot] = np.asarray(base, dtype=np.intp)[:, None]
-    det = determinants(A, idx.reshape(-1, rows.shape[1])).reshape(len(slots), k, m)
-    if det.dtype == np.int64 and int(np.abs(det).max(initial=0)) < 2**62 // (k * 10**6 + 1):
-        acc = (det * np.asarray(w, dtype=np.int64)[None, :, None]).sum(axis=1)
-    else:
-        acc = (det.astype(object) * np.asarray(w, dtype=object)[None, :, None]).sum(axis=1)
-    return np.sign(acc).astype(np.int8)
+    d, m = A.d, rows.shape[0]
+    keep = [[j for j in range(d + 1) if j != slot] for slot in slots]
+    facets = rows[:, keep].transpose(1, 0, 2).reshape(len(slots) * m, d)
+    normal, offset = hyperplanes(A, facets)
+    out = _point_values(A, normal, offset, base, w).reshape(len(slots), m)
+    flip = np.array([(d - slot) % 2 for slot in slots], dtype=bool)
+    out[flip] = -out[flip]
+    return out
 
 
 def _is_generic(A: PointConfiguration, base: tuple[int, ...], w: tuple[int, ...]) -> bool:
+    """Whether ``q = sum_b w_b A[b] / W`` is no point of ``A`` and lies on no hyperplane
+    spanned by ``d`` points of ``A`` (a ``d``-subset with nonzero normal), exactly."""
     n, d = A.n, A.d
-    tot = sum(w)
-    q = tuple(
-        sum(Fraction(wi * A.points[b][c]) for wi, b in zip(w, base, strict=True)) / tot for c in range(d)
-    )
-    if q in set(A.points):
+    P: Any = A.int_array
+    W = sum(w)
+    Q = [sum(wi * int(P[b][c]) for wi, b in zip(w, base, strict=True)) for c in range(d)]
+    if any(all(W * int(P[i][c]) == Q[c] for c in range(d)) for i in range(n)):
         return False
     for block in combinations_array(n, d):
-        idx = np.concatenate([block, np.zeros((block.shape[0], 1), dtype=np.intp)], axis=1)
-        zero = np.flatnonzero(_point_signs(A, idx, [d], base, w)[0] == 0)
-        if zero.size and _spanning(A, block[zero]).any():
+        normal, offset = hyperplanes(A, block)
+        zero = _point_values(A, normal, offset, base, w) == 0
+        if (zero & (normal != 0).any(axis=1)).any():
             return False
     return True
 
 
-def _spanning(A: PointConfiguration, blocks: np.ndarray) -> np.ndarray:
-    """Which ``d``-subsets (rows) are affinely independent: some point of the
-    (full-dimensional) configuration lies off their affine hull."""
-    return (_side_signs(A, blocks) != 0).any(axis=1)
-
-
 def _side_signs(A: PointConfiguration, blocks: np.ndarray) -> np.ndarray:
-    """``sign det(block, p)`` for every row of ``blocks`` (``d`` points) and every point ``p``."""
-    n, d = A.n, A.d
+    """``sign det(block, p)`` for every row of ``blocks`` (``d`` points) and every point ``p``:
+    the hyperplane functionals (:func:`geometry.predicates.hyperplanes`) at all points."""
+    n = A.n
+    P: Any = A.int_array
     out = np.empty((blocks.shape[0], n), dtype=np.int8)
-    step = max(1, 200_000 // max(n, 1))
+    step = max(1, 2_000_000 // max(n, 1))
     for a in range(0, blocks.shape[0], step):
-        b = blocks[a : a + step]
-        idx = np.empty((b.shape[0] * n, d + 1), dtype=np.intp)
-        idx[:, :d] = np.repeat(b, n, axis=0)
-        idx[:, d] = np.tile(np.arange(n), b.shape[0])
-        out[a : a + b.shape[0]] = np.sign(determinants(A, idx)).astype(np.int8).reshape(b.shape[0], n)
+        normal, offset = hyperplanes(A, blocks[a : a + step])
+        X = P if normal.dtype == P.dtype else P.astype(object)
+        out[a : a + normal.shape[0]] = np.sign(normal @ X.T + offset[:, None]).astype(np.int8)
     return out
 
 
@@ -347,13 +359,12 @@ def _front_system(
     """The data of the forward sweep of :func:`geometry.counting.count_fronts`.
 
     Besides the front bits, each simplex gets the interior facets it intersects
-    improperly, from one batch of :func:`geometry.intersection.incompatibility_masks`
-    over the simplices and the facets together.
+    improperly, from one vectorized pass over the circuits
+    (:func:`geometry.intersection.incompatibility_rows`).
     """
     F = _fronts(A, fine, order, star)
-    S, m = F.simplices, len(F.simplices)
-    masks = incompatibility_masks(A, [*S, *F.facets]) if m else []
-    blocked = [masks[j] >> m for j in range(m)]
+    S = F.simplices
+    blocked = incompatibility_rows(A, S, F.facets)
     own = [tuple(_bit_positions(x)) for x in F.own]
     return FrontSystem(len(F.facets), own, blocked, F.volumes, F.starts)
 

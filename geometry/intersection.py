@@ -58,6 +58,7 @@ __all__ = [
     "improper_pairs",
     "improper_witness",
     "incompatibility_masks",
+    "incompatibility_rows",
     "intersect_properly",
     "prop1_improper",
     "segments_cross",
@@ -610,3 +611,56 @@ def _masks_by_circuits(A: PointConfiguration, S: Sequence[Simplex]) -> list[int]
         for j in _bits(mm):
             masks[j] |= mp
     return masks
+
+
+def incompatibility_rows(
+    A: PointConfiguration, rows: Sequence[Simplex], cols: Sequence[Simplex]
+) -> list[int]:
+    """For each simplex of ``rows``, the bitmask of the simplices of ``cols`` it intersects
+    improperly (bit ``k``: ``cols[k]``); both lists hold valid simplices (sorted, affinely
+    independent: not checked again).
+
+    The same circuit criterion as :func:`incompatibility_masks`, vectorized: the
+    simplices and the circuit halves as bitmasks over the points, "``s ⊇ Z±``" as a
+    boolean matrix per circuit block, and the pairs as a product of those matrices
+    (a sum of 0/1 values, positive iff some circuit marks the pair).  Falls back to
+    :func:`incompatibility_masks` on ``rows + cols`` when ``A`` has many more circuits than
+    pairs, has over 63 points, or the pair matrix would be large.
+
+    Examples
+    --------
+    >>> from geometry.configuration import PointConfiguration
+    >>> A = PointConfiguration([[0, 0], [1, 0], [0, 1], [1, 1]])
+    >>> [bin(m) for m in incompatibility_rows(A, [(0, 1, 2), (0, 1, 3)], [(1, 2), (0, 3)])]
+    ['0b10', '0b1']
+    """
+    m, f = len(rows), len(cols)
+    if m == 0 or f == 0:
+        return [0] * m
+    if A.n > 63 or m * f > 50_000_000 or math.comb(A.n, A.d + 2) > 50 * (m + f) ** 2:
+        masks = incompatibility_masks(A, [*rows, *cols])
+        return [masks[j] >> m for j in range(m)]
+
+    def points_mask(simplices: Sequence[Iterable[int]]) -> np.ndarray:
+        out = np.zeros(len(simplices), dtype=np.uint64)
+        for k, s in enumerate(simplices):
+            out[k] = sum(1 << v for v in s)
+        return out
+
+    circ = _all_circuits(A)
+    if not circ:
+        return [0] * m
+    R, C = points_mask(rows), points_mask(cols)
+    plus = points_mask([p for p, _ in circ])
+    minus = points_mask([q for _, q in circ])
+    hit = np.zeros((m, f), dtype=bool)
+    step = max(1, 10_000_000 // (m + f))
+    for a in range(0, len(circ), step):
+        zp, zm = plus[a : a + step, None], minus[a : a + step, None]
+        rp = ((R[None, :] & zp) == zp).astype(np.float32)  # row simplex contains Z+
+        rm = ((R[None, :] & zm) == zm).astype(np.float32)
+        cp = ((C[None, :] & zp) == zp).astype(np.float32)
+        cm = ((C[None, :] & zm) == zm).astype(np.float32)
+        hit |= (rp.T @ cm + rm.T @ cp) > 0
+    packed = np.packbits(hit, axis=1, bitorder="little")
+    return [int.from_bytes(row.tobytes(), "little") for row in packed]

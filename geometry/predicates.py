@@ -19,6 +19,7 @@ Examples
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
@@ -116,6 +117,77 @@ def _bareiss_int64(M: np.ndarray) -> np.ndarray:
     det = sign * M[rows, d - 1, d - 1]
     det[zero] = 0
     return det
+
+
+def _det_batch(M: np.ndarray) -> np.ndarray:
+    """Exact determinants of a stack of square integer matrices ``M`` (shape ``(m, k, k)``,
+    int64 or object): closed forms up to ``k = 3``, vectorized Bareiss in int64 when every
+    minor provably fits (:func:`_bareiss_fits`), Python integers otherwise."""
+    m, k = M.shape[0], M.shape[1]
+    if k == 0:
+        return np.ones(m, dtype=M.dtype)
+    if k == 1:
+        return M[:, 0, 0]
+    if k == 2:
+        return M[:, 0, 0] * M[:, 1, 1] - M[:, 0, 1] * M[:, 1, 0]
+    if k == 3:
+        return (
+            M[:, 0, 0] * (M[:, 1, 1] * M[:, 2, 2] - M[:, 1, 2] * M[:, 2, 1])
+            - M[:, 0, 1] * (M[:, 1, 0] * M[:, 2, 2] - M[:, 1, 2] * M[:, 2, 0])
+            + M[:, 0, 2] * (M[:, 1, 0] * M[:, 2, 1] - M[:, 1, 1] * M[:, 2, 0])
+        )
+    if M.dtype == np.int64 and _bareiss_fits([M[:, r, :] for r in range(k)], k):
+        return _bareiss_int64(M)
+    out = np.empty(m, dtype=object)
+    for r in range(m):
+        out[r] = det_int([[int(x) for x in row] for row in M[r]])
+    return out
+
+
+def hyperplanes(config: PointConfiguration, index: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Exact affine functionals of the ``d``-subsets in the rows of ``index`` (shape ``(m, d)``).
+
+    Returns ``(normal, offset)`` (shapes ``(m, d)`` and ``(m,)``, int64 when every value
+    at a point of the configuration provably fits, else Python integers) with
+    ``normal[r] @ x + offset[r]`` equal to :func:`determinants` of the row followed by the
+    point ``x`` (integer coordinates): the cofactors of the last row, ``d`` minors of size
+    ``d - 1`` per subset instead of one ``d x d`` determinant per point.  The normal is zero
+    iff the subset is affinely dependent.
+
+    Examples
+    --------
+    >>> from geometry.configuration import PointConfiguration
+    >>> A = PointConfiguration([[0, 0], [2, 0], [0, 2], [1, 1]])
+    >>> normal, offset = hyperplanes(A, np.array([[0, 1], [1, 2]]))
+    >>> (A.int_array @ normal.T + offset).T.tolist()
+    [[0, 0, 4, 2], [4, 0, 0, 0]]
+    >>> determinants(A, np.array([[0, 1, 2], [0, 1, 3], [1, 2, 0]])).tolist()
+    [4, 2, 4]
+    """
+    P: Any = config.int_array
+    index = np.asarray(index, dtype=np.intp)
+    d = config.d
+    if index.ndim != 2 or index.shape[1] != d:
+        raise ValueError(f"index must have shape (m, {d})")
+    m = index.shape[0]
+    a = int(np.abs(P).max(initial=0)) if P.size else 0
+    # |minor| <= (d-1)! (2a)^(d-1); a value sums d products with |x - base| <= 2a
+    wide = P.dtype != np.int64 or math.factorial(d) * (2 * a + 1) ** d >= 2**62
+    W: Any = np.array(P.tolist(), dtype=object) if wide else P
+    if m == 0:
+        return np.zeros((0, d), dtype=W.dtype), np.zeros(0, dtype=W.dtype)
+    base = W[index[:, 0]]
+    D = np.stack([W[index[:, k]] - base for k in range(1, d)], axis=1) if d > 1 else None
+    if D is None:
+        normal = np.ones((m, 1), dtype=W.dtype)
+    else:  # all d column deletions in one batch
+        keep = [[j for j in range(d) if j != c] for c in range(d)]
+        stack = D[:, :, keep].transpose(2, 0, 1, 3).reshape(d * m, d - 1, d - 1)
+        minors = _det_batch(np.ascontiguousarray(stack)).reshape(d, m).T
+        sign = np.array([1 if (d - 1 + c) % 2 == 0 else -1 for c in range(d)], dtype=W.dtype)
+        normal = minors * sign[None, :]
+    offset = -(normal * base).sum(axis=1)
+    return normal, offset
 
 
 def orientations(config: PointConfiguration, index: np.ndarray) -> np.ndarray:
