@@ -53,7 +53,7 @@ from __future__ import annotations
 import math
 import random
 import sys
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
@@ -166,28 +166,6 @@ def _point_values(
     return np.sign(val).astype(np.int8)
 
 
-def _point_signs(
-    A: PointConfiguration, rows: np.ndarray, slots: Sequence[int], base: tuple[int, ...], w: tuple[int, ...]
-) -> np.ndarray:
-    """``sign det`` of each row of ``rows`` (``d + 1`` point indices) with column ``slot``
-    replaced by the generic point ``q = sum_b w_b A[b] / W``, exactly; one row of the
-    result per slot.
-
-    Moving ``q`` from position ``i`` to the end changes the sign by ``(-1)^(d - i)``, and
-    ``det(f, q)`` for the facet ``f`` (the row without position ``i``) is the affine
-    functional of :func:`geometry.predicates.hyperplanes` at ``q``: ``d`` small minors
-    per facet, then one exact dot product with ``q``'s integer numerator.
-    """
-    d, m = A.d, rows.shape[0]
-    keep = [[j for j in range(d + 1) if j != slot] for slot in slots]
-    facets = rows[:, keep].transpose(1, 0, 2).reshape(len(slots) * m, d)
-    normal, offset = hyperplanes(A, facets)
-    out = _point_values(A, normal, offset, base, w).reshape(len(slots), m)
-    flip = np.array([(d - slot) % 2 for slot in slots], dtype=bool)
-    out[flip] = -out[flip]
-    return out
-
-
 def _is_generic(A: PointConfiguration, base: tuple[int, ...], w: tuple[int, ...]) -> bool:
     """Whether ``q = sum_b w_b A[b] / W`` is no point of ``A`` and lies on no hyperplane
     spanned by ``d`` points of ``A`` (a ``d``-subset with nonzero normal), exactly."""
@@ -205,17 +183,15 @@ def _is_generic(A: PointConfiguration, base: tuple[int, ...], w: tuple[int, ...]
     return True
 
 
-def _side_signs(A: PointConfiguration, blocks: np.ndarray) -> np.ndarray:
-    """``sign det(block, p)`` for every row of ``blocks`` (``d`` points) and every point ``p``:
-    the hyperplane functionals (:func:`geometry.predicates.hyperplanes`) at all points."""
-    n = A.n
-    P: Any = A.int_array
-    out = np.empty((blocks.shape[0], n), dtype=np.int8)
-    step = max(1, 2_000_000 // max(n, 1))
-    for a in range(0, blocks.shape[0], step):
-        normal, offset = hyperplanes(A, blocks[a : a + step])
-        X = P if normal.dtype == P.dtype else P.astype(object)
-        out[a : a + normal.shape[0]] = np.sign(normal @ X.T + offset[:, None]).astype(np.int8)
+def _side_signs(normal: np.ndarray, offset: np.ndarray, X: np.ndarray) -> np.ndarray:
+    """``sign det(f, p)`` for every hyperplane functional ``(normal, offset)`` of a facet
+    ``f`` (:func:`geometry.predicates.hyperplanes`) and every row ``p`` of ``X`` (the
+    integer points, of the functionals' dtype), in blocks."""
+    out = np.empty((normal.shape[0], X.shape[0]), dtype=np.int8)
+    step = max(1, 2_000_000 // max(X.shape[0], 1))
+    for a in range(0, normal.shape[0], step):
+        b = slice(a, a + step)
+        out[b] = np.sign(normal[b] @ X.T + offset[b, None]).astype(np.int8)
     return out
 
 
@@ -295,18 +271,28 @@ def _fronts(A: PointConfiguration, fine: bool, order: str = "lex", star: int | N
     if star is not None:  # star triangulations: only simplices with the star point as a vertex
         S = [s for s in S if star in s]
     m = len(S)
-    Sarr = np.array(S, dtype=np.intp).reshape(m, d + 1)
-    dets = determinants(A, Sarr) if m else np.zeros(0, dtype=np.int64)
-    chi = np.sign(dets).astype(np.int8).tolist()
-    # facets of the candidates, interior ones numbered along a sweep
-    facet_set: set[Simplex] = set()
-    for s in S:
+    # the facets of the candidates, each with its hyperplane functional computed once
+    # (geometry.predicates.hyperplanes): the points' sides, the simplices' determinants
+    # (from their first facet) and the generic point's sides all come from it
+    cid: dict[Simplex, int] = {}
+    fidx = np.empty((m, d + 1), dtype=np.intp)
+    for j, s in enumerate(S):
         for i in range(d + 1):
-            facet_set.add(s[:i] + s[i + 1 :])
-    candidates = sorted(facet_set)
+            fidx[j, i] = cid.setdefault(s[:i] + s[i + 1 :], len(cid))
+    candidates = list(cid)
+    normal, offset = hyperplanes(A, np.array(candidates, dtype=np.intp).reshape(len(candidates), d))
+    P: Any = A.int_array
+    X = P if normal.dtype == P.dtype else P.astype(object)
+    if m:  # det(s) = (-1)^d det(s_1..s_d, s_0)
+        first = fidx[:, 0]
+        dets = (normal[first] * X[[s[0] for s in S]]).sum(axis=1) + offset[first]
+        dets = dets if d % 2 == 0 else -dets
+    else:
+        dets = np.zeros(0, dtype=np.int64)
+    chi = np.sign(dets).astype(np.int8).tolist()
     interior: list[Simplex] = []
     if candidates:
-        sg = _side_signs(A, np.array(candidates, dtype=np.intp).reshape(len(candidates), d))
+        sg = _side_signs(normal, offset, X)
         inner = (sg > 0).any(axis=1) & (sg < 0).any(axis=1)  # points on both sides
         interior = [candidates[int(k)] for k in np.flatnonzero(inner)]
     if order == "diagonal":
@@ -335,8 +321,12 @@ def _fronts(A: PointConfiguration, fine: bool, order: str = "lex", star: int | N
     volumes: list[int] = []
     g = 1
     if m:
-        signs = _point_signs(A, Sarr, range(d + 1), base, w)
-        inside = (signs == np.array(chi, dtype=np.int8)[None, :]).all(axis=0)
+        # q in the interior of s: on the side of s_i of every facet, i.e. with
+        # det(s, s_i := q) = (-1)^(d-i) det(facet_i, q) of the sign of det(s)
+        qs = _point_values(A, normal, offset, base, w)[fidx]
+        flip = np.array([(d - i) % 2 for i in range(d + 1)], dtype=bool)
+        qs[:, flip] = -qs[:, flip]
+        inside = (qs == np.array(chi, dtype=np.int8)[:, None]).all(axis=1)
         starts = [int(j) for j in np.flatnonzero(inside)]
         volumes = [abs(int(v)) for v in dets]
         g = math.gcd(*volumes)

@@ -121,7 +121,7 @@ def _bareiss_int64(M: np.ndarray) -> np.ndarray:
 
 def _det_batch(M: np.ndarray) -> np.ndarray:
     """Exact determinants of a stack of square integer matrices ``M`` (shape ``(m, k, k)``,
-    int64 or object): closed forms up to ``k = 3``, vectorized Bareiss in int64 when every
+    int64 or object): closed forms up to ``k = 4``, vectorized Bareiss in int64 when every
     minor provably fits (:func:`_bareiss_fits`), Python integers otherwise."""
     m, k = M.shape[0], M.shape[1]
     if k == 0:
@@ -136,6 +136,15 @@ def _det_batch(M: np.ndarray) -> np.ndarray:
             - M[:, 0, 1] * (M[:, 1, 0] * M[:, 2, 2] - M[:, 1, 2] * M[:, 2, 0])
             + M[:, 0, 2] * (M[:, 1, 0] * M[:, 2, 1] - M[:, 1, 1] * M[:, 2, 0])
         )
+    if k == 4 and (M.dtype == object or _bareiss_fits([M[:, r, :] for r in range(k)], k)):
+        # Laplace by complementary minors: the 2x2 minors of rows 0-1 times those of 2-3
+        total: Any = 0
+        for i, j in itertools.combinations(range(4), 2):
+            p, q = (c for c in range(4) if c not in (i, j))
+            top = M[:, 0, i] * M[:, 1, j] - M[:, 0, j] * M[:, 1, i]
+            low = M[:, 2, p] * M[:, 3, q] - M[:, 2, q] * M[:, 3, p]
+            total = total + (top * low if (i + j + 1) % 2 == 0 else -(top * low))
+        return np.asarray(total)
     if M.dtype == np.int64 and _bareiss_fits([M[:, r, :] for r in range(k)], k):
         return _bareiss_int64(M)
     out = np.empty(m, dtype=object)
