@@ -622,8 +622,8 @@ def incompatibility_rows(
 
     The same circuit criterion as :func:`incompatibility_masks`, vectorized: the
     simplices and the circuit halves as bitmasks over the points, "``s ⊇ Z±``" as a
-    boolean matrix per circuit block, and the pairs as a product of those matrices
-    (a sum of 0/1 values, positive iff some circuit marks the pair).  Falls back to
+    boolean matrix per circuit block, and each circuit's columns as one integer bitmask
+    OR-ed into the rows it marks.  Falls back to
     :func:`incompatibility_masks` on ``rows + cols`` when ``A`` has many more circuits than
     pairs, has over 63 points, or the pair matrix would be large.
 
@@ -653,14 +653,17 @@ def incompatibility_rows(
     R, C = points_mask(rows), points_mask(cols)
     plus = points_mask([p for p, _ in circ])
     minus = points_mask([q for _, q in circ])
-    hit = np.zeros((m, f), dtype=bool)
+    masks = [0] * m
     step = max(1, 10_000_000 // (m + f))
     for a in range(0, len(circ), step):
         zp, zm = plus[a : a + step, None], minus[a : a + step, None]
-        rp = ((R[None, :] & zp) == zp).astype(np.float32)  # row simplex contains Z+
-        rm = ((R[None, :] & zm) == zm).astype(np.float32)
-        cp = ((C[None, :] & zp) == zp).astype(np.float32)
-        cm = ((C[None, :] & zm) == zm).astype(np.float32)
-        hit |= (rp.T @ cm + rm.T @ cp) > 0
-    packed = np.packbits(hit, axis=1, bitorder="little")
-    return [int.from_bytes(row.tobytes(), "little") for row in packed]
+        # per circuit: the columns containing Z- (resp. Z+) as one Python int, OR-ed into
+        # every row containing Z+ (resp. Z-)
+        for zr, zc in ((zp, zm), (zm, zp)):
+            rin = (R[None, :] & zr) == zr
+            cin = np.packbits((C[None, :] & zc) == zc, axis=1, bitorder="little")
+            for k in np.flatnonzero(rin.any(axis=1) & cin.any(axis=1)).tolist():
+                v = int.from_bytes(cin[k].tobytes(), "little")
+                for j in np.flatnonzero(rin[k]).tolist():
+                    masks[j] |= v
+    return masks
