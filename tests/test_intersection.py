@@ -428,3 +428,20 @@ def test_masks_are_symmetric_without_self_bits() -> None:
         for j in range(len(S)):
             assert (M[i] >> j & 1) == (M[j] >> i & 1)
     assert np.count_nonzero([m for m in M]) > 0
+
+
+@pytest.mark.parametrize("name", ["simplex-product:2:2", "simplex-product:3:2", "grid:3x4", "grid:3x2x2"])
+@pytest.mark.parametrize("fine", [False, True])
+def test_incompatibility_rows_match_masks(name: str, fine: bool) -> None:
+    """The vectorized simplex-vs-facet masks equal the general ones restricted to them."""
+    from geometry.enumeration import _fronts
+    from geometry.intersection import incompatibility_masks, incompatibility_rows
+    from geometry.named import by_name
+
+    A = by_name(name)
+    F = _fronts(A, fine, "diagonal", None)
+    m = len(F.simplices)
+    full = incompatibility_masks(A, [*F.simplices, *F.facets])
+    rows = incompatibility_rows(A, F.simplices, F.facets)
+    assert rows == [full[j] >> m for j in range(m)]
+    assert any(rows)
