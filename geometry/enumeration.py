@@ -53,7 +53,7 @@ from __future__ import annotations
 import math
 import random
 import sys
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
@@ -66,8 +66,8 @@ from geometry.counting import FrontSystem, count_fronts
 from geometry.empty import empty_simplices
 from geometry.errors import InvalidConfiguration
 from geometry.hull import placing_triangulation
-from geometry.intersection import incompatibility_masks
-from geometry.predicates import combinations_array, determinants
+from geometry.intersection import incompatibility_masks, incompatibility_rows
+from geometry.predicates import combinations_array, determinants, hyperplanes
 from geometry.simplices import simplices as all_simplices
 from geometry.triangulation import Triangulation
 
@@ -147,63 +147,51 @@ def _generic_weights(A: PointConfiguration, seed: int = 0) -> tuple[tuple[int, .
     raise ArithmeticError("no generic interior point found")  # pragma: no cover
 
 
-def _point_signs(
-    A: PointConfiguration, rows: np.ndarray, slots: Sequence[int], base: tuple[int, ...], w: tuple[int, ...]
+def _point_values(
+    A: PointConfiguration, normal: np.ndarray, offset: np.ndarray, base: tuple[int, ...], w: tuple[int, ...]
 ) -> np.ndarray:
-    """``sign det`` of each row of ``rows`` (``d + 1`` point indices) with column ``slot``
-    replaced by the generic point ``q = sum_b w_b A[b] / W``, exactly; one row of the
-    result per slot.
-
-    ``det`` is affine in each point and the weights sum to ``W > 0``, so
-    ``W det(.., q, ..) = sum_b w_b det(.., A[b], ..)``: small integer determinants of ``A``
-    (int64 when they provably fit), all in one batch, instead of determinants over
-    ``q``'s denominators.
-    """
-    m, k = rows.shape[0], len(base)
-    idx = np.repeat(rows[None, None, :, :], len(slots), axis=0).repeat(k, axis=1)
-    for a, slot in enumerate(slots):
-        idx[a, :, :, slot] = np.asarray(base, dtype=np.intp)[:, None]
-    det = determinants(A, idx.reshape(-1, rows.shape[1])).reshape(len(slots), k, m)
-    if det.dtype == np.int64 and int(np.abs(det).max(initial=0)) < 2**62 // (k * 10**6 + 1):
-        acc = (det * np.asarray(w, dtype=np.int64)[None, :, None]).sum(axis=1)
+    """``sign(normal . Q + offset W)`` for the generic point ``q = Q / W`` (``Q = sum_b w_b
+    A[b]``, ``W = sum_b w_b`` in integer coordinates): the sign of each hyperplane's
+    functional at ``q``, exactly (int64 when provably in range, else Python integers)."""
+    P: Any = A.int_array
+    W = sum(w)
+    Q = [sum(wi * int(P[b][c]) for wi, b in zip(w, base, strict=True)) for c in range(A.d)]
+    if normal.shape[0] == 0:
+        return np.zeros(0, dtype=np.int8)
+    big = max(int(np.abs(normal).max()), int(np.abs(offset).max()), 1)
+    if normal.dtype == np.int64 and big * (A.d + 1) * max(W, *map(abs, Q)) < 2**62:
+        val = normal @ np.array(Q, dtype=np.int64) + offset * W
     else:
-        acc = (det.astype(object) * np.asarray(w, dtype=object)[None, :, None]).sum(axis=1)
-    return np.sign(acc).astype(np.int8)
+        val = normal.astype(object) @ np.array(Q, dtype=object) + offset.astype(object) * W
+    return np.sign(val).astype(np.int8)
 
 
 def _is_generic(A: PointConfiguration, base: tuple[int, ...], w: tuple[int, ...]) -> bool:
+    """Whether ``q = sum_b w_b A[b] / W`` is no point of ``A`` and lies on no hyperplane
+    spanned by ``d`` points of ``A`` (a ``d``-subset with nonzero normal), exactly."""
     n, d = A.n, A.d
-    tot = sum(w)
-    q = tuple(
-        sum(Fraction(wi * A.points[b][c]) for wi, b in zip(w, base, strict=True)) / tot for c in range(d)
-    )
-    if q in set(A.points):
+    P: Any = A.int_array
+    W = sum(w)
+    Q = [sum(wi * int(P[b][c]) for wi, b in zip(w, base, strict=True)) for c in range(d)]
+    if any(all(W * int(P[i][c]) == Q[c] for c in range(d)) for i in range(n)):
         return False
     for block in combinations_array(n, d):
-        idx = np.concatenate([block, np.zeros((block.shape[0], 1), dtype=np.intp)], axis=1)
-        zero = np.flatnonzero(_point_signs(A, idx, [d], base, w)[0] == 0)
-        if zero.size and _spanning(A, block[zero]).any():
+        normal, offset = hyperplanes(A, block)
+        zero = _point_values(A, normal, offset, base, w) == 0
+        if (zero & (normal != 0).any(axis=1)).any():
             return False
     return True
 
 
-def _spanning(A: PointConfiguration, blocks: np.ndarray) -> np.ndarray:
-    """Which ``d``-subsets (rows) are affinely independent: some point of the
-    (full-dimensional) configuration lies off their affine hull."""
-    return (_side_signs(A, blocks) != 0).any(axis=1)
-
-
-def _side_signs(A: PointConfiguration, blocks: np.ndarray) -> np.ndarray:
-    """``sign det(block, p)`` for every row of ``blocks`` (``d`` points) and every point ``p``."""
-    n, d = A.n, A.d
-    out = np.empty((blocks.shape[0], n), dtype=np.int8)
-    step = max(1, 200_000 // max(n, 1))
-    for a in range(0, blocks.shape[0], step):
-        b = blocks[a : a + step]
-        idx = np.empty((b.shape[0] * n, d + 1), dtype=np.intp)
-        idx[:, :d] = np.repeat(b, n, axis=0)
-        idx[:, d] = np.tile(np.arange(n), b.shape[0])
-        out[a : a + b.shape[0]] = np.sign(determinants(A, idx)).astype(np.int8).reshape(b.shape[0], n)
+def _side_signs(normal: np.ndarray, offset: np.ndarray, X: np.ndarray) -> np.ndarray:
+    """``sign det(f, p)`` for every hyperplane functional ``(normal, offset)`` of a facet
+    ``f`` (:func:`geometry.predicates.hyperplanes`) and every row ``p`` of ``X`` (the
+    integer points, of the functionals' dtype), in blocks."""
+    out = np.empty((normal.shape[0], X.shape[0]), dtype=np.int8)
+    step = max(1, 2_000_000 // max(X.shape[0], 1))
+    for a in range(0, normal.shape[0], step):
+        b = slice(a, a + step)
+        out[b] = np.sign(normal[b] @ X.T + offset[b, None]).astype(np.int8)
     return out
 
 
@@ -283,18 +271,28 @@ def _fronts(A: PointConfiguration, fine: bool, order: str = "lex", star: int | N
     if star is not None:  # star triangulations: only simplices with the star point as a vertex
         S = [s for s in S if star in s]
     m = len(S)
-    Sarr = np.array(S, dtype=np.intp).reshape(m, d + 1)
-    dets = determinants(A, Sarr) if m else np.zeros(0, dtype=np.int64)
-    chi = np.sign(dets).astype(np.int8).tolist()
-    # facets of the candidates, interior ones numbered along a sweep
-    facet_set: set[Simplex] = set()
-    for s in S:
+    # the facets of the candidates, each with its hyperplane functional computed once
+    # (geometry.predicates.hyperplanes): the points' sides, the simplices' determinants
+    # (from their first facet) and the generic point's sides all come from it
+    cid: dict[Simplex, int] = {}
+    fidx = np.empty((m, d + 1), dtype=np.intp)
+    for j, s in enumerate(S):
         for i in range(d + 1):
-            facet_set.add(s[:i] + s[i + 1 :])
-    candidates = sorted(facet_set)
+            fidx[j, i] = cid.setdefault(s[:i] + s[i + 1 :], len(cid))
+    candidates = list(cid)
+    normal, offset = hyperplanes(A, np.array(candidates, dtype=np.intp).reshape(len(candidates), d))
+    P: Any = A.int_array
+    X = P if normal.dtype == P.dtype else P.astype(object)
+    if m:  # det(s) = (-1)^d det(s_1..s_d, s_0)
+        first = fidx[:, 0]
+        dets = (normal[first] * X[[s[0] for s in S]]).sum(axis=1) + offset[first]
+        dets = dets if d % 2 == 0 else -dets
+    else:
+        dets = np.zeros(0, dtype=np.int64)
+    chi = np.sign(dets).astype(np.int8).tolist()
     interior: list[Simplex] = []
     if candidates:
-        sg = _side_signs(A, np.array(candidates, dtype=np.intp).reshape(len(candidates), d))
+        sg = _side_signs(normal, offset, X)
         inner = (sg > 0).any(axis=1) & (sg < 0).any(axis=1)  # points on both sides
         interior = [candidates[int(k)] for k in np.flatnonzero(inner)]
     if order == "diagonal":
@@ -323,8 +321,12 @@ def _fronts(A: PointConfiguration, fine: bool, order: str = "lex", star: int | N
     volumes: list[int] = []
     g = 1
     if m:
-        signs = _point_signs(A, Sarr, range(d + 1), base, w)
-        inside = (signs == np.array(chi, dtype=np.int8)[None, :]).all(axis=0)
+        # q in the interior of s: on the side of s_i of every facet, i.e. with
+        # det(s, s_i := q) = (-1)^(d-i) det(facet_i, q) of the sign of det(s)
+        qs = _point_values(A, normal, offset, base, w)[fidx]
+        flip = np.array([(d - i) % 2 for i in range(d + 1)], dtype=bool)
+        qs[:, flip] = -qs[:, flip]
+        inside = (qs == np.array(chi, dtype=np.int8)[:, None]).all(axis=1)
         starts = [int(j) for j in np.flatnonzero(inside)]
         volumes = [abs(int(v)) for v in dets]
         g = math.gcd(*volumes)
@@ -347,13 +349,12 @@ def _front_system(
     """The data of the forward sweep of :func:`geometry.counting.count_fronts`.
 
     Besides the front bits, each simplex gets the interior facets it intersects
-    improperly, from one batch of :func:`geometry.intersection.incompatibility_masks`
-    over the simplices and the facets together.
+    improperly, from one vectorized pass over the circuits
+    (:func:`geometry.intersection.incompatibility_rows`).
     """
     F = _fronts(A, fine, order, star)
-    S, m = F.simplices, len(F.simplices)
-    masks = incompatibility_masks(A, [*S, *F.facets]) if m else []
-    blocked = [masks[j] >> m for j in range(m)]
+    S = F.simplices
+    blocked = incompatibility_rows(A, S, F.facets)
     own = [tuple(_bit_positions(x)) for x in F.own]
     return FrontSystem(len(F.facets), own, blocked, F.volumes, F.starts)
 
