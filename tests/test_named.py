@@ -214,6 +214,8 @@ SPECS = [
     ("Convex:5", "convex:5", 5, 2),
     ("mother", "mother", 6, 2),
     ("simplex-product:3:2", "simplex-product:3:2", 12, 5),
+    ("star-polygon:8", "star-polygon:8:seed=0", 8, 2),
+    ("star-polygon:9:seed=1:bound=50", "star-polygon:9:seed=1:bound=50", 9, 2),
 ]
 
 
