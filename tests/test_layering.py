@@ -38,12 +38,20 @@ UPWARD: dict[str, str] = {
 
 CYCLES_ALLOWED: dict[frozenset[str], str] = {
     frozenset(
-        {"polytopes.polytope", "polytopes.orbits", "polytopes.orbit_cones", "polytopes.orbit_facets"}
+        {
+            "polytopes.polytope",
+            "polytopes.orbits",
+            "polytopes.orbit_cones",
+            "polytopes.orbit_facets",
+            "polytopes.facet_orbits",
+        }
     ): (
         "Polytope.vertex_orbits / facet_orbits are convenience methods that import polytopes.orbits "
         "lazily; orbits (with its parts orbit_cones, the integer plumbing, and orbit_facets, which "
-        "calls vertex_orbits lazily) builds on Polytope and its private row helpers (lazy imports "
-        "on both sides, so importing any of these modules alone works)"
+        "calls vertex_orbits lazily) builds on Polytope and its private row helpers; "
+        "Polytope.facet_orbits hands down-closed 0/1 point sets to polytopes.facet_orbits (the walk "
+        "on the polar about 0), which reuses the orbit plumbing (lazy imports on both sides, so "
+        "importing any of these modules alone works)"
     ),
 }
 """Import cycles tolerated inside a package, with their justification."""
