@@ -143,7 +143,7 @@ def test_random_polytopes_agree(pts: list[tuple[int, ...]], backend: str) -> Non
 )
 def test_random_h_systems_agree(rows: list[tuple[int, int, int, int]], backend: str) -> None:
     """Random H-systems in R^3: bounded, unbounded, with lines, lower-dimensional or empty."""
-    P = Polytope.from_h(("x", "y", "z"), [Constraint(r[:3], r[3]) for r in rows])
+    P = Polytope.from_h(("x", "y", "z"), [Constraint(tuple(map(F, r[:3])), F(r[3])) for r in rows])
     assert_same_vertices(P, backend)
 
 
