@@ -188,16 +188,13 @@ def evaluate(P: IntPoints) -> Evaluation:
     inner = [i for i in range(len(P)) if i not in set(H)]
     if len(inner) == 1 and len(H) == len(P) - 1:
         mwt, tris = star_mwt(P, inner[0], H)
-        pos = {tuple(t): j for j, t in enumerate(D.tris.tolist())}
-        y = np.zeros(len(D.tris))
-        y[[pos[t] for t in tris]] = 1
     else:
         from tripoly.search.gap_bb import branch_and_bound
 
         mwt, tris, _ = branch_and_bound(D)
-        pos = {tuple(t): j for j, t in enumerate(D.tris.tolist())}
-        y = np.zeros(len(D.tris))
-        y[[pos[t] for t in tris]] = 1
+    pos = {tuple(t): j for j, t in enumerate(D.tris.tolist())}
+    y = np.zeros(len(D.tris))  # the MWT triangulation as a 0/1 vector over the LP's triangles
+    y[[pos[t] for t in tris]] = 1
     ew = np.where(D.hull_row, 1.0, 0.5)
     wl = np.zeros(len(D.edges))
     np.add.at(wl, D.tri_edges.ravel(), np.repeat(x, 3) * ew[D.tri_edges.ravel()])
