@@ -14,7 +14,10 @@ algorithms point by point, edge by edge, with worklists and early exits:
 - :func:`side_lists` and :func:`lmt_fixpoint`: the LMT rule (edge or triangle version)
   run to its fixpoint by a worklist: an edge or triangle is re-examined only when a
   triangle next to it died;
-- :func:`walk`: the segment walks of :func:`formulations.mwt.walk.walk_segments`.
+- :func:`walk`: the segment walks of :func:`formulations.mwt.walk.walk_segments`;
+- :func:`lmt_tiles` and :func:`triangulation_check`
+  (:mod:`formulations.mwt.kernels_par`): the edge-level LMT rule in parallel rounds and
+  the exact triangulation check, in parallel.
 
 **Exactness.**  Every orientation and squared-length comparison is done in ``int64`` and
 the kernels are used only when all coordinate differences are below ``2^31``
@@ -61,6 +64,7 @@ from formulations.mwt.kernels_lmt import (
     triangles_signed,
     unpack_signed,
 )
+from formulations.mwt.kernels_par import lmt_tiles, triangulation_check, vertex_triangles
 from formulations.mwt.numba_support import HAVE_NUMBA, _mul_cmp, _orient, _sqd, njit
 
 __all__ = [
@@ -78,14 +82,17 @@ __all__ = [
     "diamond_survivors_parallel",
     "enabled",
     "lmt_fixpoint",
+    "lmt_tiles",
     "records_by_triangle",
     "set_threads",
     "side_lists",
     "triangles",
     "triangles_signed",
+    "triangulation_check",
     "undirected_csr",
     "unpack_signed",
     "usable",
+    "vertex_triangles",
     "walk",
     "yxy_records",
 ]

@@ -654,6 +654,11 @@ def closure(
     )
 
 
+LMT_TILES = 64
+"""Edge ranges of the parallel LMT pre-pass (:func:`formulations.mwt.kernels_par.lmt_tiles`;
+the result does not depend on it)."""
+
+
 def lmt_prepass(P: np.ndarray, grid: Grid, edges: np.ndarray, hull: np.ndarray) -> np.ndarray | None:
     """The edge-level LMT fixpoint on *all* candidate edges, before anything else: the mask
     of the survivors (``None`` without edges; the compiled kernels where they may run,
@@ -690,9 +695,9 @@ def lmt_prepass(P: np.ndarray, grid: Grid, edges: np.ndarray, hull: np.ndarray) 
     ts = _grid_triangles(kernels.triangles_signed, P, grid, edges64, np.ones(m, dtype=bool))
     start, inc = _signed_side_lists(ts, m)
     al = np.ones(m, dtype=bool)
-    kernels.lmt_fixpoint(
-        P, edges64, ts, np.ones(ts.shape[0], dtype=bool), start, inc, al, is_hull, False, True
-    )
+    # the worklist in spatial tiles on all threads, then serially across their borders
+    # (kernels_par.lmt_tiles: the same fixpoint as lmt_fixpoint for any thread count)
+    kernels.lmt_tiles(P, edges64, ts, np.ones(ts.shape[0], dtype=bool), start, inc, al, is_hull, LMT_TILES)
     return al
 
 

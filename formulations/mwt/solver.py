@@ -3,7 +3,8 @@
 Pipeline (Yousefi-Young §4 "a primary use of the heuristics"; Dickerson-Keil-Montague;
 Haas 2018 for the large-scale version):
 
-1. exact convex hull, Qhull Delaunay triangulation verified exactly, bucket grid;
+1. exact convex hull, Delaunay triangulation (Shewchuk's Triangle, :mod:`formulations.mwt.delaunay`)
+   verified exactly, bucket grid;
 2. candidate edges by the diamond test (:mod:`formulations.mwt.candidates`);
 3. the logical closure of beta-skeleton, YXY, mutual nearest neighbours, maximality,
    independence and the LMT condition (:mod:`formulations.mwt.skeleton`), then by default
@@ -61,8 +62,9 @@ from typing import Any
 
 import numpy as np
 
-from formulations.mwt.candidates import delaunay, diamond_candidates, hull_polygon
+from formulations.mwt.candidates import diamond_candidates, hull_polygon
 from formulations.mwt.conventions import GAP_RTOL, sorted_triangle_array, sorted_triangles
+from formulations.mwt.delaunay import delaunay
 from formulations.mwt.dp import triangulate_polygons_csr
 from formulations.mwt.exact import reduced_array, reduced_points, sqdist
 from formulations.mwt.faces import Faces, build_faces

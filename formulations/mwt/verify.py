@@ -54,7 +54,9 @@ def _exact_sum_abs(det: np.ndarray) -> int:
     return (hi << 32) + lo
 
 
-def check_triangulation(P: np.ndarray, tri: np.ndarray, hull: np.ndarray) -> tuple[bool, str]:
+def check_triangulation(
+    P: np.ndarray, tri: np.ndarray, hull: np.ndarray, use_kernels: bool | None = None
+) -> tuple[bool, str]:
     """Decide exactly whether ``tri`` is a spanning triangulation of the points ``P``.
 
     Parameters
@@ -62,6 +64,12 @@ def check_triangulation(P: np.ndarray, tri: np.ndarray, hull: np.ndarray) -> tup
     P : (n, 2) integer coordinates
     tri : (T, 3) point indices (any vertex order)
     hull : counter-clockwise convex hull vertex indices (verified exactly by the caller)
+    use_kernels : bool, optional
+        Conditions (1)-(4) by the parallel compiled kernel
+        (:func:`formulations.mwt.kernels_par.triangulation_check`: per point, the directed
+        edges leaving it and their reverses, no sort) where it is exact; default
+        :func:`formulations.mwt.kernels.auto` on the number of triangles.  The verdict is
+        the same; a failure may name another offending edge.
 
     Returns
     -------
@@ -76,6 +84,10 @@ def check_triangulation(P: np.ndarray, tri: np.ndarray, hull: np.ndarray) -> tup
         return False, "no triangles"
     if tri.min() < 0 or tri.max() >= n:
         return False, "a triangle has a vertex index out of range"
+    from formulations.mwt import kernels
+
+    if kernels.choose(P, T, use_kernels) and h >= 3:
+        return _check_kernel(P, tri, hull)
     a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
     det = cross(P[b, 0] - P[a, 0], P[b, 1] - P[a, 1], P[c, 0] - P[a, 0], P[c, 1] - P[a, 1])
     if (det == 0).any():
@@ -115,9 +127,14 @@ def check_triangulation(P: np.ndarray, tri: np.ndarray, hull: np.ndarray) -> tup
     if not used.all():
         i = int(np.flatnonzero(~used)[0])
         return False, f"point {i} is not a vertex of any triangle (not spanning)"
+    return _count_and_area(P, T, hull, _exact_sum_abs(det))
+
+
+def _count_and_area(P: np.ndarray, T: int, hull: np.ndarray, area: int) -> tuple[bool, str]:
+    """Conditions (4, the count) and (5) of :func:`check_triangulation`."""
+    n, h = P.shape[0], hull.size
     if 2 * n - h - 2 != T:
         return False, f"{T} triangles, but a spanning triangulation has 2n - h - 2 = {2 * n - h - 2}"
-    area = _exact_sum_abs(det)
     H = P[hull]
     x0, y0 = int(H[0, 0]), int(H[0, 1])
     hull_area = 0
@@ -128,3 +145,27 @@ def check_triangulation(P: np.ndarray, tri: np.ndarray, hull: np.ndarray) -> tup
     if area != hull_area:
         return False, f"total doubled area {area} differs from the hull's {hull_area}"
     return True, "ok"
+
+
+def _check_kernel(P: np.ndarray, tri: np.ndarray, hull: np.ndarray) -> tuple[bool, str]:
+    """:func:`check_triangulation` with conditions (1)-(4) compiled (same verdict)."""
+    from formulations.mwt import kernels_par as kp
+
+    n, h = P.shape[0], hull.size
+    nxt = np.full(n, -1, dtype=np.int64)
+    nxt[hull] = np.roll(hull, -1)
+    code, a, b, nhull, lo, hi = (int(x) for x in kp.triangulation_check(P, tri, nxt))
+    if code == kp.DEGENERATE:
+        return False, f"triangle {tri[a].tolist()} is degenerate (collinear vertices)"
+    if code == kp.DUPLICATE:
+        return False, f"directed edge {a} -> {b} occurs in two triangles (overlap)"
+    if code == kp.UNMATCHED:
+        return False, (
+            f"directed edge {a} -> {b} of a triangle is unmatched: "
+            f"2n - h - 2 = {2 * n - h - 2} triangles expected"
+        )
+    if nhull != h:
+        return False, f"only {nhull} of the {h} hull edges are triangle edges"
+    if code == kp.UNUSED:
+        return False, f"point {a} is not a vertex of any triangle (not spanning)"
+    return _count_and_area(P, tri.shape[0], hull, (hi << 32) + lo)

@@ -1,0 +1,140 @@
+"""The Delaunay triangulation of the MWT pipeline: Shewchuk's Triangle, checked exactly.
+
+The pipeline needs a triangulation of all points as the walking structure of the crossing
+queries (:mod:`formulations.mwt.walk`) and as the source of the beta-skeleton and
+mutual-nearest-neighbour candidates (edges of every Delaunay triangulation).  Only its
+being a triangulation of all points matters for soundness, and that is verified exactly
+(:func:`formulations.mwt.verify.check_triangulation`) whichever program built it; a
+triangulation that were not Delaunay would only fix fewer edges.
+
+:func:`delaunay` builds it with Triangle (Shewchuk 1996, the ``triangle`` package:
+divide and conquer with adaptive exact orientation and in-circle predicates; about 1.3 s
+at 10^6 points against 13.6 s for scipy's Qhull on the same machine) and falls back to
+Qhull (:func:`formulations.mwt.candidates.delaunay`) when the package is missing.
+The integer coordinates are below ``2^53`` (:func:`formulations.mwt.exact.reduced_array`),
+so their floats are exact and Triangle's predicates decide on the true points.
+
+>>> import numpy as np
+>>> from formulations.mwt.candidates import hull_polygon
+>>> P = np.array([[0, 0], [4, 0], [4, 3], [0, 3], [1, 1]])
+>>> H = hull_polygon(P, P.astype(float))
+>>> D = delaunay(P, P.astype(float), H)
+>>> D.tri.shape, D.edges.shape, int(D.vt_ptr[-1])
+((4, 3), (8, 2), 12)
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from formulations.mwt import kernels
+from formulations.mwt.candidates import DelaunayData
+from formulations.mwt.exact import orient
+from geometry.errors import NotInGeneralPosition, SolverFailed
+
+__all__ = ["HAVE_TRIANGLE", "delaunay", "delaunay_data"]
+
+try:  # pragma: no cover - exercised by the environment
+    import triangle as _triangle
+
+    HAVE_TRIANGLE = True
+except ImportError:  # pragma: no cover
+    HAVE_TRIANGLE = False
+
+
+def delaunay(P: np.ndarray, Pf: np.ndarray, hull: np.ndarray, backend: str | None = None) -> DelaunayData:
+    """A Delaunay triangulation of the points ``P`` (floats ``Pf``), counter-clockwise,
+    verified exactly to be a triangulation of all points with the hull ``hull``.
+
+    ``backend``: ``"triangle"`` (the default when the package is installed) or
+    ``"qhull"``.  Both give a Delaunay triangulation; with four or more cocircular points
+    they may differ, which changes no result of the pipeline (its rules are theorems about
+    the points, the triangulation only serves the queries).
+    """
+    if backend is None:
+        backend = "triangle" if HAVE_TRIANGLE else "qhull"
+    if backend == "qhull" or P.shape[0] < 3:
+        from formulations.mwt.candidates import delaunay as qhull_delaunay
+
+        return qhull_delaunay(P, Pf, hull)
+    if backend != "triangle":
+        raise ValueError(f"unknown Delaunay backend {backend!r}: use 'triangle' or 'qhull'")
+    if not HAVE_TRIANGLE:  # pragma: no cover
+        raise SolverFailed("the 'triangle' package is not installed")
+    # Q quiet, z zero-based, n neighbours (opposite each corner, -1 outside), N no node output
+    out = _triangle.triangulate({"vertices": np.ascontiguousarray(Pf, dtype=float)}, "QznN")
+    tri = np.asarray(out["triangles"], dtype=np.intp)
+    nbr = np.asarray(out["neighbors"], dtype=np.intp)
+    return delaunay_data(P, tri, nbr, hull, "Triangle's")
+
+
+def delaunay_data(
+    P: np.ndarray, tri: np.ndarray, nbr: np.ndarray, hull: np.ndarray, who: str
+) -> DelaunayData:
+    """The :class:`~formulations.mwt.candidates.DelaunayData` of the triangles ``tri`` with
+    the neighbours ``nbr`` (``nbr[t, k]`` across the edge opposite ``tri[t, k]``): turned
+    counter-clockwise by exact orientations and checked exactly to be a triangulation."""
+    from formulations.mwt.verify import check_triangulation
+
+    n = P.shape[0]
+    tri = np.array(tri, dtype=np.intp, copy=True)
+    nbr = np.array(nbr, dtype=np.intp, copy=True)
+    o = orient(P, tri[:, 0], tri[:, 1], tri[:, 2])
+    if (o == 0).any():
+        t = int(np.flatnonzero(o == 0)[0])
+        a, b, c = (int(x) for x in tri[t])
+        raise NotInGeneralPosition(
+            f"points {a}, {b}, {c} are collinear (a flat Delaunay triangle); the MWT solver "
+            "needs no three collinear points",
+            witness=(a, b, c),
+        )
+    neg = o < 0
+    del o
+    if neg.any():
+        tri[neg, 1], tri[neg, 2] = tri[neg, 2].copy(), tri[neg, 1].copy()
+        nbr[neg, 1], nbr[neg, 2] = nbr[neg, 2].copy(), nbr[neg, 1].copy()
+    rep = check_triangulation(P, tri, hull)
+    if not rep[0]:
+        raise SolverFailed(f"{who} Delaunay triangulation failed the exact check: {rep[1]}")
+    if not _neighbours_ok(tri, nbr) or int((nbr < 0).sum()) != hull.size:
+        raise SolverFailed(f"{who} Delaunay triangulation has inconsistent neighbours")
+    # each interior edge once (from its side with u < v), each hull edge once (nbr -1)
+    u = tri.ravel()
+    v = tri[:, [1, 2, 0]].ravel()
+    once = (u < v) | (nbr[:, [2, 0, 1]].ravel() < 0)
+    keys = np.sort(np.minimum(u, v)[once].astype(np.int64) * n + np.maximum(u, v)[once])
+    del u, v, once
+    edges = np.stack([keys // n, keys % n], axis=1).astype(np.intp)
+    if kernels.usable(P):
+        vt_ptr, vt_tri = kernels.vertex_triangles(tri, n)
+    else:
+        flat = tri.ravel()
+        vt_tri = (np.argsort(flat, kind="stable") // 3).astype(np.intp)
+        vt_ptr = np.zeros(n + 1, dtype=np.intp)
+        np.cumsum(np.bincount(flat, minlength=n), out=vt_ptr[1:])
+    return DelaunayData(tri, nbr, edges, keys, vt_ptr, vt_tri)
+
+
+def _neighbours_ok(tri: np.ndarray, nbr: np.ndarray) -> bool:
+    """Every neighbour ``s = nbr[t, k] >= 0`` holds the edge opposite ``tri[t, k]`` reversed
+    (the walks step through ``nbr``; a wrong entry would send them astray).  With the
+    caller's count of ``-1`` entries (the hull edges, which have no reverse in a checked
+    triangulation) every interior edge then has its true neighbour."""
+    T = tri.shape[0]
+    if nbr.shape != tri.shape or nbr.min(initial=0) < -1 or nbr.max(initial=-1) >= T:
+        return False
+    for k in range(3):
+        s = nbr[:, k]
+        has = np.flatnonzero(s >= 0)
+        u = tri[has, (k + 1) % 3]
+        v = tri[has, (k + 2) % 3]
+        S = tri[s[has]]
+        # the edge v -> u is an edge of the counter-clockwise triangle S
+        ok = (
+            ((S[:, 0] == v) & (S[:, 1] == u))
+            | ((S[:, 1] == v) & (S[:, 2] == u))
+            | ((S[:, 2] == v) & (S[:, 0] == u))
+        )
+        if not ok.all():
+            return False
+    return True

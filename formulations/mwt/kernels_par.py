@@ -1,0 +1,260 @@
+"""Parallel compiled kernels of the MWT stages after the candidates: the exact check of a
+triangulation and the edge-level LMT rule in rounds.
+
+Re-exported by :mod:`formulations.mwt.kernels` (whose docstring states the exactness
+premise: int64 coordinates with differences below ``2^31``).  Both kernels give the same
+answer for every number of threads (numba ``prange``; tested in
+``tests/test_mwt_parallel.py``).
+
+**The LMT rule in tiles** (:func:`lmt_tiles`).  The serial worklist of
+:func:`formulations.mwt.kernels_lmt.lmt_fixpoint` examines one edge at a time.  Here the
+edges are cut into contiguous ranges (spatial tiles), each range runs its own worklist in
+parallel with the others on the shared state, and the edges next to triangles that one
+range killed but another owns are examined again serially at the end.  The rule is
+monotone -- an edge unsupported by the live triangles of a state is unsupported by those
+of every smaller state, and the state only ever shrinks -- so every death is one the
+greatest fixpoint has too, whatever the interleaving, and the serial pass leaves no
+unsupported edge alive: the result is the worklist's, for every order and thread count.
+
+>>> import numpy as np
+>>> P = np.array([[0, 0], [4, 0], [4, 4], [0, 4], [1, 2]], dtype=np.int64)
+>>> T = np.array([[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]], dtype=np.int64)
+>>> nxt = np.array([1, 2, 3, 0, -1], dtype=np.int64)
+>>> int(triangulation_check(P, T, nxt)[0])
+0
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from formulations.mwt.numba_support import _orient, _sqd, njit, prange
+
+__all__ = ["lmt_tiles", "triangulation_check", "vertex_triangles"]
+
+# failure codes of :func:`triangulation_check`
+OK = 0
+DEGENERATE = 1
+DUPLICATE = 2
+UNMATCHED = 3
+HULL_MISSING = 4
+UNUSED = 5
+
+
+@njit(cache=True, parallel=True)
+def triangulation_check(P, tri, hull_next):  # type: ignore[no-untyped-def]
+    """Conditions (1)-(4) of :func:`formulations.mwt.verify.check_triangulation`, compiled,
+    plus the two halves of the exact ``sum |det|`` for (5).
+
+    ``tri`` holds indices in ``[0, n)`` (checked by the caller), ``hull_next[u]`` the next
+    counter-clockwise hull vertex of a hull vertex ``u`` (``-1`` elsewhere).  Returns
+    ``(code, a, b, hull_edges, lo, hi)``: ``code`` one of ``OK``, ``DEGENERATE``
+    (triangle ``a``), ``DUPLICATE`` / ``UNMATCHED`` (directed edge ``a -> b``, the one of
+    the smallest ``a`` then position), ``UNUSED`` (point ``a``); ``hull_edges`` the number
+    of directed edges that are hull edges; ``sum |det| = hi * 2^32 + lo``.
+    """
+    n = P.shape[0]
+    T = tri.shape[0]
+    lo = 0
+    hi = 0
+    ndeg = 0
+    ccw = np.empty((T, 3), dtype=np.int64)
+    for t in prange(T):
+        a, b, c = tri[t, 0], tri[t, 1], tri[t, 2]
+        d = (P[b, 0] - P[a, 0]) * (P[c, 1] - P[a, 1]) - (P[b, 1] - P[a, 1]) * (P[c, 0] - P[a, 0])
+        if d == 0:
+            ndeg += 1
+        if d < 0:
+            b, c = c, b
+            d = -d
+        ccw[t, 0], ccw[t, 1], ccw[t, 2] = a, b, c
+        lo += d & 0xFFFFFFFF
+        hi += d >> 32
+    if ndeg:
+        for t in range(T):
+            a, b, c = tri[t, 0], tri[t, 1], tri[t, 2]
+            if (P[b, 0] - P[a, 0]) * (P[c, 1] - P[a, 1]) == (P[b, 1] - P[a, 1]) * (P[c, 0] - P[a, 0]):
+                return DEGENERATE, t, -1, 0, 0, 0
+    ptr = np.zeros(n + 1, dtype=np.int64)
+    for t in range(T):
+        for k in range(3):
+            ptr[ccw[t, k] + 1] += 1
+    for u in range(n):
+        ptr[u + 1] += ptr[u]
+    out = np.empty(3 * T, dtype=np.int64)
+    fill = ptr[:-1].copy()
+    for t in range(T):  # serial: the order inside each list is the triangles' order
+        for k in range(3):
+            u = ccw[t, k]
+            out[fill[u]] = ccw[t, (k + 1) % 3]
+            fill[u] += 1
+    code = np.zeros(n, dtype=np.int64)
+    other = np.full(n, -1, dtype=np.int64)
+    nhull = 0
+    for u in prange(n):
+        if ptr[u + 1] == ptr[u]:
+            code[u] = UNUSED
+            continue
+        for i in range(ptr[u], ptr[u + 1]):
+            v = out[i]
+            for j in range(ptr[u], i):
+                if out[j] == v and code[u] == 0:
+                    code[u] = DUPLICATE
+                    other[u] = v
+            rev = False
+            for j in range(ptr[v], ptr[v + 1]):
+                if out[j] == u:
+                    rev = True
+                    break
+            h = hull_next[u] == v
+            if h:
+                nhull += 1
+            if not rev and not h and code[u] == 0:
+                code[u] = UNMATCHED
+                other[u] = v
+    # the first failure in the order of the numpy path's message priorities
+    for want in (DUPLICATE, UNMATCHED, UNUSED):
+        for u in range(n):
+            if code[u] == want:
+                return want, u, other[u], nhull, lo, hi
+    return OK, -1, -1, nhull, lo, hi
+
+
+@njit(cache=True, inline="always")
+def _third(edges, ts, x):  # type: ignore[no-untyped-def]
+    # the vertex opposite the edge of the packed incidence ``x = 3 t + k``
+    t = x // 3
+    y = ts[t, (x - 3 * t + 2) % 3]
+    return edges[y >> 1, y & 1]
+
+
+@njit(cache=True, inline="always")
+def _supported(P, edges, ts, tri_alive, start, inc, e):  # type: ignore[no-untyped-def]
+    # some pair of live triangles at the two sides of e is locally minimal
+    p, q = edges[e, 0], edges[e, 1]
+    for i in range(start[2 * e], start[2 * e + 1]):
+        if not tri_alive[inc[i] // 3]:
+            continue
+        rL = _third(edges, ts, inc[i])
+        for j in range(start[2 * e + 1], start[2 * e + 2]):
+            if not tri_alive[inc[j] // 3]:
+                continue
+            rR = _third(edges, ts, inc[j])
+            o1 = _orient(P, rL, rR, p)
+            o2 = _orient(P, rL, rR, q)
+            if not (o1 * o2 < 0 and _sqd(P, rL, rR) < _sqd(P, p, q)):
+                return True
+    return False
+
+
+@njit(cache=True)
+def _lmt_range(P, edges, ts, tri_alive, start, inc, al, is_hull, e0, e1, work):  # type: ignore[no-untyped-def]
+    # the edge-level worklist on the edges [e0, e1) from the worklist ``work``; a triangle
+    # death pushes its edges in the range, and records the others in the returned border
+    # list (they are re-examined by the caller)
+    size = e1 - e0
+    est = np.empty(size, dtype=np.int32)
+    einq = np.zeros(size, dtype=np.bool_)
+    ne = 0
+    for x in range(work.shape[0] - 1, -1, -1):
+        e = work[x]
+        if al[e] and not is_hull[e] and not einq[e - e0]:
+            est[ne] = e
+            einq[e - e0] = True
+            ne += 1
+    border = np.empty(64, dtype=np.int32)
+    nb = 0
+    while ne > 0:
+        ne -= 1
+        e = est[ne]
+        einq[e - e0] = False
+        if not al[e] or _supported(P, edges, ts, tri_alive, start, inc, e):
+            continue
+        al[e] = False
+        for i in range(start[2 * e], start[2 * e + 2]):
+            t = inc[i] // 3
+            if not tri_alive[t]:
+                continue
+            tri_alive[t] = False
+            for k in range(3):
+                f = ts[t, k] >> 1
+                if not al[f] or is_hull[f]:
+                    continue
+                if e0 <= f < e1:
+                    if not einq[f - e0]:
+                        est[ne] = f
+                        einq[f - e0] = True
+                        ne += 1
+                else:
+                    if nb == border.shape[0]:
+                        grown = np.empty(2 * nb, dtype=np.int32)
+                        grown[:nb] = border
+                        border = grown
+                    border[nb] = f
+                    nb += 1
+    return border[:nb].copy()
+
+
+@njit(cache=True, parallel=True)
+def lmt_tiles(P, edges, ts, tri_alive, start, inc, al, is_hull, blocks):  # type: ignore[no-untyped-def]
+    """The edge-level LMT rule to its greatest fixpoint: the worklist on ``blocks``
+    contiguous ranges of edge ids in parallel (the edges are sorted by their first point,
+    and the points follow a Z-curve, so a range is a spatial tile), then one serial
+    worklist on the edges next to triangles that died in another range.
+
+    ``al`` and ``tri_alive`` (the triangles ``ts`` with the side lists ``start, inc`` of
+    :func:`~formulations.mwt.kernels_lmt.side_lists`) are updated in place as by
+    ``lmt_fixpoint(..., tri_mode=False, full=True)``; returns the length of the serial
+    worklist.  Soundness and completeness (module docstring): every death is decided on a
+    state that only ever loses triangles, so it is a death of the greatest fixpoint (a
+    triangle read alive while another range kills it only delays a death); an edge whose
+    support changed was re-examined after the change by its own range, or was put on the
+    serial worklist by the range that killed the triangle.  Hence the result is the
+    worklist's for every number of threads and blocks.
+    """
+    m = edges.shape[0]
+    T = ts.shape[0]
+    for t in prange(T):
+        if tri_alive[t] and not (al[ts[t, 0] >> 1] and al[ts[t, 1] >> 1] and al[ts[t, 2] >> 1]):
+            tri_alive[t] = False
+    nblk = max(1, min(blocks, m))
+    borders = [np.empty(0, dtype=np.int32)] * nblk
+    for b in prange(nblk):
+        e0 = b * m // nblk
+        e1 = (b + 1) * m // nblk
+        borders[b] = _lmt_range(
+            P, edges, ts, tri_alive, start, inc, al, is_hull, e0, e1, np.arange(e0, e1).astype(np.int32)
+        )
+    total = 0
+    for b in range(nblk):
+        total += borders[b].shape[0]
+    work = np.empty(total, dtype=np.int32)
+    k = 0
+    for b in range(nblk):
+        nb = borders[b].shape[0]
+        work[k : k + nb] = borders[b]
+        k += nb
+    work = np.sort(work)
+    _lmt_range(P, edges, ts, tri_alive, start, inc, al, is_hull, 0, m, work)
+    return total
+
+
+@njit(cache=True)
+def vertex_triangles(tri, n):  # type: ignore[no-untyped-def]
+    """The CSR ``(ptr, vt)`` of the triangles at each point, each list in increasing
+    triangle order (a counting sort: the stable argsort of ``tri.ravel()`` divided by 3)."""
+    T = tri.shape[0]
+    ptr = np.zeros(n + 1, dtype=np.int64)
+    for t in range(T):
+        for k in range(3):
+            ptr[tri[t, k] + 1] += 1
+    for u in range(n):
+        ptr[u + 1] += ptr[u]
+    vt = np.empty(3 * T, dtype=np.int64)
+    fill = ptr[:-1].copy()
+    for t in range(T):
+        for k in range(3):
+            u = tri[t, k]
+            vt[fill[u]] = t
+            fill[u] += 1
+    return ptr, vt
