@@ -151,3 +151,47 @@ def test_tiled_lmt_matches_the_serial_worklist(seed: int) -> None:
                 assert np.array_equal(ta, ref_t), (threads, blocks)
         finally:
             kernels.set_threads(None)
+
+
+@pytest.mark.parametrize("bound", [2**27, 40])
+def test_nearest_incident_matches_numpy(bound: int) -> None:
+    from formulations.mwt.exact import sqdist
+    from formulations.mwt.skeleton import _nearest_incident
+
+    rng = np.random.default_rng(4)
+    P = np.unique(rng.integers(0, bound, size=(900, 2)), axis=0).astype(np.int64)
+    n = P.shape[0]
+    i, j = np.triu_indices(n, 1)
+    pick = rng.random(i.size) < 8 / n
+    E = np.stack([i[pick], j[pick]], axis=1).astype(np.int64)
+    ref = _nearest_incident(P, E, sqdist(P, E[:, 0], E[:, 1]), n)
+    got = kernels.nearest_incident(P, E, n)
+    assert np.array_equal(ref, got)
+    if bound < 100:  # small coordinates: equal lengths occur, and a tie means no nearest
+        assert (ref == -1).sum() > (np.bincount(E.ravel(), minlength=n) == 0).sum()
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_vertex_fans_are_the_exact_ccw_order(threads: int) -> None:
+    from formulations.mwt.faces import _angles, _misordered_vertices
+
+    kernels.set_threads(threads)
+    try:
+        P = _uniform(3000, 12, 2**16)
+        Pf = P.astype(float)
+        D = delaunay(P, Pf, hull_polygon(P, Pf))
+        E = D.edges
+        hu = np.concatenate([E[:, 0], E[:, 1]]).astype(np.int64)
+        hv = np.concatenate([E[:, 1], E[:, 0]]).astype(np.int64)
+        ptr, out = kernels.vertex_fans(P, hu, hv, P.shape[0])
+        assert np.array_equal(ptr[1:] - ptr[:-1], np.bincount(hu, minlength=P.shape[0]))
+        assert np.array_equal(hu[out], np.sort(hu))
+        assert _misordered_vertices(P, hu, hv, out).size == 0  # exact order in every fan
+        order = np.lexsort((_angles(P, hu, hv), hu))
+        bad = _misordered_vertices(P, hu, hv, order)
+        same = np.ones(P.shape[0], dtype=bool)
+        same[bad] = False
+        fine = same[hu[order]]
+        assert np.array_equal(order[fine], out[fine])  # the float order where it is right
+    finally:
+        kernels.set_threads(None)

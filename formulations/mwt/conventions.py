@@ -22,6 +22,10 @@ def sorted_triangle_array(tri: np.ndarray) -> np.ndarray:
     t = np.sort(np.asarray(tri).reshape(-1, 3), axis=1).astype(
         np.int32 if tri.size and tri.max() < 2**31 else np.int64
     )
+    b = int(t.max()) + 1 if t.size else 1
+    if b < 2**21:  # one int64 key per row (b^3 < 2^63): a single sort instead of a lexsort
+        k = (t[:, 0].astype(np.int64) * b + t[:, 1].astype(np.int64)) * b + t[:, 2].astype(np.int64)
+        return t[np.argsort(k)]
     return t[np.lexsort((t[:, 2], t[:, 1], t[:, 0]))]
 
 

@@ -96,7 +96,11 @@ def delaunay_data(
     rep = check_triangulation(P, tri, hull)
     if not rep[0]:
         raise SolverFailed(f"{who} Delaunay triangulation failed the exact check: {rep[1]}")
-    if not _neighbours_ok(tri, nbr) or int((nbr < 0).sum()) != hull.size:
+    if kernels.usable(P) and nbr.shape == tri.shape:
+        good, free = kernels.neighbours_consistent(tri, nbr)
+    else:
+        good, free = _neighbours_ok(tri, nbr), int((nbr < 0).sum())
+    if not good or int(free) != hull.size:
         raise SolverFailed(f"{who} Delaunay triangulation has inconsistent neighbours")
     # each interior edge once (from its side with u < v), each hull edge once (nbr -1)
     u = tri.ravel()

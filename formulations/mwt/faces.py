@@ -247,11 +247,17 @@ def build_faces(P: np.ndarray, edges: np.ndarray) -> Faces:
     hu[0::2], hv[0::2] = E[:, 0], E[:, 1]
     hu[1::2], hv[1::2] = E[:, 1], E[:, 0]
     ang = _angles(P, hu, hv)
-    order = np.lexsort((ang, hu))
-    badv = _misordered_vertices(P, hu, hv, order)
-    out_ptr = np.zeros(n + 1, dtype=np.int64)
-    np.cumsum(np.bincount(hu, minlength=n), out=out_ptr[1:])
-    out_he = order.astype(np.intp, copy=False)  # order is not read again
+    if k >= kernels.AUTO_MIN_WORK and kernels.usable(P):
+        # the same exact counter-clockwise fans, compiled and in parallel (no lexsort)
+        out_ptr, out_he = kernels.vertex_fans(P, hu, hv, n)
+        badv: np.ndarray = np.zeros(0, dtype=np.intp)
+    else:
+        order = np.lexsort((ang, hu))
+        badv = _misordered_vertices(P, hu, hv, order)
+        out_ptr = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(np.bincount(hu, minlength=n), out=out_ptr[1:])
+        out_he = order.astype(np.intp, copy=False)  # order is not read again
+        del order
     for v in badv.tolist():
         a, b = int(out_ptr[v]), int(out_ptr[v + 1])
         hs = out_he[a:b].tolist()
@@ -266,8 +272,7 @@ def build_faces(P: np.ndarray, edges: np.ndarray) -> Faces:
     twin = np.arange(2 * k) ^ 1
     # next(u->v) = the half-edge leaving v just clockwise of v->u
     tp = pos[twin]
-    v = hv
-    prev = np.where(tp == out_ptr[v], out_ptr[v + 1] - 1, tp - 1)
+    prev = np.where(tp == out_ptr[hv], out_ptr[hv + 1] - 1, tp - 1)
     nxt = out_he[prev]
     del pos, twin, tp, prev
     kern = kernels.enabled() and k >= kernels.AUTO_MIN_WORK

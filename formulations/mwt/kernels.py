@@ -64,7 +64,14 @@ from formulations.mwt.kernels_lmt import (
     triangles_signed,
     unpack_signed,
 )
-from formulations.mwt.kernels_par import lmt_tiles, triangulation_check, vertex_triangles
+from formulations.mwt.kernels_par import (
+    lmt_tiles,
+    nearest_incident,
+    neighbours_consistent,
+    triangulation_check,
+    vertex_fans,
+    vertex_triangles,
+)
 from formulations.mwt.numba_support import HAVE_NUMBA, _mul_cmp, _orient, _sqd, njit
 
 __all__ = [
@@ -83,6 +90,8 @@ __all__ = [
     "enabled",
     "lmt_fixpoint",
     "lmt_tiles",
+    "nearest_incident",
+    "neighbours_consistent",
     "records_by_triangle",
     "set_threads",
     "side_lists",
@@ -92,6 +101,7 @@ __all__ = [
     "undirected_csr",
     "unpack_signed",
     "usable",
+    "vertex_fans",
     "vertex_triangles",
     "walk",
     "yxy_records",

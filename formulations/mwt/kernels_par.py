@@ -30,7 +30,14 @@ import numpy as np
 
 from formulations.mwt.numba_support import _orient, _sqd, njit, prange
 
-__all__ = ["lmt_tiles", "triangulation_check", "vertex_triangles"]
+__all__ = [
+    "lmt_tiles",
+    "nearest_incident",
+    "neighbours_consistent",
+    "triangulation_check",
+    "vertex_fans",
+    "vertex_triangles",
+]
 
 # failure codes of :func:`triangulation_check`
 OK = 0
@@ -258,3 +265,97 @@ def vertex_triangles(tri, n):  # type: ignore[no-untyped-def]
             vt[fill[u]] = t
             fill[u] += 1
     return ptr, vt
+
+
+@njit(cache=True)
+def nearest_incident(P, E, n):  # type: ignore[no-untyped-def]
+    """For each point the id of its unique shortest incident edge of ``E`` (exact int64
+    squared lengths; ``-1`` for a tie or no edge) -- the per-vertex minimum of
+    :func:`formulations.mwt.skeleton.mutual_nearest_neighbours` in one pass."""
+    best = np.full(n, -1, dtype=np.int64)
+    blen = np.full(n, -1, dtype=np.int64)
+    tie = np.zeros(n, dtype=np.bool_)
+    for e in range(E.shape[0]):
+        a, b = E[e, 0], E[e, 1]
+        d2 = _sqd(P, a, b)
+        for v in (a, b):
+            if blen[v] < 0 or blen[v] > d2:
+                blen[v] = d2
+                best[v] = e
+                tie[v] = False
+            elif blen[v] == d2:
+                tie[v] = True
+    for v in range(n):
+        if tie[v]:
+            best[v] = -1
+    return best
+
+
+@njit(cache=True, parallel=True)
+def neighbours_consistent(tri, nbr):  # type: ignore[no-untyped-def]
+    """Whether every ``s = nbr[t, k] >= 0`` holds the edge opposite ``tri[t, k]`` reversed
+    (``tri`` counter-clockwise), and the number of ``-1`` entries."""
+    T = tri.shape[0]
+    bad = 0
+    free = 0
+    for t in prange(T):
+        for k in range(3):
+            s = nbr[t, k]
+            if s < 0:
+                free += 1
+                continue
+            if s >= T:
+                bad += 1
+                continue
+            u = tri[t, (k + 1) % 3]
+            v = tri[t, (k + 2) % 3]
+            ok = False
+            for j in range(3):
+                if tri[s, j] == v and tri[s, (j + 1) % 3] == u:
+                    ok = True
+            if not ok:
+                bad += 1
+    return bad == 0, free
+
+
+@njit(cache=True, inline="always")
+def _before(P, u, a, b):  # type: ignore[no-untyped-def]
+    # the direction u -> a strictly before u -> b counter-clockwise from the +x axis
+    ax = P[a, 0] - P[u, 0]
+    ay = P[a, 1] - P[u, 1]
+    bx = P[b, 0] - P[u, 0]
+    by = P[b, 1] - P[u, 1]
+    ha = 0 if (ay > 0 or (ay == 0 and ax > 0)) else 1
+    hb = 0 if (by > 0 or (by == 0 and bx > 0)) else 1
+    if ha != hb:
+        return ha < hb
+    return ax * by - ay * bx > 0
+
+
+@njit(cache=True, parallel=True)
+def vertex_fans(P, hu, hv, n):  # type: ignore[no-untyped-def]
+    """The half-edges ``hu[x] -> hv[x]`` leaving each point in exact counter-clockwise
+    order from the ``+x`` direction: ``(ptr, out)``, ``out[ptr[u]:ptr[u + 1]]`` the fan of
+    ``u`` (a counting sort by ``hu``, then an insertion sort per point with exact int64
+    orientations, in parallel over the points)."""
+    k2 = hu.shape[0]
+    ptr = np.zeros(n + 1, dtype=np.int64)
+    for x in range(k2):
+        ptr[hu[x] + 1] += 1
+    for u in range(n):
+        ptr[u + 1] += ptr[u]
+    out = np.empty(k2, dtype=np.int64)
+    fill = ptr[:-1].copy()
+    for x in range(k2):
+        u = hu[x]
+        out[fill[u]] = x
+        fill[u] += 1
+    for u in prange(n):
+        for i in range(ptr[u] + 1, ptr[u + 1]):
+            x = out[i]
+            j = i - 1
+            while j >= ptr[u] and _before(P, u, hv[x], hv[out[j]]):
+                out[j + 1] = out[j]
+                j -= 1
+            out[j + 1] = x
+    return ptr, out

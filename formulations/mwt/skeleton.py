@@ -153,6 +153,28 @@ def mutual_nearest_neighbours(P: np.ndarray, E: np.ndarray, grid: Grid | None = 
     """
     n = P.shape[0]
     L = sqdist(P, E[:, 0], E[:, 1])
+    if kernels.choose(P, E.shape[0], None):  # the same per-vertex minimum, one pass
+        best = kernels.nearest_incident(P, np.ascontiguousarray(E, dtype=np.int64), n)
+    else:
+        best = _nearest_incident(P, E, L, n)
+    eid = np.arange(E.shape[0])
+    mask = (best[E[:, 0]] == eid) & (best[E[:, 1]] == eid)
+    if grid is not None and mask.any():
+        ids = np.flatnonzero(mask)
+        for end in (0, 1):
+            p, q = E[ids, end], E[ids, 1 - end]
+            r = np.sqrt(np.asarray(L[ids], dtype=float)) * (1 + 1e-9) + 1.0
+            Pf = P.astype(float)
+            qi, z = grid.box_points(Pf[p, 0] - r, Pf[p, 1] - r, Pf[p, 0] + r, Pf[p, 1] + r)
+            keep = (z != p[qi]) & (z != q[qi])
+            qi, z = qi[keep], z[keep]
+            closer = np.asarray(sqdist(P, p[qi], z) <= L[ids][qi], dtype=bool)
+            mask[ids[unique_ints(qi[closer])]] = False
+    return mask
+
+
+def _nearest_incident(P: np.ndarray, E: np.ndarray, L: np.ndarray, n: int) -> np.ndarray:
+    """The id of each point's unique shortest incident edge (``-1``: a tie or none)."""
     best = np.full(n, -1)
     ends = np.concatenate([E[:, 0], E[:, 1]])
     ids = np.concatenate([np.arange(E.shape[0]), np.arange(E.shape[0])])
@@ -172,20 +194,7 @@ def mutual_nearest_neighbours(P: np.ndarray, E: np.ndarray, grid: Grid | None = 
     has2[has2] &= e_sorted[second[has2]] == v[has2]
     unique[has2] = Lall[o[first[has2]]] != Lall[o[second[has2]]]
     best[v[unique]] = best_id[unique]
-    eid = np.arange(E.shape[0])
-    mask = (best[E[:, 0]] == eid) & (best[E[:, 1]] == eid)
-    if grid is not None and mask.any():
-        ids = np.flatnonzero(mask)
-        for end in (0, 1):
-            p, q = E[ids, end], E[ids, 1 - end]
-            r = np.sqrt(np.asarray(L[ids], dtype=float)) * (1 + 1e-9) + 1.0
-            Pf = P.astype(float)
-            qi, z = grid.box_points(Pf[p, 0] - r, Pf[p, 1] - r, Pf[p, 0] + r, Pf[p, 1] + r)
-            keep = (z != p[qi]) & (z != q[qi])
-            qi, z = qi[keep], z[keep]
-            closer = np.asarray(sqdist(P, p[qi], z) <= L[ids][qi], dtype=bool)
-            mask[ids[unique_ints(qi[closer])]] = False
-    return mask
+    return best
 
 
 # ------------------------------------------------------------------------------ triangles

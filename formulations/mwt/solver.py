@@ -309,7 +309,7 @@ def solve_mwt(
     if isinstance(A, np.ndarray):
         arr: np.ndarray | None = A
         try:
-            reduced_array(A)  # validate now: shape, dtype, duplicates
+            reduced = reduced_array(A)  # validate now: shape, dtype, duplicates (kept)
         except InvalidConfiguration as err:
             if "too large" not in str(err) or A.shape[0] > BIG_COORDINATE_MAX_N:
                 raise
@@ -322,7 +322,7 @@ def solve_mwt(
         arr = None
     if arr is not None:
         return _pipeline(
-            arr, arr, formulation, lp_only, progress, heuristics, nemhauser_trotter, lmt, triangles
+            arr, arr, formulation, lp_only, progress, heuristics, nemhauser_trotter, lmt, triangles, reduced
         )
     assert isinstance(A, PointConfiguration)
     if objective != "weight":
@@ -347,9 +347,11 @@ def _pipeline(
     nemhauser_trotter: bool,
     lmt: str,
     triangles: str,
+    reduced: tuple[np.ndarray, int] | None = None,
 ) -> dict[str, Any]:
     """The body of :func:`solve_mwt` for the weight objective (``arr``: the points as an
-    integer array, already validated; ``A`` is then the same array)."""
+    integer array, already validated; ``A`` is then the same array; ``reduced``: its
+    :func:`~formulations.mwt.exact.reduced_array`, if computed)."""
     t_start = time.perf_counter()
     c_start = time.process_time()
     if formulation not in (None, "faces", "triangle", "edge"):
@@ -388,7 +390,7 @@ def _pipeline(
     t = time.perf_counter()
     try:
         if arr is not None:
-            P, g = reduced_array(arr)
+            P, g = reduced if reduced is not None else reduced_array(arr)
             scale = Fraction(1, g)
         else:
             assert isinstance(A, PointConfiguration)
