@@ -195,3 +195,35 @@ def test_vertex_fans_are_the_exact_ccw_order(threads: int) -> None:
         assert np.array_equal(order[fine], out[fine])  # the float order where it is right
     finally:
         kernels.set_threads(None)
+
+
+def test_prepass_triangles_serve_the_closure() -> None:
+    from formulations.mwt.kernels_lmt import unpack_signed
+    from formulations.mwt.skeleton import closure, lmt_prepass
+    from formulations.mwt.walk import walk_segments
+
+    P = _uniform(3000, 13)
+    Pf = P.astype(float)
+    H = hull_polygon(P, Pf)
+    G = Grid(P)
+    C = diamond_candidates(P, Pf, H, G)
+    keep, ts = lmt_prepass(P, G, C.edges, H, keep_triangles=True)
+    assert np.array_equal(keep, lmt_prepass(P, G, C.edges, H))
+    E = C.edges[keep]
+    # the kept triangles are exactly a new enumeration over the survivors, in its order
+    fresh = _grid_triangles(
+        kernels.triangles_signed,
+        P,
+        G,
+        np.ascontiguousarray(E, dtype=np.int64),
+        np.ones(E.shape[0], dtype=bool),
+    )
+    assert np.array_equal(ts, fresh)
+    tri, _te = unpack_signed(E, ts)
+    assert (np.diff(np.sort(tri, axis=1)[:, 0]) >= 0).all()
+    D = delaunay(P, Pf, H)
+    for lmt in ("edge", "advanced"):
+        a = closure(P, D, G, E, None, walk_segments(P, D, E), H, lmt=lmt)
+        b = closure(P, D, G, E, None, walk_segments(P, D, E), H, lmt=lmt, triangles=ts)
+        assert np.array_equal(a.alive, b.alive) and np.array_equal(a.fixed_in, b.fixed_in)
+        assert a.reason_in == b.reason_in and a.reason_out == b.reason_out and a.rounds == b.rounds

@@ -34,6 +34,7 @@ __all__ = [
     "lmt_tiles",
     "nearest_incident",
     "neighbours_consistent",
+    "renumber_signed",
     "triangulation_check",
     "vertex_fans",
     "vertex_triangles",
@@ -359,3 +360,23 @@ def vertex_fans(P, hu, hv, n):  # type: ignore[no-untyped-def]
                 j -= 1
             out[j + 1] = x
     return ptr, out
+
+
+@njit(cache=True)
+def renumber_signed(ts, keep, new_id):  # type: ignore[no-untyped-def]
+    """The signed triangles ``ts[keep]`` with each edge id ``e`` replaced by
+    ``new_id[e]`` (side bits kept), in their order."""
+    T = ts.shape[0]
+    k = 0
+    for t in range(T):
+        if keep[t]:
+            k += 1
+    out = np.empty((k, 3), dtype=np.int32)
+    k = 0
+    for t in range(T):
+        if keep[t]:
+            for j in range(3):
+                x = ts[t, j]
+                out[k, j] = 2 * new_id[x >> 1] + (x & 1)
+            k += 1
+    return out

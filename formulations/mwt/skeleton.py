@@ -411,6 +411,7 @@ def closure(
     lmt: str = "edge",
     use_kernels: bool | None = None,
     consume_walk: bool = False,
+    triangles: np.ndarray | None = None,
 ) -> Skeleton:
     """The logical closure of the Yousefi-Young §4 rules on the candidate edges.
 
@@ -437,6 +438,11 @@ def closure(
         closure's own structures (the pipeline: the records of 10^6 points are ~1 GB);
         ``walk`` keeps only ``valid``, ``is_dt`` and ``dt_edge`` then, and the arrays of
         ``D`` are released after the mutual-nearest-neighbour test (~0.25 GB).
+    triangles : optional signed triangles (:mod:`formulations.mwt.kernels_lmt`) over
+        ``edges`` holding every empty candidate triangle of the edges (e.g. those of
+        :func:`lmt_prepass` with ``keep_triangles``); with the kernels the LMT rule takes
+        those whose three edges are alive instead of enumerating them again (the same
+        triangles in the same order: both are in lexicographic order of the vertices).
     """
     n = P.shape[0]
     m = edges.shape[0]
@@ -558,7 +564,16 @@ def closure(
                 break
             continue
         if pairs is None:
-            if kern:  # signed edge ids only (kernels_lmt): no vertex triples
+            if kern and triangles is not None:  # the given triangles of the live edges
+                live3 = (
+                    alive[triangles[:, 0] >> 1] & alive[triangles[:, 1] >> 1] & alive[triangles[:, 2] >> 1]
+                )
+                ts = np.ascontiguousarray(triangles[live3], dtype=np.int32)
+                del live3
+                triangles = None
+                pairs = _signed_side_lists(ts, m)
+                tri_alive = np.ones(ts.shape[0], dtype=bool)
+            elif kern:  # signed edge ids only (kernels_lmt): no vertex triples
                 ts = _grid_triangles(
                     kernels.triangles_signed, P, grid, edges64, np.ascontiguousarray(alive, dtype=bool)
                 )
@@ -668,7 +683,9 @@ LMT_TILES = 64
 the result does not depend on it)."""
 
 
-def lmt_prepass(P: np.ndarray, grid: Grid, edges: np.ndarray, hull: np.ndarray) -> np.ndarray | None:
+def lmt_prepass(
+    P: np.ndarray, grid: Grid, edges: np.ndarray, hull: np.ndarray, keep_triangles: bool = False
+) -> Any:
     """The edge-level LMT fixpoint on *all* candidate edges, before anything else: the mask
     of the survivors (``None`` without edges; the compiled kernels where they may run,
     else the numpy twin, so both paths close the same edges with the same counts).
@@ -681,6 +698,12 @@ def lmt_prepass(P: np.ndarray, grid: Grid, edges: np.ndarray, hull: np.ndarray) 
     while the ~2.7 * 10^7 candidate triangles exist.  An edge through a point has no
     empty triangle (emptiness is closed), so it dies here unless it is a hull edge (the
     walk of the survivors still checks every edge).
+
+    With ``keep_triangles`` the result is ``(keep, ts)``: ``ts`` the signed triangles
+    (:mod:`formulations.mwt.kernels_lmt`) whose three edges survive, renumbered to the
+    surviving edges ``edges[keep]`` -- every empty candidate triangle of the survivors,
+    in the order of a new enumeration (``None`` on the numpy path), for
+    :func:`closure`'s ``triangles``.
     """
     n, m = P.shape[0], edges.shape[0]
     if m == 0:
@@ -699,15 +722,21 @@ def lmt_prepass(P: np.ndarray, grid: Grid, edges: np.ndarray, hull: np.ndarray) 
         tri, te = candidate_triangles(P, grid, edges, keys, ones, use_kernels=False)
         pairs = _lm_pairs(P, edges, tri, te, m)
         tri_alive = np.ones(tri.shape[0], dtype=bool)
-        return ~_lmt_fixpoint(edges, tri, te, tri_alive, pairs, ones, is_hull, m, "edge")
+        kept = ~_lmt_fixpoint(edges, tri, te, tri_alive, pairs, ones, is_hull, m, "edge")
+        return (kept, None) if keep_triangles else kept
     del keys
     ts = _grid_triangles(kernels.triangles_signed, P, grid, edges64, np.ones(m, dtype=bool))
     start, inc = _signed_side_lists(ts, m)
     al = np.ones(m, dtype=bool)
+    tri_alive = np.ones(ts.shape[0], dtype=bool)
     # the worklist in spatial tiles on all threads, then serially across their borders
     # (kernels_par.lmt_tiles: the same fixpoint as lmt_fixpoint for any thread count)
-    kernels.lmt_tiles(P, edges64, ts, np.ones(ts.shape[0], dtype=bool), start, inc, al, is_hull, LMT_TILES)
-    return al
+    kernels.lmt_tiles(P, edges64, ts, tri_alive, start, inc, al, is_hull, LMT_TILES)
+    if not keep_triangles:
+        return al
+    del start, inc
+    new_id = np.cumsum(al, dtype=np.int64) - 1  # survivor ids (the caller keeps edges[al])
+    return al, kernels.renumber_signed(ts, tri_alive, new_id)
 
 
 def _signed_side_lists(ts: np.ndarray, m: int) -> tuple[np.ndarray, np.ndarray]:

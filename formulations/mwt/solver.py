@@ -418,6 +418,7 @@ def _pipeline(
     D = None if prepass else delaunay(P, Pf, H)  # after the LMT pre-pass (memory)
     t = tick("hull_grid" if prepass else "hull_delaunay_grid", t)
     pre_killed = 0
+    pre_tri = None  # the pre-pass's triangles of the survivors, for the closure
     if "diamond" in heur:
         C = diamond_candidates(P, Pf, H, grid)
         edges, keys = C.edges, C.keys
@@ -426,11 +427,12 @@ def _pipeline(
         if prepass:
             del keys
             t = tick("candidates", t)
-            keep = lmt_prepass(P, grid, edges, H)
-            if keep is not None:
+            got = lmt_prepass(P, grid, edges, H, keep_triangles=True)
+            if got is not None:
+                keep, pre_tri = got
                 pre_killed = int(keep.size - keep.sum())
                 edges = edges[keep]
-                del keep
+                del keep, got
             keys = edges[:, 0].astype(np.int64) * n + edges[:, 1]
             t = tick("lmt_prepass", t)
             D = delaunay(P, Pf, H)
@@ -450,7 +452,10 @@ def _pipeline(
     W = walk_segments(P, D, edges)
     t = tick("walk", t)
     del keys  # recomputed by the closure when needed (memory)
-    S = closure(P, D, grid, edges, None, W, H, heuristics=tuple(heur), lmt=lmt, consume_walk=True)
+    S = closure(
+        P, D, grid, edges, None, W, H, heuristics=tuple(heur), lmt=lmt, consume_walk=True, triangles=pre_tri
+    )
+    del pre_tri
     del W, D  # the walk records and the Delaunay structure are consumed: release them
     t = tick("skeleton", t)
     F = build_faces(P, edges[S.fixed_in])
