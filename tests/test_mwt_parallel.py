@@ -227,3 +227,38 @@ def test_prepass_triangles_serve_the_closure() -> None:
         b = closure(P, D, G, E, None, walk_segments(P, D, E), H, lmt=lmt, triangles=ts)
         assert np.array_equal(a.alive, b.alive) and np.array_equal(a.fixed_in, b.fixed_in)
         assert a.reason_in == b.reason_in and a.reason_out == b.reason_out and a.rounds == b.rounds
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_compiled_dp_matches_numpy(threads: int) -> None:
+    from formulations.mwt.dp import triangulate_polygons_csr
+
+    rng = np.random.default_rng(21)
+    sizes = rng.integers(3, 14, size=300)
+    ptr = np.zeros(sizes.size + 1, dtype=np.int64)
+    np.cumsum(sizes, out=ptr[1:])
+    verts = rng.permutation(int(ptr[-1])).astype(np.int64)
+    df, di, dj = [], [], []
+    for f, k in enumerate(sizes.tolist()):
+        for i in range(k):
+            for j in range(i + 2, k):
+                if (i, j) != (0, k - 1) and (rng.random() < 0.8 or j == i + 2):
+                    df.append(f)
+                    di.append(i)
+                    dj.append(j)
+    dl = rng.random(len(df)) * 100
+    args = (ptr, verts, np.array(df), np.array(di), np.array(dj), dl)
+    kernels.set_threads(threads)
+    try:
+        tn, cn, en = triangulate_polygons_csr(*args, use_kernels=False)
+        tk, ck, ek = triangulate_polygons_csr(*args, use_kernels=True)
+    finally:
+        kernels.set_threads(None)
+    assert np.array_equal(cn, ck) and np.array_equal(en, ek)  # the same floats
+    assert tn.shape == tk.shape == (int((sizes - 2).sum()), 3)
+    assert sorted(map(tuple, tn.tolist())) == sorted(map(tuple, tk.tolist()))
+    none = np.zeros(0, dtype=np.int64)
+    bad = (np.array([0, 5]), verts[:5], none, none, none, np.zeros(0))  # a pentagon, no chords
+    for uk in (False, True):
+        with pytest.raises(SolverFailed, match="no triangulation"):
+            triangulate_polygons_csr(*bad, use_kernels=uk)

@@ -85,8 +85,17 @@ def triangulate_polygons_csr(
     diag_i: np.ndarray,
     diag_j: np.ndarray,
     diag_len: np.ndarray,
+    use_kernels: bool | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """:func:`triangulate_polygons` with the polygons in CSR form ``verts[ptr[f]:ptr[f+1]]``."""
+    """:func:`triangulate_polygons` with the polygons in CSR form ``verts[ptr[f]:ptr[f+1]]``.
+
+    With ``use_kernels`` (default: :func:`formulations.mwt.kernels.auto` on the number of
+    polygons) the DP runs compiled, in parallel over the polygons
+    (:func:`formulations.mwt.kernels_par.polygon_dp`): the same float operations, so the
+    same costs and the same triangles (in another order).
+    """
+    from formulations.mwt import kernels
+
     F = ptr.size - 1
     cost = np.zeros(F)
     err = np.zeros(F)
@@ -98,6 +107,20 @@ def triangulate_polygons_csr(
     dl = np.asarray(diag_len, dtype=float)
     order = np.argsort(df, kind="stable")
     df, di, dj, dl = df[order], di[order], dj[order], dl[order]
+    if F and (sizes >= 3).all() and kernels.choose(np.zeros((0, 2)), F, use_kernels, integer=False):
+        dptr = np.zeros(F + 1, dtype=np.int64)
+        np.cumsum(np.bincount(df, minlength=F), out=dptr[1:])
+        tri, cost, ok = kernels.polygon_dp(
+            np.asarray(ptr, dtype=np.int64), np.asarray(verts, dtype=np.int64), dptr, di, dj, dl
+        )
+        if not ok.all():
+            f = int(np.flatnonzero(~ok)[0])
+            raise SolverFailed(
+                f"polygon {verts[ptr[f] : ptr[f + 1]].tolist()} has no triangulation by allowed chords"
+            )
+        big = sizes > 3
+        err[big] = 2 * (sizes[big] + 2) * _U * cost[big] / (1 - 2 * (sizes[big] + 2) * _U)
+        return tri, cost, err
     for k in np.unique(sizes).tolist():
         faces = np.flatnonzero(sizes == k)
         V = verts[ptr[faces][:, None] + np.arange(k)[None, :]]

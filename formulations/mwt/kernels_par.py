@@ -34,6 +34,7 @@ __all__ = [
     "lmt_tiles",
     "nearest_incident",
     "neighbours_consistent",
+    "polygon_dp",
     "renumber_signed",
     "triangulation_check",
     "vertex_fans",
@@ -380,3 +381,70 @@ def renumber_signed(ts, keep, new_id):  # type: ignore[no-untyped-def]
                 out[k, j] = 2 * new_id[x >> 1] + (x & 1)
             k += 1
     return out
+
+
+@njit(cache=True, parallel=True)
+def polygon_dp(ptr, verts, dptr, di, dj, dl):  # type: ignore[no-untyped-def]
+    """The minimum-weight triangulation DP of every polygon ``verts[ptr[f]:ptr[f+1]]``
+    with the allowed diagonals ``di, dj, dl`` of polygon ``f`` at ``dptr[f]:dptr[f+1]``,
+    in parallel over the polygons: ``(tri, cost, ok)``.
+
+    The same recurrence and float operations as :func:`formulations.mwt.dp._dp`
+    (``W[i, j] = min_m W[i, m] + W[m, j]`` plus the chord's length, the first minimising
+    ``m``), so the same costs and triangles; polygon ``f``'s ``k - 2`` triangles are at
+    rows ``ptr[f] - 2 f`` on.  ``ok[f]`` is false when no triangulation exists.
+    """
+    F = ptr.shape[0] - 1
+    tri = np.empty((ptr[F] - 2 * F, 3), dtype=np.int64)
+    cost = np.zeros(F)
+    ok = np.ones(F, dtype=np.bool_)
+    for f in prange(F):
+        k = ptr[f + 1] - ptr[f]
+        base = ptr[f]
+        row = ptr[f] - 2 * f
+        if k == 3:
+            tri[row, 0], tri[row, 1], tri[row, 2] = verts[base], verts[base + 1], verts[base + 2]
+            continue
+        A = np.zeros((k, k), dtype=np.bool_)
+        Lm = np.zeros((k, k))
+        for x in range(dptr[f], dptr[f + 1]):
+            A[di[x], dj[x]] = True
+            Lm[di[x], dj[x]] = dl[x]
+        A[0, k - 1] = True
+        W = np.full((k, k), np.inf)
+        for i in range(k - 1):
+            W[i, i + 1] = 0.0
+        choice = np.zeros((k, k), dtype=np.int32)
+        for g in range(2, k):
+            for i in range(k - g):
+                j = i + g
+                best = W[i, i + 1] + W[i + 1, j]
+                arg = i + 1
+                for mm in range(i + 2, j):
+                    s = W[i, mm] + W[mm, j]
+                    if s < best:
+                        best = s
+                        arg = mm
+                W[i, j] = best + Lm[i, j] if A[i, j] else np.inf
+                choice[i, j] = arg
+        tot = W[0, k - 1]
+        cost[f] = tot
+        if not np.isfinite(tot):
+            ok[f] = False
+            continue
+        stack = np.empty((k, 2), dtype=np.int64)
+        stack[0, 0], stack[0, 1] = 0, k - 1
+        ns = 1
+        while ns > 0:
+            ns -= 1
+            i, j = stack[ns, 0], stack[ns, 1]
+            mm = choice[i, j]
+            tri[row, 0], tri[row, 1], tri[row, 2] = verts[base + i], verts[base + mm], verts[base + j]
+            row += 1
+            if mm - i >= 2:
+                stack[ns, 0], stack[ns, 1] = i, mm
+                ns += 1
+            if j - mm >= 2:
+                stack[ns, 0], stack[ns, 1] = mm, j
+                ns += 1
+    return tri, cost, ok
