@@ -27,8 +27,9 @@ by Yousefi-Young Prop. 4.1 when their rules leave only simple faces (no LP solve
 ``"solved"`` when faces with holes were solved as LPs, ``"not-computed"`` otherwise;
 ``lp_only=True`` solves the relaxation over the diamond-candidate triangles instead (with
 ``formulation="edge"``: the cutting-plane LPs of the faces, without branching).
-The diamond filter and the triangle enumeration run in parallel (numba ``prange``,
-``threads``); integer arrays are accepted as input (:mod:`formulations.mwt.points_io`).
+The diamond filter, the triangle enumeration, the LMT pre-pass, the triangulation checks,
+the face fans and the DP run in parallel (numba ``prange``, ``threads``); integer arrays
+are accepted as input (:mod:`formulations.mwt.points_io`).
 
 What "optimal" means.  Every exclusion and fixing of an edge is an exact integer proof (or
 a float computation with margins far above its rounding error, see
@@ -286,8 +287,10 @@ def solve_mwt(
         ``"array"``: ``triangulation`` is a sorted ``(t, 3)`` ``int32`` array instead of
         a list of lists (no Python object per triangle; the CLI streams it out).
     threads : int, optional
-        Threads of the parallel kernels (diamond filter, triangle enumeration; numba
-        ``prange`` over blocks of points, identical results for any number); default:
+        Threads of the parallel kernels (diamond filter, triangle enumeration, the LMT
+        pre-pass in spatial tiles, the exact triangulation checks, the vertex fans of the
+        faces, the DP of the simple faces; numba ``prange``, identical results for any
+        number); default:
         all cores (``NUMBA_NUM_THREADS``).  Reported as ``threads``.
 
     Returns
