@@ -1,10 +1,16 @@
-"""Parallel compiled kernels of the MWT stages after the candidates: the exact check of a
-triangulation and the edge-level LMT rule in rounds.
+"""Compiled kernels of the MWT stages after the candidates, most of them parallel: the
+exact check of a triangulation (:func:`triangulation_check`) and of Triangle's neighbours
+(:func:`neighbours_consistent`), the vertex -> triangle CSR (:func:`vertex_triangles`),
+the edge-level LMT rule in spatial tiles (:func:`lmt_tiles`) and the renumbering of its
+surviving triangles (:func:`renumber_signed`), the per-point nearest incident edge of
+the mutual-nearest-neighbour rule (:func:`nearest_incident`), the exact counter-clockwise
+fans of the faces (:func:`vertex_fans`) and the DP of the simple faces
+(:func:`polygon_dp`).
 
 Re-exported by :mod:`formulations.mwt.kernels` (whose docstring states the exactness
-premise: int64 coordinates with differences below ``2^31``).  Both kernels give the same
-answer for every number of threads (numba ``prange``; tested in
-``tests/test_mwt_parallel.py``).
+premise: int64 coordinates with differences below ``2^31``).  Every kernel gives the same
+answer for every number of threads (numba ``prange``; tested against the numpy or serial
+paths in ``tests/test_mwt_parallel.py``).
 
 **The LMT rule in tiles** (:func:`lmt_tiles`).  The serial worklist of
 :func:`formulations.mwt.kernels_lmt.lmt_fixpoint` examines one edge at a time.  Here the
