@@ -39,7 +39,14 @@ def main() -> int:
     ap.add_argument("--budget", type=float, default=540.0, help="seconds of search")
     ap.add_argument("--defer", type=int, default=4, help="defer integral vertices with this many 1s")
     ap.add_argument("--degrees", type=int, default=0, help="Normaliz degrees of this many dissection orbits")
+    ap.add_argument("--checkpoint", help="run (or resume) the complete search into this SQLite file")
+    ap.add_argument("--workers", type=int, default=2, help="--checkpoint: worker processes")
+    ap.add_argument("--max-seconds", type=float, default=None, help="--checkpoint: stop cleanly after S s")
+    ap.add_argument("--log", help="--checkpoint: append a JSON progress line per minute to this file")
+    ap.add_argument("--summary", help="--checkpoint: write the counts (JSON) to this file at the end")
     args = ap.parse_args()
+    if args.checkpoint:
+        return run_checkpoint(args)
     t0 = time.perf_counter()
     P = build_polytope("P_rel", by_name(args.config), None, ALL)
     n = P.ambient_dimension
@@ -124,6 +131,34 @@ def main() -> int:
     out["wall_seconds"] = round(time.perf_counter() - t0, 1)
     print(json.dumps(out, default=str))
     return 0
+
+
+def run_checkpoint(args: argparse.Namespace) -> int:
+    """The complete search (:func:`polytopes.orbit_bulk.bulk_vertex_orbits`), resumable."""
+    from polytopes.orbit_bulk import bulk_vertex_orbits, dump_json, prepare, store_summary
+
+    P = build_polytope("P_rel", by_name(args.config), None, ALL)
+    n = P.ambient_dimension
+
+    def log(rec: dict[str, Any]) -> None:
+        if args.log:
+            with open(args.log, "a") as fh:
+                fh.write(dump_json({"utc": time.strftime("%H:%M:%S", time.gmtime()), **rec}) + "\n")
+
+    log({"event": "start", "config": args.config, "workers": args.workers})
+    out = bulk_vertex_orbits(
+        P.constraints, n, args.checkpoint, workers=args.workers, max_seconds=args.max_seconds, log=log
+    )
+    log({"event": "stop", **out})
+    S, G, _ = prepare(P.constraints, n)
+    face = next(((a, b) for a, b in S.ineq if all(x == 1 for x in a)), None)
+    summary = {"config": args.config, "finished": out["finished"], **store_summary(args.checkpoint, G, face)}
+    summary["run"] = out
+    if args.summary:
+        with open(args.summary, "w") as fh:
+            fh.write(dump_json(summary) + "\n")
+    print(dump_json(summary))
+    return 0 if out["finished"] else 3
 
 
 if __name__ == "__main__":

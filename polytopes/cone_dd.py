@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import Any
 
 __all__ = ["cone_extreme_rays", "cone_extreme_rays_in"]
 
@@ -116,9 +117,14 @@ def cone_extreme_rays(rows: Sequence[Sequence[int]], n: int) -> list[tuple[int, 
     R = np.array(R0, dtype=np.int64)
     chosen = set(basis)
     A = A[basis + [i for i in range(m) if i not in chosen]]
-    Z = np.zeros((n, m), dtype=bool)  # Z[r, j]: ray r makes (reordered) row j tight
-    Z[:, :n] = ~np.eye(n, dtype=bool)
     amax = int(np.abs(A).sum(axis=1).max())
+    words = (m + 63) // 64
+    # Z[r]: the zero set of ray r among the rows processed so far, as bits of uint64 words
+    Z = np.zeros((n, words), dtype=np.uint64)
+    for r in range(n):
+        for i in range(n):
+            if i != r:
+                Z[r, i >> 6] |= np.uint64(1 << (i & 63))
     for j in range(n, m):
         if not len(R):
             return []  # the cone is {0}
@@ -126,27 +132,50 @@ def cone_extreme_rays(rows: Sequence[Sequence[int]], n: int) -> list[tuple[int, 
             return None
         s = R @ A[j]
         P = s > 0
-        Z[:, j] = s == 0
+        bit = np.uint64(1 << (j & 63))
+        Z[s == 0, j >> 6] |= bit
         if not P.any():
             continue
-        pi, ni = np.nonzero(P)[0], np.nonzero(s < 0)[0]
-        Zj = Z[:, :j]
-        common = Zj[pi][:, None, :] & Zj[ni][None, :, :]  # |P| x |N| x j
-        cp, cn = np.nonzero(common.sum(axis=2) >= n - 2)
-        keep = ~P
-        if len(cp):
-            C = common[cp, cn]
-            # rays whose zero set contains the common one: exactly p and q when adjacent
-            hits = (C.astype(np.int32) @ (~Zj).astype(np.int32).T == 0).sum(axis=1)
-            ok = hits == 2
-            pp, nn, C = pi[cp[ok]], ni[cn[ok]], C[ok]
-            new = s[pp][:, None] * R[nn] - s[nn][:, None] * R[pp]
-            new //= np.gcd.reduce(new, axis=1)[:, None]
-            newZ = np.zeros((len(new), m), dtype=bool)
-            newZ[:, :j] = C
-            newZ[:, j] = True
-            R = np.concatenate([R[keep], new])
-            Z = np.concatenate([Z[keep], newZ])
-        else:
-            R, Z = R[keep], Z[keep]
+        R, Z = _dd_step(R, Z, s, P, n, j)
     return [tuple(r) for r in R.tolist()]
+
+
+def _dd_step(R: Any, Z: Any, s: Any, P: Any, n: int, j: int) -> tuple[Any, Any]:
+    """One row of the double description on bitset zero sets: the rays with ``s > 0`` go,
+    and each adjacent pair ``(p, q)``, ``s_p > 0 > s_q``, gives ``s_p q - s_q p``.  Adjacent:
+    the common zero set has at least ``n - 2`` rows and lies in the zero set of no third ray
+    (the rays are distinct extreme rays, so only p and q contain it then)."""
+    import numpy as np
+
+    pi, ni = np.nonzero(P)[0], np.nonzero(s < 0)[0]
+    keep = ~P
+    new_R, new_Z = [], []
+    notZ = ~Z
+    step = max(1, 2_000_000 // max(1, len(ni) * Z.shape[1]))
+    for a in range(0, len(pi), step):
+        pa = pi[a : a + step]
+        common = Z[pa][:, None, :] & Z[ni][None, :, :]  # |pa| x |N| x words
+        cnt = np.bitwise_count(common).sum(axis=2, dtype=np.int64)
+        cp, cn = np.nonzero(cnt >= n - 2)
+        if not len(cp):
+            continue
+        C = common[cp, cn]  # candidates x words
+        ok = np.zeros(len(C), dtype=bool)
+        sub = max(1, 4_000_000 // max(1, len(Z) * Z.shape[1]))
+        for b in range(0, len(C), sub):
+            Cb = C[b : b + sub]
+            # rays whose zero set contains the common one: exactly p and q when adjacent
+            inside = ~((Cb[:, None, :] & notZ[None, :, :]).any(axis=2))
+            ok[b : b + sub] = inside.sum(axis=1) == 2
+        pp, nn, C = pa[cp[ok]], ni[cn[ok]], C[ok]
+        if not len(pp):
+            continue
+        new = s[pp][:, None] * R[nn] - s[nn][:, None] * R[pp]
+        new //= np.gcd.reduce(new, axis=1)[:, None]
+        C = C.copy()
+        C[:, j >> 6] |= np.uint64(1 << (j & 63))  # the new rays make row j tight
+        new_R.append(new)
+        new_Z.append(C)
+    R2 = np.concatenate([R[keep], *new_R]) if new_R else R[keep]
+    Z2 = np.concatenate([Z[keep], *new_Z]) if new_Z else Z[keep]
+    return R2, Z2

@@ -1,0 +1,474 @@
+r"""The adjacency decomposition for runs of millions of orbits, from a SQLite checkpoint.
+
+:func:`polytopes.orbits.vertex_orbits` keeps every orbit as Python ``Fraction`` vectors and
+returns them all; for P_rel of the octagon with all cuts (more than 10^6 orbits) that is
+gigabytes.  :func:`bulk_vertex_orbits` runs the same search (the face rule of
+:mod:`polytopes.orbit_skip`, one ray per stabilizer orbit, exact ray steps and canonical
+forms of :mod:`polytopes.orbit_cones`) with
+
+- the orbits kept as 21-byte keys (``bytes((q, *V))`` for the vertex ``V/q``) in a set and a
+  heap, and written to an :class:`polytopes.orbit_store.OrbitStore` (one transaction per
+  finished task: new orbits and the orbits done; resumes after ``kill -9``); the result is
+  read back from the store (:func:`store_summary`), never held as a list;
+- the subproblems on a fork process pool: cheap orbits (fewer than ``heavy`` tight rows)
+  in batches, cheapest first, and the *heavy* tangent cones (Normaliz) on their own slots
+  from the start, so that they do not all wait for the end;
+- the rays of a big cone stepped and brought to canonical form in chunks (bounded memory);
+  the workers also return each neighbour's number of tight rows and whether it lies on the
+  face, so the main process only merges.
+
+It is checkpoint-compatible with :func:`polytopes.orbits.vertex_orbits` (the same system
+after redundancy removal, the same fingerprint): a ``tripoly polytope ... --symmetry
+--checkpoint FILE`` run may be resumed here and the other way round.
+
+Examples
+--------
+>>> from polytopes import Constraint
+>>> import os, tempfile
+>>> labels = ("x", "y", "z")
+>>> cube = [Constraint.from_dict(labels, {v: 1}, 1) for v in labels]
+>>> cube += [Constraint.from_dict(labels, {v: 1}, 0, sense=">=") for v in labels]
+>>> cube.append(Constraint.from_dict(labels, {"x": 1, "y": 1, "z": 1}, 2))
+>>> path = os.path.join(tempfile.mkdtemp(), "c.sqlite")
+>>> out = bulk_vertex_orbits(cube, 3, path, workers=1)
+>>> summary = store_summary(path, h_symmetry_group(cube, 3))
+>>> out["finished"], summary["vertices"], summary["orbits"], summary["by_sum"]
+(True, 7, 3, {'0': [1, 1], '1': [1, 3], '2': [1, 3]})
+"""
+
+from __future__ import annotations
+
+import gc
+import heapq
+import json
+import os
+import time
+from collections.abc import Callable, Iterator, Sequence
+from fractions import Fraction
+from typing import Any
+
+from polytopes.constraint import Constraint
+from polytopes.orbit_cones import _step, _System, _tight
+from polytopes.symmetry import SymmetryGroup, h_symmetry_group
+
+__all__ = ["bulk_vertex_orbits", "iter_store", "pack", "store_summary", "unpack"]
+
+#: a tangent cone with more than ``dim + HEAVY_EXCESS`` tight rows is *heavy*: it goes to
+#: Normaliz (as :data:`polytopes.orbits.AUTO_NORMALIZ_EXCESS`) on a slot of its own
+HEAVY_EXCESS = 30
+
+#: rays stepped and brought to canonical form at a time (``A @ D`` is ``rows x CHUNK``)
+CHUNK = 8192
+
+Packed = bytes | str
+
+
+def pack(q: int, V: Sequence[int]) -> Packed:
+    """A compact key of the vertex ``V/q``: ``bytes((q, *V))`` when all fit in a byte, else
+    the store's text ``"q|v1,v2,..."``.
+
+    >>> pack(2, (1, 0, 2)), pack(300, (1,)), unpack(pack(2, (1, 0, 2))), unpack("300|1")
+    (b'\\x02\\x01\\x00\\x02', '300|1', (2, (1, 0, 2)), (300, (1,)))
+    """
+    if 0 < q < 256 and all(0 <= v < 256 for v in V):
+        return bytes((q, *V))
+    return f"{q}|{','.join(map(str, V))}"
+
+
+def unpack(key: Packed) -> tuple[int, tuple[int, ...]]:
+    """The vertex ``(q, V)`` of a key of :func:`pack`."""
+    if isinstance(key, bytes):
+        return key[0], tuple(key[1:])
+    q, V = key.split("|")
+    return int(q), tuple(int(x) for x in V.split(",")) if V else ()
+
+
+def _text(key: Packed) -> str:
+    if isinstance(key, str):
+        return key
+    return f"{key[0]}|{','.join(map(str, key[1:]))}"
+
+
+def prepare(constraints: Sequence[Constraint], n: int) -> tuple[_System, SymmetryGroup, dict[str, Any]]:
+    """The system after removing redundant row orbits and its group, exactly as
+    :func:`polytopes.orbits.vertex_orbits` builds them (so the checkpoint fingerprints agree)."""
+    from polytopes.orbits import _remove_redundant
+
+    stats: dict[str, Any] = {}
+    S = _System(constraints, n)
+    G = h_symmetry_group(S.constraints(), n)
+    if not G.is_trivial():
+        keep = _remove_redundant(S, G, stats)
+        if len(keep) < len(S.ineq):
+            S = _System(S.constraints(keep), n)
+    return S, G, stats
+
+
+# ------------------------------------------------------------------------- workers
+_STATE: dict[str, Any] = {}
+
+
+def _init(state: dict[str, Any]) -> None:
+    _STATE.clear()
+    _STATE.update(state)
+
+
+def _neighbour_info(
+    S: _System, G: SymmetryGroup, face: int | None, pts: list[tuple[int, tuple[int, ...]]]
+) -> Any:
+    """Canonical keys, orbit sizes, numbers of tight rows and face flags of vertices."""
+    import numpy as np
+
+    from polytopes.orbits import _canonical_keys
+
+    keys = _canonical_keys(G, pts)
+    uniq: dict[tuple[int, tuple[int, ...]], int] = {}
+    for k, z in keys:
+        uniq.setdefault(k, z)
+    items = list(uniq.items())
+    out: list[tuple[Packed, int, int, bool]] = []
+    A = S.matrix()
+    if A is not None and items and S.max_rhs < 2**20 and max(k[0] for k, _ in items) < 2**30:
+        Q = np.array([k[0] for k, _ in items], dtype=np.int64)
+        Vm = np.array([k[1] for k, _ in items], dtype=np.int64)
+        sl = S.rhs_array()[:, None] * Q[None, :] - A @ Vm.T
+        nt = (sl == 0).sum(axis=0).tolist()
+        onf = (sl[face] == 0).tolist() if face is not None else [False] * len(items)
+        for (k, z), t, f in zip(items, nt, onf, strict=True):
+            out.append((pack(*k), z, int(t), bool(f)))
+        return out
+    for k, z in items:
+        tight = _tight(S, k[0], k[1])[0]
+        out.append((pack(*k), z, len(tight), face is not None and face in tight))
+    return out
+
+
+def expand(
+    S: _System, G: SymmetryGroup, face: int | None, key: Packed, threads: int = 1
+) -> tuple[list[Any], dict[str, Any]]:
+    """The neighbours of one orbit representative: ``(key, size, tight rows, on face)`` per
+    neighbour orbit, and statistics."""
+    from polytopes.orbits import _auto_engine, _cone_rays, _one_per_stabilizer_orbit
+
+    stats: dict[str, Any] = {}
+    q, V = unpack(key)
+    tight, slack = _tight(S, q, V)
+    options = {"max_depth": 0, "recurse_excess": 10**9, "normaliz_threads": threads}
+    t0 = time.perf_counter()
+    rays = _cone_rays(S, tight, _auto_engine, 0, options, stats)
+    stats["rays"] = len(rays)
+    stats["cone_seconds"] = time.perf_counter() - t0
+    found: dict[Packed, tuple[int, int, bool]] = {}
+    for i in range(0, len(rays), CHUNK):
+        part = _one_per_stabilizer_orbit(G, V, rays[i : i + CHUNK], stats)
+        for k, z, t, f in _neighbour_info(S, G, face, _step(S, q, V, slack, part)):
+            found.setdefault(k, (z, t, f))
+    return [(k, *v) for k, v in found.items()], stats
+
+
+def _task(
+    kind: str, keys: list[Packed], threads: int
+) -> tuple[str, list[tuple[Packed, list[Any]]], dict[str, Any]]:
+    S, G, face = _STATE["S"], _STATE["G"], _STATE["face"]
+    out = []
+    stats: dict[str, Any] = {}
+    for k in keys:
+        got, more = expand(S, G, face, k, threads)
+        out.append((k, got))
+        for a, b in more.items():
+            stats[a] = stats.get(a, 0) + b
+    return kind, out, stats
+
+
+# ---------------------------------------------------------------------------- store
+def iter_store(path: str, batch: int = 100_000) -> Iterator[tuple[str, int]]:
+    """The rows ``(representative text, done)`` of a checkpoint, streamed."""
+    import sqlite3
+
+    db = sqlite3.connect(path)
+    try:
+        cur = db.execute("SELECT rep, done FROM orbits")
+        while rows := cur.fetchmany(batch):
+            yield from rows
+    finally:
+        db.close()
+
+
+def bulk_vertex_orbits(
+    constraints: Sequence[Constraint],
+    n: int,
+    checkpoint: str,
+    workers: int = 1,
+    heavy_slots: int = 1,
+    max_seconds: float | None = None,
+    log: Callable[[dict[str, Any]], None] | None = None,
+    log_every: float = 60.0,
+    batch: int = 32,
+    face_rule: bool | str = True,
+) -> dict[str, Any]:
+    """Run (or resume) the orbit search of ``{x : constraints}`` into the SQLite
+    ``checkpoint``; returns the run's statistics with ``finished`` (the counts come from
+    :func:`store_summary`).
+
+    Parameters
+    ----------
+    workers : local fork processes; ``heavy_slots`` of them (at most ``workers - 1`` when
+        ``workers > 1``) take the heavy tangent cones, cheapest first, from the start
+    max_seconds : stop cleanly after this many seconds (``finished`` is then False; the
+        checkpoint keeps everything done)
+    log : called with a progress record every ``log_every`` seconds
+    batch : cheap orbits per task
+    face_rule : leave the face of :func:`polytopes.orbit_skip.face_choice` unexpanded (its
+        proof in :mod:`polytopes.orbit_skip`) when it holds heavy vertices; ``"always"``
+        uses any group-invariant face, False none (every orbit is expanded)
+    """
+    import concurrent.futures as cf
+    import multiprocessing
+
+    from polytopes.orbit_skip import describe_row, face_choice
+    from polytopes.orbit_store import OrbitStore, fingerprint
+    from polytopes.orbits import _canonical_keys, _first_vertex, _lp
+
+    t_start = time.monotonic()
+    S, G, stats = prepare(constraints, n)
+    dim = S.n - len(S.eq)
+    heavy = dim + HEAVY_EXCESS
+    face: int | None = None
+    start = None
+    if face_rule and not G.is_trivial():
+        least = -1 if face_rule == "always" else heavy
+        got = face_choice(S, G, least, stats, _first_vertex, _lp, _tight)
+        if got is not None:
+            face, start = got
+            stats["face_rule"] = describe_row(*S.ineq[face])
+    store = OrbitStore(checkpoint)
+    store.check(fingerprint(S.ineq, S.eq, G.generators))
+    workers = max(1, workers)
+    heavy_slots = max(1, min(heavy_slots, workers - 1)) if workers > 1 else 1
+    gc.collect()
+    gc.freeze()  # forked workers then copy no pages for the main's objects
+    ctx = multiprocessing.get_context("fork")
+    pool = cf.ProcessPoolExecutor(
+        workers, mp_context=ctx, initializer=_init, initargs=({"S": S, "G": G, "face": face},)
+    )
+
+    found: set[Packed] = set()
+    cheap: list[tuple[int, Packed]] = []
+    heavy_q: list[tuple[int, Packed]] = []
+    on_face = 0
+
+    def queue(k: Packed, t: int, f: bool) -> None:
+        nonlocal on_face
+        if f:
+            on_face += 1
+        elif t > heavy:
+            heapq.heappush(heavy_q, (t, k))
+        else:
+            heapq.heappush(cheap, (t, k))
+
+    pending: list[Packed] = []
+    for rep, done in iter_store(checkpoint):
+        k = pack(*unpack(rep))
+        found.add(k)
+        if not done:
+            pending.append(k)
+    stats["resumed_orbits"] = len(found)
+    if not found:
+        if start is None:
+            start = _first_vertex(S, stats)
+        ((k0, _),) = _canonical_keys(G, [start])
+        k = pack(*k0)
+        found.add(k)
+        pending.append(k)
+        store.add([k0], None)
+    # tight rows and face flags of the pending orbits, vectorized
+    for i in range(0, len(pending), 50_000):
+        part = [unpack(k) for k in pending[i : i + 50_000]]
+        for k, _, t, f in _neighbour_info(S, G, face, part):
+            queue(k, t, f)
+    del pending
+    gc.collect()
+
+    running: dict[Any, tuple[str, int, Packed]] = {}
+    done_count = 0
+    t_log = time.monotonic()
+    cpu0 = time.process_time()
+    finished = False
+    try:
+        while True:
+            if max_seconds is not None and time.monotonic() - t_start > max_seconds:
+                break
+            n_heavy = sum(1 for v in running.values() if v[0] == "heavy")
+            # the heavy slots; every worker once nothing cheap is left
+            while heavy_q and n_heavy < (heavy_slots if cheap else workers):
+                t, k = heapq.heappop(heavy_q)
+                # a lone heavy cone (nothing cheap left) gets every worker's thread
+                thr = workers if not cheap and not running else 1
+                running[pool.submit(_task, "heavy", [k], thr)] = ("heavy", t, k)
+                n_heavy += 1
+            while cheap and len(running) < 2 * workers:
+                ks = [heapq.heappop(cheap)[1] for _ in range(min(batch, len(cheap)))]
+                running[pool.submit(_task, "cheap", ks, 1)] = ("cheap", 0, ks[0])
+            if not running:
+                finished = not cheap and not heavy_q
+                break
+            done_futs, _ = cf.wait(list(running), timeout=1.0, return_when=cf.FIRST_COMPLETED)
+            for fut in done_futs:
+                kind, t_cone, key0 = running.pop(fut)
+                _, results, more = fut.result()
+                for a, b in more.items():
+                    stats[a] = stats.get(a, 0) + b
+                new_keys = []
+                for _, nbrs in results:
+                    for k, _, tk, f in nbrs:
+                        if k not in found:
+                            found.add(k)
+                            new_keys.append(k)
+                            queue(k, tk, f)
+                done_keys = [k for k, _ in results]
+                _store_add(store, new_keys, done_keys)
+                done_count += len(done_keys)
+                if kind == "heavy" and log is not None:
+                    log(
+                        {
+                            "heavy": _text(key0),
+                            "tight": t_cone,
+                            "rays": more.get("rays"),
+                            "cone_seconds": round(more.get("cone_seconds", 0.0), 1),
+                            "neighbour_orbits": len(results[0][1]),
+                            "new_orbits": len(new_keys),
+                        }
+                    )
+            now = time.monotonic()
+            if log is not None and now - t_log >= log_every:
+                t_log = now
+                log(
+                    {
+                        "t": round(now - t_start, 1),
+                        "found": len(found),
+                        "done_this_run": done_count,
+                        "cheap_waiting": len(cheap),
+                        "heavy_waiting": len(heavy_q),
+                        "heavy_next_tight": heavy_q[0][0] if heavy_q else None,
+                        "running_heavy": [v[1] for v in running.values() if v[0] == "heavy"],
+                        "on_face_this_run": on_face,
+                        "rss_mb": _rss_mb(),
+                        "load": os.getloadavg()[0],
+                    }
+                )
+    finally:
+        for proc in list(getattr(pool, "_processes", {}).values()):
+            if proc.is_alive() and running:
+                proc.terminate()
+        pool.shutdown(wait=True, cancel_futures=True)
+        gc.unfreeze()
+        store.close()
+    stats.update(
+        finished=finished,
+        found=len(found),
+        done_this_run=done_count,
+        cheap_waiting=len(cheap),
+        heavy_waiting=len(heavy_q),
+        heavy_waiting_tight=sorted(t for t, _ in heavy_q),
+        seconds=round(time.monotonic() - t_start, 1),
+        main_cpu_seconds=round(time.process_time() - cpu0, 1),
+        rows=len(S.ineq),
+        group_order=G.order,
+        dimension=dim,
+    )
+    return stats
+
+
+def _store_add(store: Any, new: list[Packed], done: list[Packed]) -> None:
+    with store.db:
+        store.db.execute("BEGIN")
+        store.db.executemany("INSERT OR IGNORE INTO orbits VALUES (?, 0)", [(_text(k),) for k in new])
+        store.db.executemany("UPDATE orbits SET done = 1 WHERE rep = ?", [(_text(k),) for k in done])
+
+
+def _rss_mb() -> int:
+    try:
+        with open("/proc/self/status") as fh:
+            for line in fh:
+                if line.startswith("VmRSS:"):
+                    return int(line.split()[1]) // 1024
+    except OSError:  # pragma: no cover - not Linux
+        pass
+    return 0
+
+
+def store_summary(
+    path: str, group: SymmetryGroup | None = None, face: tuple[Sequence[int], int] | None = None
+) -> dict[str, Any]:
+    """Counts of a checkpoint's orbits, read from the file: orbits and vertices, integral and
+    fractional, by denominator, by support size and by ``sum x`` (``[orbits, vertices]``
+    each), and how many are done.  The orbit sizes come from ``group`` (without it each
+    orbit counts one vertex); ``face = (a, b)`` also counts the orbits with ``a.x = b``.
+
+    >>> import os, tempfile
+    >>> from polytopes.orbit_store import OrbitStore
+    >>> p = os.path.join(tempfile.mkdtemp(), "s.sqlite")
+    >>> st = OrbitStore(p, "x"); st.add([(1, (0, 0)), (2, (1, 1))], None); st.close()
+    >>> s = store_summary(p, SymmetryGroup(2, ((1, 0),)))
+    >>> s["orbits"], s["vertices"], s["by_denominator"]
+    (2, 2, {'1': [1, 1], '2': [1, 1]})
+    """
+    G = group
+    tot = {"orbits": 0, "vertices": 0, "integral_orbits": 0, "integral_vertices": 0, "done": 0}
+    by_den: dict[int, list[int]] = {}
+    by_sup: dict[int, list[int]] = {}
+    by_sum: dict[Fraction, list[int]] = {}
+    on_face = [0, 0]
+    rows: list[tuple[int, tuple[int, ...]]] = []
+    dones: list[int] = []
+
+    def flush() -> None:
+        if not rows:
+            return
+        if G is not None and G.generators:
+            from polytopes.orbits import _canonical_keys
+
+            sizes = [z for _, z in _canonical_keys(G, rows)]
+        else:
+            sizes = [1] * len(rows)
+        for (q, V), z, d in zip(rows, sizes, dones, strict=True):
+            tot["orbits"] += 1
+            tot["vertices"] += z
+            tot["done"] += d
+            if q == 1:
+                tot["integral_orbits"] += 1
+                tot["integral_vertices"] += z
+            for table, key in (
+                (by_den, q),
+                (by_sup, sum(1 for v in V if v)),
+                (by_sum, Fraction(sum(V), q)),
+            ):
+                cell = table.setdefault(key, [0, 0])  # type: ignore[arg-type]
+                cell[0] += 1
+                cell[1] += z
+            if face is not None and sum(a * v for a, v in zip(face[0], V, strict=True)) == face[1] * q:
+                on_face[0] += 1
+                on_face[1] += z
+        rows.clear()
+        dones.clear()
+
+    for rep, done in iter_store(path):
+        rows.append(unpack(rep))
+        dones.append(int(done))
+        if len(rows) >= 50_000:
+            flush()
+    flush()
+    out: dict[str, Any] = dict(tot)
+    out["fractional_orbits"] = tot["orbits"] - tot["integral_orbits"]
+    out["fractional_vertices"] = tot["vertices"] - tot["integral_vertices"]
+    out["by_denominator"] = {str(k): v for k, v in sorted(by_den.items())}
+    out["by_support"] = {str(k): v for k, v in sorted(by_sup.items())}
+    out["by_sum"] = {str(k): v for k, v in sorted(by_sum.items())}
+    if face is not None:
+        out["on_face"] = on_face
+    return out
+
+
+def dump_json(obj: Any) -> str:
+    """One line of JSON (fractions and sets as text)."""
+    return json.dumps(obj, default=str, separators=(",", ":"))

@@ -1,0 +1,197 @@
+"""The checkpointed bulk orbit search (polytopes.orbit_bulk) gives cdd's vertex set.
+
+Reference values: cddlib's GMP vertex enumeration (``Polytope.vertices``), the orbit list of
+:func:`polytopes.orbits.vertex_orbits`, and the numbers of dissections of the convex
+hexagon and heptagon (little Schroeder numbers 45 and 197).  The bitset double description
+of :mod:`polytopes.cone_dd` is checked against cddlib on cones with more than 64 rows
+(zero sets of two words).
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from fractions import Fraction
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from geometry.named import by_name
+from polytopes import Constraint
+from polytopes.cone_dd import cone_extreme_rays
+from polytopes.orbit_bulk import bulk_vertex_orbits, iter_store, pack, store_summary, unpack
+from polytopes.orbit_cones import _cdd_cone_rays, _System
+from polytopes.orbit_store import OrbitStore
+from polytopes.orbits import OrbitTimeout, vertex_orbits
+from polytopes.polytope import Polytope
+from polytopes.symmetry import SymmetryGroup, h_symmetry_group
+from tripoly.commands.polytope import build_polytope
+
+F = Fraction
+ALL = ["clique", "odd-cycle", "convex-polygon"]
+
+
+def store_vertices(path: str, group: SymmetryGroup) -> tuple[tuple[Fraction, ...], ...]:
+    """Every vertex of every orbit in a checkpoint, sorted."""
+    out: set[tuple[Fraction, ...]] = set()
+    for rep, _ in iter_store(path):
+        q, V = unpack(rep)
+        out |= group.orbit(tuple(F(x, q) for x in V))
+    return tuple(sorted(out))
+
+
+@pytest.mark.parametrize(("cuts", "n_vertices"), [(ALL, 45), (["clique", "odd-cycle"], 65), ([], 175)])
+def test_bulk_gives_cdds_vertex_set_on_the_hexagon(
+    tmp_path: object, cuts: list[str], n_vertices: int
+) -> None:
+    P = build_polytope("P_rel", by_name("convex:6"), None, cuts)
+    n = P.ambient_dimension
+    path = os.path.join(str(tmp_path), "c.sqlite")
+    out = bulk_vertex_orbits(P.constraints, n, path, workers=2, face_rule="always")
+    G = h_symmetry_group(P.constraints, n)
+    assert out["finished"] and store_vertices(path, G) == P.vertices
+    s = store_summary(path, G)
+    assert s["vertices"] == n_vertices == len(P.vertices)
+    assert s["integral_vertices"] == sum(1 for v in P.vertices if all(x.denominator == 1 for x in v))
+
+
+def test_bulk_equals_vertex_orbits_on_the_heptagon(tmp_path: object) -> None:
+    """The heptagon with all cuts: the same 994 orbits (13,449 vertices) as vertex_orbits,
+    197 integral vertices (the dissections), and a second run on the finished file does
+    nothing."""
+    P = build_polytope("P_rel", by_name("convex:7"), None, ALL)
+    n = P.ambient_dimension
+    R = vertex_orbits(P.constraints, n)
+    path = os.path.join(str(tmp_path), "c.sqlite")
+    out = bulk_vertex_orbits(P.constraints, n, path, workers=2)
+    assert out["finished"] and out["face_rule"] == "sum x <= 4"
+    reps = sorted(tuple(F(x, q) for x in V) for q, V in (unpack(r) for r, _ in iter_store(path)))
+    assert reps == sorted(o.representative for o in R.orbits)
+    s = store_summary(path, R.group, ((1,) * n, 4))
+    assert (s["orbits"], s["vertices"], s["integral_vertices"]) == (994, 13449, 197)
+    assert s["on_face"][0] == 701 and s["done"] == 994 - 701
+    again = bulk_vertex_orbits(P.constraints, n, path, workers=1)
+    assert again["finished"] and again["done_this_run"] == 0 and again["resumed_orbits"] == 994
+
+
+def test_bulk_resumes_a_vertex_orbits_checkpoint(tmp_path: object) -> None:
+    """A checkpoint left by vertex_orbits (stopped at once by its time limit) is resumed by
+    the bulk search, and a bulk run stopped by max_seconds is resumed by a second one."""
+    P = build_polytope("P_rel", by_name("convex:6"), None, ALL)
+    n = P.ambient_dimension
+    G = h_symmetry_group(P.constraints, n)
+    path = os.path.join(str(tmp_path), "c.sqlite")
+    with pytest.raises(OrbitTimeout):
+        vertex_orbits(P.constraints, n, face_rule="always", store=OrbitStore(path), max_seconds=0)
+    out = bulk_vertex_orbits(P.constraints, n, path, workers=1, face_rule="always")
+    assert out["resumed_orbits"] == 1 and out["finished"]
+    assert store_vertices(path, G) == P.vertices
+    path2 = os.path.join(str(tmp_path), "d.sqlite")
+    first = bulk_vertex_orbits(P.constraints, n, path2, workers=1, face_rule="always", max_seconds=0)
+    assert not first["finished"]
+    second = bulk_vertex_orbits(P.constraints, n, path2, workers=2, face_rule="always")
+    assert second["finished"] and store_vertices(path2, G) == P.vertices
+
+
+def test_bulk_refuses_a_checkpoint_of_another_system(tmp_path: object) -> None:
+    from geometry.errors import InvalidConfiguration
+
+    path = os.path.join(str(tmp_path), "c.sqlite")
+    P6 = build_polytope("P_rel", by_name("convex:6"), None, ALL)
+    bulk_vertex_orbits(P6.constraints, P6.ambient_dimension, path)
+    P7 = build_polytope("P_rel", by_name("convex:6"), None, ["clique"])
+    with pytest.raises(InvalidConfiguration, match="another system"):
+        bulk_vertex_orbits(P7.constraints, P7.ambient_dimension, path)
+
+
+_KILLED_RUN = """
+import sys
+from geometry.named import by_name
+from polytopes.orbit_bulk import bulk_vertex_orbits
+from tripoly.commands.polytope import build_polytope
+P = build_polytope("P_rel", by_name("convex:7"), None, ["clique", "odd-cycle"])
+print("start", flush=True)
+bulk_vertex_orbits(P.constraints, P.ambient_dimension, sys.argv[1], workers=1, batch=1)
+"""
+
+
+@pytest.mark.slow
+def test_bulk_resumes_after_kill_9(tmp_path: object) -> None:
+    """``kill -9`` in the middle of the heptagon (clique + odd-cycle, 20,366 vertices): the
+    file stays consistent and the resumed run gives the complete orbit list."""
+    P = build_polytope("P_rel", by_name("convex:7"), None, ["clique", "odd-cycle"])
+    n = P.ambient_dimension
+    path = os.path.join(str(tmp_path), "c.sqlite")
+    env = dict(os.environ, PYTHONPATH=os.getcwd())
+    proc = subprocess.Popen(
+        [sys.executable, "-c", _KILLED_RUN, path], env=env, stdout=subprocess.PIPE, start_new_session=True
+    )
+    assert proc.stdout is not None and proc.stdout.readline().strip() == b"start"
+    deadline = time.monotonic() + 60
+    done = 0
+    while done < 50 and time.monotonic() < deadline:  # wait for some orbits done
+        time.sleep(0.2)
+        if os.path.exists(path):
+            done = sum(d for _, d in iter_store(path))
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert done >= 50
+    out = bulk_vertex_orbits(P.constraints, n, path, workers=2)
+    assert out["finished"] and out["resumed_orbits"] > 50
+    R = vertex_orbits(P.constraints, n)
+    reps = sorted(tuple(F(x, q) for x in V) for q, V in (unpack(r) for r, _ in iter_store(path)))
+    assert reps == sorted(o.representative for o in R.orbits) and R.n_total == 20366
+
+
+def test_bulk_on_a_planted_symmetric_system(tmp_path: object) -> None:
+    """A random system made invariant under the cyclic shift of R^5 plus ``sum x <= 7``."""
+    import random
+
+    rng = random.Random(11)
+    n = 5
+    cons = [Constraint(tuple(F(-(i == j)) for j in range(n)), F(0)) for i in range(n)]
+    for _ in range(4):
+        r = [rng.randint(-2, 3) for _ in range(n)]
+        b = F(rng.randint(4, 7))
+        for s in range(n):
+            cons.append(Constraint(tuple(F(r[(j - s) % n]) for j in range(n)), b))
+    cons.append(Constraint((F(1),) * n, F(7)))
+    P = Polytope.from_h(tuple(range(n)), cons)
+    path = os.path.join(str(tmp_path), "c.sqlite")
+    out = bulk_vertex_orbits(cons, n, path, workers=2, face_rule="always")
+    G = h_symmetry_group(cons, n)
+    assert out["finished"] and G.order >= 5
+    assert store_vertices(path, G) == P.vertices
+
+
+def test_pack_round_trip() -> None:
+    for q, V in [(1, (0, 1, 0)), (255, (255, 0)), (256, (1, 2)), (3, (300, 1)), (7, ())]:
+        assert unpack(pack(q, V)) == (q, V)
+    assert isinstance(pack(256, (1,)), str) and isinstance(pack(5, (4,)), bytes)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(3, 5), st.integers(0, 10**6))
+def test_bitset_double_description_with_two_words_equals_cddlib(n: int, seed: int) -> None:
+    """Pointed cones with more than 64 rows (zero sets of two uint64 words): rows ``-e_i``
+    and random rows ``a`` with ``sum a < 0``, so ``(1, ..., 1)`` lies inside and the cone
+    has many rays."""
+    import math
+    import random
+
+    rng = random.Random(seed)
+    rows = {tuple(-(i == j) for j in range(n)) for i in range(n)}
+    while len(rows) < 70:
+        r = tuple(rng.randint(-3, 3) for _ in range(n))
+        if sum(r) < 0:
+            g = math.gcd(*r)
+            rows.add(tuple(x // g for x in r))  # primitive: _System keeps one row per ray
+    S = _System([Constraint(tuple(map(F, r)), F(0)) for r in sorted(rows)], n)
+    assert len(S.ineq) > 64
+    got = cone_extreme_rays([r for r, _ in S.ineq], n)
+    ref = sorted(_cdd_cone_rays(S, list(range(len(S.ineq)))))
+    assert got is not None and sorted(got) == ref and len(ref) >= n
