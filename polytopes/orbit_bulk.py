@@ -113,34 +113,40 @@ def _init(state: dict[str, Any]) -> None:
     _STATE.update(state)
 
 
-def _neighbour_info(
-    S: _System, G: SymmetryGroup, face: int | None, pts: list[tuple[int, tuple[int, ...]]]
-) -> Any:
-    """Canonical keys, orbit sizes, numbers of tight rows and face flags of vertices."""
+def _tight_info(
+    S: _System, face: int | None, keys: list[tuple[int, tuple[int, ...]]]
+) -> list[tuple[int, bool]]:
+    """The number of tight rows and the face flag of each vertex ``(q, V)``, vectorized."""
     import numpy as np
 
-    from polytopes.orbits import _canonical_keys
-
-    keys = _canonical_keys(G, pts)
-    uniq: dict[tuple[int, tuple[int, ...]], int] = {}
-    for k, z in keys:
-        uniq.setdefault(k, z)
-    items = list(uniq.items())
-    out: list[tuple[Packed, int, int, bool]] = []
     A = S.matrix()
-    if A is not None and items and S.max_rhs < 2**20 and max(k[0] for k, _ in items) < 2**30:
-        Q = np.array([k[0] for k, _ in items], dtype=np.int64)
-        Vm = np.array([k[1] for k, _ in items], dtype=np.int64)
+    if A is not None and keys and S.max_rhs < 2**20 and max(q for q, _ in keys) < 2**30:
+        Q = np.array([q for q, _ in keys], dtype=np.int64)
+        Vm = np.array([V for _, V in keys], dtype=np.int64)
         sl = S.rhs_array()[:, None] * Q[None, :] - A @ Vm.T
         nt = (sl == 0).sum(axis=0).tolist()
-        onf = (sl[face] == 0).tolist() if face is not None else [False] * len(items)
-        for (k, z), t, f in zip(items, nt, onf, strict=True):
-            out.append((pack(*k), z, int(t), bool(f)))
-        return out
-    for k, z in items:
-        tight = _tight(S, k[0], k[1])[0]
-        out.append((pack(*k), z, len(tight), face is not None and face in tight))
+        onf = (sl[face] == 0).tolist() if face is not None else [False] * len(keys)
+        return [(int(t), bool(f)) for t, f in zip(nt, onf, strict=True)]
+    out = []
+    for q, V in keys:
+        tight = _tight(S, q, V)[0]
+        out.append((len(tight), face is not None and face in tight))
     return out
+
+
+def _neighbour_info(
+    S: _System, G: SymmetryGroup, face: int | None, pts: list[tuple[int, tuple[int, ...]]]
+) -> list[tuple[Packed, int, int, bool]]:
+    """Canonical keys, orbit sizes, numbers of tight rows and face flags of vertices (one
+    entry per orbit)."""
+    from polytopes.orbits import _canonical_keys
+
+    uniq: dict[tuple[int, tuple[int, ...]], int] = {}
+    for k, z in _canonical_keys(G, pts):
+        uniq.setdefault(k, z)
+    items = list(uniq)
+    info = _tight_info(S, face, items)
+    return [(pack(*k), uniq[k], t, f) for k, (t, f) in zip(items, info, strict=True)]
 
 
 def expand(
@@ -245,8 +251,6 @@ def bulk_vertex_orbits(
     store.check(fingerprint(S.ineq, S.eq, G.generators))
     workers = max(1, workers)
     heavy_slots = max(1, min(heavy_slots, workers - 1)) if workers > 1 else 1
-    gc.collect()
-    gc.freeze()  # forked workers then copy no pages for the main's objects
     ctx = multiprocessing.get_context("fork")
     pool = cf.ProcessPoolExecutor(
         workers, mp_context=ctx, initializer=_init, initargs=({"S": S, "G": G, "face": face},)
@@ -283,11 +287,12 @@ def bulk_vertex_orbits(
         store.add([k0], None)
     # tight rows and face flags of the pending orbits, vectorized
     for i in range(0, len(pending), 50_000):
-        part = [unpack(k) for k in pending[i : i + 50_000]]
-        for k, _, t, f in _neighbour_info(S, G, face, part):
+        part = pending[i : i + 50_000]
+        for k, (t, f) in zip(part, _tight_info(S, face, [unpack(k) for k in part]), strict=True):
             queue(k, t, f)
     del pending
     gc.collect()
+    gc.freeze()  # the workers are forked at the first task: they then copy no pages
 
     running: dict[Any, tuple[str, int, Packed]] = {}
     done_count = 0
