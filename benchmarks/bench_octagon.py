@@ -43,6 +43,9 @@ def main() -> int:
     ap.add_argument("--workers", type=int, default=2, help="--checkpoint: worker processes")
     ap.add_argument("--max-seconds", type=float, default=None, help="--checkpoint: stop cleanly after S s")
     ap.add_argument("--log", help="--checkpoint: append a JSON progress line per minute to this file")
+    ap.add_argument(
+        "--memory-limit-gb", type=float, default=3.5, help="--checkpoint: address space of each worker"
+    )
     ap.add_argument("--summary", help="--checkpoint: write the counts (JSON) to this file at the end")
     args = ap.parse_args()
     if args.checkpoint:
@@ -147,7 +150,13 @@ def run_checkpoint(args: argparse.Namespace) -> int:
 
     log({"event": "start", "config": args.config, "workers": args.workers})
     out = bulk_vertex_orbits(
-        P.constraints, n, args.checkpoint, workers=args.workers, max_seconds=args.max_seconds, log=log
+        P.constraints,
+        n,
+        args.checkpoint,
+        workers=args.workers,
+        max_seconds=args.max_seconds,
+        log=log,
+        memory_limit=int(args.memory_limit_gb * 2**30) if args.memory_limit_gb else None,
     )
     log({"event": "stop", **out})
     S, G, _ = prepare(P.constraints, n)

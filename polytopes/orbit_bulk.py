@@ -111,6 +111,13 @@ _STATE: dict[str, Any] = {}
 def _init(state: dict[str, Any]) -> None:
     _STATE.clear()
     _STATE.update(state)
+    limit = state.get("memory_limit")
+    if limit:
+        import resource
+
+        # the address space of the worker and of the Normaliz it starts: a cone too big
+        # for it fails alone (logged, retried by a resume) instead of crowding the machine
+        resource.setrlimit(resource.RLIMIT_AS, (int(limit), int(limit)))
 
 
 def _tight_info(
@@ -211,6 +218,7 @@ def bulk_vertex_orbits(
     log_every: float = 60.0,
     batch: int = 32,
     face_rule: bool | str = True,
+    memory_limit: int | None = None,
 ) -> dict[str, Any]:
     """Run (or resume) the orbit search of ``{x : constraints}`` into the SQLite
     ``checkpoint``; returns the run's statistics with ``finished`` (the counts come from
@@ -224,6 +232,8 @@ def bulk_vertex_orbits(
         checkpoint keeps everything done)
     log : called with a progress record every ``log_every`` seconds
     batch : cheap orbits per task
+    memory_limit : address-space limit (bytes) of each worker and its Normaliz; a task that
+        fails (memory, solver) is logged and left not done in the checkpoint (``failed``)
     face_rule : leave the face of :func:`polytopes.orbit_skip.face_choice` unexpanded (its
         proof in :mod:`polytopes.orbit_skip`) when it holds heavy vertices; ``"always"``
         uses any group-invariant face, False none (every orbit is expanded)
@@ -252,9 +262,14 @@ def bulk_vertex_orbits(
     workers = max(1, workers)
     heavy_slots = max(1, min(heavy_slots, workers - 1)) if workers > 1 else 1
     ctx = multiprocessing.get_context("fork")
-    pool = cf.ProcessPoolExecutor(
-        workers, mp_context=ctx, initializer=_init, initargs=({"S": S, "G": G, "face": face},)
-    )
+    state = {"S": S, "G": G, "face": face, "memory_limit": memory_limit}
+
+    def new_pool() -> Any:
+        return cf.ProcessPoolExecutor(workers, mp_context=ctx, initializer=_init, initargs=(state,))
+
+    pool = new_pool()
+    failed: list[str] = []
+    breaks: dict[Packed, int] = {}
 
     found: set[Packed] = set()
     cheap: list[tuple[int, Packed]] = []
@@ -294,7 +309,7 @@ def bulk_vertex_orbits(
     gc.collect()
     gc.freeze()  # the workers are forked at the first task: they then copy no pages
 
-    running: dict[Any, tuple[str, int, Packed]] = {}
+    running: dict[Any, tuple[str, int, list[Packed]]] = {}
     done_count = 0
     t_log = time.monotonic()
     cpu0 = time.process_time()
@@ -309,18 +324,31 @@ def bulk_vertex_orbits(
                 t, k = heapq.heappop(heavy_q)
                 # a lone heavy cone (nothing cheap left) gets every worker's thread
                 thr = workers if not cheap and not running else 1
-                running[pool.submit(_task, "heavy", [k], thr)] = ("heavy", t, k)
+                running[pool.submit(_task, "heavy", [k], thr)] = ("heavy", t, [k])
+                if log is not None:
+                    log({"heavy_start": _text(k), "tight": t, "threads": thr})
                 n_heavy += 1
             while cheap and len(running) < 2 * workers:
                 ks = [heapq.heappop(cheap)[1] for _ in range(min(batch, len(cheap)))]
-                running[pool.submit(_task, "cheap", ks, 1)] = ("cheap", 0, ks[0])
+                running[pool.submit(_task, "cheap", ks, 1)] = ("cheap", 0, ks)
             if not running:
-                finished = not cheap and not heavy_q
+                finished = not cheap and not heavy_q and not failed
                 break
             done_futs, _ = cf.wait(list(running), timeout=1.0, return_when=cf.FIRST_COMPLETED)
+            broken = False
             for fut in done_futs:
-                kind, t_cone, key0 = running.pop(fut)
-                _, results, more = fut.result()
+                kind, t_cone, keys0 = running.pop(fut)
+                try:
+                    _, results, more = fut.result()
+                except cf.process.BrokenProcessPool:
+                    broken = True  # a worker died (killed by the memory limit?): see below
+                    running[fut] = (kind, t_cone, keys0)
+                    continue
+                except Exception as exc:  # logged, left not done, the run goes on
+                    failed.extend(_text(k) for k in keys0)
+                    if log is not None:
+                        log({"failed": [_text(k) for k in keys0], "tight": t_cone, "error": repr(exc)[:300]})
+                    continue
                 for a, b in more.items():
                     stats[a] = stats.get(a, 0) + b
                 new_keys = []
@@ -336,7 +364,7 @@ def bulk_vertex_orbits(
                 if kind == "heavy" and log is not None:
                     log(
                         {
-                            "heavy": _text(key0),
+                            "heavy": _text(keys0[0]),
                             "tight": t_cone,
                             "rays": more.get("rays"),
                             "cone_seconds": round(more.get("cone_seconds", 0.0), 1),
@@ -344,6 +372,24 @@ def bulk_vertex_orbits(
                             "new_orbits": len(new_keys),
                         }
                     )
+            if broken:
+                # requeue every running task on a new pool; a heavy cone that breaks the pool
+                # twice is given up (left not done in the checkpoint)
+                for kind, t_cone, keys0 in running.values():
+                    for k in keys0:
+                        if kind == "heavy":
+                            breaks[k] = breaks.get(k, 0) + 1
+                            if breaks[k] >= 2:
+                                failed.append(_text(k))
+                                continue
+                            heapq.heappush(heavy_q, (t_cone, k))
+                        else:
+                            heapq.heappush(cheap, (0, k))
+                running.clear()
+                pool.shutdown(wait=False, cancel_futures=True)
+                pool = new_pool()
+                if log is not None:
+                    log({"event": "worker died; pool restarted", "failed": failed[-3:]})
             now = time.monotonic()
             if log is not None and now - t_log >= log_every:
                 t_log = now
@@ -375,6 +421,7 @@ def bulk_vertex_orbits(
         cheap_waiting=len(cheap),
         heavy_waiting=len(heavy_q),
         heavy_waiting_tight=sorted(t for t, _ in heavy_q),
+        failed=failed,
         seconds=round(time.monotonic() - t_start, 1),
         main_cpu_seconds=round(time.process_time() - cpu0, 1),
         rows=len(S.ineq),

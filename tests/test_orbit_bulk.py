@@ -195,3 +195,52 @@ def test_bitset_double_description_with_two_words_equals_cddlib(n: int, seed: in
     got = cone_extreme_rays([r for r, _ in S.ineq], n)
     ref = sorted(_cdd_cone_rays(S, list(range(len(S.ineq)))))
     assert got is not None and sorted(got) == ref and len(ref) >= n
+
+
+def test_bulk_leaves_a_failed_task_not_done(tmp_path: object, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A subproblem that raises (here: every vertex with denominator 3, patched into the
+    forked workers) is logged and listed in ``failed``; the run ends unfinished with the
+    checkpoint intact, and a resume without the fault completes it."""
+    import polytopes.orbit_bulk as ob
+    from geometry.errors import SolverFailed
+
+    real = ob.expand
+
+    def faulty(S: object, G: object, face: object, key: object, threads: int = 1) -> object:
+        q, _ = unpack(key)  # type: ignore[arg-type]
+        if q == 3:
+            raise SolverFailed("planted fault")
+        return real(S, G, face, key, threads)  # type: ignore[arg-type]
+
+    P = build_polytope("P_rel", by_name("convex:6"), None, ["clique", "odd-cycle"])
+    n = P.ambient_dimension
+    path = os.path.join(str(tmp_path), "c.sqlite")
+    records: list[dict[str, object]] = []
+    monkeypatch.setattr(ob, "expand", faulty)
+    first = bulk_vertex_orbits(P.constraints, n, path, workers=2, log=records.append)
+    monkeypatch.setattr(ob, "expand", real)
+    assert not first["finished"] and first["failed"]
+    assert all(t.startswith("3|") for t in first["failed"])
+    assert any("planted fault" in str(r.get("error")) for r in records)
+    not_done = {r for r, d in iter_store(path) if not d}
+    assert set(first["failed"]) <= not_done
+    second = bulk_vertex_orbits(P.constraints, n, path, workers=2)
+    G = h_symmetry_group(P.constraints, n)
+    assert second["finished"] and store_vertices(path, G) == P.vertices
+
+
+def test_worker_memory_limit_is_set() -> None:
+    import multiprocessing
+    import resource
+
+    from polytopes.orbit_bulk import _init
+
+    def child(conn: object) -> None:
+        _init({"memory_limit": 2**40})
+        conn.send(resource.getrlimit(resource.RLIMIT_AS))  # type: ignore[attr-defined]
+
+    a, b = multiprocessing.get_context("fork").Pipe()
+    proc = multiprocessing.get_context("fork").Process(target=child, args=(b,))
+    proc.start()
+    assert a.recv() == (2**40, 2**40)
+    proc.join()
