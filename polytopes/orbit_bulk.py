@@ -157,10 +157,12 @@ def _neighbour_info(
 
 
 def expand(
-    S: _System, G: SymmetryGroup, face: int | None, key: Packed, threads: int = 1
+    S: _System, G: SymmetryGroup, face: int | None, key: Packed, threads: int = 1, fast: bool = True
 ) -> tuple[list[Any], dict[str, Any]]:
     """The neighbours of one orbit representative: ``(key, size, tight rows, on face)`` per
-    neighbour orbit, and statistics."""
+    neighbour orbit, and statistics.  ``fast``: the numpy path (:func:`_neighbours_np`)
+    where the numbers allow it; else (and as its reference) the path of
+    :mod:`polytopes.orbits` (:func:`_step`, :func:`_canonical_keys`)."""
     from polytopes.orbits import _auto_engine, _cone_rays, _one_per_stabilizer_orbit
 
     stats: dict[str, Any] = {}
@@ -173,10 +175,92 @@ def expand(
     stats["cone_seconds"] = time.perf_counter() - t0
     found: dict[Packed, tuple[int, int, bool]] = {}
     for i in range(0, len(rays), CHUNK):
-        part = _one_per_stabilizer_orbit(G, V, rays[i : i + CHUNK], stats)
-        for k, z, t, f in _neighbour_info(S, G, face, _step(S, q, V, slack, part)):
+        got = _neighbours_np(S, G, face, q, V, slack, rays[i : i + CHUNK], stats) if fast else None
+        if got is None:
+            part = _one_per_stabilizer_orbit(G, V, rays[i : i + CHUNK], stats)
+            got = _neighbour_info(S, G, face, _step(S, q, V, slack, part))
+        for k, z, t, f in got:
             found.setdefault(k, (z, t, f))
     return [(k, *v) for k, v in found.items()], stats
+
+
+def _neighbours_np(
+    S: _System,
+    G: SymmetryGroup,
+    face: int | None,
+    q: int,
+    V: tuple[int, ...],
+    slack: Sequence[int],
+    rays: list[tuple[int, ...]],
+    stats: dict[str, Any],
+) -> list[tuple[Packed, int, int, bool]] | None:
+    """:func:`expand`'s step for one chunk of rays in numpy int64 throughout: one ray per
+    stabilizer orbit, the exact step (as :func:`polytopes.orbit_cones._step`: the minimum
+    ratio preselected in floats, verified by integer cross-multiplication, the rays that
+    fail it done in exact Python integers), canonical forms, tight rows.  None when the
+    numbers could leave int64 (the caller then takes the exact Python path)."""
+    import numpy as np
+
+    from polytopes.orbit_cones import _step_python
+
+    A = S.matrix()
+    if A is None or not rays or not G._small() or S.max_rhs >= 2**20:
+        return None
+    D = np.array(rays, dtype=np.int64)
+    sl = np.array(slack, dtype=np.int64)
+    dmax = int(np.abs(D).max())
+    smax = int(sl.max()) if len(sl) else 0
+    vmax = max(map(abs, V)) if V else 0
+    if dmax >= 2**20 or smax >= 2**40 or vmax >= 2**40 or q >= 2**30:
+        return None
+    if G.generators and len(D) > 1:
+        stab = G.stabilizer_elements(V)
+        if len(stab) > 1:
+            ident = tuple(range(G.degree))
+            sub = SymmetryGroup(G.degree, tuple(g for g in stab if g != ident))
+            C, _ = sub.canonical_batch(D)
+            D = np.unique(C, axis=0)
+            stats["rays_skipped_by_stabilizer"] = (
+                stats.get("rays_skipped_by_stabilizer", 0) + len(rays) - len(D)
+            )
+    AD = A @ D.T  # m x r
+    pos = AD > 0
+    if not pos.any(axis=0).all():
+        return None  # an unbounded edge: the exact path raises
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.where(pos, sl[:, None] / np.where(pos, AD, 1), np.inf)
+    best = ratio.argmin(axis=0)
+    cols = np.arange(len(D))
+    s_best, ad_best = sl[best], AD[best, cols]
+    admax = int(np.abs(AD).max())
+    if smax * admax >= 2**62 or admax * vmax + smax * dmax >= 2**62 or q * admax >= 2**62:
+        return None
+    bad = (pos & (sl[:, None] * ad_best[None, :] < s_best[None, :] * AD)).any(axis=0)
+    W = ad_best[:, None] * np.array(V, dtype=np.int64)[None, :] + s_best[:, None] * D
+    den = q * ad_best
+    g = np.gcd(np.gcd.reduce(W, axis=1), den)
+    W, den = W // g[:, None], den // g
+    if bad.any():  # the float choice failed the exact check: exact Python integers
+        for r in np.nonzero(bad)[0].tolist():
+            dq, Wr = _step_python(S, q, V, slack, tuple(int(x) for x in D[r]))
+            if dq >= 2**30 or max(map(abs, Wr)) >= 2**30:
+                return None
+            den[r] = dq
+            W[r] = Wr
+    if int(den.max()) >= 2**30 or int(np.abs(W).max()) >= 2**30:
+        return None
+    C, sizes = G.canonical_batch(W) if G.generators else (W, np.ones(len(W), dtype=np.int64))
+    K, first = np.unique(np.column_stack([den, C]), axis=0, return_index=True)
+    sz = sizes[first]
+    sl2 = S.rhs_array()[:, None] * K[:, 0][None, :] - A @ K[:, 1:].T
+    nt = (sl2 == 0).sum(axis=0).tolist()
+    onf = (sl2[face] == 0).tolist() if face is not None else [False] * len(K)
+    if int(K.min()) >= 0 and int(K.max()) < 256 and int(K[:, 0].min()) > 0:
+        K8 = K.astype(np.uint8)
+        keys: list[Packed] = [row.tobytes() for row in K8]
+    else:
+        keys = [pack(int(row[0]), tuple(int(x) for x in row[1:])) for row in K]
+    return [(k, int(z), int(t), bool(f)) for k, z, t, f in zip(keys, sz.tolist(), nt, onf, strict=True)]
 
 
 def _task(

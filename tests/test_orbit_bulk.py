@@ -9,6 +9,7 @@ of :mod:`polytopes.cone_dd` is checked against cddlib on cones with more than 64
 
 from __future__ import annotations
 
+import math
 import os
 import signal
 import subprocess
@@ -180,7 +181,6 @@ def test_bitset_double_description_with_two_words_equals_cddlib(n: int, seed: in
     """Pointed cones with more than 64 rows (zero sets of two uint64 words): rows ``-e_i``
     and random rows ``a`` with ``sum a < 0``, so ``(1, ..., 1)`` lies inside and the cone
     has many rays."""
-    import math
     import random
 
     rng = random.Random(seed)
@@ -244,3 +244,27 @@ def test_worker_memory_limit_is_set() -> None:
     proc.start()
     assert a.recv() == (2**40, 2**40)
     proc.join()
+
+
+def test_numpy_step_equals_the_exact_path_on_the_heptagon() -> None:
+    """expand's numpy path (_neighbours_np) and the path of polytopes.orbits (_step,
+    _canonical_keys) give the same neighbour orbits, sizes, tight rows and face flags at
+    every vertex orbit of the heptagon with all cuts off the face."""
+    from polytopes.orbit_bulk import expand, prepare
+
+    P = build_polytope("P_rel", by_name("convex:7"), None, ALL)
+    n = P.ambient_dimension
+    S, G, _ = prepare(P.constraints, n)
+    face = next(i for i, (a, _) in enumerate(S.ineq) if all(x == 1 for x in a))
+    R = vertex_orbits(P.constraints, n)
+    checked = 0
+    for o in R.orbits:
+        q = math.lcm(*(x.denominator for x in o.representative))
+        V = tuple(int(x * q) for x in o.representative)
+        if sum(V) == 4 * q:
+            continue
+        fast, _ = expand(S, G, face, pack(q, V), fast=True)
+        slow, _ = expand(S, G, face, pack(q, V), fast=False)
+        assert sorted(fast) == sorted(slow)
+        checked += 1
+    assert checked == 994 - 701
