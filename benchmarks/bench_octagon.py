@@ -1,14 +1,26 @@
-"""How far the orbit search gets on P_rel of convex:8 with all three cuts (issue #11 item 6).
+"""The vertices of P_rel of convex:8 with all three cuts by orbit (issue #11 item 6).
 
-The complete vertex list is out of reach (docs/performance.md, "The face rule and the
-octagon"); this script measures the search within a budget and prints exact lower bounds.
-It runs the adjacency decomposition of :mod:`polytopes.orbits` with the face rule of
+Two modes.  ``--checkpoint FILE`` runs the complete search, resumable (kill it at any
+moment, even with ``kill -9``, and rerun the same command): the adjacency decomposition of
+:func:`polytopes.orbit_bulk.bulk_vertex_orbits` with the face rule of
 :mod:`polytopes.orbit_skip` (the face of ``sum x <= 5``, which holds the triangulations, is
-never expanded), the cheapest tangent cones first, and defers the integral vertices with at
-least ``--defer`` diagonals (their cones have 10^5 and more rays).  Every orbit it reports is
-an exact vertex orbit of the polytope (exact ray steps from exact vertices), so the counts
-are lower bounds; ``--degrees`` adds the exact degrees (Normaliz ray counts) of the given
-dissection orbits, each a lower bound on the number of vertices.
+never expanded), the cheap tangent cones cheapest first on one worker and the heavy ones
+(more than 50 tight rows: the 3- and 4-dissections, Normaliz) on the other from the start,
+a JSON progress line per minute in ``--log``, and at the end the counts of the checkpoint
+(orbits, vertices, integral, by denominator, support size and ``sum x``) in
+``--summary``; exit code 0 when the search finished, 3 when ``--max-seconds`` stopped it.
+The checkpoint is the same SQLite file as ``tripoly polytope P_rel convex:8 --cuts
+clique,odd-cycle,convex-polygon --symmetry --checkpoint FILE`` writes (either may resume
+the other).  Check the result independently with ``python -m proofs.verify_polygon_orbits
+--store FILE``.
+
+    nice -n 10 .venv/bin/python benchmarks/bench_octagon.py --checkpoint /work/octagon-run/c8.sqlite \
+        --workers 2 --log /work/octagon-run/run.log --summary /work/octagon-run/summary.json
+
+Without ``--checkpoint`` (``--budget S``) the search runs in-process for S seconds without a
+checkpoint, deferring the integral vertices with at least ``--defer`` diagonals, and prints
+exact lower bounds (every orbit found is an exact vertex orbit); ``--degrees`` adds the exact
+degrees (Normaliz ray counts) of the given dissection orbits.
 
     .venv/bin/python benchmarks/bench_octagon.py --budget 540
 """

@@ -163,25 +163,90 @@ def expand(
     neighbour orbit, and statistics.  ``fast``: the numpy path (:func:`_neighbours_np`)
     where the numbers allow it; else (and as its reference) the path of
     :mod:`polytopes.orbits` (:func:`_step`, :func:`_canonical_keys`)."""
+    from polytopes.orbit_cones import normaliz_available
     from polytopes.orbits import _auto_engine, _cone_rays, _one_per_stabilizer_orbit
 
     stats: dict[str, Any] = {}
     q, V = unpack(key)
     tight, slack = _tight(S, q, V)
-    options = {"max_depth": 0, "recurse_excess": 10**9, "normaliz_threads": threads}
     t0 = time.perf_counter()
-    rays = _cone_rays(S, tight, _auto_engine, 0, options, stats)
-    stats["rays"] = len(rays)
-    stats["cone_seconds"] = time.perf_counter() - t0
+    dim = S.n - len(S.eq)
+    chunks: Iterator[list[tuple[int, ...]]]
+    if len(tight) > dim + HEAVY_EXCESS and normaliz_available():
+        stats["normaliz"] = 1
+        chunks = _normaliz_rays_streamed(S, tight, threads, stats)
+    else:
+        options = {"max_depth": 0, "recurse_excess": 10**9, "normaliz_threads": threads}
+        rays = _cone_rays(S, tight, _auto_engine, 0, options, stats)
+        chunks = iter([rays[i : i + CHUNK] for i in range(0, len(rays), CHUNK)])
     found: dict[Packed, tuple[int, int, bool]] = {}
-    for i in range(0, len(rays), CHUNK):
-        got = _neighbours_np(S, G, face, q, V, slack, rays[i : i + CHUNK], stats) if fast else None
+    n_rays = 0
+    for part in chunks:
+        n_rays += len(part)
+        got = _neighbours_np(S, G, face, q, V, slack, part, stats) if fast else None
         if got is None:
-            part = _one_per_stabilizer_orbit(G, V, rays[i : i + CHUNK], stats)
-            got = _neighbour_info(S, G, face, _step(S, q, V, slack, part))
+            reps = _one_per_stabilizer_orbit(G, V, part, stats)
+            got = _neighbour_info(S, G, face, _step(S, q, V, slack, reps))
         for k, z, t, f in got:
             found.setdefault(k, (z, t, f))
+    stats["rays"] = n_rays
+    stats["cone_seconds"] = time.perf_counter() - t0
     return [(k, *v) for k, v in found.items()], stats
+
+
+def _normaliz_rays_streamed(
+    S: _System, tight: list[int], threads: int, stats: dict[str, Any]
+) -> Iterator[list[tuple[int, ...]]]:
+    """The extreme rays of the tangent cone by Normaliz (as
+    :func:`polytopes.orbit_cones._normaliz_cone_rays`: the homogeneous cone input of
+    :func:`polytopes.normaliz.normaliz_input`), read from its ``.ext`` file line by line
+    and yielded in chunks of :data:`CHUNK` primitive integer rays, so that 10^6 and more rays
+    never sit in memory at once (the whole file as tokens would take gigabytes)."""
+    import subprocess
+    import tempfile
+    from pathlib import Path
+
+    from geometry.errors import SolverFailed
+    from polytopes.normaliz import _program, normaliz_input
+    from polytopes.orbit_cones import _primitive_int
+
+    n = S.n
+    rows = [[0, *(-a for a in S.ineq[i][0])] for i in tight]
+    rows += [[0, *(-a for a in e)] for e, _ in S.eq]
+    lin = set(range(len(tight), len(rows)))
+    with tempfile.TemporaryDirectory(prefix="tripoly-nmz-") as tmp:
+        (Path(tmp) / "p.in").write_text(normaliz_input("cone", rows, lin, n))
+        env = {**os.environ, "OMP_NUM_THREADS": str(threads)}
+        t0 = time.perf_counter()
+        run = subprocess.run(
+            [_program(None), f"-x={threads}", "--ext", "p"], capture_output=True, text=True, cwd=tmp, env=env
+        )
+        stats["normaliz_seconds"] = stats.get("normaliz_seconds", 0.0) + time.perf_counter() - t0
+        ext = Path(tmp) / "p.ext"
+        if run.returncode != 0 or not ext.exists():
+            tail = " ".join((run.stderr or run.stdout).split())[-300:]
+            raise SolverFailed(f"Normaliz failed (exit status {run.returncode}): {tail}")
+        with ext.open() as fh:
+            m, width = int(fh.readline()), int(fh.readline())
+            if width != n:
+                raise SolverFailed(f"Normaliz's extreme rays do not have {n} entries")
+            part: list[tuple[int, ...]] = []
+            got = 0
+            for line in fh:
+                if not line.strip():
+                    continue
+                r = [int(t) for t in line.split()]
+                if len(r) != n:
+                    raise SolverFailed("Normaliz output ends inside a row (killed or truncated?)")
+                part.append(_primitive_int(r))
+                got += 1
+                if len(part) >= CHUNK:
+                    yield part
+                    part = []
+            if got != m:
+                raise SolverFailed(f"Normaliz announced {m} extreme rays and wrote {got}")
+            if part:
+                yield part
 
 
 def _neighbours_np(

@@ -268,3 +268,30 @@ def test_numpy_step_equals_the_exact_path_on_the_heptagon() -> None:
         assert sorted(fast) == sorted(slow)
         checked += 1
     assert checked == 994 - 701
+
+
+def test_streamed_normaliz_rays_equal_the_whole_file(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The heavy tangent cones of the heptagon (more than dim + 30 tight rows): the rays read
+    from Normaliz's file in chunks (of 7 here) are the rays of cddlib's double description."""
+    import polytopes.orbit_bulk as ob
+    from polytopes.orbit_bulk import HEAVY_EXCESS, prepare
+    from polytopes.orbit_cones import _tight
+
+    P = build_polytope("P_rel", by_name("convex:7"), None, ALL)
+    n = P.ambient_dimension
+    S, _, _ = prepare(P.constraints, n)
+    monkeypatch.setattr(ob, "CHUNK", 7)
+    R = vertex_orbits(P.constraints, n)
+    heavy = 0
+    for o in R.orbits:
+        if not o.integral:
+            continue
+        V = tuple(int(x) for x in o.representative)
+        tight = _tight(S, 1, V)[0]
+        if len(tight) <= n + HEAVY_EXCESS or sum(V) == 4:
+            continue
+        chunks = list(ob._normaliz_rays_streamed(S, tight, 1, {}))
+        assert all(len(c) <= 7 for c in chunks)
+        assert sorted(r for c in chunks for r in c) == sorted(_cdd_cone_rays(S, tight))
+        heavy += 1
+    assert heavy >= 1
