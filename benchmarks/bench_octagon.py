@@ -58,6 +58,9 @@ def main() -> int:
     ap.add_argument(
         "--memory-limit-gb", type=float, default=3.5, help="--checkpoint: address space of each worker"
     )
+    ap.add_argument(
+        "--summary-only", action="store_true", help="--checkpoint: only write the counts of the file"
+    )
     ap.add_argument("--summary", help="--checkpoint: write the counts (JSON) to this file at the end")
     args = ap.parse_args()
     if args.checkpoint:
@@ -150,7 +153,7 @@ def main() -> int:
 
 def run_checkpoint(args: argparse.Namespace) -> int:
     """The complete search (:func:`polytopes.orbit_bulk.bulk_vertex_orbits`), resumable."""
-    from polytopes.orbit_bulk import bulk_vertex_orbits, dump_json, prepare, store_summary
+    from polytopes.orbit_bulk import bulk_vertex_orbits, dump_json
 
     P = build_polytope("P_rel", by_name(args.config), None, ALL)
     n = P.ambient_dimension
@@ -160,6 +163,8 @@ def run_checkpoint(args: argparse.Namespace) -> int:
             with open(args.log, "a") as fh:
                 fh.write(dump_json({"utc": time.strftime("%H:%M:%S", time.gmtime()), **rec}) + "\n")
 
+    if args.summary_only:
+        return write_summary(args, P, {"finished": None})
     log({"event": "start", "config": args.config, "workers": args.workers})
     out = bulk_vertex_orbits(
         P.constraints,
@@ -171,9 +176,26 @@ def run_checkpoint(args: argparse.Namespace) -> int:
         memory_limit=int(args.memory_limit_gb * 2**30) if args.memory_limit_gb else None,
     )
     log({"event": "stop", **out})
+    return write_summary(args, P, out)
+
+
+def write_summary(args: argparse.Namespace, P: Any, out: dict[str, Any]) -> int:
+    """The counts of the checkpoint (:func:`polytopes.orbit_bulk.store_summary`) as one JSON
+    line, to ``--summary`` and stdout; with the orbits waiting (not done, off the face) and
+    their tight-row counts when the search has not finished."""
+    from polytopes.orbit_bulk import _tight_info, dump_json, iter_store, prepare, store_summary, unpack
+
+    n = P.ambient_dimension
     S, G, _ = prepare(P.constraints, n)
     face = next(((a, b) for a, b in S.ineq if all(x == 1 for x in a)), None)
     summary = {"config": args.config, "finished": out["finished"], **store_summary(args.checkpoint, G, face)}
+    fi = next(i for i, (a, _) in enumerate(S.ineq) if all(x == 1 for x in a))
+    pend = [unpack(r) for r, d in iter_store(args.checkpoint) if not d]
+    tight = [t for t, f in _tight_info(S, fi, pend) if not f]
+    summary["waiting_orbits"] = len(tight)
+    summary["waiting_heavy_tight_rows"] = sorted(t for t in tight if t > n + 30)
+    summary["utc"] = time.strftime("%Y-%m-%d %H:%M", time.gmtime())
+    summary["load"] = os.getloadavg()[0]
     summary["run"] = out
     if args.summary:
         with open(args.summary, "w") as fh:
