@@ -191,7 +191,9 @@ def write_summary(args: argparse.Namespace, P: Any, out: dict[str, Any]) -> int:
     summary = {"config": args.config, "finished": out["finished"], **store_summary(args.checkpoint, G, face)}
     fi = next(i for i, (a, _) in enumerate(S.ineq) if all(x == 1 for x in a))
     pend = [unpack(r) for r, d in iter_store(args.checkpoint) if not d]
-    tight = [t for t, f in _tight_info(S, fi, pend) if not f]
+    tight = []
+    for i in range(0, len(pend), 20_000):  # rows x chunk slacks: bounded memory
+        tight += [t for t, f in _tight_info(S, fi, pend[i : i + 20_000]) if not f]
     summary["waiting_orbits"] = len(tight)
     summary["waiting_heavy_tight_rows"] = sorted(t for t in tight if t > n + 30)
     summary["utc"] = time.strftime("%Y-%m-%d %H:%M", time.gmtime())

@@ -123,9 +123,12 @@ def _init(state: dict[str, Any]) -> None:
 def _tight_info(
     S: _System, face: int | None, keys: list[tuple[int, tuple[int, ...]]]
 ) -> list[tuple[int, bool]]:
-    """The number of tight rows and the face flag of each vertex ``(q, V)``, vectorized."""
+    """The number of tight rows and the face flag of each vertex ``(q, V)``, vectorized in
+    chunks of 20,000 (the slack matrix is rows x chunk int64)."""
     import numpy as np
 
+    if len(keys) > 20_000:
+        return [x for i in range(0, len(keys), 20_000) for x in _tight_info(S, face, keys[i : i + 20_000])]
     A = S.matrix()
     if A is not None and keys and S.max_rhs < 2**20 and max(q for q, _ in keys) < 2**30:
         Q = np.array([q for q, _ in keys], dtype=np.int64)
