@@ -72,3 +72,17 @@ def test_verifier_refuses_a_corrupted_list(
         verify(points(), bad)
     assert main(["--store", bad, "--config", "convex:7"]) == 1
     shutil.rmtree(str(tmp_path), ignore_errors=True)
+
+
+def test_verifier_is_independent(heptagon_store: str) -> None:
+    """Checking the heptagon's store loads no polytope, formulation or tripoly code."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, proofs.verify_polygon_orbits as v; "
+        f"assert v.main(['--store', {heptagon_store!r}, '--config', 'convex:7']) == 0; "
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('polytopes', 'formulations', 'tripoly')))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip().splitlines()[-1] == "[]"
