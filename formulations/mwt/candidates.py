@@ -37,8 +37,14 @@ triangle is inside the true one).
 Step 1 runs in the compiled kernels of :mod:`formulations.mwt.kernels` when numba is
 available: the same float formulas, constants and margins, point by point instead of in
 ragged numpy blocks, so the same error analysis applies (the candidate sets agree exactly,
-``tests/test_mwt_kernel.py``); points far inside the hull skip the hull-extent bound at the
-levels where they are re-examined anyway.
+``tests/test_mwt_kernel.py``).  One pass per point
+(:func:`formulations.mwt.kernels_diamond.diamond_scan`) computes the bounds, keeps the
+scanned points and takes the survivors from them when the bounds close inside the block;
+a point far inside the hull whose bounds do not close goes on to the next level's block
+by scanning only the ring between the two blocks (the numpy path rescans the larger
+block; the result is the same).  Its angular bins come from a tangent table instead of
+``atan2`` where the direction is ``2 * 10^-9`` inside a bin (the same bin as the
+``atan2`` formula, which runs for the others).
 
 Examples
 --------
@@ -354,6 +360,34 @@ def _hull_distance(P: np.ndarray, pts: np.ndarray, hull: np.ndarray) -> np.ndarr
     return out
 
 
+def _fast_bin_table() -> np.ndarray:
+    """``(4, 1025)`` table of :func:`formulations.mwt.kernels_diamond._fast_bin`: row 0 the
+    number of boundaries ``tan(i w_b)`` (``1 <= i <= 31``) at most ``t = idx / 1024``,
+    row 1 ``tan(i w_b)`` (``i <= 32``), rows 2 and 3 ``tan(k w_b + 2e-9)`` and
+    ``tan((k + 1) w_b - 2e-9)`` (``k <= 31``): the octant bins with a margin of twice the
+    filter's ``10^-9``, so a direction the table places in a bin is in it for the atan2
+    formula too."""
+    out = np.zeros((4, 1025))
+    bnd = np.tan(np.arange(33) * _WB)
+    t = np.arange(1025) / 1024.0
+    out[0] = np.searchsorted(bnd[1:32], t, side="right")
+    out[1, :33] = bnd
+    out[1, 33:] = np.inf
+    k = np.arange(32)
+    out[2, :32] = np.tan(k * _WB + 2e-9)
+    out[3, :32] = np.tan((k + 1) * _WB - 2e-9)
+    return out
+
+
+def _hull_normals(P: np.ndarray, hull: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The hull vertices ``(2, h)`` (integers) and the rows ``(nx, ny, |n|)`` of the
+    outward edge normals, as :func:`_hull_distance` forms them."""
+    H = P[hull]
+    e = (np.roll(H, -1, axis=0) - H).astype(float)
+    nx, ny = e[:, 1], -e[:, 0]
+    return np.ascontiguousarray(H.T.astype(np.int64)), np.stack([nx, ny, np.hypot(nx, ny)])
+
+
 def _sector_of(dx: np.ndarray, dy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     th = np.mod(np.arctan2(dy, dx), _TWO_PI)
     a = np.mod(np.floor((th - _MARG) / _W).astype(np.int64), _S)
@@ -398,67 +432,98 @@ def diamond_candidates(
     stats: dict[str, int] = {}
     src_parts: list[np.ndarray] = []
     dst_parts: list[np.ndarray] = []
-    todo = np.arange(n)
     levels = [m0, (3 * m0) // 2, 3 * m0]
+    pending: list[list[np.ndarray]] = [[np.arange(n)]] + [[] for _ in levels[1:]]
+    reached = [0] * len(levels)
     q_pts: list[np.ndarray] = []
     q_B: list[np.ndarray] = []
-    level = 0
     kern = kernels.choose(P, 12 * n, use_kernels, integer=False)
     idx = np.int32 if n < 2**31 else np.int64  # directed survivors: ~25 n of them
     gargs = (grid.cell_ptr, grid.cell_pts, grid.cx, grid.cy, grid.gx, grid.gy)
     kconst = np.append(_KCONST, grid.h)
-    Pc = np.ascontiguousarray(P[grid.cell_pts], dtype=np.int64) if kern else P
-    for level, m in enumerate(levels):
-        if not todo.size:
-            break
+    gmax = max(grid.gx, grid.gy)
+    if kern:
+        Pc = np.ascontiguousarray(P[grid.cell_pts], dtype=np.int64)
+        ftab = _fast_bin_table()
+        Hxy, Hn = _hull_normals(P, hull)
+
+    def finish(pts: np.ndarray, B: np.ndarray, level: int, geo: tuple[np.ndarray, ...] | None = None) -> None:
+        # the hull-extent step and the survivors of the points that stop at this level
+        m = levels[level]
         last = level == len(levels) - 1
-        need_all: list[np.ndarray] = []
-        stats[f"level{level}_points"] = int(todo.size)
         radius = m * grid.h
-        for s0 in range(0, todo.size, chunk):
-            pts = todo[s0 : s0 + chunk]
+        need = np.zeros(pts.size, dtype=bool)
+        if m < gmax:
+            bad = B.max(axis=1) >= radius * (1 - 1e-7)
+            if not last and bad.any():
+                # a point at distance >= radius from the hull boundary keeps an
+                # extent >= radius in every sector: it needs the next level anyway
+                far = np.flatnonzero(bad)
+                far = far[_hull_distance(P, pts[far], hull) >= radius * (1 + 1e-6)]
+                need[far] = True
+                bad[far] = False
+            if bad.any():
+                ext = _hull_extent(P, pts[bad], hull)
+                B[bad] = np.minimum(B[bad], ext)
+                need[bad] = B[bad].max(axis=1) >= radius * (1 - 1e-7)
+        emit = np.ones(pts.size, dtype=bool) if last else ~need
+        ei = np.flatnonzero(emit)
+        if ei.size:
             if kern:
-                B = kernels.diamond_bounds_parallel(P, Pc, pts, m, *gargs, _KCONST, _KLEFT, _KRIGHT)
-            else:
-                qi, r, d, th = _block_geometry(P, grid, pts, m)
-                B = _block_bounds(qi, d, th, pts.size)
-            need = np.zeros(pts.size, dtype=bool)
-            if m < max(grid.gx, grid.gy):
-                bad = B.max(axis=1) >= radius * (1 - 1e-7)
-                if not last and bad.any():
-                    # a point at distance >= radius from the hull boundary keeps an
-                    # extent >= radius in every sector: it needs the next level anyway
-                    far = np.flatnonzero(bad)
-                    far = far[_hull_distance(P, pts[far], hull) >= radius * (1 + 1e-6)]
-                    need[far] = True
-                    bad[far] = False
-                if bad.any():
-                    ext = _hull_extent(P, pts[bad], hull)
-                    B[bad] = np.minimum(B[bad], ext)
-                    need[bad] = B[bad].max(axis=1) >= radius * (1 - 1e-7)
-            emit = np.ones(pts.size, dtype=bool) if last else ~need
-            if kern:
-                ei = np.flatnonzero(emit)
                 sv = kernels.diamond_survivors_parallel(P, Pc, pts[ei], B[ei], m, *gargs, kconst)
                 src_parts.append(sv[:, 0].astype(idx))
                 dst_parts.append(sv[:, 1].astype(idx))
                 del sv
             else:
+                assert geo is not None
+                qi, r, d, th = geo
                 sa = np.mod(np.floor((th - _MARG) / _W).astype(np.int64), _S)
                 sb = np.mod(np.floor((th + _MARG) / _W).astype(np.int64), _S)
-                bound = np.maximum(B[qi, sa], B[qi, sb]) * (1 + _REL)
-                surv = (d <= bound) & emit[qi]
+                surv = (d <= np.maximum(B[qi, sa], B[qi, sb]) * (1 + _REL)) & emit[qi]
                 src_parts.append(pts[qi[surv]].astype(idx))
                 dst_parts.append(r[surv].astype(idx))
-            if last and need.any():
+        if need.any():
+            if last:
                 q_pts.append(pts[need])
                 q_B.append(B[need])
-            elif need.any():
-                need_all.append(pts[need])
-        todo = np.concatenate(need_all) if need_all else np.zeros(0, dtype=np.intp)
+            else:
+                pending[level + 1].append(pts[need])
+
+    for level, m in enumerate(levels):
+        todo = np.concatenate(pending[level]) if pending[level] else np.zeros(0, dtype=np.intp)
+        pending[level] = []
+        reached[level] += todo.size
+        # the kernel goes on to the next levels itself (for points far from the hull);
+        # there it stops at the first level whose block is the whole grid
+        top = level
+        while top + 1 < len(levels) and levels[top] < gmax:
+            top += 1
+        for s0 in range(0, todo.size, chunk):
+            pts = todo[s0 : s0 + chunk]
+            if kern:
+                lv_arr = np.asarray(levels[level : top + 1], dtype=np.int64)
+                B, lev, done, sv = kernels.diamond_scan_parallel(
+                    P, Pc, pts, lv_arr, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn
+                )
+                src_parts.append(sv[:, 0].astype(idx))
+                dst_parts.append(sv[:, 1].astype(idx))
+                del sv
+                for t in range(1, top - level + 1):
+                    reached[level + t] += int(np.count_nonzero(lev >= t))
+                for t in range(top - level + 1):
+                    sel = np.flatnonzero(~done & (lev == t))
+                    if sel.size:
+                        finish(pts[sel], B[sel], level + t)
+            else:
+                qi, r, d, th = _block_geometry(P, grid, pts, m)
+                finish(pts, _block_bounds(qi, d, th, pts.size), level, (qi, r, d, th))
+    for level in range(len(levels)):
+        if reached[level]:
+            stats[f"level{level}_points"] = reached[level]
     src = np.concatenate(src_parts)
     dst = np.concatenate(dst_parts)
-    del src_parts, dst_parts
+    src_parts.clear()
+    dst_parts.clear()
     if q_pts:
         extra_s, extra_d = _open_sector_pairs(
             P, grid, np.concatenate(q_pts), np.concatenate(q_B), levels[-1], src, dst
@@ -466,8 +531,7 @@ def diamond_candidates(
         stats["open_points"] = int(sum(x.size for x in q_pts))
         src = np.concatenate([src, extra_s.astype(idx)])
         dst = np.concatenate([dst, extra_d.astype(idx)])
-    level = len(levels) - 1
-    stats["levels"] = level + 1
+    stats["levels"] = len(levels)
     stats["directed_survivors"] = int(src.size)
     # keys of the edges that survive from both ends (exactly twice), sorted in place
     # (no np.unique temporaries: at 10^6 points there are ~2.5 10^7 directed survivors)

@@ -6,9 +6,10 @@ in full array rounds), 23% into the diamond candidates and 7% into the segment w
 of it in numpy temporaries over ragged neighbourhoods.  These kernels run the same
 algorithms point by point, edge by edge, with worklists and early exits:
 
-- :func:`diamond_bounds` / :func:`diamond_survivors`: the sector bounds and directed
-  survivors of :func:`formulations.mwt.candidates.diamond_candidates` (the same float
-  formulas, margins and constants, so the same proofs, see that module);
+- :func:`diamond_scan` (and :func:`diamond_bounds` / :func:`diamond_survivors`, its
+  two-pass reference): the sector bounds and directed survivors of
+  :func:`formulations.mwt.candidates.diamond_candidates` (the same float formulas,
+  margins and constants, so the same proofs, see that module);
 - :func:`triangles`: the empty candidate triangles of
   :func:`formulations.mwt.skeleton.candidate_triangles`;
 - :func:`side_lists` and :func:`lmt_fixpoint`: the LMT rule (edge or triangle version)
@@ -50,6 +51,8 @@ from formulations.mwt.kernels_diamond import (
     diamond_bounds,
     diamond_bounds_parallel,
     diamond_dead_csr,
+    diamond_scan,
+    diamond_scan_parallel,
     diamond_survivors,
     diamond_survivors_parallel,
     undirected_csr,
@@ -74,6 +77,8 @@ __all__ = [
     "diamond_bounds",
     "diamond_bounds_parallel",
     "diamond_dead_csr",
+    "diamond_scan",
+    "diamond_scan_parallel",
     "diamond_survivors",
     "diamond_survivors_parallel",
     "enabled",

@@ -23,6 +23,8 @@ __all__ = [
     "diamond_bounds",
     "diamond_bounds_parallel",
     "diamond_dead_csr",
+    "diamond_scan",
+    "diamond_scan_parallel",
     "diamond_survivors",
     "diamond_survivors_parallel",
     "undirected_csr",
@@ -186,6 +188,300 @@ def diamond_survivors(P, Pc, pts, B, m, cell_ptr, cell_pts, cx, cy, gx, gy, cons
                     out[k, 1] = r
                     k += 1
     return out[:k]
+
+
+# ------------------------------------------------------------------------------ ring scan
+@njit(cache=True, inline="always")
+def _fast_bin(dx, dy, ftab):  # type: ignore[no-untyped-def]
+    # the angular bin (of 256) of the direction (dx, dy) != 0 without atan2, or -1 when
+    # the direction is within 2e-9 radians of a bin boundary (then the caller takes the
+    # atan2 formula).  The angle phi = atan2(|dy|, |dx|) in [0, pi/2] has the bin k of
+    # t = min / max in its octant (k or 63 - k), and the reflections pi - phi, 2 pi - phi
+    # map bin b to 127 - b, 255 - b.  ftab rows: 0 the bin of t = idx / 1024 (boundaries
+    # tan(i w_b), i = 1..31, at most t), 1 tan(i w_b), 2 tan(k w_b + 2e-9), 3 tan((k + 1)
+    # w_b - 2e-9): a ratio t strictly between rows 2 and 3 of bin k is certainly inside
+    # bin k of its octant with that margin (tan and the division err by an ulp)
+    ax = abs(dx)
+    ay = abs(dy)
+    t = min(ax, ay) / max(ax, ay)
+    k = int(ftab[0, int(t * 1024.0)])
+    if t >= ftab[1, k + 1]:
+        k += 1
+    if k > 31 or not (ftab[2, k] < t < ftab[3, k]):
+        return -1
+    if ay > ax:
+        k = 63 - k
+    if dx < 0:
+        k = 127 - k
+    if dy < 0:
+        k = 255 - k
+    return k
+
+
+@njit(cache=True, inline="always")
+def _scan_cells(Pc, p, px, py, a, b, cell_pts, two_pi, wb, marg, w, ftab, dmin, br, bd, bs, nb):  # type: ignore[no-untyped-def]
+    # the points of cell_pts[a:b] into the per-bin nearest killers (the float operations
+    # of diamond_bounds) and the scan buffer (r, d, 64 sa + sb: the sectors of the
+    # survivor test of diamond_survivors); returns the buffer length
+    nbins = dmin.shape[0]
+    for s in range(a, b):
+        r = cell_pts[s]
+        if r == p:
+            continue
+        dx = float(Pc[s, 0] - px)
+        dy = float(Pc[s, 1] - py)
+        d = math.sqrt(dx * dx + dy * dy)
+        k = _fast_bin(dx, dy, ftab)
+        if k >= 0:
+            sa = k >> 2
+            sb = sa
+        else:  # near a bin boundary: the atan2 formulas themselves
+            th = _angle(dx, dy, two_pi)
+            fb = th / wb
+            bb = math.floor(fb)
+            if (fb - bb) * wb > marg and (bb + 1 - fb) * wb > marg:
+                k = int(bb) % nbins
+            sa = math.floor((th - marg) / w) % 64
+            sb = math.floor((th + marg) / w) % 64
+        if k >= 0 and d < dmin[k]:
+            dmin[k] = d
+        br[nb] = r
+        bd[nb] = d
+        bs[nb] = sa * 64 + sb
+        nb += 1
+    return nb
+
+
+@njit(cache=True)
+def _hull_dist(px, py, hxy, hn):  # type: ignore[no-untyped-def]
+    # candidates._hull_distance for one point (the same float formula)
+    out = np.inf
+    for i in range(hxy.shape[1]):
+        num = hn[0, i] * float(hxy[0, i] - px) + hn[1, i] * float(hxy[1, i] - py)
+        v = max(num, 0.0) / hn[2, i]
+        if v < out:
+            out = v
+    return out
+
+
+@njit(cache=True)
+def diamond_scan(P, Pc, pts, levels, cell_ptr, cell_pts, cx, cy, gx, gy, consts, ftab, left, right, hxy, hn):  # type: ignore[no-untyped-def]
+    """Sector bounds and directed survivors in one pass over the block, level by level.
+
+    For each point the ``levels[0]``-block is scanned once: per-bin nearest killers as in
+    :func:`diamond_bounds` (the bins found without ``atan2`` by :func:`_fast_bin`, which
+    returns a bin only when the direction is ``2 * 10^-9`` inside it, so the ``atan2``
+    formula gives the same bin; nearer a boundary that formula itself runs), and every
+    point with its distance and survivor sectors in a buffer.  When all sector bounds are
+    below the block radius ``m h (1 - 10^-7)`` the point is *done*: its directed survivors
+    (the test of :func:`diamond_survivors`; all of them lie within the bound, so in the
+    block) come from the buffer.  Otherwise, when the point is at least ``m h (1 +
+    10^-5)`` from the hull boundary (the caller needs ``(1 + 10^-6)`` to send it to the
+    next level), only the ring between this block and the next level's is scanned and the
+    test repeats; else the point stops with the bounds of its block for the caller's
+    hull-extent step.  Returns ``(B, lev, done, survivors)``: the bounds of the block of
+    level ``lev`` (an index into ``levels``) where each point stopped, the done mask and
+    the ``(K, 2)`` directed survivors of the done points in point order.  ``consts`` is
+    ``(2 pi, w_bin, margin, w_sector, rel, h)``, ``left``/``right`` the factor tables of
+    :func:`diamond_bounds`, ``hxy`` the ``(2, h)`` hull vertices and ``hn`` the rows
+    ``(nx, ny, |n|)`` of the outward edge normals
+    (:func:`formulations.mwt.candidates._hull_distance`).
+    """
+    two_pi, wb, marg, w, rel, h = consts[0], consts[1], consts[2], consts[3], consts[4], consts[5]
+    S = 64
+    nbins = 256
+    F = pts.shape[0]
+    B = np.empty((F, S))
+    lev = np.zeros(F, dtype=np.int64)
+    done = np.zeros(F, dtype=np.bool_)
+    cap = 16 * F + 16
+    out = np.empty((cap, 2), dtype=np.int64)
+    k = 0
+    dmin = np.empty(nbins)
+    nl = left.shape[0]
+    nr = right.shape[0]
+    lo_ = np.empty(nl, dtype=np.int64)
+    lf = np.empty(nl)
+    ro_ = np.empty(nr, dtype=np.int64)
+    rf = np.empty(nr)
+    for q in range(nl):
+        lo_[q] = int(left[q, 0])
+        lf[q] = left[q, 1]
+    for q in range(nr):
+        ro_[q] = int(right[q, 0])
+        rf[q] = right[q, 1]
+    bcap = 512
+    br = np.empty(bcap, dtype=np.int64)
+    bd = np.empty(bcap)
+    bs = np.empty(bcap, dtype=np.int64)
+    for i in range(F):
+        p = pts[i]
+        px = P[p, 0]
+        py = P[p, 1]
+        cxp = cx[p]
+        cyp = cy[p]
+        dmin[:] = np.inf
+        nb = 0
+        t = 0
+        mp = -1  # rings already scanned
+        fin = False
+        while True:
+            m = levels[t]
+            xa = max(cxp - m, 0)
+            xb = min(cxp + m, gx - 1)
+            ya = max(cyp - m, 0)
+            yb = min(cyp + m, gy - 1)
+            # the annulus of rings mp + 1 .. m: per column one or two runs of cells
+            need = nb
+            for col in range(xa, xb + 1):
+                need += cell_ptr[col * gy + yb + 1] - cell_ptr[col * gy + ya]
+            if need > bcap:
+                bcap = max(need, 2 * bcap)
+                br2 = np.empty(bcap, dtype=np.int64)
+                bd2 = np.empty(bcap)
+                bs2 = np.empty(bcap, dtype=np.int64)
+                br2[:nb] = br[:nb]
+                bd2[:nb] = bd[:nb]
+                bs2[:nb] = bs[:nb]
+                br, bd, bs = br2, bd2, bs2
+            for col in range(xa, xb + 1):
+                if mp >= 0 and abs(col - cxp) <= mp:
+                    ia = max(cyp - mp, 0)  # the inner block's rows of this column
+                    ib = min(cyp + mp, gy - 1)
+                    nb = _scan_cells(
+                        Pc,
+                        p,
+                        px,
+                        py,
+                        cell_ptr[col * gy + ya],
+                        cell_ptr[col * gy + ia],
+                        cell_pts,
+                        two_pi,
+                        wb,
+                        marg,
+                        w,
+                        ftab,
+                        dmin,
+                        br,
+                        bd,
+                        bs,
+                        nb,
+                    )
+                    nb = _scan_cells(
+                        Pc,
+                        p,
+                        px,
+                        py,
+                        cell_ptr[col * gy + ib + 1],
+                        cell_ptr[col * gy + yb + 1],
+                        cell_pts,
+                        two_pi,
+                        wb,
+                        marg,
+                        w,
+                        ftab,
+                        dmin,
+                        br,
+                        bd,
+                        bs,
+                        nb,
+                    )
+                else:
+                    nb = _scan_cells(
+                        Pc,
+                        p,
+                        px,
+                        py,
+                        cell_ptr[col * gy + ya],
+                        cell_ptr[col * gy + yb + 1],
+                        cell_pts,
+                        two_pi,
+                        wb,
+                        marg,
+                        w,
+                        ftab,
+                        dmin,
+                        br,
+                        bd,
+                        bs,
+                        nb,
+                    )
+            mp = m
+            # the sector bounds of diamond_bounds (the same products, mins and max)
+            bmax = 0.0
+            for s in range(S):
+                bl = np.inf
+                for q in range(nl):
+                    v = dmin[(4 * s + lo_[q]) % nbins] * lf[q]
+                    if v < bl:
+                        bl = v
+                bw = np.inf
+                for q in range(nr):
+                    v = dmin[(4 * s - 1 - ro_[q]) % nbins] * rf[q]
+                    if v < bw:
+                        bw = v
+                v = max(bl, bw)
+                B[i, s] = v
+                if v > bmax:
+                    bmax = v
+            if bmax < (m * h) * (1 - 1e-7):
+                fin = True
+                break
+            if t + 1 < levels.shape[0] and _hull_dist(px, py, hxy, hn) >= (m * h) * (1 + 1e-5):
+                t += 1
+            else:
+                break
+        lev[i] = t
+        if not fin:
+            continue
+        done[i] = True
+        bmax *= 1 + rel
+        for e in range(nb):
+            d = bd[e]
+            if d > bmax:
+                continue
+            sa = bs[e] >> 6
+            sb = bs[e] & 63
+            if d <= max(B[i, sa], B[i, sb]) * (1 + rel):
+                if k >= out.shape[0]:
+                    out = _grow2(out, k + 1)
+                out[k, 0] = p
+                out[k, 1] = br[e]
+                k += 1
+    return B, lev, done, out[:k]
+
+
+@njit(cache=True, parallel=True)
+def diamond_scan_parallel(
+    P, Pc, pts, levels, cell_ptr, cell_pts, cx, cy, gx, gy, consts, ftab, left, right, hxy, hn
+):  # type: ignore[no-untyped-def]
+    """:func:`diamond_scan` over blocks of points in parallel (numba ``prange``): the same
+    per-point operations, the blocks' survivors concatenated in block order, so the
+    result equals the serial one for every number of threads."""
+    F = pts.shape[0]
+    nblk = (F + _BLOCK - 1) // _BLOCK
+    B = np.empty((F, 64))
+    lev = np.zeros(F, dtype=np.int64)
+    done = np.zeros(F, dtype=np.bool_)
+    counts = np.zeros(nblk + 1, dtype=np.int64)
+    parts = [np.empty((0, 2), dtype=np.int64)] * nblk
+    for bi in prange(nblk):
+        lo = bi * _BLOCK
+        hi = min(F, lo + _BLOCK)
+        b, lv, dn, r = diamond_scan(
+            P, Pc, pts[lo:hi], levels, cell_ptr, cell_pts, cx, cy, gx, gy, consts, ftab, left, right, hxy, hn
+        )
+        B[lo:hi] = b
+        lev[lo:hi] = lv
+        done[lo:hi] = dn
+        parts[bi] = r
+        counts[bi + 1] = r.shape[0]
+    for i in range(nblk):
+        counts[i + 1] += counts[i]
+    out = np.empty((counts[nblk], 2), dtype=np.int64)
+    for bi in prange(nblk):
+        out[counts[bi] : counts[bi + 1]] = parts[bi]
+    return B, lev, done, out
 
 
 # ------------------------------------------------------------------------------ exact test

@@ -1,0 +1,140 @@
+"""The one-pass diamond kernel (``kernels_diamond.diamond_scan``) against the two-pass one.
+
+``diamond_scan`` must give the bounds of :func:`diamond_bounds` over the same block and,
+for the points it finishes, the directed survivors of :func:`diamond_survivors`; its
+``atan2``-free bins (``_fast_bin``) must agree with the ``atan2`` formula wherever they
+give a bin; the parallel version must not depend on the number of threads.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from formulations.mwt import kernels
+from formulations.mwt import kernels_diamond as kd
+from formulations.mwt.candidates import (
+    _KCONST,
+    _KLEFT,
+    _KRIGHT,
+    _MARG,
+    _WB,
+    _fast_bin_table,
+    _hull_normals,
+    diamond_candidates,
+    hull_polygon,
+)
+from formulations.mwt.grid import Grid
+
+pytestmark = pytest.mark.skipif(not kernels.HAVE_NUMBA, reason="numba is not installed")
+
+
+def _uniform(n: int, seed: int, bound: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    P = np.unique(rng.integers(0, bound, size=(n, 2)), axis=0)
+    rng.shuffle(P)
+    return P.astype(np.int64)
+
+
+def _args(P: np.ndarray):
+    G = Grid(P)
+    H = hull_polygon(P, P.astype(float))
+    Pc = np.ascontiguousarray(P[G.cell_pts])
+    gargs = (G.cell_ptr, G.cell_pts, G.cx, G.cy, G.gx, G.gy)
+    return G, H, Pc, gargs, np.append(_KCONST, G.h)
+
+
+def test_fast_bin_agrees_with_atan2() -> None:
+    ftab = _fast_bin_table()
+    rng = np.random.default_rng(3)
+    d = rng.integers(-(2**31) + 1, 2**31, size=(200_000, 2)).astype(float)
+    # directions on and next to every bin boundary and on the axes and diagonals
+    ang = np.repeat(np.arange(256) * _WB, 5) + np.tile([-3e-9, -1.5e-9, 0.0, 1.5e-9, 3e-9], 256)
+    ring = np.round(np.stack([np.cos(ang), np.sin(ang)], axis=1) * 2.0**30)
+    axes = np.array([[5, 0], [0, 7], [-3, 0], [0, -9], [4, 4], [-4, 4], [-4, -4], [4, -4]], dtype=float)
+    d = np.concatenate([d, ring, axes])
+    d = d[(d != 0).any(axis=1)]
+    given = 0
+    for dx, dy in d.tolist():
+        k = kd._fast_bin(dx, dy, ftab)
+        th = kd._angle(dx, dy, 2 * math.pi)
+        fb = th / _WB
+        b = math.floor(fb)
+        ok = (fb - b) * _WB > _MARG and (b + 1 - fb) * _WB > _MARG
+        if k >= 0:
+            given += 1
+            assert ok and k == int(b) % 256, (dx, dy)
+            # and the survivor sectors of the atan2 formula are both k // 4
+            w = 4 * _WB
+            assert math.floor((th - _MARG) / w) % 64 == k >> 2 == math.floor((th + _MARG) / w) % 64
+    assert given > 0.99 * d.shape[0]
+
+
+@pytest.mark.parametrize(
+    ("n", "bound", "per"), [(3000, 2**31 - 1, 1.0), (2000, 5000, 1.0), (1500, 2**27, 0.3)]
+)
+def test_scan_matches_bounds_and_survivors(n: int, bound: int, per: float) -> None:
+    P = _uniform(n, 7, bound)
+    G, H, Pc, gargs, kconst = _args(P)
+    ftab = _fast_bin_table()
+    Hxy, Hn = _hull_normals(P, H)
+    pts = np.arange(P.shape[0])
+    for m in (2, 4, 6):
+        B, lev, done, sv = kernels.diamond_scan(
+            P, Pc, pts, np.array([m]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn
+        )
+        Bref = kernels.diamond_bounds(P, Pc, pts, m, *gargs, _KCONST, _KLEFT, _KRIGHT)
+        assert np.array_equal(B, Bref) and not lev.any()
+        assert np.array_equal(done, Bref.max(axis=1) < (m * G.h) * (1 - 1e-7))
+        ref = kernels.diamond_survivors(P, Pc, pts[done], Bref[done], m, *gargs, kconst)
+        assert sorted(map(tuple, sv.tolist())) == sorted(map(tuple, ref.tolist()))
+    # levels: a point goes on only when it is far from the hull, and then its bounds are
+    # those of the larger block
+    B, lev, done, sv = kernels.diamond_scan(
+        P, Pc, pts, np.array([3, 5, 9]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn
+    )
+    for t, m in enumerate((3, 5, 9)):
+        sel = np.flatnonzero(lev == t)
+        if sel.size:
+            Bref = kernels.diamond_bounds(P, Pc, pts[sel], m, *gargs, _KCONST, _KLEFT, _KRIGHT)
+            assert np.array_equal(B[sel], Bref)
+    assert lev.max() >= 1 and done.any() and not done.all()
+
+
+def test_scan_parallel_independent_of_threads() -> None:
+    import numba
+
+    P = _uniform(6000, 2, 2**31 - 1)
+    _G, H, Pc, gargs, kconst = _args(P)
+    ftab = _fast_bin_table()
+    Hxy, Hn = _hull_normals(P, H)
+    pts = np.arange(P.shape[0])
+    lv = np.array([6, 9, 18])
+    out = []
+    top = int(numba.config.NUMBA_NUM_THREADS)
+    for th in sorted({1, min(2, top)}):
+        kernels.set_threads(th)
+        out.append(
+            kernels.diamond_scan_parallel(P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn)
+        )
+    kernels.set_threads(None)
+    serial = kernels.diamond_scan(P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn)
+    for r in out:
+        for a, b in zip(r, serial, strict=True):
+            assert np.array_equal(a, b)
+
+
+def test_candidates_same_with_and_without_kernels_clustered() -> None:
+    # clusters: many points per cell, buffers that grow, points that stop at every level
+    rng = np.random.default_rng(5)
+    c = rng.integers(0, 2**30, size=(6, 2))
+    P = np.concatenate([c[i] + rng.integers(0, 2**18, size=(80, 2)) for i in range(6)])
+    P = np.unique(P, axis=0).astype(np.int64)
+    Pf = P.astype(float)
+    H = hull_polygon(P, Pf)
+    G = Grid(P)
+    Ck = diamond_candidates(P, Pf, H, G, use_kernels=True)
+    Cn = diamond_candidates(P, Pf, H, G, use_kernels=False)
+    assert np.array_equal(Ck.keys, Cn.keys) and Ck.stats == Cn.stats
