@@ -9,6 +9,7 @@ give a bin; the parallel version must not depend on the number of threads.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import pytest
@@ -29,6 +30,12 @@ from formulations.mwt.candidates import (
 from formulations.mwt.grid import Grid
 
 pytestmark = pytest.mark.skipif(not kernels.HAVE_NUMBA, reason="numba is not installed")
+
+# the compiled kernels (numba dispatchers, untyped for mypy)
+scan: Any = kernels.diamond_scan
+scan_parallel: Any = kernels.diamond_scan_parallel
+bounds: Any = kernels.diamond_bounds
+survivors: Any = kernels.diamond_survivors
 
 
 def _uniform(n: int, seed: int, bound: int) -> np.ndarray:
@@ -82,23 +89,19 @@ def test_scan_matches_bounds_and_survivors(n: int, bound: int, per: float) -> No
     Hxy, Hn = _hull_normals(P, H)
     pts = np.arange(P.shape[0])
     for m in (2, 4, 6):
-        B, lev, done, sv = kernels.diamond_scan(
-            P, Pc, pts, np.array([m]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn
-        )
-        Bref = kernels.diamond_bounds(P, Pc, pts, m, *gargs, _KCONST, _KLEFT, _KRIGHT)
+        B, lev, done, sv = scan(P, Pc, pts, np.array([m]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn)
+        Bref = bounds(P, Pc, pts, m, *gargs, _KCONST, _KLEFT, _KRIGHT)
         assert np.array_equal(B, Bref) and not lev.any()
         assert np.array_equal(done, Bref.max(axis=1) < (m * G.h) * (1 - 1e-7))
-        ref = kernels.diamond_survivors(P, Pc, pts[done], Bref[done], m, *gargs, kconst)
+        ref = survivors(P, Pc, pts[done], Bref[done], m, *gargs, kconst)
         assert sorted(map(tuple, sv.tolist())) == sorted(map(tuple, ref.tolist()))
     # levels: a point goes on only when it is far from the hull, and then its bounds are
     # those of the larger block
-    B, lev, done, sv = kernels.diamond_scan(
-        P, Pc, pts, np.array([3, 5, 9]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn
-    )
+    B, lev, done, sv = scan(P, Pc, pts, np.array([3, 5, 9]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn)
     for t, m in enumerate((3, 5, 9)):
         sel = np.flatnonzero(lev == t)
         if sel.size:
-            Bref = kernels.diamond_bounds(P, Pc, pts[sel], m, *gargs, _KCONST, _KLEFT, _KRIGHT)
+            Bref = bounds(P, Pc, pts[sel], m, *gargs, _KCONST, _KLEFT, _KRIGHT)
             assert np.array_equal(B[sel], Bref)
     assert lev.max() >= 1 and done.any() and not done.all()
 
@@ -113,14 +116,12 @@ def test_scan_parallel_independent_of_threads() -> None:
     pts = np.arange(P.shape[0])
     lv = np.array([6, 9, 18])
     out = []
-    top = int(numba.config.NUMBA_NUM_THREADS)
+    top = int(getattr(numba.config, "NUMBA_NUM_THREADS"))  # noqa: B009
     for th in sorted({1, min(2, top)}):
         kernels.set_threads(th)
-        out.append(
-            kernels.diamond_scan_parallel(P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn)
-        )
+        out.append(scan_parallel(P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn))
     kernels.set_threads(None)
-    serial = kernels.diamond_scan(P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn)
+    serial = scan(P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn)
     for r in out:
         for a, b in zip(r, serial, strict=True):
             assert np.array_equal(a, b)
