@@ -139,3 +139,50 @@ def test_candidates_same_with_and_without_kernels_clustered() -> None:
     Ck = diamond_candidates(P, Pf, H, G, use_kernels=True)
     Cn = diamond_candidates(P, Pf, H, G, use_kernels=False)
     assert np.array_equal(Ck.keys, Cn.keys) and Ck.stats == Cn.stats
+
+
+@pytest.mark.parametrize(("n", "bound"), [(3000, 2**31 - 1), (1500, 4000)])
+def test_sorted_exact_step_kills_what_the_csr_step_kills(n: int, bound: int) -> None:
+    from formulations.mwt.candidates import TAN_DEN, TAN_NUM
+
+    P = _uniform(n, 8, bound)
+    Pf = P.astype(float)
+    H = hull_polygon(P, Pf)
+    C = diamond_candidates(P, Pf, H, Grid(P))
+    # the edges of the sector filter plus some that the exact step removed
+    E = np.ascontiguousarray(C.edges)
+    rng = np.random.default_rng(1)
+    extra = rng.integers(0, P.shape[0], size=(4 * P.shape[0], 2))
+    extra = extra[extra[:, 0] != extra[:, 1]]
+    extra.sort(axis=1)
+    E = np.unique(np.concatenate([E, extra]), axis=0).astype(np.int64)
+    ptr, nbr = kernels.undirected_csr(E, P.shape[0])
+    ref = kernels.diamond_dead_csr(P, E, ptr, nbr, TAN_NUM, TAN_DEN)
+    dead_sorted: Any = kernels.diamond_dead_sorted
+    assert ref.any()
+    for th in (1, 2):
+        kernels.set_threads(th)
+        assert np.array_equal(dead_sorted(P, E, P.shape[0], TAN_NUM, TAN_DEN), ref)
+    kernels.set_threads(None)
+
+
+def test_mutual_pairs_against_sorting() -> None:
+    rng = np.random.default_rng(4)
+    n = 500
+    a = rng.integers(0, n, size=6000)
+    b = rng.integers(0, n, size=6000)
+    D = np.unique(np.stack([a, b], axis=1)[a != b], axis=0)
+    D = D[rng.permutation(D.shape[0])]
+    src, dst = D[:, 0].astype(np.int32), D[:, 1].astype(np.int32)
+    mp: Any = kernels.mutual_pairs
+    for th in (1, 2):
+        kernels.set_threads(th)
+        E, ok = mp(src, dst, n)
+        keys = np.sort(np.minimum(src, dst).astype(np.int64) * n + np.maximum(src, dst))
+        u, c = np.unique(keys, return_counts=True)
+        ref = u[c == 2]
+        assert ok and np.array_equal(E[:, 0] * n + E[:, 1], ref) and ref.size > 0
+    kernels.set_threads(None)
+    # a repeated directed pair: the caller must count by sorting
+    _, ok = mp(np.append(src, src[0]), np.append(dst, dst[0]), n)
+    assert not ok

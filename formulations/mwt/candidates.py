@@ -19,7 +19,9 @@ of the survivors without looking at the ``C(n, 2)`` pairs:
    point of their open sectors (up to the bound) as a survivor, which is conservative.
 2. An edge is a candidate iff it survives the bound from both endpoints and the exact
    integer diamond test against the neighbours of both ends in the graph of step 1
-   (compiled: :func:`formulations.mwt.kernels.diamond_dead_csr`; at 10^6 uniform points
+   (compiled: :func:`formulations.mwt.kernels.diamond_dead_sorted`, each neighbour list in
+   angular order so only the neighbours near the edge's direction are tested, the same
+   kills as :func:`formulations.mwt.kernels.diamond_dead_csr`; at 10^6 uniform points
    11.6 edges per point remain instead of 13.3, as many as the C++ solver of Haas keeps
    after its exact diamond test; optionally further killer lists:
    :func:`exact_diamond_dead`).
@@ -533,32 +535,40 @@ def diamond_candidates(
         dst = np.concatenate([dst, extra_d.astype(idx)])
     stats["levels"] = len(levels)
     stats["directed_survivors"] = int(src.size)
-    # keys of the edges that survive from both ends (exactly twice), sorted in place
-    # (no np.unique temporaries: at 10^6 points there are ~2.5 10^7 directed survivors)
-    allk = np.minimum(src, dst).astype(np.int64)
-    allk *= n
-    allk += np.maximum(src, dst)
+    edges: np.ndarray | None = None
+    if kern and src.size:
+        # the pairs present in both directions, in lexicographic order (compiled)
+        E2, ok = kernels.mutual_pairs(src, dst, n)
+        if ok:
+            edges = np.asarray(E2, dtype=np.intp)
+            keys = edges[:, 0].astype(np.int64) * n + edges[:, 1]
+        del E2
+    if edges is None:
+        # keys of the edges that survive from both ends (exactly twice), sorted in place
+        # (no np.unique temporaries: at 10^6 points there are ~3 10^7 directed survivors)
+        allk = np.minimum(src, dst).astype(np.int64)
+        allk *= n
+        allk += np.maximum(src, dst)
+        allk.sort()
+        if allk.size:
+            starts = np.flatnonzero(np.concatenate(([True], allk[1:] != allk[:-1])))
+            counts = np.diff(np.append(starts, allk.size))
+            keys = allk[starts[counts == 2]]
+            del starts, counts
+        else:
+            keys = allk
+        del allk
+        edges = np.stack([keys // n, keys % n], axis=1).astype(np.intp)
     del src, dst
-    allk.sort()
-    if allk.size:
-        starts = np.flatnonzero(np.concatenate(([True], allk[1:] != allk[:-1])))
-        counts = np.diff(np.append(starts, allk.size))
-        keys = allk[starts[counts == 2]]
-        del starts, counts
-    else:
-        keys = allk
-    del allk
     stats["sector_filter_edges"] = int(keys.size)
-    edges = np.stack([keys // n, keys % n], axis=1).astype(np.intp)
     if edges.size:
         # the exact diamond test against the sector filter's own neighbours of both ends
         if kernels.choose(P, keys.size, use_kernels):
-            ptr, nbr = kernels.undirected_csr(edges, n)
-            dead = kernels.diamond_dead_csr(P, edges, ptr, nbr, TAN_NUM, TAN_DEN)
+            dead = kernels.diamond_dead_sorted(P, edges, n, TAN_NUM, TAN_DEN)
         else:
             ptr, nbr = _adjacency(edges, n)
             dead = _diamond_dead_csr(P, edges, ptr, nbr)
-        del ptr, nbr
+            del ptr, nbr
         edges, keys = edges[~dead], keys[~dead]
         del dead
     if refine_killers is not None and edges.size:
