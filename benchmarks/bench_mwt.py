@@ -88,12 +88,16 @@ PEER_GRID = 2**27
 
 
 def write_instance(n: int, seed: int, path: str, grid: int = PEER_GRID) -> str:
-    """``n`` distinct uniform integer points in ``[0, grid)^2`` as ``{"points": ...}`` JSON."""
+    """``n`` distinct uniform integer points in ``[0, grid)^2`` as ``{"points": ...}`` JSON,
+    or as an ``(n, 2)`` int64 ``.npy`` array when ``path`` ends in ``.npy`` (the same points)."""
     rng = np.random.default_rng(seed)
     pts = np.unique(rng.integers(0, grid, size=(n + n // 50 + 10, 2)), axis=0)
     while pts.shape[0] < n:
         pts = np.unique(np.vstack([pts, rng.integers(0, grid, size=(n, 2))]), axis=0)
     pts = pts[rng.permutation(pts.shape[0])[:n]]
+    if path.endswith(".npy"):
+        np.save(path, pts.astype(np.int64))
+        return path
     with open(path, "w") as fh:
         fh.write(f'{{"name": "uniform-{n}-{seed}", "points": [')
         fh.write(", ".join(f"[{x}, {y}]" for x, y in pts.tolist()))
