@@ -186,3 +186,47 @@ def test_mutual_pairs_against_sorting() -> None:
     # a repeated directed pair: the caller must count by sorting
     _, ok = mp(np.append(src, src[0]), np.append(dst, dst[0]), n)
     assert not ok
+
+
+def test_hull_edge_check_matches_numpy() -> None:
+    from formulations.mwt.exact import orient
+    from formulations.mwt.kernels_hull import hull_edge_check
+
+    check: Any = hull_edge_check
+    P = _uniform(5000, 6, 2**31 - 1)
+    H = hull_polygon(P, P.astype(float))
+    # a square with a point on its bottom edge and random points inside
+    L = 2**31 - 2
+    sq = np.array([[0, 0], [L, 0], [L, L], [0, L], [2**30, 0]], dtype=np.int64)
+    P2 = np.concatenate([sq, _uniform(3000, 2, 2**31 - 3) + 1]).astype(np.int64)
+    H2 = np.arange(4)
+    cases = [(P, H), (P2, H2), (P, H[::-1].copy()), (P2, H2[::-1].copy())]
+    for Q, HH in cases:
+        neg, wit = check(Q, np.ascontiguousarray(HH, dtype=np.int64))
+        allp = np.arange(Q.shape[0])
+        for k in range(HH.size):
+            a, b = int(HH[k]), int(HH[(k + 1) % HH.size])
+            o = orient(Q, np.full(allp.size, a), np.full(allp.size, b), allp)
+            assert neg[k] == int((o < 0).sum())
+            zero = [int(x) for x in np.flatnonzero(o == 0) if x not in (a, b)]
+            assert wit[k] == (zero[0] if zero else -1)
+    neg, wit = check(P2, H2)
+    assert not neg.any() and wit.tolist() == [4, -1, -1, -1]
+
+
+def test_hull_polygon_kernel_path_raises_on_collinear_hull(monkeypatch: pytest.MonkeyPatch) -> None:
+    import formulations.mwt.candidates as cand
+    from geometry.errors import NotInGeneralPosition
+
+    L = 2**31 - 2
+    sq = np.array([[0, 0], [L, 0], [L, L], [0, L], [2**30, 0]], dtype=np.int64)
+    P = np.concatenate([sq, _uniform(3000, 2, 2**31 - 3) + 1]).astype(np.int64)
+    monkeypatch.setattr(cand, "_HULL_KERNEL_MIN", 0)
+    monkeypatch.setattr(kernels, "AUTO_MIN_WORK", 0)
+    with pytest.raises(NotInGeneralPosition) as err:
+        hull_polygon(P, P.astype(float))
+    assert 4 in err.value.witness
+    Q = _uniform(3000, 3, 2**31 - 1)
+    H = hull_polygon(Q, Q.astype(float))
+    monkeypatch.setattr(cand, "_HULL_KERNEL_MIN", 1 << 60)
+    assert np.array_equal(H, hull_polygon(Q, Q.astype(float)))

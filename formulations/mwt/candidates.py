@@ -125,6 +125,11 @@ def hull_polygon(P: np.ndarray, Pf: np.ndarray) -> np.ndarray:
     return H
 
 
+_HULL_KERNEL_MIN = 1 << 22
+"""From this many orientations (points times hull vertices) on, the hull is checked by
+the compiled :func:`formulations.mwt.kernels_hull.hull_edge_check`."""
+
+
 def _hull_ok(P: np.ndarray, H: np.ndarray) -> bool:
     h = H.size
     if h < 3:
@@ -132,6 +137,22 @@ def _hull_ok(P: np.ndarray, H: np.ndarray) -> bool:
     a, b, c = H, np.roll(H, -1), np.roll(H, -2)
     if not (orient(P, a, b, c) > 0).all():
         return False
+    if kernels.choose(P, P.shape[0] * h, None) and P.shape[0] * h >= _HULL_KERNEL_MIN:
+        # the same verdicts, compiled (every orientation exact in int64)
+        from formulations.mwt.kernels_hull import hull_edge_check
+
+        neg, wit = hull_edge_check(P, np.ascontiguousarray(H, dtype=np.int64))
+        for k in range(h):
+            if neg[k]:
+                return False
+            if wit[k] >= 0:
+                i, j, w = int(H[k]), int(H[(k + 1) % h]), int(wit[k])
+                raise NotInGeneralPosition(
+                    f"points {i}, {w}, {j} are collinear on the convex hull; the MWT solver "
+                    "needs no three collinear points",
+                    witness=(i, w, j),
+                )
+        return True
     allp = np.arange(P.shape[0])
     for k in range(h):
         i, j = int(H[k]), int(H[(k + 1) % h])
