@@ -225,7 +225,7 @@ def test_hull_polygon_kernel_path_raises_on_collinear_hull(monkeypatch: pytest.M
     monkeypatch.setattr(kernels, "AUTO_MIN_WORK", 0)
     with pytest.raises(NotInGeneralPosition) as err:
         hull_polygon(P, P.astype(float))
-    assert 4 in err.value.witness
+    assert err.value.witness is not None and 4 in err.value.witness
     Q = _uniform(3000, 3, 2**31 - 1)
     H = hull_polygon(Q, Q.astype(float))
     monkeypatch.setattr(cand, "_HULL_KERNEL_MIN", 1 << 60)
