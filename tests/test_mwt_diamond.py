@@ -177,14 +177,15 @@ def test_mutual_pairs_against_sorting() -> None:
     mp: Any = kernels.mutual_pairs
     for th in (1, 2):
         kernels.set_threads(th)
-        E, ok = mp(src, dst, n)
+        E, K, ok = mp(src, dst, n)
+        assert np.array_equal(K, E[:, 0] * n + E[:, 1])
         keys = np.sort(np.minimum(src, dst).astype(np.int64) * n + np.maximum(src, dst))
         u, c = np.unique(keys, return_counts=True)
         ref = u[c == 2]
         assert ok and np.array_equal(E[:, 0] * n + E[:, 1], ref) and ref.size > 0
     kernels.set_threads(None)
     # a repeated directed pair: the caller must count by sorting
-    _, ok = mp(np.append(src, src[0]), np.append(dst, dst[0]), n)
+    _, _, ok = mp(np.append(src, src[0]), np.append(dst, dst[0]), n)
     assert not ok
 
 

@@ -543,27 +543,29 @@ def diamond_candidates(
     for level in range(len(levels)):
         if reached[level]:
             stats[f"level{level}_points"] = reached[level]
-    src = np.concatenate(src_parts)
-    dst = np.concatenate(dst_parts)
-    src_parts.clear()
-    dst_parts.clear()
+    src = _gather(src_parts, idx)
+    dst = _gather(dst_parts, idx)
     if q_pts:
         extra_s, extra_d = _open_sector_pairs(
             P, grid, np.concatenate(q_pts), np.concatenate(q_B), levels[-1], src, dst
         )
         stats["open_points"] = int(sum(x.size for x in q_pts))
-        src = np.concatenate([src, extra_s.astype(idx)])
-        dst = np.concatenate([dst, extra_d.astype(idx)])
+        if extra_s.size:  # grow in place (realloc) rather than concatenating a copy
+            k0 = src.size
+            src.resize(k0 + extra_s.size, refcheck=False)
+            dst.resize(k0 + extra_s.size, refcheck=False)
+            src[k0:] = extra_s
+            dst[k0:] = extra_d
+        del extra_s, extra_d
     stats["levels"] = len(levels)
     stats["directed_survivors"] = int(src.size)
     edges: np.ndarray | None = None
     if kern and src.size:
         # the pairs present in both directions, in lexicographic order (compiled)
-        E2, ok = kernels.mutual_pairs(src, dst, n)
+        E2, K2, ok = kernels.mutual_pairs(src, dst, n)
         if ok:
-            edges = np.asarray(E2, dtype=np.intp)
-            keys = edges[:, 0].astype(np.int64) * n + edges[:, 1]
-        del E2
+            edges, keys = np.asarray(E2, dtype=np.intp), K2
+        del E2, K2
     if edges is None:
         # keys of the edges that survive from both ends (exactly twice), sorted in place
         # (no np.unique temporaries: at 10^6 points there are ~3 10^7 directed survivors)
@@ -584,7 +586,7 @@ def diamond_candidates(
     stats["sector_filter_edges"] = int(keys.size)
     if edges.size:
         # the exact diamond test against the sector filter's own neighbours of both ends
-        if kernels.choose(P, keys.size, use_kernels):
+        if kernels.choose(P, keys.size, use_kernels) and keys.size < 2**31:
             dead = kernels.diamond_dead_sorted(P, edges, n, TAN_NUM, TAN_DEN)
         else:
             ptr, nbr = _adjacency(edges, n)
@@ -598,6 +600,21 @@ def diamond_candidates(
         keys = keys[~dead]
     stats["candidate_edges"] = int(keys.size)
     return Candidates(edges, keys, stats)
+
+
+def _gather(parts: list[np.ndarray], dtype: type) -> np.ndarray:
+    """The concatenation of ``parts`` (emptied on the way): one array of the total size,
+    filled part by part while each part is released, so the peak is the total plus one
+    part rather than twice the total (at 10^7 points 3 * 10^8 directed survivors)."""
+    out: np.ndarray = np.empty(sum(int(a.size) for a in parts), dtype=dtype)
+    off = 0
+    parts.reverse()
+    while parts:
+        a = parts.pop()
+        out[off : off + a.size] = a
+        off += a.size
+        del a
+    return out
 
 
 def _adjacency(edges: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:

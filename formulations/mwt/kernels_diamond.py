@@ -567,7 +567,7 @@ def diamond_dead_sorted(P, edges, n, t_num, t_den):  # type: ignore[no-untyped-d
         ptr[edges[e, 1] + 1] += 1
     for i in range(n):
         ptr[i + 1] += ptr[i]
-    eid = np.empty(2 * m, dtype=np.int64)
+    eid = np.empty(2 * m, dtype=np.int32)  # the caller keeps m < 2^31
     fill = ptr[:-1].copy()
     for e in range(m):
         a = edges[e, 0]
@@ -658,8 +658,8 @@ def diamond_dead_sorted(P, edges, n, t_num, t_den):  # type: ignore[no-untyped-d
 def mutual_pairs(src, dst, n):  # type: ignore[no-untyped-def]
     """The pairs ``p < r`` with both ``p -> r`` and ``r -> p`` among the directed pairs
     ``(src, dst)``, as ``(m, 2)`` rows in lexicographic order (the edges that survive the
-    sector filter from both ends), or an empty ``(0, 2)`` array and ``False`` when some
-    directed pair occurs twice (the caller then counts occurrences by sorting keys).  The
+    sector filter from both ends) with their keys ``p n + r``, and ``True``; or empty
+    arrays and ``False`` when some directed pair occurs twice (the caller then counts occurrences by sorting keys).  The
     directed pairs go into a CSR by source, each row sorted (in parallel), and ``p`` is
     looked up in the row of ``r`` by bisection; the output is counted, then filled, per
     block of rows, so it does not depend on the number of threads."""
@@ -696,7 +696,7 @@ def mutual_pairs(src, dst, n):  # type: ignore[no-untyped-def]
                     dup[bi] = True
     for bi in range(nblk):
         if dup[bi]:
-            return np.empty((0, 2), dtype=np.int64), False
+            return np.empty((0, 2), dtype=np.int64), np.empty(0, dtype=np.int64), False
     for bi in prange(nblk):
         lo = bi * 1024
         hi = min(n, lo + 1024)
@@ -710,6 +710,7 @@ def mutual_pairs(src, dst, n):  # type: ignore[no-untyped-def]
     for bi in range(nblk):
         cnt[bi + 1] += cnt[bi]
     out = np.empty((cnt[nblk], 2), dtype=np.int64)
+    keys = np.empty(cnt[nblk], dtype=np.int64)
     for bi in prange(nblk):
         lo = bi * 1024
         hi = min(n, lo + 1024)
@@ -720,8 +721,9 @@ def mutual_pairs(src, dst, n):  # type: ignore[no-untyped-def]
                 if r > u and _row_has(col, ptr[r], ptr[r + 1], u):
                     out[c, 0] = u
                     out[c, 1] = r
+                    keys[c] = u * n + r
                     c += 1
-    return out, True
+    return out, keys, True
 
 
 @njit(cache=True, inline="always")
