@@ -11,8 +11,8 @@ cuts) are listed with their representatives.  Run::
 
 The page is a section of its own (docs/polytopes.md is written by bench_orbits.py).  The
 finished polygons of 8 or more sides also go into ``docs/pind_facets8.cert.json``, a
-``KITT-pind-facets`` certificate that ``tripoly verify`` re-checks (the claim itself runs
-n = 6, 7: the 8-gon's enumeration takes minutes).  ``--render`` rebuilds the page and the
+``KITT-pind-facets`` certificate that ``tripoly verify`` re-checks; the claim enumerates
+n = 6, 7 and re-checks this stored 8-gon (its enumeration takes minutes).  ``--render`` rebuilds the page and the
 certificate from the JSON file.
 """
 

@@ -118,8 +118,10 @@ def verify_pind_facets(cert: dict[str, Any]) -> str:
     with a 1 appended have rank N mod a prime (so N affinely independent tight points: a
     facet), the orbit is expanded and its size compared, the orbits are disjoint, and the
     family is recomputed (:func:`family`).  Completeness: for at most :data:`DD_LIMIT`
-    coordinates the system of all listed facets is enumerated by double description and must
-    have exactly the dissections as vertices (so no facet is missing).  The totals and
+    coordinates (the 6-gon) the system of all listed facets is enumerated by double
+    description and must have exactly the dissections as vertices (so no facet is missing);
+    above it (the 7- and 8-gon) completeness is not re-proved here and rests on the
+    enumeration of the claim (``equals_cddlib``, ``reserve_safe``).  The totals and
     per-family counts are recomputed into ``numbers``.
     """
     done = []
