@@ -39,6 +39,14 @@ filter is needed.  The walk:
    orbits are the clique of the four long diagonals (484 tight dissections), the
    triangulations' facet ``sum x <= 5`` (132; 14,476 ridges) and two more.
 
+Step 1 can be replaced by ``seeds``, facets found elsewhere and certified exactly
+(:mod:`polytopes.facet_seeds`: HiGHS proposals, lifted facets of a smaller polygon, clique
+rows); when every start waits (step 4), the least degenerate one is expanded.  With a
+``store`` (:class:`polytopes.orbit_store.OrbitStore`) every orbit found is recorded in the
+transaction that marks the orbit which found it done, so a killed run resumes without loss;
+with an ``executor`` (a process pool, or a Dask client's executor) the tangent cones of
+step 2 run in the workers.
+
 Completeness: the graph of vertices and bounded edges of a pointed polyhedron is connected
 (an objective maximized uniquely at ``v`` is bounded on Q, and the simplex method reaches
 ``v`` from any vertex along bounded edges), and the neighbours of ``g y`` are the images
@@ -74,7 +82,7 @@ from __future__ import annotations
 import heapq
 import math
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from fractions import Fraction
 from typing import Any
 
@@ -82,6 +90,7 @@ from geometry.errors import EnumerationTimeout, InvalidConfiguration, SolverFail
 from polytopes.cone_dd import cone_extreme_rays_in
 from polytopes.constraint import Constraint
 from polytopes.facet_reserve import reserve_is_safe
+from polytopes.facet_seeds import certify_facet
 from polytopes.orbit_cones import (
     _cdd_cone_rays,
     _normaliz_cone_rays,
@@ -268,6 +277,10 @@ def antiblocking_facet_orbits(
     recurse_excess: int | None = RECURSE_EXCESS,
     max_seconds: float | None = None,
     progress: Callable[[int, int], None] | None = None,
+    seeds: Iterable[tuple[Sequence[int], int]] | None = None,
+    store: Any = None,
+    executor: Any = None,
+    workers: int = 1,
 ) -> FacetOrbitResult:
     """The facet orbits of ``conv(points)`` for a down-closed 0/1 point set (module docstring).
 
@@ -286,6 +299,17 @@ def antiblocking_facet_orbits(
         by the adjacency decomposition of their slice up to the stabilizer (None: never)
     max_seconds : raise :class:`~polytopes.orbits.OrbitTimeout` after this many seconds
     progress : called as ``progress(done, found)`` after each orbit
+    seeds : nontrivial facets ``(a, b)`` (``a.x <= b``) to start from instead of the exact
+        first LP and the exact LPs that leave a degenerate first vertex (e.g. from
+        :mod:`polytopes.facet_seeds`); each is certified exactly
+        (:func:`polytopes.facet_seeds.certify_facet`), a row that is no facet is refused
+    store : a :class:`polytopes.orbit_store.OrbitStore` checkpoint (orbits as ``(b, a)``):
+        every new orbit is recorded with the orbit that found it marked done, in one
+        transaction, and a run on a store with orbits resumes from it (after ``kill -9``
+        too); the held orbits stay not done until expanded
+    executor : a :class:`concurrent.futures.Executor` (a process pool, or the
+        ``get_executor()`` of a Dask client) that expands the orbits, ``2 * workers`` in
+        flight; the held orbits at the end are handled in this process
 
     Returns
     -------
@@ -315,12 +339,15 @@ def antiblocking_facet_orbits(
         group = v_symmetry_group([tuple(map(Fraction, p)) for p in X])
 
     # the polar about 0: one row x.y <= 1 per nonzero point
-    SQ = _System([Constraint(tuple(map(Fraction, p)), _ONE) for p in X if any(p)], n)
-    M = np.array(X, dtype=np.int64)
+    use_nmz = normaliz_excess is not None and normaliz_available()
+    walker = _Walker(X, group, use_nmz, normaliz_excess, recurse_excess)
+    SQ = walker.SQ
+    M = walker.M
     stats: dict[str, Any] = {"points": len(X), "cdd": 0, "dd": 0, "normaliz": 0, "simplicial": 0, "lps": 0}
     slow: list[tuple[float, int, int]] = []  # (seconds, tight points, rays) of the slowest cones
-    use_nmz = normaliz_excess is not None and normaliz_available()
     limit = None if reserve_excess is None else n + reserve_excess
+    payload = walker.payload()
+    fp = payload[0]
 
     found: dict[Key, int] = {}  # canonical (a, b) -> tight points
     todo: list[tuple[int, tuple[int, ...], int]] = []
@@ -336,69 +363,109 @@ def antiblocking_facet_orbits(
         else:
             heapq.heappush(todo, (k, key[0], key[1]))  # least degenerate first
 
-    def expand(key: Key, rays: list[tuple[int, ...]] | None = None) -> None:
-        a, b = key
-        tight, slack = _tight(SQ, b, a)
-        c0 = time.perf_counter()
-        if rays is None:
-            big = recurse_excess is not None and len(tight) > n + recurse_excess
-            stab = _stabilizer(group, a) if big else None
-            wait = None if key in costly else NORMALIZ_PATIENCE
-            rays = _cone_rays(SQ, tight, use_nmz, normaliz_excess, stats, stab, recurse_excess, wait)
-        sec = time.perf_counter() - c0
-        heapq.heappush(slow, (sec, len(tight), len(rays)))
+    def absorb(key: Key, got: tuple[list[Key], dict[str, Any], float, int, int]) -> None:
+        nbrs, more, sec, ntight, nrays = got
+        for k, v in more.items():
+            stats[k] = stats.get(k, 0) + v
+        heapq.heappush(slow, (sec, ntight, nrays))
         if len(slow) > 8:
             heapq.heappop(slow)
-        # a ray d <= 0 is an unbounded edge of Q (the ridge of F_y with a trivial facet); any
-        # other has d_e > 0 for some e, and the row of the point e_e bounds the step
-        bounded = [D for D in rays if max(D) > 0]
-        bounded = _one_per_stabilizer_orbit(group, a, bounded, stats)
-        for den, W in _step(SQ, b, a, slack, bounded):
-            k2 = _canonical(group, W, den)
+        new = []
+        for k2 in nbrs:
             if k2 not in found:
                 push(k2)
+                new.append(k2)
         done.add(key)
+        if store is not None:
+            store.add([(b, a) for a, b in new], [(key[1], key[0])])
         if progress is not None:
             progress(len(done), len(found))
 
-    q, V = _first_vertex(SQ, stats)  # a vertex y = V/q of Q: the facet V.x <= q
-    first = _canonical(group, V, q)
-    push(first)
-    # a degenerate first vertex waits (it may be reserved): walk by LP to a vertex that does not
-    path = [found[first]]
-    visited = {first}
-    while first in held:
-        step = None
-        for den, W in _leave(SQ, first[1], first[0], stats):
-            key = _canonical(group, W, den)
+    def expand(key: Key, rays: list[tuple[int, ...]] | None = None) -> None:
+        absorb(key, walker.neighbours(key, key in costly, rays))
+
+    resumed = None
+    if store is not None:
+        from polytopes.orbit_store import fingerprint
+
+        store.check(fingerprint("antiblocking", fp))
+        resumed = store.load()
+    if resumed and resumed[0]:
+        pending = {(a, b) for b, a in resumed[1]}
+        for b, a in resumed[0]:
+            key = (a, b)
+            if key in pending:
+                push(key)
+            else:
+                found[key] = int(np.count_nonzero(M @ np.array(a, dtype=np.int64) == b))
+                done.add(key)
+        stats["resumed_orbits"] = len(found)
+        stats["resumed_done"] = len(done)
+    elif seeds is not None:
+        for a0, b0 in seeds:
+            cert = certify_facet(M, a0, b0)
+            if cert is None or cert[1] <= 0:
+                raise InvalidConfiguration(f"the seed {tuple(a0)} . x <= {b0} is not a nontrivial facet")
+            key = _canonical(group, *cert)
             if key not in found:
                 push(key)
-            if key not in held:
-                step = key
+        if not found:
+            raise InvalidConfiguration("no seed facet was given")
+        stats["seeds"] = len(found)
+    else:
+        q, V = _first_vertex(SQ, stats)  # a vertex y = V/q of Q: the facet V.x <= q
+        first = _canonical(group, V, q)
+        push(first)
+        # a degenerate first vertex waits (it may be reserved): walk by LP to a vertex that does not
+        path = [found[first]]
+        visited = {first}
+        while first in held:
+            step = None
+            for den, W in _leave(SQ, first[1], first[0], stats):
+                key = _canonical(group, W, den)
+                if key not in found:
+                    push(key)
+                if key not in held:
+                    step = key
+                    break
+                if key not in visited and step is None:
+                    step = key
+            if step is None or step in visited:  # pragma: no cover - surrounded by held orbits
+                held.discard(first)
+                heapq.heappush(todo, (found[first], first[0], first[1]))
                 break
-            if key not in visited and step is None:
-                step = key
-        if step is None or step in visited:  # pragma: no cover - surrounded by held orbits
-            held.discard(first)
-            heapq.heappush(todo, (found[first], first[0], first[1]))
-            break
-        first = step
-        visited.add(first)
-        path.append(found[first])
-    stats["start_path_tight"] = path
+            first = step
+            visited.add(first)
+            path.append(found[first])
+        stats["start_path_tight"] = path
+    if store is not None and not (resumed and resumed[0]):
+        store.add([(b, a) for a, b in found], None)
+    if not todo and not done and held:
+        # every start waits: the least degenerate is expanded (the reserve rule needs one)
+        key = min(held, key=lambda k: (found[k], k))
+        held.discard(key)
+        heapq.heappush(todo, (found[key], key[0], key[1]))
+
+    def time_up() -> None:
+        if deadline is not None and time.monotonic() > deadline:
+            raise OrbitTimeout("the facet enumeration reached its time limit")
+
     skipped: list[Key] = []
     while True:
-        while todo:
-            if deadline is not None and time.monotonic() > deadline:
-                raise OrbitTimeout("the facet enumeration reached its time limit")
-            _, a, b = heapq.heappop(todo)
-            expand((a, b))
+        if executor is None:
+            while todo:
+                time_up()
+                _, a, b = heapq.heappop(todo)
+                expand((a, b))
+        else:
+            _run_parallel(executor, max(1, workers), payload, todo, costly, absorb, time_up)
         if not held:
             break
         if use_nmz and held - costly:
             # Normaliz gets each waiting orbit for NORMALIZ_PATIENCE seconds, least degenerate
             # first; the reserve is then chosen among the costly ones, which it did not finish
             for key in sorted(held - costly, key=lambda k: (found[k], k)):
+                time_up()
                 got = _nmz_rays(SQ, _tight(SQ, key[1], key[0])[0], NORMALIZ_PATIENCE)
                 if got is None:
                     costly.add(key)
@@ -440,6 +507,106 @@ def antiblocking_facet_orbits(
     ]
     stats["seconds"] = round(time.perf_counter() - t0, 3)
     return FacetOrbitResult(group, tuple(orbits), (), stats)
+
+
+class _Walker:
+    """What expanding one orbit needs (the polar's rows, the points, the group, the engine
+    options): built once per process, in the workers from :meth:`payload`."""
+
+    def __init__(
+        self,
+        X: Sequence[Sequence[int]],
+        group: SymmetryGroup,
+        use_nmz: bool,
+        normaliz_excess: int | None,
+        recurse_excess: int | None,
+    ) -> None:
+        import numpy as np
+
+        self.X = [tuple(int(x) for x in p) for p in X]
+        self.n = len(self.X[0])
+        self.group = group
+        self.use_nmz, self.normaliz_excess, self.recurse_excess = use_nmz, normaliz_excess, recurse_excess
+        self.SQ = _System([Constraint(tuple(map(Fraction, p)), _ONE) for p in self.X if any(p)], self.n)
+        self.M = np.array(self.X, dtype=np.int64)
+
+    def payload(self) -> tuple[Any, ...]:
+        """``(fingerprint, points, generators, engine options)``: enough to rebuild it."""
+        import hashlib
+
+        data = (self.X, self.group.generators, self.use_nmz, self.normaliz_excess, self.recurse_excess)
+        return (hashlib.sha256(repr(data).encode()).hexdigest(), *data)
+
+    def neighbours(
+        self, key: Key, costly: bool = False, rays: list[tuple[int, ...]] | None = None
+    ) -> tuple[list[Key], dict[str, Any], float, int, int]:
+        """The canonical neighbours of the vertex ``a/b`` of Q along bounded edges (one per
+        orbit of its stabilizer), with the cone's engine counts, seconds, tight points and rays."""
+        a, b = key
+        n = self.n
+        tight, slack = _tight(self.SQ, b, a)
+        stats: dict[str, Any] = {"cdd": 0, "dd": 0, "normaliz": 0, "simplicial": 0}
+        c0 = time.perf_counter()
+        if rays is None:
+            big = self.recurse_excess is not None and len(tight) > n + self.recurse_excess
+            stab = _stabilizer(self.group, a) if big else None
+            wait = None if costly else NORMALIZ_PATIENCE
+            rays = _cone_rays(
+                self.SQ, tight, self.use_nmz, self.normaliz_excess, stats, stab, self.recurse_excess, wait
+            )
+        sec = time.perf_counter() - c0
+        # a ray d <= 0 is an unbounded edge of Q (the ridge of F_y with a trivial facet); any
+        # other has d_e > 0 for some e, and the row of the point e_e bounds the step
+        bounded = [D for D in rays if max(D) > 0]
+        bounded = _one_per_stabilizer_orbit(self.group, a, bounded, stats)
+        out = [_canonical(self.group, W, den) for den, W in _step(self.SQ, b, a, slack, bounded)]
+        return out, stats, sec, len(tight), len(rays)
+
+
+_WORKERS: dict[str, _Walker] = {}  # per worker process, by payload fingerprint
+
+
+def _walk_task(
+    payload: tuple[Any, ...], key: Key, costly: bool
+) -> tuple[Key, tuple[list[Key], dict[str, Any], float, int, int]]:
+    """One orbit's neighbours in a worker process (the :class:`_Walker` is cached there)."""
+    fp = payload[0]
+    w = _WORKERS.get(fp)
+    if w is None:
+        _WORKERS.clear()
+        X, gens, use_nmz, ne, re = payload[1:]
+        w = _WORKERS[fp] = _Walker(X, SymmetryGroup(len(X[0]), tuple(gens)), use_nmz, ne, re)
+    return key, w.neighbours(key, costly)
+
+
+def _run_parallel(
+    executor: Any,
+    workers: int,
+    payload: tuple[Any, ...],
+    todo: list[tuple[int, tuple[int, ...], int]],
+    costly: set[Key],
+    absorb: Callable[[Key, Any], None],
+    time_up: Callable[[], None],
+) -> None:
+    """Expand the queue on ``executor`` (a :class:`concurrent.futures.Executor`: a process
+    pool, or a Dask client's ``get_executor()``), ``2 * workers`` orbits in flight, least
+    degenerate first, until the queue and the running tasks are empty."""
+    import concurrent.futures as cf
+
+    running: set[Any] = set()
+    try:
+        while todo or running:
+            time_up()
+            while todo and len(running) < 2 * workers:
+                _, a, b = heapq.heappop(todo)
+                running.add(executor.submit(_walk_task, payload, (a, b), (a, b) in costly))
+            finished, running = cf.wait(running, timeout=2.0, return_when=cf.FIRST_COMPLETED)
+            for fut in finished:
+                key, got = fut.result()
+                absorb(key, got)
+    finally:
+        for fut in running:
+            fut.cancel()
 
 
 def _choose_reserve(
