@@ -90,7 +90,7 @@ from geometry.errors import EnumerationTimeout, InvalidConfiguration, SolverFail
 from polytopes.cone_dd import cone_extreme_rays_in
 from polytopes.constraint import Constraint
 from polytopes.facet_reserve import reserve_is_safe
-from polytopes.facet_seeds import certify_facet
+from polytopes.facet_seeds import certify_facet, highs_facets
 from polytopes.orbit_cones import (
     _cdd_cone_rays,
     _normaliz_cone_rays,
@@ -277,7 +277,7 @@ def antiblocking_facet_orbits(
     recurse_excess: int | None = RECURSE_EXCESS,
     max_seconds: float | None = None,
     progress: Callable[[int, int], None] | None = None,
-    seeds: Iterable[tuple[Sequence[int], int]] | None = None,
+    seeds: Iterable[tuple[Sequence[int], int]] | str | None = None,
     store: Any = None,
     executor: Any = None,
     workers: int = 1,
@@ -302,7 +302,9 @@ def antiblocking_facet_orbits(
     seeds : nontrivial facets ``(a, b)`` (``a.x <= b``) to start from instead of the exact
         first LP and the exact LPs that leave a degenerate first vertex (e.g. from
         :mod:`polytopes.facet_seeds`); each is certified exactly
-        (:func:`polytopes.facet_seeds.certify_facet`), a row that is no facet is refused
+        (:func:`polytopes.facet_seeds.certify_facet`), a row that is no facet is refused;
+        ``"highs"``: the proposals of :func:`polytopes.facet_seeds.highs_facets` (4 n LPs),
+        the exact first LP when none is certified
     store : a :class:`polytopes.orbit_store.OrbitStore` checkpoint (orbits as ``(b, a)``):
         every new orbit is recorded with the orbit that found it marked done, in one
         transaction, and a run on a store with orbits resumes from it (after ``kill -9``
@@ -401,7 +403,12 @@ def antiblocking_facet_orbits(
                 done.add(key)
         stats["resumed_orbits"] = len(found)
         stats["resumed_done"] = len(done)
-    elif seeds is not None:
+    if isinstance(seeds, str):
+        if seeds != "highs":
+            raise InvalidConfiguration(f"unknown seeds {seeds!r}: a list of facets or 'highs'")
+        seeds = None if found else (highs_facets(X, 4 * n, seed=n) or None)
+        stats["seeds_from"] = "highs"
+    if not found and seeds is not None:
         for a0, b0 in seeds:
             cert = certify_facet(M, a0, b0)
             if cert is None or cert[1] <= 0:
@@ -412,7 +419,7 @@ def antiblocking_facet_orbits(
         if not found:
             raise InvalidConfiguration("no seed facet was given")
         stats["seeds"] = len(found)
-    else:
+    elif not found:
         q, V = _first_vertex(SQ, stats)  # a vertex y = V/q of Q: the facet V.x <= q
         first = _canonical(group, V, q)
         push(first)

@@ -618,7 +618,8 @@ class Polytope:
             from polytopes.facet_orbits import antiblocking_facet_orbits, is_down_closed
 
             if is_down_closed(pts):
-                keep = {k: options[k] for k in ("max_seconds", "progress") if k in options}
+                names = ("max_seconds", "progress", "seeds", "store", "executor", "workers")
+                keep = {k: options[k] for k in names if k in options}
                 return antiblocking_facet_orbits(pts, group, **keep)
         return polytope_facet_orbits(self, group, engine, **options)
 

@@ -122,3 +122,20 @@ def test_seeds_give_cddlib_on_the_hexagon() -> None:
     assert (R.n_total, len(R.orbits)) == (35, 8)
     assert R.expand() == P_ind(convex_polygon(6)).facet_inequalities
     assert Fraction(R.stats["seeds"]) >= 1
+
+
+def test_cli_facets_on_a_local_cluster_with_a_checkpoint(tmp_path, capsys) -> None:
+    """``tripoly polytope P_ind convex:6 --facets --symmetry --workers 2 --checkpoint F``: the walk
+    from HiGHS seeds on a Dask LocalCluster, recorded in F; a rerun resumes from F alone."""
+    import json
+
+    import tripoly.cli as cli
+
+    path = str(tmp_path / "c6.sqlite")
+    argv = ["polytope", "P_ind", "convex:6", "--facets", "--symmetry", "--json", "--checkpoint", path]
+    for extra in (["--workers", "2"], []):
+        assert cli.main([*argv, *extra]) == 0
+        out = json.loads(capsys.readouterr().out)
+        assert (out["n_facets"], out["n_facet_orbits"]) == (35, 8)
+    found, todo = OrbitStore(path).load()
+    assert len(found) == 8 - 2 and todo == []  # the 6 nontrivial orbits, all expanded

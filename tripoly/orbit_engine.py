@@ -166,7 +166,7 @@ def symmetry_json(
     ]
     out["orbit_stats"] = R.stats
     if facets:
-        Fo = P.facet_orbits(group=R.group if P.given == "H" else None, engine=engine)
+        Fo = _facet_orbits(P, R.group, engine, run)
         classify = facet_classifier(P, A, Fo.equations)
         out["n_facets"] = Fo.n_total
         out["n_facet_orbits"] = len(Fo.orbits)
@@ -184,6 +184,38 @@ def symmetry_json(
         ]
     out["engine"] = engine if isinstance(engine, str) else getattr(engine, "__name__", "callable")
     return out
+
+
+def _facet_orbits(P: Any, group: Any, engine: Any, run: dict[str, Any]) -> Any:
+    """The facet orbits of ``P``; for the walk on the polar of a down-closed 0/1 point set
+    (:func:`polytopes.facet_orbits.antiblocking_facet_orbits`) with the run options: the
+    ``checkpoint`` file (the same SQLite file as the vertex orbits'), ``workers > 1`` or a
+    ``scheduler`` (a Dask LocalCluster of ``workers`` processes, or the running cluster), the
+    time limit and the progress; a big run (any of the first three) starts from HiGHS
+    proposals certified exactly instead of the exact first LPs."""
+    from polytopes.facet_orbits import is_down_closed
+
+    if P.given == "H" or engine != "auto" or P._rays or P._lines or not is_down_closed(P._points):
+        return P.facet_orbits(group=group if P.given == "H" else None, engine=engine)
+    from polytopes.orbit_store import OrbitStore
+
+    workers = int(run.get("workers") or 1)
+    scheduler, checkpoint = run.get("scheduler"), run.get("checkpoint")
+    opts: dict[str, Any] = {k: run[k] for k in ("max_seconds", "progress") if run.get(k) is not None}
+    if checkpoint or workers > 1 or scheduler:
+        opts["seeds"] = "highs"
+    store = OrbitStore(checkpoint) if checkpoint else None
+    try:
+        if workers > 1 or scheduler:
+            from tripoly.search.engine import dask_client
+
+            with dask_client(workers, scheduler) as client:
+                ex = client.get_executor(pure=False)
+                return P.facet_orbits(store=store, executor=ex, workers=workers, **opts)
+        return P.facet_orbits(store=store, **opts)
+    finally:
+        if store is not None:
+            store.close()
 
 
 # ------------------------------------------------------------------ Dask and checkpoint
