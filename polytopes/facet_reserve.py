@@ -66,6 +66,9 @@ __all__ = ["bad_points", "reserve_is_safe"]
 
 Facet = tuple[tuple[int, ...], int]  # a.x <= b, integers
 
+#: Facets per block of the tight-point matrix (points x block, bool: a few MB).
+_BLOCK = 2048
+
 
 def _tight_matrix(M: np.ndarray, facets: Sequence[Facet]) -> np.ndarray:
     """``T[i, j]``: facet j is tight at point i."""
@@ -83,8 +86,13 @@ def bad_points(
     processed and reserved facets (every facet listed, not one per orbit)."""
     M = np.array(X, dtype=np.int64)
     ones = M.sum(axis=1)
-    covered = _tight_matrix(M, processed).any(axis=1)
-    u = _tight_matrix(M, reserved).sum(axis=1)
+    covered = np.zeros(len(M), dtype=bool)
+    u = np.zeros(len(M), dtype=np.int64)
+    # in blocks of facets: the 9-gon has hundreds of thousands of facets on 4,279 points
+    for k in range(0, len(processed), _BLOCK):
+        covered |= _tight_matrix(M, processed[k : k + _BLOCK]).any(axis=1)
+    for k in range(0, len(reserved), _BLOCK):
+        u += _tight_matrix(M, reserved[k : k + _BLOCK]).sum(axis=1)
     good = covered & ((u == 0) | (u <= ones - 2))
     return [i for i in range(len(M)) if ones[i] > 0 and not good[i]]
 
