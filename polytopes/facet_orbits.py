@@ -310,7 +310,7 @@ def antiblocking_facet_orbits(
         transaction, and a run on a store with orbits resumes from it (after ``kill -9``
         too); the held orbits stay not done until expanded
     executor : a :class:`concurrent.futures.Executor` (a process pool, or the
-        ``get_executor()`` of a Dask client) that expands the orbits, ``2 * workers`` in
+        ``get_executor()`` of a Dask client) that expands the orbits, ``4 * workers`` in
         flight; the held orbits at the end are handled in this process
 
     Returns
@@ -538,11 +538,16 @@ class _Walker:
         self.M = np.array(self.X, dtype=np.int64)
 
     def payload(self) -> tuple[Any, ...]:
-        """``(fingerprint, points, generators, engine options)``: enough to rebuild it."""
+        """``(fingerprint, points, generators, engine options)``: enough to rebuild it; the
+        points packed as bits (the 9-gon's 4,279 dissections: 15 kB, sent with every task)."""
         import hashlib
 
-        data = (self.X, self.group.generators, self.use_nmz, self.normaliz_excess, self.recurse_excess)
-        return (hashlib.sha256(repr(data).encode()).hexdigest(), *data)
+        import numpy as np
+
+        packed = (self.M.shape, np.packbits(self.M.astype(np.uint8), axis=None).tobytes())
+        data = (self.group.generators, self.use_nmz, self.normaliz_excess, self.recurse_excess)
+        fp = hashlib.sha256(repr((self.X, *data)).encode()).hexdigest()
+        return (fp, packed, *data)
 
     def neighbours(
         self, key: Key, costly: bool = False, rays: list[tuple[int, ...]] | None = None
@@ -581,30 +586,38 @@ def _walk_task(
     w = _WORKERS.get(fp)
     if w is None:
         _WORKERS.clear()
-        X, gens, use_nmz, ne, re = payload[1:]
-        w = _WORKERS[fp] = _Walker(X, SymmetryGroup(len(X[0]), tuple(gens)), use_nmz, ne, re)
+        import numpy as np
+
+        (shape, bits), gens, use_nmz, ne, re = payload[1:]
+        flat = np.unpackbits(np.frombuffer(bits, dtype=np.uint8), count=shape[0] * shape[1])
+        X = [tuple(int(x) for x in row) for row in flat.reshape(shape).tolist()]
+        w = _WORKERS[fp] = _Walker(X, SymmetryGroup(shape[1], tuple(gens)), use_nmz, ne, re)
     return key, w.neighbours(key, costly)
 
 
 def _run_parallel(
     executor: Any,
     workers: int,
-    payload: tuple[Any, ...],
+    payload: Any,
     todo: list[tuple[int, tuple[int, ...], int]],
     costly: set[Key],
     absorb: Callable[[Key, Any], None],
     time_up: Callable[[], None],
 ) -> None:
     """Expand the queue on ``executor`` (a :class:`concurrent.futures.Executor`: a process
-    pool, or a Dask client's ``get_executor()``), ``2 * workers`` orbits in flight, least
-    degenerate first, until the queue and the running tasks are empty."""
+    pool, or a Dask client's ``get_executor()``, whose client then holds the payload once on
+    every worker), ``4 * workers`` orbits in flight, least degenerate first, until the queue
+    and the running tasks are empty."""
     import concurrent.futures as cf
 
+    client = getattr(executor, "_client", None)
+    if client is not None and hasattr(client, "scatter"):
+        payload = client.scatter(payload, broadcast=True, hash=False)
     running: set[Any] = set()
     try:
         while todo or running:
             time_up()
-            while todo and len(running) < 2 * workers:
+            while todo and len(running) < 4 * workers:
                 _, a, b = heapq.heappop(todo)
                 running.add(executor.submit(_walk_task, payload, (a, b), (a, b) in costly))
             finished, running = cf.wait(running, timeout=2.0, return_when=cf.FIRST_COMPLETED)
