@@ -9,7 +9,8 @@ few HiGHS proposals.  Every orbit found and every orbit expanded goes into the S
 checkpoint ``--store`` (:class:`polytopes.orbit_store.OrbitStore`) as it comes; rerunning the
 same command after ``kill -9`` resumes.  ``--summary`` only reads the store and re-certifies
 every orbit in it exactly (valid on all dissections, 27 affinely independent tight ones),
-which gives exact lower bounds on the numbers of facets and orbits.  Run::
+which gives exact lower bounds on the numbers of facets and orbits; ``--forecast`` applies
+the reserve rule of :mod:`polytopes.facet_reserve` to the store as it stands.  Run::
 
     nice -n 10 .venv/bin/python benchmarks/run_pind9.py --store /work/pind9-run/pind9.sqlite \\
         --workers 2 --log /work/pind9-run/run.log [--max-seconds S] [--scheduler tcp://H:P]
@@ -117,6 +118,59 @@ def summary(path: str) -> dict[str, Any]:
     }
 
 
+def reserve_forecast(path: str, candidates: int = 40) -> dict[str, Any]:
+    """The rule of :mod:`polytopes.facet_reserve` on the store as it stands, as a forecast:
+    every found orbit counted as processed except the reserve, which is chosen greedily
+    among the ``candidates`` most degenerate unexpanded orbits (as
+    :func:`polytopes.facet_orbits._choose_reserve` does at the end of the walk, where the
+    check is repeated with what was actually processed)."""
+    import numpy as np
+
+    from polytopes.facet_reserve import judge_bad_points
+    from polytopes.orbit_store import OrbitStore
+
+    X, group, _ = setup()
+    M = np.array(X, dtype=np.int64)
+    ones = M.sum(axis=1)
+    st = OrbitStore(path)
+    found, todo = st.load()
+    st.close()
+    total = np.zeros(len(M), dtype=np.int64)  # found facets tight at each point
+    per: dict[Any, np.ndarray] = {}
+    waiting = {(tuple(a), b) for b, a in todo}
+    tight_of = {}
+    keys: set[tuple[tuple[int, ...], int]] = set()
+    for b, a in found:
+        rows = np.array(sorted({tuple(g) for g in group.orbit(tuple(a))}), dtype=np.int64)
+        keys.update((tuple(int(x) for x in r), b) for r in rows)
+        T = np.equal(M @ rows.T, b).sum(axis=1)
+        total += T
+        tight_of[(tuple(a), b)] = int(np.count_nonzero(M @ np.array(a) == b))
+        if (tuple(a), b) in waiting:
+            per[(tuple(a), b)] = T
+    cands = sorted(per, key=lambda k: (-tight_of[k], k))[:candidates]
+    keep: list[Any] = []
+    trials = []
+    u = np.zeros(len(M), dtype=np.int64)
+    for key in cands:
+        u2 = u + per[key]
+        covered = total - u2 > 0
+        good = covered & ((u2 == 0) | (u2 <= ones - 2))
+        bad = [i for i in range(len(M)) if ones[i] > 0 and not good[i]]
+        res = [(tuple(int(x) for x in g), k[1]) for k in [*keep, key] for g in group.orbit(k[0])]
+        ok, why = judge_bad_points(X, bad, res, lambda k: k in keys)
+        trials.append({"tight": tight_of[key], "size": group.orbit_size(key[0]), "safe": ok, "why": why})
+        if ok:
+            keep.append(key)
+            u = u2
+    return {
+        "reserve_tight": [tight_of[k] for k in keep],
+        "reserve_orbits": len(keep),
+        "reserve_facets": sum(group.orbit_size(k[0]) for k in keep),
+        "trials": trials,
+    }
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--store", required=True)
@@ -124,10 +178,23 @@ def main() -> int:
     ap.add_argument("--scheduler", default=None)
     ap.add_argument("--max-seconds", type=float, default=None)
     ap.add_argument("--log", default=None)
+    ap.add_argument(
+        "--reserve-excess",
+        type=int,
+        default=400,
+        help="orbits with more than 27 + this many tight dissections wait to the end (Normaliz "
+        "finishes the 9-gon's cones of 500 tight dissections in about 1 s, not those of 800 in 60 s)",
+    )
     ap.add_argument("--summary", action="store_true", help="only read the store: exact lower bounds")
+    ap.add_argument(
+        "--forecast", action="store_true", help="only read the store: the reserve rule's forecast"
+    )
     args = ap.parse_args()
     if args.summary:
         print(json.dumps(summary(args.store)))
+        return 0
+    if args.forecast:
+        print(json.dumps(reserve_forecast(args.store)))
         return 0
     from polytopes.facet_orbits import antiblocking_facet_orbits
     from polytopes.orbit_store import OrbitStore
@@ -164,6 +231,7 @@ def main() -> int:
                 store=store,
                 executor=client.get_executor(pure=False),
                 workers=args.workers,
+                reserve_excess=args.reserve_excess,
                 max_seconds=args.max_seconds,
                 progress=progress,
             )

@@ -58,11 +58,11 @@ unit vectors tight at the reserved facet (``|x| = 1``), on that facet, so the re
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
-__all__ = ["bad_points", "reserve_is_safe"]
+__all__ = ["bad_points", "judge_bad_points", "reserve_is_safe"]
 
 Facet = tuple[tuple[int, ...], int]  # a.x <= b, integers
 
@@ -103,12 +103,21 @@ def reserve_is_safe(
     """Whether leaving the ``reserved`` facets unexpanded loses nothing (the rule of the
     module docstring), and why.  ``processed`` and ``reserved`` list every facet of the
     processed and reserved orbits, nontrivial, as integer rows ``(a, b)``, ``a.x <= b``."""
-    import flint
-
     if not reserved:
         return True, "nothing reserved"
-    n = len(X[0])
     bad = bad_points(X, processed, reserved)
+    return judge_bad_points(X, bad, reserved, lambda key: key in set(processed) | set(reserved))
+
+
+def judge_bad_points(
+    X: Sequence[Sequence[int]], bad: Sequence[int], reserved: Sequence[Facet], known: Callable[[Facet], bool]
+) -> tuple[bool, str]:
+    """The second half of :func:`reserve_is_safe`: whether the bad points ``bad`` (indices
+    into X) can carry no facet outside the found ones (``known(key)``: the primitive row is
+    a found facet), and why."""
+    import flint
+
+    n = len(X[0])
     if not bad:
         return True, "every nonzero point is good"
     M = np.array(X, dtype=np.int64)
@@ -134,7 +143,7 @@ def reserve_is_safe(
 
         g = math.gcd(*c, d)
         key = (tuple(x // g for x in c), d // g)
-        if key in set(processed) | set(reserved):
+        if known(key):
             return True, "the bad points span the hyperplane of a found facet"
         return False, "the bad points span the hyperplane of a facet not found"
     return True, "the bad points span a hyperplane that is not a facet"
