@@ -9,8 +9,8 @@ few HiGHS proposals.  Every orbit found and every orbit expanded goes into the S
 checkpoint ``--store`` (:class:`polytopes.orbit_store.OrbitStore`) as it comes; rerunning the
 same command after ``kill -9`` resumes.  ``--summary`` only reads the store and re-certifies
 every orbit in it exactly (valid on all dissections, 27 affinely independent tight ones),
-which gives exact lower bounds on the numbers of facets and orbits; ``--forecast`` applies
-the reserve rule of :mod:`polytopes.facet_reserve` to the store as it stands.  Run::
+which gives exact lower bounds on the numbers of facets and orbits, and applies the reserve
+rule of :mod:`polytopes.facet_reserve` to the store as it stands (a forecast).  Run::
 
     nice -n 10 .venv/bin/python benchmarks/run_pind9.py --store /work/pind9-run/pind9.sqlite \\
         --workers 2 --log /work/pind9-run/run.log [--max-seconds S] [--scheduler tcp://H:P]
@@ -77,98 +77,106 @@ def lifted_seeds(X: list[tuple[int, ...]], labels: list[tuple[int, int]], tries:
     return out
 
 
-def summary(path: str) -> dict[str, Any]:
-    """Exact lower bounds from the store: every orbit re-certified, sizes by the group."""
+def _stored(path: str) -> tuple[Any, Any, set[tuple[tuple[int, ...], int]]]:
+    """The stored orbit representatives as an int64 matrix, their right-hand sides and the
+    keys of those not expanded yet."""
     import numpy as np
 
-    from polytopes.facet_seeds import certify_facet
     from polytopes.orbit_store import OrbitStore
 
-    X, group, _ = setup()
-    M = np.array(X, dtype=np.int64)
     st = OrbitStore(path)
     found, todo = st.load()
     st.close()
-    n = M.shape[1]
-    trivial = {tuple(group.canonical(tuple(-(i == j) for i in range(n)))) for j in range(n)}
-    facets = sum(group.orbit_size(t) for t in trivial)
-    waiting = set(todo)
-    tight_wait, bad = [], 0
-    for b, a in found:
-        if certify_facet(M, a, b) != (tuple(a), b) or tuple(group.canonical(a)) != tuple(a):
-            bad += 1
-            continue
-        facets += group.orbit_size(a)
-        if (b, a) in waiting:
-            tight_wait.append(int(np.count_nonzero(M @ np.array(a) == b)))
-    return {
-        "orbits_found": len(found) + len(trivial),
-        "nontrivial_orbits_found": len(found),
-        "facets_found": facets,
-        "orbits_expanded": len(found) - len(todo),
-        "orbits_waiting": len(todo),
-        "waiting_tight_min_median_max": [
-            min(tight_wait),
-            sorted(tight_wait)[len(tight_wait) // 2],
-            max(tight_wait),
-        ]
-        if tight_wait
-        else [],
-        "not_certified": bad,
-    }
+    A = np.array([a for _, a in found], dtype=np.int64).reshape(len(found), -1)
+    b = np.array([q for q, _ in found], dtype=np.int64)
+    return A, b, {(tuple(a), q) for q, a in todo}
 
 
-def reserve_forecast(path: str, candidates: int = 40) -> dict[str, Any]:
-    """The rule of :mod:`polytopes.facet_reserve` on the store as it stands, as a forecast:
-    every found orbit counted as processed except the reserve, which is chosen greedily
-    among the ``candidates`` most degenerate unexpanded orbits (as
-    :func:`polytopes.facet_orbits._choose_reserve` does at the end of the walk, where the
-    check is repeated with what was actually processed)."""
+def summary(path: str, candidates: int = 40, block: int = 1024) -> dict[str, Any]:
+    """Exact lower bounds from the store and the reserve rule's forecast.
+
+    Every stored orbit representative ``a.x <= b`` is re-certified: valid on every dissection
+    and tight at 27 affinely independent ones (int64 products of small integers in blocks,
+    python-flint rank), the lexicographic minimum of its orbit (its size from the group).
+
+    The forecast applies the rule of :mod:`polytopes.facet_reserve` to the store as it
+    stands: every found orbit counted as processed except the reserve, chosen greedily among
+    the ``candidates`` most degenerate unexpanded orbits (as the walk's end does, where the
+    check is repeated with what was actually processed).  A point x is covered by a found
+    facet ``g a`` exactly when ``g^-1 x`` is tight at the representative ``a``, so coverage
+    needs only the representatives and the group's action on the points."""
+    import flint
     import numpy as np
 
     from polytopes.facet_reserve import judge_bad_points
-    from polytopes.orbit_store import OrbitStore
 
     X, group, _ = setup()
     M = np.array(X, dtype=np.int64)
-    ones = M.sum(axis=1)
-    st = OrbitStore(path)
-    found, todo = st.load()
-    st.close()
-    total = np.zeros(len(M), dtype=np.int64)  # found facets tight at each point
-    per: dict[Any, np.ndarray] = {}
-    waiting = {(tuple(a), b) for b, a in todo}
-    tight_of = {}
-    keys: set[tuple[tuple[int, ...], int]] = set()
-    for b, a in found:
-        rows = np.array(sorted({tuple(g) for g in group.orbit(tuple(a))}), dtype=np.int64)
-        keys.update((tuple(int(x) for x in r), b) for r in rows)
-        T = np.equal(M @ rows.T, b).sum(axis=1)
-        total += T
-        tight_of[(tuple(a), b)] = int(np.count_nonzero(M @ np.array(a) == b))
-        if (tuple(a), b) in waiting:
-            per[(tuple(a), b)] = T
-    cands = sorted(per, key=lambda k: (-tight_of[k], k))[:candidates]
-    keep: list[Any] = []
-    trials = []
-    u = np.zeros(len(M), dtype=np.int64)
-    for key in cands:
-        u2 = u + per[key]
-        covered = total - u2 > 0
-        good = covered & ((u2 == 0) | (u2 <= ones - 2))
-        bad = [i for i in range(len(M)) if ones[i] > 0 and not good[i]]
-        res = [(tuple(int(x) for x in g), k[1]) for k in [*keep, key] for g in group.orbit(k[0])]
-        ok, why = judge_bad_points(X, bad, res, lambda k: k in keys)
-        trials.append({"tight": tight_of[key], "size": group.orbit_size(key[0]), "safe": ok, "why": why})
-        if ok:
-            keep.append(key)
-            u = u2
-    return {
-        "reserve_tight": [tight_of[k] for k in keep],
-        "reserve_orbits": len(keep),
-        "reserve_facets": sum(group.orbit_size(k[0]) for k in keep),
-        "trials": trials,
+    n = M.shape[1]
+    A, b, waiting = _stored(path)
+    C, sizes = group.canonical_batch(A)
+    canonical = (C == A).all(axis=1)
+    ok = np.zeros(len(A), dtype=bool)
+    ntight = np.zeros(len(A), dtype=np.int64)
+    per_point = np.zeros(len(M), dtype=np.int64)  # representatives tight at each point
+    ones = np.ones((len(M), 1), dtype=np.int64)
+    for j0 in range(0, len(A), block):
+        V = M @ A[j0 : j0 + block].T
+        bb = b[j0 : j0 + block]
+        T = np.equal(V, bb[None, :])
+        per_point += T.sum(axis=1)
+        valid = np.less_equal(V, bb[None, :]).all(axis=0)
+        for k in range(T.shape[1]):
+            H = np.hstack([M[T[:, k]], ones[: int(T[:, k].sum())]])
+            ntight[j0 + k] = len(H)
+            ok[j0 + k] = bool(valid[k]) and len(H) >= n and flint.fmpz_mat(H.tolist()).rank() == n
+    ok &= canonical & (b > 0)
+    trivial = {tuple(group.canonical(tuple(-(i == j) for i in range(n)))) for j in range(n)}
+    is_wait = np.array(
+        [(tuple(int(x) for x in a), int(q)) in waiting for a, q in zip(A, b, strict=True)], dtype=bool
+    )
+    tw = np.sort(ntight[is_wait])
+    out: dict[str, Any] = {
+        "orbits_found": int(ok.sum()) + len(trivial),
+        "nontrivial_orbits_found": int(ok.sum()),
+        "facets_found": int(sizes[ok].sum()) + sum(group.orbit_size(t) for t in trivial),
+        "orbits_expanded": int((~is_wait).sum()),
+        "orbits_waiting": int(is_wait.sum()),
+        "waiting_tight_min_median_max": [int(tw[0]), int(tw[len(tw) // 2]), int(tw[-1])] if len(tw) else [],
+        "waiting_above_427_tight": int((tw > 427).sum()),
+        "not_certified": int((~ok).sum()),
     }
+    # the forecast
+    index = {p: i for i, p in enumerate(X)}
+    perms = [[index[tuple(p[k] for k in inv)] for p in X] for inv in group._cache["element_inverses"]]
+    cand = [int(j) for j in np.argsort(-np.where(is_wait, ntight, -1), kind="stable")[:candidates]]
+    cand_tight = {j: M @ A[j] == b[j] for j in cand}
+    found_keys = {(tuple(int(x) for x in a), int(q)) for a, q in zip(C, b, strict=True)}
+
+    def known(key: tuple[tuple[int, ...], int]) -> bool:
+        return (tuple(group.canonical(key[0])), key[1]) in found_keys
+
+    keep: list[int] = []
+    trials = []
+    for j in cand:
+        trial = [*keep, j]
+        c0 = per_point - sum(cand_tight[t].astype(np.int64) for t in trial)
+        covered = np.zeros(len(M), dtype=bool)
+        for perm in perms:
+            covered |= c0[perm] > 0
+        res = [(tuple(int(x) for x in g), int(b[t])) for t in trial for g in group.orbit(tuple(A[t]))]
+        Rm = np.array([r for r, _ in res], dtype=np.int64)
+        u = np.equal(M @ Rm.T, np.array([q for _, q in res])[None, :]).sum(axis=1)
+        k = M.sum(axis=1)
+        good = covered & ((u == 0) | (u <= k - 2))
+        bad = [i for i in range(len(M)) if k[i] > 0 and not good[i]]
+        safe, why = judge_bad_points(X, bad, res, known)
+        trials.append({"tight": int(ntight[j]), "size": int(sizes[j]), "safe": safe, "why": why})
+        if safe:
+            keep.append(j)
+    out["forecast_reserve_tight"] = [int(ntight[j]) for j in keep]
+    out["forecast_trials"] = trials
+    return out
 
 
 def main() -> int:
@@ -192,9 +200,6 @@ def main() -> int:
     args = ap.parse_args()
     if args.summary:
         print(json.dumps(summary(args.store)))
-        return 0
-    if args.forecast:
-        print(json.dumps(reserve_forecast(args.store)))
         return 0
     from polytopes.facet_orbits import antiblocking_facet_orbits
     from polytopes.orbit_store import OrbitStore
