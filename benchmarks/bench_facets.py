@@ -103,12 +103,7 @@ COMPLETENESS = [
     "dissections, 20 affinely independent tight ones, orbit size, disjointness, family) and "
     "every count in about 8 s; completeness rests on the enumeration.",
     "",
-    "n = 9 (4,279 dissections in R^27, D9) is not in the table: two trial runs of the same walk "
-    "(nice 5, load 3-4) were still leaving the degenerate first vertex after 6 and 5 minutes "
-    "(the exact cddlib LPs on the slice of its tangent cone), before any "
-    "tangent cone was enumerated, so the 10-minute target is out of reach on this machine as it "
-    "stands; the 8-gon's count (1,294 nontrivial orbits, 40 times the 7-gon's 32) suggests tens "
-    "of thousands of orbits.",
+    "n = 9 (4,279 dissections in R^27, D9 of order 18) is not in the table: the walk did not finish.  **Proven** (`benchmarks/run_pind9.py --summary` re-certifies every orbit of the checkpoint exactly: valid on all 4,279 dissections in integer arithmetic, 27 affinely independent tight dissections by exact rank in python-flint, the canonical representative and its orbit size under D9): P_ind(9) has **at least 2,935,386 facets in at least 163,681 orbits** (163,678 nontrivial orbits and the 3 orbits of the 27 bounds x_e >= 0; 0 stored orbits failed the re-check), of which 36,155 orbits were expanded and 127,523 wait (found, not expanded; 59 to 1,980 tight dissections, median 77; 383 of them above 427).  Not proven: completeness, and so no family table.  The run (06:33-07:46 UTC, checkpointed, 2 Dask workers, load 8-13 (1-minute average; 10-12 most of the time); docs/performance.md, \"P_ind(9) facets\") started from the 8-gon's facets lifted onto the 9-gon and certified exactly (`polytopes/facet_seeds.py`) instead of the exact first LPs, which had taken 5-6 minutes in two earlier trials without one cone.  The reserve rule of `polytopes/facet_reserve.py` on the checkpoint as it stood (every found orbit counted as processed) lets none of the 40 most degenerate waiting orbits stay unexpanded, not even one alone: they have 3, 9 or 18 facets (the most degenerate, 1,980 tight dissections, is the clique (1,5), (2,6), (3,7), (4,8) and its rotations), and the small dissections tight at several of them are bad points spanning R^27 (3,186 for that one), where the 8-gon's two D8-invariant reserved facets kept all bad points on one facet.  So completing n = 9 needs the cones of 800-1,980 tight dissections, which neither Normaliz (60 s) nor the adjacency decomposition (5 minutes, for one of 799) finished.",
 ]
 
 #: above this many new orbits the page summarizes them (the full list is in the JSON file)
@@ -154,7 +149,7 @@ def render(results: list[dict[str, Any]]) -> str:
         "expanded; exact throughout.  "
         "Families by `polytopes.classify.classify_facet`: `new` means that no cut family of KITT (bound, "
         "crossing, clique, odd-cycle, convex-polygon) gives the facet -- the missing cuts.  The same orbits "
-        "for n = 6, 7 are the certificate of the claim KITT-pind-facets (docs/claims.md).",
+        "for n = 6, 7, 8 are the certificate of the claim KITT-pind-facets (docs/claims.md).",
         "",
         "| n | dissections | group | facets | orbits | per family (facets) | new orbits | wall s (CPU s) | load |",
         "|---|---|---|---|---|---|---|---|---|",
