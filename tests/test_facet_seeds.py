@@ -8,7 +8,6 @@ from __future__ import annotations
 import concurrent.futures as cf
 import multiprocessing
 import random
-from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -121,7 +120,7 @@ def test_seeds_give_cddlib_on_the_hexagon() -> None:
     R = antiblocking_facet_orbits(X, seeds=highs_facets(X, 3, seed=5))
     assert (R.n_total, len(R.orbits)) == (35, 8)
     assert R.expand() == P_ind(convex_polygon(6)).facet_inequalities
-    assert Fraction(R.stats["seeds"]) >= 1
+    assert R.stats["seeds"] >= 1 and R.stats["expanded_orbits"] == 6
 
 
 def test_cli_facets_on_a_local_cluster_with_a_checkpoint(tmp_path, capsys) -> None:
