@@ -58,13 +58,16 @@ unit vectors tight at the reserved facet (``|x| = 1``), on that facet, so the re
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
-__all__ = ["bad_points", "reserve_is_safe"]
+__all__ = ["bad_points", "judge_bad_points", "reserve_is_safe"]
 
 Facet = tuple[tuple[int, ...], int]  # a.x <= b, integers
+
+#: Facets per block of the tight-point matrix (points x block, bool: a few MB).
+_BLOCK = 2048
 
 
 def _tight_matrix(M: np.ndarray, facets: Sequence[Facet]) -> np.ndarray:
@@ -83,8 +86,13 @@ def bad_points(
     processed and reserved facets (every facet listed, not one per orbit)."""
     M = np.array(X, dtype=np.int64)
     ones = M.sum(axis=1)
-    covered = _tight_matrix(M, processed).any(axis=1)
-    u = _tight_matrix(M, reserved).sum(axis=1)
+    covered = np.zeros(len(M), dtype=bool)
+    u = np.zeros(len(M), dtype=np.int64)
+    # in blocks of facets: the 9-gon has hundreds of thousands of facets on 4,279 points
+    for k in range(0, len(processed), _BLOCK):
+        covered |= _tight_matrix(M, processed[k : k + _BLOCK]).any(axis=1)
+    for k in range(0, len(reserved), _BLOCK):
+        u += _tight_matrix(M, reserved[k : k + _BLOCK]).sum(axis=1)
     good = covered & ((u == 0) | (u <= ones - 2))
     return [i for i in range(len(M)) if ones[i] > 0 and not good[i]]
 
@@ -95,12 +103,21 @@ def reserve_is_safe(
     """Whether leaving the ``reserved`` facets unexpanded loses nothing (the rule of the
     module docstring), and why.  ``processed`` and ``reserved`` list every facet of the
     processed and reserved orbits, nontrivial, as integer rows ``(a, b)``, ``a.x <= b``."""
-    import flint
-
     if not reserved:
         return True, "nothing reserved"
-    n = len(X[0])
     bad = bad_points(X, processed, reserved)
+    return judge_bad_points(X, bad, reserved, lambda key: key in set(processed) | set(reserved))
+
+
+def judge_bad_points(
+    X: Sequence[Sequence[int]], bad: Sequence[int], reserved: Sequence[Facet], known: Callable[[Facet], bool]
+) -> tuple[bool, str]:
+    """The second half of :func:`reserve_is_safe`: whether the bad points ``bad`` (indices
+    into X) can carry no facet outside the found ones (``known(key)``: the primitive row is
+    a found facet), and why."""
+    import flint
+
+    n = len(X[0])
     if not bad:
         return True, "every nonzero point is good"
     M = np.array(X, dtype=np.int64)
@@ -126,7 +143,7 @@ def reserve_is_safe(
 
         g = math.gcd(*c, d)
         key = (tuple(x // g for x in c), d // g)
-        if key in set(processed) | set(reserved):
+        if known(key):
             return True, "the bad points span the hyperplane of a found facet"
         return False, "the bad points span the hyperplane of a facet not found"
     return True, "the bad points span a hyperplane that is not a facet"
