@@ -11,6 +11,9 @@ triangulation that were not Delaunay would only fix fewer edges.
 divide and conquer with adaptive exact orientation and in-circle predicates; about 1.3 s
 at 10^6 points against 13.6 s for scipy's Qhull on the same machine) and falls back to
 Qhull (:func:`formulations.mwt.candidates.delaunay`) when the package is missing.
+Triangle's own licence allows research and other non-commercial use; commercial users
+uninstall ``triangle`` (or pass ``backend="qhull"``) and get the same verified result from
+Qhull, about 12 s slower at 10^6 points.
 The integer coordinates are below ``2^53`` (:func:`formulations.mwt.exact.reduced_array`),
 so their floats are exact and Triangle's predicates decide on the true points.
 
