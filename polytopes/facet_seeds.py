@@ -144,7 +144,7 @@ def highs_facets(
 
 
 def clique_facets(cross: Sequence[int], n: int) -> set[Facet]:
-    """The maximal clique rows ``sum_{e in K} x_e <= 1`` (|K| >= 2) of the graph with
+    """The maximal clique rows ``sum_{e in K} x_e <= 1`` (``|K| >= 2``) of the graph with
     neighbour bitmasks ``cross``: facets of its stable-set polytope (Padberg 1973, On the
     facial structure of set packing polyhedra, Math. Programming 5, Thm. 1), returned
     uncertified (pass each through :func:`certify_facet`).  Bron-Kerbosch with pivoting.
