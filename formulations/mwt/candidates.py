@@ -69,7 +69,7 @@ from scipy.spatial import ConvexHull, Delaunay
 
 from formulations.mwt import kernels
 from formulations.mwt.exact import cross, dot, orient, scaled_less
-from formulations.mwt.grid import Grid, ragged_arange, unique_ints
+from formulations.mwt.grid import Grid, ragged_arange
 from geometry.errors import InvalidConfiguration, NotInGeneralPosition, SolverFailed
 
 __all__ = [
@@ -222,37 +222,10 @@ def delaunay(P: np.ndarray, Pf: np.ndarray, hull: np.ndarray) -> DelaunayData:
     triangulation of all points matters, and that is verified exactly
     (:func:`formulations.mwt.verify.check_triangulation`).
     """
-    from formulations.mwt.verify import check_triangulation
+    from formulations.mwt.delaunay import delaunay_data
 
-    n = P.shape[0]
     D = Delaunay(Pf)
-    tri = np.asarray(D.simplices, dtype=np.intp).copy()
-    nbr = np.asarray(D.neighbors, dtype=np.intp).copy()
-    o = orient(P, tri[:, 0], tri[:, 1], tri[:, 2])
-    if (o == 0).any():
-        t = int(np.flatnonzero(o == 0)[0])
-        a, b, c = (int(x) for x in tri[t])
-        raise NotInGeneralPosition(
-            f"points {a}, {b}, {c} are collinear (a flat Delaunay triangle); the MWT solver "
-            "needs no three collinear points",
-            witness=(a, b, c),
-        )
-    neg = o < 0
-    tri[neg, 1], tri[neg, 2] = tri[neg, 2].copy(), tri[neg, 1].copy()
-    nbr[neg, 1], nbr[neg, 2] = nbr[neg, 2].copy(), nbr[neg, 1].copy()
-    rep = check_triangulation(P, tri, hull)
-    if not rep[0]:
-        raise SolverFailed(f"Qhull's Delaunay triangulation failed the exact check: {rep[1]}")
-    E = np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]])
-    E.sort(axis=1)
-    keys = unique_ints(E[:, 0].astype(np.int64) * n + E[:, 1])
-    edges = np.stack([keys // n, keys % n], axis=1).astype(np.intp)
-    flat = tri.ravel()
-    order = np.argsort(flat, kind="stable")
-    vt_tri = (order // 3).astype(np.intp)
-    vt_ptr = np.zeros(n + 1, dtype=np.intp)
-    np.cumsum(np.bincount(flat, minlength=n), out=vt_ptr[1:])
-    return DelaunayData(tri, nbr, edges, keys, vt_ptr, vt_tri)
+    return delaunay_data(P, D.simplices, D.neighbors, hull, "Qhull's")
 
 
 # ------------------------------------------------------------------------------ diamond
