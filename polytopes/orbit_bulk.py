@@ -46,6 +46,7 @@ import time
 from collections.abc import Callable, Iterator, Sequence
 from fractions import Fraction
 from typing import Any
+from urllib.parse import quote
 
 from polytopes.constraint import Constraint
 from polytopes.orbit_cones import _step, _System, _tight
@@ -347,10 +348,11 @@ def _task(
 
 # ---------------------------------------------------------------------------- store
 def iter_store(path: str, batch: int = 100_000) -> Iterator[tuple[str, int]]:
-    """The rows ``(representative text, done)`` of a checkpoint, streamed."""
+    """The rows ``(representative text, done)`` of a checkpoint, streamed (the file is opened
+    read-only: a summary never writes to a checkpoint that a run may still hold)."""
     import sqlite3
 
-    db = sqlite3.connect(path)
+    db = sqlite3.connect(f"file:{quote(os.path.abspath(path))}?mode=ro", uri=True)
     try:
         cur = db.execute("SELECT rep, done FROM orbits")
         while rows := cur.fetchmany(batch):

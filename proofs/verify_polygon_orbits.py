@@ -34,11 +34,13 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sqlite3
 import sys
 from collections.abc import Iterator, Sequence
 from fractions import Fraction
 from typing import Any
+from urllib.parse import quote
 
 from proofs.exact import rank_mod_p
 from proofs.verify_kitt import Plane, cut_system, independent_sets
@@ -68,7 +70,7 @@ def _rank(rows: list[tuple[int, ...]]) -> int:
 
 
 def _rows(path: str, batch: int = 100_000) -> Iterator[tuple[str, int]]:
-    db = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+    db = sqlite3.connect(f"file:{quote(os.path.abspath(path))}?mode=ro", uri=True)
     try:
         cur = db.execute("SELECT rep, done FROM orbits")
         while got := cur.fetchmany(batch):
