@@ -337,3 +337,38 @@ def test_tie_direction_raises_every_nearly_optimal_triangulation() -> None:
     big = np.array([[i, j] for i in range(len(P)) for j in range(i + 1, len(P))])  # all edges: far above
     d2 = tie_direction(P, ev, [*pool, big])
     assert d2 is not None and np.allclose(d, d2)
+
+
+def test_ellipse_twin_nudged_pair_families() -> None:
+    from tripoly.search.gap_eval import hull
+
+    E = start("ellipse", 13, 0, 1000)  # the 13-gon on the ellipse x^2 + (y / 0.95)^2 = 1
+    assert E[0] == (0, 0) and valid(E) and sorted(hull(E)) == list(range(1, 14))
+    assert all(abs(x * x + (y / 0.95) ** 2 - 10**6) < 2500 for x, y in E[1:])
+    # flattening the record 17-gon lowers its ratio (the regular polygon is the local maximum)
+    assert evaluate(start("ellipse", 17, 0, 1000)).ratio < evaluate(start("polygon", 17, 0, 1000)).ratio
+    T = start("twin", 13, 2, 1000)
+    assert T[0] == (-T[1][0], -T[1][1]) and T[0] != (0, 0) and T[2:] == start("polygon", 13, 0, 1000)[1:]
+    assert valid(T) and len(hull(T)) == 13
+    # an even k-gon's center lies on every diameter; nudged off them it is in general position
+    assert not valid(start("polygon", 14, 0, 1000))
+    for k in (14, 16, 26):
+        N = start("nudged", k, 0, 1000)
+        assert valid(N) and len(hull(N)) == k and N[1:] == start("polygon", k, 0, 1000)[1:]
+    # k = 0 mod 4: the LP is integral; k = 2 mod 4 behaves like the odd k / 2 (a gap)
+    assert evaluate(start("nudged", 16, 0, 1000)).ratio == pytest.approx(1.0, abs=1e-9)
+    assert evaluate(start("nudged", 26, 0, 1000)).ratio > 1.0005
+    W = start("pair", 13, 0, 1000)  # two 13-gon wheels sharing an edge: 2 centers, 24 rim points
+    inner = set(range(26)) - set(hull(W))  # the centers and the rim points in the two wedges
+    assert len(W) == 26 and valid(W) and {0, 1} < inner and len(inner) == 26 - len(hull(W))
+    assert max(abs(W[1][0] - 2 * 1000 * math.cos(math.pi / 13)), abs(W[1][1])) <= 3  # jittered
+    ev = evaluate(W)
+    assert 1.0 < ev.ratio < evaluate(start("polygon", 13, 0, 1000)).ratio  # the fillers dilute
+    assert len(ev.triangulation) == 2 * 26 - len(hull(W)) - 2
+
+
+def test_gap_search_runs_the_new_families(tmp_path: Path) -> None:
+    r = G.gap_search(ks=[13], families=["ellipse"], steps=1, store=str(tmp_path / "g.sqlite"), progress=False)
+    assert r["chains"] == 1 and r["best"]["certified"] and r["best"]["chain"] == "ellipse:13:0"
+    assert 1.0 < r["best"]["ratio_lower"] <= r["best"]["ratio"] + 1e-12
+    assert r["best"]["ratio"] < evaluate(start("polygon", 13, 0, 1000)).ratio

@@ -84,7 +84,8 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--families",
         default="polygon",
-        help="for 'gap': start families polygon,offset,random,inner,centers (default polygon)",
+        help="for 'gap': start families polygon,offset,random,inner,centers,ellipse,twin,nudged,pair "
+        "(default polygon)",
     )
     p.add_argument(
         "--m",

@@ -7,7 +7,9 @@ Yousefi-Young ask how large MWT / LP can be (Kirsanov's 13-gon + center: 1.0019)
 The hunt runs *chains*: one chain starts from a family member
 (:func:`tripoly.search.gap_families.start`: the regular k-gon + center, an off-center
 point, a random convex k-gon + a point, the k-gon + an inner m-gon, the k-gon + center +
-m - 1 more interior points; any of them perturbed) on the integer grid ``R`` (every
+m - 1 more interior points, the k-gon on an ellipse, two symmetric centers, the center
+nudged off the diameters of an even k-gon, two wheels sharing an edge; any of them
+perturbed) on the integer grid ``R`` (every
 coordinate is ``X / R``), and anneals.  A move is a step along the tie-aware ascent
 direction (:func:`tripoly.search.gap_eval.tie_direction`: the max-min over the nearly
 optimal triangulations met so far, from the LP sensitivity

@@ -12,7 +12,20 @@ position.  Families (:func:`start`; the outer polygon has radius ``R``, rounded 
   in ``[0.03, 0.5]``);
 * ``centers``: the regular k-gon + its center + ``m - 1`` more interior points anywhere
   (uniform in the disk of 0.7 times the inradius; random points alone almost always give
-  an integral LP, the center is the one known source of a gap).
+  an integral LP, the center is the one known source of a gap);
+* ``ellipse``: the k-gon on an ellipse (axes ``R`` and ``a R``; restart 0: ``a = 0.95``,
+  later ``a`` uniform in ``[0.7, 1)``) + its center (Euclidean length is not affine
+  invariant);
+* ``twin``: the regular k-gon + two interior points symmetric about the center, at
+  ``+-s`` times the inradius (restart 0: ``s = 0.05`` along the x-axis, later ``s`` uniform
+  in ``[0.02, 0.4]`` in a random direction): a double cover branched at two points;
+* ``nudged``: the regular k-gon + its center moved by ``0.002 (r + 1)`` times the
+  inradius (at least 2 grid units off the diameters) at restart ``r``, into the middle of a half-sector
+  between two diameters: for even k the center itself is collinear with every diameter
+  (not in general position, so ``polygon`` falls back to ``random`` there);
+* ``pair``: two regular k-gon wheels, each with its center, sharing an edge (restart 0;
+  later restarts apart by a gap uniform in ``[0, 0.5] R``); the second wheel is the mirror
+  image of the first (for odd k an edge faces an edge).
 
 ``perturb = eps`` moves every point of any family by up to ``eps * R`` in each coordinate
 (uniform, seeded by the restart).  The float evaluation is :mod:`tripoly.search.gap_eval`;
@@ -41,7 +54,7 @@ import numpy as np
 if TYPE_CHECKING:
     from tripoly.search.gap_eval import Evaluation
 
-FAMILIES = ("polygon", "offset", "random", "inner", "centers")
+FAMILIES = ("polygon", "offset", "random", "inner", "centers", "ellipse", "twin", "nudged", "pair")
 """The start families of :func:`start`."""
 
 WITH_M = ("inner", "centers")
@@ -56,15 +69,26 @@ def start(family: str, k: int, seed: int, grid: int = 1000, m: int = 1, perturb:
     if family not in FAMILIES:
         raise ValueError(f"unknown gap family {family!r} (one of {', '.join(FAMILIES)})")
     rng = random.Random(f"gap:{family}:{k}:{seed}" + (f":m={m}" if family in WITH_M else ""))
+    if family == "pair":
+        return _pair(k, seed, grid, rng, perturb)
+    aspect = (0.95 if seed == 0 else 0.7 + 0.3 * rng.random()) if family == "ellipse" else 1.0
     pts: IntPoints = []
     for i in range(k):
         a = 2 * math.pi * i / k + math.pi / 2
         r = grid * (1 + (0.03 * (rng.random() - 0.5) if family == "random" else 0.0))
         if family == "random":
             a += 0.3 * (rng.random() - 0.5) * 2 * math.pi / k
-        pts.append((round(r * math.cos(a)), round(r * math.sin(a))))
+        pts.append((round(r * math.cos(a)), round(aspect * r * math.sin(a))))
     inr = grid * math.cos(math.pi / k)
     inner: IntPoints = [(0, 0)]
+    if family == "twin":
+        s, t = (0.05, 0.0) if seed == 0 else (0.02 + 0.38 * rng.random(), rng.random() * math.pi)
+        dx, dy = round(s * inr * math.cos(t)), round(s * inr * math.sin(t)) + 1  # +1: off the axis
+        inner = [(dx, dy), (-dx, -dy)]
+    elif family == "nudged":
+        t = math.pi / 2 + math.pi / (2 * k)  # at least 2 grid units off the nearest diameter
+        e = max(2 / math.sin(math.pi / (2 * k)), 0.002 * (seed + 1) * inr)
+        inner = [(round(e * math.cos(t)), round(e * math.sin(t)))]
     if family in ("offset", "random"):
         t = rng.random() * 2 * math.pi
         s = 0.15 * rng.random() * inr
@@ -88,6 +112,30 @@ def start(family: str, k: int, seed: int, grid: int = 1000, m: int = 1, perturb:
     if perturb:
         e = max(1, round(perturb * grid))
         P = [(x + rng.randint(-e, e), y + rng.randint(-e, e)) for x, y in P]
+    return P
+
+
+def _pair(k: int, seed: int, grid: int, rng: random.Random, perturb: float) -> IntPoints:
+    """Two regular k-gon wheels (centers first) sharing the vertical edge ``x = inradius``
+    of the first (the second mirrored), or ``gap`` apart; the mirror symmetry makes three
+    points collinear, so the points are moved by up to 2 grid units until they are in
+    general position."""
+    inr = math.cos(math.pi / k)
+    gap = 0.0 if seed == 0 else 0.5 * rng.random()
+    first = [
+        (math.cos(math.pi / k + 2 * math.pi * i / k), math.sin(math.pi / k + 2 * math.pi * i / k))
+        for i in range(k)
+    ]
+    cx = 2 * inr + gap
+    second = [(cx - x, y) for x, y in first]
+    F = [(0.0, 0.0), (cx, 0.0), *first, *(p for p in second if gap > 0 or abs(p[0] - inr) > 1e-9)]
+    P0 = [(round(grid * x), round(grid * y)) for x, y in F]
+    e = max(1, round(perturb * grid))
+    P = [(x + rng.randint(-e, e), y + rng.randint(-e, e)) for x, y in P0] if perturb else P0
+    for _ in range(20):  # the mirror symmetry puts three points on a line: jitter by 2 units
+        if valid(P):
+            break
+        P = [(x + rng.randint(-2, 2), y + rng.randint(-2, 2)) for x, y in P0]
     return P
 
 
