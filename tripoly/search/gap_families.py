@@ -20,9 +20,9 @@ position.  Families (:func:`start`; the outer polygon has radius ``R``, rounded 
   ``+-s`` times the inradius (restart 0: ``s = 0.05`` along the x-axis, later ``s`` uniform
   in ``[0.02, 0.4]`` in a random direction): a double cover branched at two points;
 * ``nudged``: the regular k-gon + its center moved by ``0.002 (r + 1)`` times the
-  inradius (at least 2 grid units off the diameters) at restart ``r``, into the middle of a half-sector
-  between two diameters: for even k the center itself is collinear with every diameter
-  (not in general position, so ``polygon`` falls back to ``random`` there);
+  inradius (at least 2 grid units off the diameters) at restart ``r``, into the middle of
+  a half-sector between two diameters: for even k the center itself is collinear with
+  every diameter (not in general position, so ``polygon`` falls back to ``random``);
 * ``pair``: two regular k-gon wheels, each with its center, sharing an edge (restart 0;
   later restarts apart by a gap uniform in ``[0, 0.5] R``); the second wheel is the mirror
   image of the first (for odd k an edge faces an edge).
@@ -131,11 +131,12 @@ def _pair(k: int, seed: int, grid: int, rng: random.Random, perturb: float) -> I
     F = [(0.0, 0.0), (cx, 0.0), *first, *(p for p in second if gap > 0 or abs(p[0] - inr) > 1e-9)]
     P0 = [(round(grid * x), round(grid * y)) for x, y in F]
     e = max(1, round(perturb * grid))
-    P = [(x + rng.randint(-e, e), y + rng.randint(-e, e)) for x, y in P0] if perturb else P0
+    base = [(x + rng.randint(-e, e), y + rng.randint(-e, e)) for x, y in P0] if perturb else P0
+    P = base
     for _ in range(20):  # the mirror symmetry puts three points on a line: jitter by 2 units
         if valid(P):
             break
-        P = [(x + rng.randint(-2, 2), y + rng.randint(-2, 2)) for x, y in P0]
+        P = [(x + rng.randint(-2, 2), y + rng.randint(-2, 2)) for x, y in base]
     return P
 
 
