@@ -13,10 +13,14 @@ Engines (all exact):
 * P0 is a *pair system* (bounds, ``x_s + x_t <= 1``, one volume equation):
   :mod:`polytopes.stable_section` counts its vertices combinatorially, and the orbits under
   the symmetry group of the H-system (nauty, :mod:`polytopes.symmetry`) by Burnside's lemma
-  (vertices fixed by each group element), in ``--workers`` processes.  The vertices are
-  far too many to list (millions), so the page gives counts; a sample of the vertices
-  (the first ``--sample`` of the search) is re-checked independently: feasible, and a
-  vertex by exact rank (:func:`polytopes.stable_section.check_vertices`).
+  (vertices fixed by each group element), in ``--workers`` processes.  Then *every* vertex
+  is listed (:func:`polytopes.stable_section.vertex_arrays`, integer arrays) and re-checked
+  by the independent checker :func:`proofs.verify_p0_vertices.verify` (its own P0 rows and
+  symmetry group; each point feasible and a vertex, no duplicates, the list closed under
+  the group, orbits by minima and by Burnside, the integral points = the triangulations),
+  which must reproduce the search's counts.  ``--save DIR`` also writes the list to
+  ``DIR/KEY.npz`` for ``python -m proofs.verify_p0_vertices``.  Completeness of the list is
+  not re-proved (see that module).
 * The fine P2 of grid:3x4 goes to Normaliz 3.9.4 with 2 threads
   (:func:`polytopes.normaliz.run_normaliz` on the given rows); the orbits are computed
   from the vertex list (canonical representative = lexicographic minimum), every vertex
@@ -26,7 +30,6 @@ Engines (all exact):
 from __future__ import annotations
 
 import argparse
-import itertools
 import json
 import os
 import platform
@@ -65,10 +68,16 @@ def _cpu() -> float:
     return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
 
 
-def run_pair(P: Any, workers: int, sample: int) -> dict[str, Any]:
-    from polytopes.stable_section import _Search, check_vertices, orbit_counts, pair_system
-    from polytopes.symmetry import h_symmetry_group
+def run_pair(P: Any, points: list[list[str]], workers: int, save: str | None = None) -> dict[str, Any]:
+    """Burnside counts, then every vertex listed and re-checked by
+    :func:`proofs.verify_p0_vertices.verify` against those counts (separate timings)."""
+    import numpy as np
 
+    from polytopes.stable_section import orbit_counts, pair_system, vertex_arrays
+    from polytopes.symmetry import h_symmetry_group
+    from proofs.verify_p0_vertices import verify
+
+    t0, c0 = time.perf_counter(), _cpu()
     S = pair_system(P)
     if S is None:
         raise SystemExit("not a pair system")
@@ -78,8 +87,33 @@ def run_pair(P: Any, workers: int, sample: int) -> dict[str, Any]:
         "engine": f"stable_section (Burnside, {workers} processes)",
     }
     out.update(orbit_counts(S, G.elements(), workers=workers))
-    pts = list(itertools.islice(_Search(S).run(), sample))
-    out["checked"] = check_vertices(P.constraints, P.ambient_dimension, pts)
+    out["wall_seconds"] = round(time.perf_counter() - t0, 1)
+    out["cpu_seconds"] = round(_cpu() - c0, 1)
+    # the independent check of every vertex
+    t0, c0 = time.perf_counter(), _cpu()
+    X, D = vertex_arrays(S, workers=workers)
+    t_list = time.perf_counter() - t0
+    labels = [tuple(s) for s in P.labels]
+    if save:
+        np.savez(save, points=np.array(points), labels=np.array(labels), X=X, D=D)
+    claims = {k: out[k] for k in ("n_vertices", "n_integral_vertices", "n_orbits", "n_integral_orbits")}
+    claims["group_order"] = G.order
+    got = verify(points, labels, X, D, claims=claims)
+    del X, D
+    out["checked"] = got["n_vertices"]
+    out["check"] = {
+        "list_seconds": round(t_list, 1),
+        "verify_seconds": got["seconds"],
+        "verify_points_seconds": got["seconds_points"],
+        "verify_distinct_orbits_seconds": got["seconds_distinct_orbits"],
+        "wall_seconds": round(time.perf_counter() - t0, 1),
+        "cpu_seconds": round(_cpu() - c0, 1),
+        "max_rss_gb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20, 2),
+        "load": round(os.getloadavg()[0], 1),
+        "exact_rank_fallbacks": got["exact_rank_fallbacks"],
+        "max_denominator": got["max_denominator"],
+        "triangulations": got["triangulations"],
+    }
     out["rows"] = len(P.constraints)
     return out
 
@@ -118,15 +152,19 @@ def run_normaliz_target(P: Any, threads: int) -> dict[str, Any]:
     }
 
 
-def run_target(key: str, workers: int, sample: int) -> dict[str, Any]:
+def run_target(key: str, workers: int, save: str | None = None) -> dict[str, Any]:
     from polytopes.builders import build
 
     _title, name, config, fine = TARGETS[key]
-    P = build(name, _config(config), fine=fine)
-    t0, c0 = time.perf_counter(), _cpu()
-    info = run_pair(P, workers, sample) if name == "P0" else run_normaliz_target(P, threads=workers)
-    info["wall_seconds"] = round(time.perf_counter() - t0, 1)
-    info["cpu_seconds"] = round(_cpu() - c0, 1)
+    A = _config(config)
+    P = build(name, A, fine=fine)
+    if name == "P0":
+        info = run_pair(P, A.to_strings(), workers, save)
+    else:
+        t0, c0 = time.perf_counter(), _cpu()
+        info = run_normaliz_target(P, threads=workers)
+        info["wall_seconds"] = round(time.perf_counter() - t0, 1)
+        info["cpu_seconds"] = round(_cpu() - c0, 1)
     info["load"] = round(os.getloadavg()[0], 1)
     info["dimension"] = P.ambient_dimension
     info["when"] = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
@@ -143,16 +181,36 @@ def markdown(results: dict[str, dict[str, Any]]) -> str:
         "Exact throughout.  P0 is counted by the combinatorial pair-system search of "
         "`polytopes/stable_section.py` (vertices of the section `vol.x = V` of the fractional stable-set "
         "polytope; orbits under the symmetry group of the H-system by Burnside's lemma); the fine P2 of "
-        "grid:3x4 by Normaliz.  'checked' vertices were re-verified independently (feasible, tight rows of "
-        "rank n); for P0 that is a sample, the search itself is tested against plain cddlib "
-        "(`tests/test_stable_section.py`).",
+        "grid:3x4 by Normaliz.  'checked' vertices were re-verified independently: for the fine P2 "
+        "feasible with tight rows of rank n (`polytopes.stable_section.check_vertices`); for P0 *every* "
+        "vertex by `proofs/verify_p0_vertices.py`, which imports nothing from `polytopes/` or "
+        "`formulations/`: it rebuilds P0 from the points (`proofs/exact.py`) and computes the symmetry "
+        "group of its own rows, then checks that each listed point satisfies every row exactly, that its "
+        "tight rows (volume equation included) have rank n (coordinates pinned by a tight bound "
+        "eliminated, the rest reduced modulo the prime 2^31 - 1, which proves full rational rank; exact "
+        "rank over Q when short), that no point is listed twice (lowest terms, hashed, equal hashes "
+        "compared exactly), that the list is closed under the group, that the orbits counted as orbit "
+        "minima and by Burnside agree with each other and with the search, and that the integral "
+        "points are exactly the triangulations (brute force).  It does not re-prove completeness (no "
+        "vertex missing): that rests on the search's structural lemma (module docstring of "
+        "`polytopes/stable_section.py`) and on the tests against plain cddlib "
+        "(`tests/test_stable_section.py`, `tests/test_verify_p0_vertices.py`).",
         "",
         "| target | rows, R^n | group | vertices | integral | orbits | fractional orbits "
         "| checked | wall s (CPU s) | engine | load |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
+    checks = []
     for key, (title, *_rest) in TARGETS.items():
         r = results.get(key)
+        if r is not None and "check" in r:
+            c = r["check"]
+            checks.append(
+                f"| {title} | {r['checked']:,} of {r['n_vertices']:,} | {c['list_seconds']} "
+                f"| {c['verify_seconds']} ({c['verify_points_seconds']} + {c['verify_distinct_orbits_seconds']}) "
+                f"| {c['wall_seconds']} ({c['cpu_seconds']}) | {c['max_rss_gb']} | {c['exact_rank_fallbacks']} "
+                f"| {c['max_denominator']} | {c['load']} |"
+            )
         if r is None:
             lines.append(f"| {title} | | | | | | | | | not run | |")
             continue
@@ -161,6 +219,19 @@ def markdown(results: dict[str, dict[str, Any]]) -> str:
             f"| {r['n_integral_vertices']:,} | {r['n_orbits']:,} | {r['n_fractional_orbits']:,} "
             f"| {r['checked']:,} | {r['wall_seconds']} ({r['cpu_seconds']}) | {r['engine']} | {r['load']} |"
         )
+    if checks:
+        lines += [
+            "",
+            "The independent check of every P0 vertex (`nice -n 5`, one target at a time; list = "
+            "`vertex_arrays` in the bench's `--workers` processes, check = `proofs.verify_p0_vertices.verify` "
+            "in one process: per-point kernel + duplicates/closure/orbits; peak = the process's max RSS; "
+            "fallbacks = points whose rank modulo p came out short and went to the exact rank):",
+            "",
+            "| target | checked | list s | check s (points + distinct/orbits) | wall s (CPU s) | peak GB "
+            "| exact-rank fallbacks | max denominator | load |",
+            "|---|---|---|---|---|---|---|---|---|",
+            *checks,
+        ]
     lines += [
         "",
         "Notes.  The group is that of the H-system (coordinate permutations mapping the rows onto "
@@ -184,14 +255,15 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="", help="comma-separated keys: " + ", ".join(TARGETS))
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--sample", type=int, default=20000, help="P0 vertices re-checked")
+    ap.add_argument("--save", default="", help="directory: write each P0 vertex list to KEY.npz")
     ap.add_argument("--render", action="store_true", help="only rebuild the page from the cache")
     ap.add_argument("--out", default=OUT)
     args = ap.parse_args()
     os.makedirs(CACHE, exist_ok=True)
     if not args.render:
         for key in [k for k in TARGETS if not args.only or k in args.only.split(",")]:
-            info = run_target(key, args.workers, args.sample)
+            save = os.path.join(args.save, key + ".npz") if args.save and key.startswith("p0") else None
+            info = run_target(key, args.workers, save)
             print(key, json.dumps(info), flush=True)
             with open(os.path.join(CACHE, key + ".json"), "w") as fh:
                 fh.write(json.dumps(info) + "\n")

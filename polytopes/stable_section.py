@@ -67,6 +67,7 @@ True
 from __future__ import annotations
 
 import math
+from array import array
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
@@ -85,6 +86,7 @@ __all__ = [
     "orbit_counts",
     "pair_system",
     "section_vertices",
+    "vertex_arrays",
 ]
 
 Vector = tuple[Fraction, ...]
@@ -189,6 +191,7 @@ class _Search:
                 self.cycles.append(c)
         self.fixed = sum(c for c in self.cycles if c & (c - 1) == 0)
         self.count_only = False
+        self.labels = False  # yield (O, H, A, B, num(a), den(a)) instead of the point
         self.shard, self.shards = 0, 1
 
     def weight(self, mask: int) -> int:
@@ -288,6 +291,8 @@ class _Search:
     def point(self, O: int, H: int, A: int, B: int, a: Fraction) -> Any:
         if self.count_only:
             return None if A | B | H else ()  # () marks an integral vertex
+        if self.labels:
+            return O, H, A, B, a.numerator, a.denominator
         one, zero, b = Fraction(1), Fraction(0), 1 - a
         return tuple(
             one if O >> i & 1 else _HALF if H >> i & 1 else a if A >> i & 1 else b if B >> i & 1 else zero
@@ -368,6 +373,61 @@ def section_vertices(S: PairSystem) -> list[Vector]:
     if len(set(out)) != len(out):  # cannot happen: each labelling is a different point
         raise AssertionError("the pair-system search found a vertex twice")
     return out
+
+
+def _label_task(args: tuple[PairSystem, int, int]) -> tuple[bytes, ...]:
+    S, shard, shards = args
+    search = _Search(S)
+    search.labels = True
+    search.shard, search.shards = shard, shards
+    cols = [array("q") for _ in range(6)]
+    for t in search.run():
+        for col, value in zip(cols, t, strict=True):
+            col.append(value)
+    return tuple(col.tobytes() for col in cols)
+
+
+def vertex_arrays(S: PairSystem, workers: int = 1) -> tuple[Any, Any]:
+    """All vertices of ``S`` as integer numpy arrays ``(X, D)``: vertex ``k`` is
+    ``X[k] / D[k]`` (``X`` of shape ``(N, n)``, not reduced to lowest terms), in no
+    particular order, computed in ``workers`` processes.
+
+    The search yields labellings ``(O, H, A, B, a)`` (six integers a vertex, so
+    10^7 vertices take about 0.5 GB); ``D = 2 den(a)`` and the entries of ``X`` are
+    ``D, D/2, D a, D (1 - a), 0``.  ``X`` is int32 when its entries allow, else int64.
+    This is the list that :mod:`proofs.verify_p0_vertices` checks independently.
+
+    >>> S = PairSystem(2, ((0, 1),), (Fraction(1), Fraction(1)), Fraction(1))
+    >>> X, D = vertex_arrays(S)
+    >>> sorted(tuple(Fraction(int(x), int(d)) for x in r) for r, d in zip(X, D))
+    [(Fraction(0, 1), Fraction(1, 1)), (Fraction(1, 1), Fraction(0, 1))]
+    """
+    import numpy as np
+
+    if S.n > 62:
+        raise InvalidConfiguration(f"the pair-system search handles at most 62 coordinates, got {S.n}")
+    shards = max(1, 4 * workers) if workers > 1 else 1
+    tasks = [(S, k, shards) for k in range(shards)]
+    if workers > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(workers) as pool:
+            parts = list(pool.map(_label_task, tasks))
+    else:
+        parts = [_label_task(t) for t in tasks]
+    O, H, A, B, num, den = (
+        np.concatenate([np.frombuffer(p[c], dtype=np.int64) for p in parts]) for c in range(6)
+    )
+    del parts
+    D = 2 * den
+    big = int(D.max(initial=2)) >= 2**31
+    X = np.zeros((len(D), S.n), dtype=np.int64 if big else np.int32)
+    for j in range(S.n):
+        bit = np.int64(1 << j)
+        X[:, j] = np.where(
+            O & bit, D, np.where(H & bit, den, np.where(A & bit, 2 * num, np.where(B & bit, D - 2 * num, 0)))
+        )
+    return X, D
 
 
 def count_vertices(
