@@ -167,45 +167,39 @@ def pind_facets() -> ClaimResult:
     """The facet orbits of P_ind for the convex 6- and 7-gon (:data:`SIZES`, enumerated and
     compared with cddlib) and the 8-gon (:data:`STORED`, re-checked by
     :func:`stored_pind_facet_orbits`)."""
-    configs, instances = [], []
+    configs, instances, checks = [], [], []
     numbers: dict[str, Any] = {
         "sizes": [*SIZES, *STORED],
         "n_facets": [],
         "n_orbits": [],
         "new_orbits": [],
     }
-    for n in SIZES:
-        inst = pind_facet_orbits(n, cddlib=True)
-        configs.append(config_from(convex_polygon(n)))
+
+    def add(n: int, inst: dict[str, Any], config: dict[str, Any], check: str) -> None:
+        """Record one n: its certificate instance and its summary (``check`` names the
+        key that says the orbit list is complete: cddlib's set, or the reserve rule)."""
+        configs.append(config)
         instances.append({"edges": inst["edges"], "orbits": inst["orbits"]})
-        numbers["n_facets"].append(inst["n_facets"])
-        numbers["n_orbits"].append(len(inst["orbits"]))
-        numbers["new_orbits"].append(inst["new_orbits"])
-        numbers[f"n{n}"] = {
+        summary = {
             "facets": inst["n_facets"],
             "orbits": len(inst["orbits"]),
             "group_order": inst["group_order"],
             "families": inst["families"],
             "new_orbits": inst["new_orbits"],
-            "equals_cddlib": inst["equals_cddlib"],
+            check: inst[check],
         }
+        numbers[f"n{n}"] = summary
+        numbers["n_facets"].append(summary["facets"])
+        numbers["n_orbits"].append(summary["orbits"])
+        numbers["new_orbits"].append(summary["new_orbits"])
+        checks.append(bool(inst[check]))
+
+    for n in SIZES:
+        add(n, pind_facet_orbits(n, cddlib=True), config_from(convex_polygon(n)), "equals_cddlib")
     for n in STORED:
         st = stored_pind_facet_orbits(n)
-        configs.append(st["config"])
-        instances.append({"edges": st["edges"], "orbits": st["orbits"]})
-        numbers["n_facets"].append(st["n_facets"])
-        numbers["n_orbits"].append(len(st["orbits"]))
-        numbers["new_orbits"].append(st["new_orbits"])
-        numbers[f"n{n}"] = {
-            "facets": st["n_facets"],
-            "orbits": len(st["orbits"]),
-            "group_order": st["group_order"],
-            "families": st["families"],
-            "new_orbits": st["new_orbits"],
-            "reserve_safe": st["reserve_safe"],
-        }
-    complete = all(numbers[f"n{n}"]["equals_cddlib"] for n in SIZES)
-    complete = complete and all(numbers[f"n{n}"]["reserve_safe"] for n in STORED)
+        add(n, st, st["config"], "reserve_safe")
+    complete = all(checks)
     verdict: Verdict = "verified" if complete else "inconclusive"
     cert = make_certificate("KITT-pind-facets", verdict, configs, {"instances": instances}, numbers)
     names = [f"convex:{n}" for n in (*SIZES, *STORED)]

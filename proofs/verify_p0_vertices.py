@@ -18,25 +18,34 @@ kernels over the integer arrays:
    A rank modulo ``p`` equal to ``n`` proves full rational rank (a nonzero minor modulo
    ``p`` is a nonzero integer); when it comes out short, the exact rank over Q decides
    (:func:`proofs.exact.rank`);
-3. the points are pairwise distinct (each reduced to lowest terms, hashed, sorted, and
-   every run of equal hashes compared exactly);
-4. the list is closed under the group (every image of every point is listed, found by
-   binary search on the hashes and compared exactly), and the orbits are counted twice:
+3. the points are pairwise distinct (each reduced to lowest terms and put into an
+   open-addressing hash table; points with equal hashes are compared exactly);
+4. the list is closed under the group (every image of every point is looked up in the
+   table and compared exactly), and the orbits are counted twice:
    as the points that are the lexicographic minimum of their orbit, and by Burnside's lemma
    (``sum_g fix(g) / |G|``); the two must agree;
 5. the integral points listed are exactly the triangulations of the configuration
    (:func:`proofs.exact.all_triangulations`, brute force).
 
-What it does **not** re-prove is completeness: that P0 has no vertex outside the list.
 Checks 1-5 show that the list consists of ``N`` distinct vertices, closed under the
 symmetries, with the right integral part; so ``N`` is a certified *lower bound* on the
-number of vertices, and the orbit counts are exact for the listed set.  The equality rests
-on the search's completeness argument (the structural lemma in the docstring of
-:mod:`polytopes.stable_section`: every vertex takes values in ``{0, 1/2, 1, a, 1 - a}`` and
-corresponds to one labelling, and the search visits every labelling), which is a proof on
-paper plus the search's code, tested against plain cddlib on smaller systems.
+number of vertices, and the orbit counts are exact for the listed set.  They do **not**
+show completeness (that P0 has no vertex outside the list).  The search's completeness
+argument is a structural lemma (every vertex takes values in ``{0, 1/2, 1, a, 1 - a}`` and
+is one labelling of the coordinates; proved in :mod:`proofs.verify_p0_count`) plus the
+search visiting every labelling.  With ``complete=True`` (``--complete``) the checker
+re-checks the second half with its own code:
 
-    .venv/bin/python -m proofs.verify_p0_vertices FILE.npz [--json]
+6. :func:`proofs.verify_p0_count.count_vertices` counts the labellings that are vertices
+   by a different search (a depth-first search over the coordinates' labels, not the
+   generator's stable-set / weight-window search); the count must equal ``N``.  Since the
+   ``N`` listed points are distinct vertices, equal counts mean the list is all of them.
+
+What remains unchecked by machine is then the lemma itself (a short proof on paper, in
+that module's docstring) and the checker's own code; both searches agree with plain
+cddlib on the small systems of the tests.
+
+    .venv/bin/python -m proofs.verify_p0_vertices FILE.npz [--complete] [--json]
 
 reads ``points`` (coordinates as strings, shape m x d), ``labels`` (the simplex of each
 column, shape n x (d+1)), ``X`` and ``D``, as written by
@@ -72,7 +81,7 @@ from proofs import exact
 PRIME = 2**31 - 1
 """Products of two residues fit in int64."""
 
-__all__ = ["PRIME", "Failure", "p0_system", "row_group", "verify"]
+__all__ = ["PRIME", "Failure", "p0_system", "pair_rows", "row_group", "verify"]
 
 
 class Failure(Exception):
@@ -267,7 +276,9 @@ def _hash_row(x, d):  # type: ignore[no-untyped-def]  # pragma: no cover - compi
         h ^= np.uint64(x[j]) + np.uint64(0x9E3779B97F4A7C15) + (h << np.uint64(6)) + (h >> np.uint64(2))
         h *= np.uint64(0xBF58476D1CE4E5B9)
         h ^= h >> np.uint64(31)
-    return h
+    h ^= h >> np.uint64(33)  # final mix: the table uses the low bits
+    h *= np.uint64(0xFF51AFD7ED558CCD)
+    return h ^ (h >> np.uint64(33))
 
 
 @njit(cache=True)
@@ -287,28 +298,40 @@ def _same(Xn, Dn, i, x, d):  # type: ignore[no-untyped-def]  # pragma: no cover 
 
 
 @njit(cache=True)
-def _first_duplicate(Xn, Dn, hs, order):  # type: ignore[no-untyped-def]  # pragma: no cover - compiled
-    """``(i, j)`` listed twice (exact comparison within each run of equal hashes), or -1."""
-    N = len(order)
-    a = 0
-    while a < N:
-        b = a + 1
-        while b < N and hs[order[b]] == hs[order[a]]:
-            b += 1
-        for u in range(a, b):
-            for w in range(u + 1, b):
-                if _same(Xn, Dn, order[w], Xn[order[u]], Dn[order[u]]):
-                    return order[u], order[w]
-        a = b
-    return -1, -1
+def _table(Xn, Dn, hs, size):  # type: ignore[no-untyped-def]  # pragma: no cover - compiled
+    """Open-addressing hash table of the points (``size`` a power of two > N); returns it
+    and ``(i, j)`` for the first point ``j`` equal to an earlier ``i`` (exact comparison
+    whenever the hashes agree), or ``(-1, -1)``."""
+    table = np.full(size, -1, np.int64)
+    mask = np.uint64(size - 1)
+    for k in range(len(Dn)):
+        pos = np.int64(hs[k] & mask)
+        while table[pos] != -1:
+            i = table[pos]
+            if hs[i] == hs[k] and _same(Xn, Dn, i, Xn[k], Dn[k]):
+                return table, i, k
+            pos = (pos + 1) & (size - 1)
+        table[pos] = k
+    return table, -1, -1
 
 
 @njit(cache=True)
-def _orbits(Xn, Dn, hs, order, G):  # type: ignore[no-untyped-def]  # pragma: no cover - compiled
+def _find(table, hs, Xn, Dn, y, d, h):  # type: ignore[no-untyped-def]  # pragma: no cover - compiled
+    size = len(table)
+    pos = np.int64(h & np.uint64(size - 1))
+    while table[pos] != -1:
+        i = table[pos]
+        if hs[i] == h and _same(Xn, Dn, i, y, d):
+            return i
+        pos = (pos + 1) & (size - 1)
+    return -1
+
+
+@njit(cache=True)
+def _orbits(Xn, Dn, hs, table, G):  # type: ignore[no-untyped-def]  # pragma: no cover - compiled
     """Closure under ``G`` and orbit counts.  Returns ``(missing point, missing g, minima,
     integral minima, fixed[g], integral fixed[g])``; ``missing = -1`` when closed."""
     N, n = Xn.shape
-    sh = hs[order]
     y = np.empty(n, np.int64)
     fix = np.zeros(len(G), np.int64)
     fix_int = np.zeros(len(G), np.int64)
@@ -321,15 +344,7 @@ def _orbits(Xn, Dn, hs, order, G):  # type: ignore[no-untyped-def]  # pragma: no
             g = G[gi]
             for j in range(n):
                 y[g[j]] = Xn[k, j]
-            h = _hash_row(y, d)
-            lo = np.searchsorted(sh, h)
-            found = False
-            while lo < N and sh[lo] == h:
-                if _same(Xn, Dn, order[lo], y, d):
-                    found = True
-                    break
-                lo += 1
-            if not found:
+            if _find(table, hs, Xn, Dn, y, d, _hash_row(y, d)) < 0:
                 return k, gi, 0, 0, fix, fix_int
             same = True
             for j in range(n):
@@ -350,6 +365,29 @@ def _orbits(Xn, Dn, hs, order, G):  # type: ignore[no-untyped-def]  # pragma: no
 
 
 # ------------------------------------------------------------------------- the check
+def pair_rows(
+    rows: Sequence[tuple[tuple[int, ...], int, bool]],
+) -> tuple[list[tuple[int, int]], list[int], int]:
+    """``(edges, weights, volume)`` of the checker's P0 rows: bounds ``-x_s <= 0``,
+    ``x_s <= 1``, pairs ``x_s + x_t <= 1`` and one equation with positive coefficients
+    (what :mod:`proofs.verify_p0_count` needs); :class:`Failure` otherwise."""
+    edges: list[tuple[int, int]] = []
+    eqs = []
+    for a, b, e in rows:
+        sup = [j for j, c in enumerate(a) if c]
+        if e:
+            eqs.append((a, b))
+        elif len(sup) == 1 and (a[sup[0]], b) in ((1, 1), (-1, 0)):
+            continue
+        elif len(sup) == 2 and a[sup[0]] == a[sup[1]] == b == 1:
+            edges.append((sup[0], sup[1]))
+        else:
+            raise Failure("a row of P0 is not a bound, a pair row or the volume equation")
+    if len(eqs) != 1 or any(c <= 0 for c in eqs[0][0]):
+        raise Failure("P0 must have one equation with positive coefficients")
+    return edges, list(eqs[0][0]), eqs[0][1]
+
+
 def _show(X: Any, D: Any, k: int) -> str:
     return "(" + ", ".join(exact.fstr(Fraction(int(x), int(D[k]))) for x in X[k]) + ")"
 
@@ -361,6 +399,7 @@ def verify(
     D: Any,
     claims: dict[str, int] | None = None,
     prime: int = PRIME,
+    complete: bool = False,
 ) -> dict[str, Any]:
     """Run checks 1-5 of the module docstring on the points ``X[k] / D[k]`` of P0 of the
     configuration ``points`` (column ``j`` of ``X`` is the simplex ``labels[j]``).
@@ -368,6 +407,8 @@ def verify(
     ``claims`` (any of ``n_vertices, n_integral_vertices, n_orbits, n_integral_orbits,
     n_fractional_orbits, group_order``) must equal the checked counts.  ``prime`` is the
     modulus of check 2 (at most ``2^31 - 1``; a small one exercises the exact fallback).
+    With ``complete``, also check 6: the labelling count of :mod:`proofs.verify_p0_count`
+    equals the number of distinct vertices listed, so the list is complete.
     Returns the counts and timings; raises :class:`Failure` at the first failed check.
     """
     if not 2 <= prime <= PRIME:
@@ -440,13 +481,13 @@ def verify(
     t1 = time.perf_counter()
     hs = np.empty(N, dtype=np.uint64)
     _hashes(Xn, Dn, hs)
-    order = np.argsort(hs, kind="stable")
-    i, j = _first_duplicate(Xn, Dn, hs, order)
+    size = 1 << max(4, (2 * N).bit_length())
+    table, i, j = _table(Xn, Dn, hs, size)
     if i >= 0:
         raise Failure(f"points {i} and {j} are the same vertex {_show(Xn, Dn, int(i))}")
     group = row_group(rows, n)
     G = np.array(group, dtype=np.int64).reshape(len(group), n)
-    miss, gi, minima, minima_int, fix, fix_int = _orbits(Xn, Dn, hs, order, G)
+    miss, gi, minima, minima_int, fix, fix_int = _orbits(Xn, Dn, hs, table, G)
     if miss >= 0:
         raise Failure(
             f"the list is not closed under the symmetries: the image of point {miss} {_show(Xn, Dn, int(miss))} "
@@ -481,6 +522,21 @@ def verify(
         "seconds": round(time.perf_counter() - t0, 1),
         "complete": "not re-proved (see the module docstring)",
     }
+    if complete:
+        from proofs.verify_p0_count import count_vertices
+
+        t3 = time.perf_counter()
+        edges, w, V = pair_rows(rows)
+        total, integral = count_vertices(n, edges, w, V)
+        if (total, integral) != (N, n_int):
+            raise Failure(
+                f"the labelling count gives {total} vertices ({integral} integral), the list has {N} ({n_int})"
+            )
+        out["seconds_count"] = round(time.perf_counter() - t3, 1)
+        out["seconds"] = round(time.perf_counter() - t0, 1)
+        out["complete"] = (
+            f"re-proved: the labelling count (proofs/verify_p0_count.py) gives {total} vertices, {integral} integral"
+        )
     for key, value in (claims or {}).items():
         if key not in out or out[key] != value:
             raise Failure(f"claimed {key} = {value}, checked {out.get(key)}")
@@ -492,12 +548,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("file", help=".npz with arrays points, labels, X, D")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--complete", action="store_true", help="also the labelling count (check 6)")
     args = ap.parse_args(argv)
     try:
         with np.load(args.file) as z:
             points = [[Fraction(str(x)) for x in r] for r in z["points"]]
             labels = [tuple(int(i) for i in r) for r in z["labels"]]
-            out = verify(points, labels, z["X"], z["D"])
+            out = verify(points, labels, z["X"], z["D"], complete=args.complete)
     except (OSError, KeyError, ValueError) as exc:
         print(f"error: cannot read {args.file}: {exc}", file=sys.stderr)
         return 2

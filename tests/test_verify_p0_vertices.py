@@ -1,4 +1,4 @@
-"""The independent every-vertex checker of P0 (proofs.verify_p0_vertices).
+"""The independent every-vertex checker of P0 (proofs.verify_p0_vertices), checks 1-6.
 
 The true lists come from plain cddlib (GMP) on small P0 instances (square + center: 129
 vertices, H-symmetry group of order 192; an asymmetric 5-point set: 1,543 vertices) and
@@ -124,6 +124,17 @@ def test_missing_whole_orbit_is_caught_by_the_count_only() -> None:
     assert out["n_vertices"] == 129 - len(orbit) and out["n_orbits"] == 11
     with pytest.raises(Failure, match="claimed n_vertices"):
         verify(SQC, labels, X, D, claims={"n_vertices": 129})
+    with pytest.raises(Failure, match="labelling count gives 129 vertices"):  # check 6 sees it
+        verify(SQC, labels, X, D, complete=True)
+
+
+def test_complete_list_is_re_proved_complete() -> None:
+    for pts in (SQC, ASYM):
+        _, labels, X, D = _cdd(pts)
+        out = verify(pts, labels, X, D, complete=True)
+        assert out["complete"].startswith(
+            f"re-proved: the labelling count (proofs/verify_p0_count.py) gives {len(D)}"
+        )
 
 
 def test_missing_triangulation_is_caught() -> None:
