@@ -68,7 +68,9 @@ def _cpu() -> float:
     return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
 
 
-def run_pair(P: Any, points: list[list[str]], workers: int, save: str | None = None) -> dict[str, Any]:
+def run_pair(
+    P: Any, points: list[list[str]], workers: int, save: str | None = None, complete: bool = False
+) -> dict[str, Any]:
     """Burnside counts, then every vertex listed and re-checked by
     :func:`proofs.verify_p0_vertices.verify` against those counts (separate timings)."""
     import numpy as np
@@ -98,7 +100,7 @@ def run_pair(P: Any, points: list[list[str]], workers: int, save: str | None = N
         np.savez(save, points=np.array(points), labels=np.array(labels), X=X, D=D)
     claims = {k: out[k] for k in ("n_vertices", "n_integral_vertices", "n_orbits", "n_integral_orbits")}
     claims["group_order"] = G.order
-    got = verify(points, labels, X, D, claims=claims)
+    got = verify(points, labels, X, D, claims=claims, complete=complete)
     del X, D
     out["checked"] = got["n_vertices"]
     out["check"] = {
@@ -113,6 +115,8 @@ def run_pair(P: Any, points: list[list[str]], workers: int, save: str | None = N
         "exact_rank_fallbacks": got["exact_rank_fallbacks"],
         "max_denominator": got["max_denominator"],
         "triangulations": got["triangulations"],
+        "complete": got["complete"],
+        "count_seconds": got.get("seconds_count"),
     }
     out["rows"] = len(P.constraints)
     return out
@@ -152,14 +156,14 @@ def run_normaliz_target(P: Any, threads: int) -> dict[str, Any]:
     }
 
 
-def run_target(key: str, workers: int, save: str | None = None) -> dict[str, Any]:
+def run_target(key: str, workers: int, save: str | None = None, complete: bool = False) -> dict[str, Any]:
     from polytopes.builders import build
 
     _title, name, config, fine = TARGETS[key]
     A = _config(config)
     P = build(name, A, fine=fine)
     if name == "P0":
-        info = run_pair(P, A.to_strings(), workers, save)
+        info = run_pair(P, A.to_strings(), workers, save, complete)
     else:
         t0, c0 = time.perf_counter(), _cpu()
         info = run_normaliz_target(P, threads=workers)
@@ -169,6 +173,12 @@ def run_target(key: str, workers: int, save: str | None = None) -> dict[str, Any
     info["dimension"] = P.ambient_dimension
     info["when"] = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     return info
+
+
+def _complete(c: dict[str, Any]) -> str:
+    if str(c.get("complete", "")).startswith("re-proved"):
+        return f"re-proved by the labelling count ({c['count_seconds']} s of the check)"
+    return "not re-proved"
 
 
 def markdown(results: dict[str, dict[str, Any]]) -> str:
@@ -191,10 +201,16 @@ def markdown(results: dict[str, dict[str, Any]]) -> str:
         "rank over Q when short), that no point is listed twice (lowest terms, hashed, equal hashes "
         "compared exactly), that the list is closed under the group, that the orbits counted as orbit "
         "minima and by Burnside agree with each other and with the search, and that the integral "
-        "points are exactly the triangulations (brute force).  It does not re-prove completeness (no "
-        "vertex missing): that rests on the search's structural lemma (module docstring of "
-        "`polytopes/stable_section.py`) and on the tests against plain cddlib "
-        "(`tests/test_stable_section.py`, `tests/test_verify_p0_vertices.py`).",
+        "points are exactly the triangulations (brute force).  These checks alone do not prove "
+        "completeness (no vertex missing).  With `--complete` the checker also counts the vertices "
+        "itself (`proofs/verify_p0_count.py`: a depth-first search over the labels 0, 1, 1/2, a, 1 - a "
+        "of the coordinates, its own code, not the generator's stable-set search); the count equals "
+        "the number of distinct checked vertices, so the list is all of them.  What is then not "
+        "machine-checked is the structural lemma behind both searches (every vertex takes values "
+        "in {0, 1, 1/2, a, 1 - a} and is one labelling; a short proof in that module's docstring) "
+        "and the checker's code; both searches agree with plain cddlib on small systems "
+        "(`tests/test_stable_section.py`, `tests/test_verify_p0_count.py`, "
+        "`tests/test_verify_p0_vertices.py`).",
         "",
         "| target | rows, R^n | group | vertices | integral | orbits | fractional orbits "
         "| checked | wall s (CPU s) | engine | load |",
@@ -209,7 +225,7 @@ def markdown(results: dict[str, dict[str, Any]]) -> str:
                 f"| {title} | {r['checked']:,} of {r['n_vertices']:,} | {c['list_seconds']} "
                 f"| {c['verify_seconds']} ({c['verify_points_seconds']} + {c['verify_distinct_orbits_seconds']}) "
                 f"| {c['wall_seconds']} ({c['cpu_seconds']}) | {c['max_rss_gb']} | {c['exact_rank_fallbacks']} "
-                f"| {c['max_denominator']} | {c['load']} |"
+                f"| {c['max_denominator']} | {_complete(c)} | {c['load']} |"
             )
         if r is None:
             lines.append(f"| {title} | | | | | | | | | not run | |")
@@ -224,12 +240,13 @@ def markdown(results: dict[str, dict[str, Any]]) -> str:
             "",
             "The independent check of every P0 vertex (`nice -n 5`, one target at a time; list = "
             "`vertex_arrays` in the bench's `--workers` processes, check = `proofs.verify_p0_vertices.verify` "
-            "in one process: per-point kernel + duplicates/closure/orbits; peak = the process's max RSS; "
+            "in one process: per-point kernel + duplicates/closure/orbits (+ the labelling count with "
+            "`--complete`); peak = the process's max RSS; "
             "fallbacks = points whose rank modulo p came out short and went to the exact rank):",
             "",
             "| target | checked | list s | check s (points + distinct/orbits) | wall s (CPU s) | peak GB "
-            "| exact-rank fallbacks | max denominator | load |",
-            "|---|---|---|---|---|---|---|---|---|",
+            "| exact-rank fallbacks | max denominator | complete | load |",
+            "|---|---|---|---|---|---|---|---|---|---|",
             *checks,
         ]
     lines += [
@@ -241,12 +258,17 @@ def markdown(results: dict[str, dict[str, Any]]) -> str:
         "hexagon it is the dihedral group of order 12.  The integral vertices are the "
         "triangulations: 16 for pentagon+center, 14 = Catalan(4) for the hexagon (3 orbits), "
         "852 fine triangulations of the 3x4 grid (231 orbits).  P0 has millions of vertex orbits, "
-        "so no representatives are listed; `polytopes.stable_section.section_vertices` yields the "
-        "vertices (e.g. to stream them to a file).  cdd, lrs, Normaliz and the orbit method do "
+        "so no representatives are listed; `polytopes.stable_section.vertex_arrays` lists the "
+        "vertices as integer arrays (`--save DIR` writes them to `DIR/KEY.npz`, about 10^7 x 20 "
+        "integers, and `python -m proofs.verify_p0_vertices DIR/KEY.npz --complete` re-checks a "
+        "saved list).  cdd, lrs, Normaliz and the orbit method do "
         "not finish P0 in 10 minutes (docs/performance.md).",
         "",
-        "Regenerate: `.venv/bin/python benchmarks/bench_simplex_targets.py --workers 2` (all three, "
-        "about 5 minutes at load 10), or `--only p0-pentagon,p0-hexagon,p2-grid34`, then `--render`.",
+        "Runs: " + "; ".join(f"{TARGETS[k][0]} {r.get('when', '?')}" for k, r in results.items()) + ".",
+        "",
+        "Regenerate: `.venv/bin/python benchmarks/bench_simplex_targets.py --workers 2 --complete` "
+        "(all three; each P0 target about 15 minutes at load 8-14 with the every-vertex check), or "
+        "`--only p0-pentagon,p0-hexagon,p2-grid34`, then `--render`.",
     ]
     return "\n".join(lines) + "\n"
 
@@ -255,6 +277,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="", help="comma-separated keys: " + ", ".join(TARGETS))
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--complete", action="store_true", help="P0: also the labelling count (completeness)")
     ap.add_argument("--save", default="", help="directory: write each P0 vertex list to KEY.npz")
     ap.add_argument("--render", action="store_true", help="only rebuild the page from the cache")
     ap.add_argument("--out", default=OUT)
@@ -263,7 +286,7 @@ def main() -> int:
     if not args.render:
         for key in [k for k in TARGETS if not args.only or k in args.only.split(",")]:
             save = os.path.join(args.save, key + ".npz") if args.save and key.startswith("p0") else None
-            info = run_target(key, args.workers, save)
+            info = run_target(key, args.workers, save, args.complete)
             print(key, json.dumps(info), flush=True)
             with open(os.path.join(CACHE, key + ".json"), "w") as fh:
                 fh.write(json.dumps(info) + "\n")

@@ -50,7 +50,10 @@ Checks
     found: every point satisfies every row exactly and its tight rows have rank ``n``
     (rank modulo the prime :math:`2^{61} - 1` via python-flint, which bounds the rational
     rank from below; an exact rational rank is the fallback).  Completeness is tested
-    against plain cddlib on smaller pair systems (``tests/test_stable_section.py``).
+    against plain cddlib on smaller pair systems (``tests/test_stable_section.py``).  For
+    P0 of a configuration, :func:`vertex_arrays` hands every vertex to the independent
+    checker :mod:`proofs.verify_p0_vertices`, which rebuilds P0 from the points and, with
+    ``complete=True``, re-counts the vertices by its own labelling search.
 
 Examples
 --------
