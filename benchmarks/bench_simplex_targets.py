@@ -223,7 +223,7 @@ def markdown(results: dict[str, dict[str, Any]]) -> str:
             c = r["check"]
             checks.append(
                 f"| {title} | {r['checked']:,} of {r['n_vertices']:,} | {c['list_seconds']} "
-                f"| {c['verify_seconds']} ({c['verify_points_seconds']} + {c['verify_distinct_orbits_seconds']}) "
+                f"| {c['verify_seconds']} ({c['verify_points_seconds']}; {c['verify_distinct_orbits_seconds']}) "
                 f"| {c['wall_seconds']} ({c['cpu_seconds']}) | {c['max_rss_gb']} | {c['exact_rank_fallbacks']} "
                 f"| {c['max_denominator']} | {_complete(c)} | {c['load']} |"
             )
@@ -241,10 +241,10 @@ def markdown(results: dict[str, dict[str, Any]]) -> str:
             "The independent check of every P0 vertex (`nice -n 5`, one target at a time; list = "
             "`vertex_arrays` in the bench's `--workers` processes, check = `proofs.verify_p0_vertices.verify` "
             "in one process: per-point kernel + duplicates/closure/orbits (+ the labelling count with "
-            "`--complete`); peak = the process's max RSS; "
+            "`--complete`); peak = the process's max RSS so far (one process may run several targets); "
             "fallbacks = points whose rank modulo p came out short and went to the exact rank):",
             "",
-            "| target | checked | list s | check s (points + distinct/orbits) | wall s (CPU s) | peak GB "
+            "| target | checked | list s | check s (of which points; distinct + closure + orbits) | wall s (CPU s) | peak GB "
             "| exact-rank fallbacks | max denominator | complete | load |",
             "|---|---|---|---|---|---|---|---|---|---|",
             *checks,
