@@ -13,6 +13,8 @@ from typing import Any
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from formulations.mwt import kernels
 from formulations.mwt import kernels_diamond as kd
@@ -50,7 +52,7 @@ def _args(P: np.ndarray):
     H = hull_polygon(P, P.astype(float))
     Pc = np.ascontiguousarray(P[G.cell_pts])
     gargs = (G.cell_ptr, G.cell_pts, G.cx, G.cy, G.gx, G.gy)
-    return G, H, Pc, gargs, np.append(_KCONST, G.h)
+    return G, H, Pc, gargs, np.concatenate([_KCONST, [G.h], G.lo])
 
 
 def test_fast_bin_agrees_with_atan2() -> None:
@@ -89,7 +91,9 @@ def test_scan_matches_bounds_and_survivors(n: int, bound: int, per: float) -> No
     Hxy, Hn = _hull_normals(P, H)
     pts = np.arange(P.shape[0])
     for m in (2, 4, 6):
-        B, lev, done, sv = scan(P, Pc, pts, np.array([m]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn)
+        B, lev, done, sv, _rings = scan(
+            P, Pc, pts, np.array([m]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn
+        )
         Bref = bounds(P, Pc, pts, m, *gargs, _KCONST, _KLEFT, _KRIGHT)
         assert np.array_equal(B, Bref) and not lev.any()
         assert np.array_equal(done, Bref.max(axis=1) < (m * G.h) * (1 - 1e-7))
@@ -97,7 +101,9 @@ def test_scan_matches_bounds_and_survivors(n: int, bound: int, per: float) -> No
         assert sorted(map(tuple, sv.tolist())) == sorted(map(tuple, ref.tolist()))
     # levels: a point goes on only when it is far from the hull, and then its bounds are
     # those of the larger block
-    B, lev, done, sv = scan(P, Pc, pts, np.array([3, 5, 9]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn)
+    B, lev, done, sv, _rings = scan(
+        P, Pc, pts, np.array([3, 5, 9]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn
+    )
     for t, m in enumerate((3, 5, 9)):
         sel = np.flatnonzero(lev == t)
         if sel.size:
@@ -231,3 +237,70 @@ def test_hull_polygon_kernel_path_raises_on_collinear_hull(monkeypatch: pytest.M
     H = hull_polygon(Q, Q.astype(float))
     monkeypatch.setattr(cand, "_HULL_KERNEL_MIN", 1 << 60)
     assert np.array_equal(H, hull_polygon(Q, Q.astype(float)))
+
+
+def test_factor_tables_meet_the_early_stop_premises() -> None:
+    # diamond_scan's early stop needs every factor >= 1 (a killer at distance >= R gives
+    # products >= R) and the bins of a sector's windows within 32 of it (the & 255 masks)
+    assert _KLEFT[:, 1].min() >= 1.0 and _KRIGHT[:, 1].min() >= 1.0
+    assert _KLEFT[:, 0].min() >= 0 and _KLEFT[:, 0].max() < 32
+    assert _KRIGHT[:, 0].min() >= 0 and _KRIGHT[:, 0].max() < 32
+
+
+def _mixed(seed: int, n: int, clusters: int, spread: int) -> np.ndarray:
+    # uniform points plus dense clusters: points far inside the hull whose bounds do not
+    # close in the first block, so the ring-by-ring early stop of the later levels runs
+    rng = np.random.default_rng(seed)
+    parts = [rng.integers(0, 2**30, size=(n, 2))]
+    for c in rng.integers(0, 2**30 - spread, size=(clusters, 2)):
+        parts.append(c + rng.integers(0, spread, size=(n // max(clusters, 1), 2)))
+    P = np.unique(np.concatenate(parts), axis=0)
+    rng.shuffle(P)
+    return P.astype(np.int64)
+
+
+def test_scan_rings_stop_early_with_the_block_bounds() -> None:
+    # the early stop of the later levels: a point may stop after fewer rings than its
+    # level's block, with the bounds (bit for bit) and the survivors of that block
+    P = _mixed(11, 600, 4, 2**20)
+    _G, H, Pc, gargs, kconst = _args(P)
+    ftab = _fast_bin_table()
+    Hxy, Hn = _hull_normals(P, H)
+    pts = np.arange(P.shape[0])
+    lv = np.array([6, 9, 18])
+    B, lev, done, sv, rings = scan(P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn)
+    assert (rings <= lv[lev]).all() and (rings[~done] == lv[lev[~done]]).all()
+    early = done & (rings < lv[lev])
+    assert early.any() and (lev[early] >= 1).all()  # the first level is scanned as a block
+    ref_sv: list[tuple[int, int]] = []
+    for t, m in enumerate(lv.tolist()):
+        sel = np.flatnonzero(lev == t)
+        if sel.size:
+            Bref = bounds(P, Pc, pts[sel], m, *gargs, _KCONST, _KLEFT, _KRIGHT)
+            assert np.array_equal(B[sel], Bref)
+            dn = sel[done[sel]]
+            if dn.size:
+                ref = survivors(P, Pc, pts[dn], B[dn], m, *gargs, kconst)
+                ref_sv += list(map(tuple, ref.tolist()))
+    assert sorted(map(tuple, sv.tolist())) == sorted(ref_sv)
+
+
+@settings(max_examples=12, deadline=None)
+@given(
+    st.integers(0, 2**32 - 1),
+    st.integers(80, 400),
+    st.integers(0, 5),
+    st.sampled_from([2**8, 2**14, 2**22]),
+)
+def test_property_candidates_equal_the_reference(seed: int, n: int, clusters: int, spread: int) -> None:
+    # the compiled path (ring-by-ring scan, early stops) against the numpy reference path
+    # (whole blocks per level): the same candidate edges and counts
+    P = _mixed(seed, n, clusters, spread)
+    Pf = P.astype(float)
+    H = hull_polygon(P, Pf)
+    G = Grid(P)
+    Ck = diamond_candidates(P, Pf, H, G, use_kernels=True)
+    Cn = diamond_candidates(P, Pf, H, G, use_kernels=False)
+    assert np.array_equal(Ck.keys, Cn.keys) and Ck.stats == Cn.stats
+    assert np.array_equal(Ck.keys, Ck.edges[:, 0] * P.shape[0] + Ck.edges[:, 1])
+    assert (Ck.edges[:, 0] < Ck.edges[:, 1]).all() and (np.diff(Ck.keys) > 0).all()

@@ -436,7 +436,7 @@ def diamond_candidates(
     kern = kernels.choose(P, 12 * n, use_kernels, integer=False)
     idx = np.int32 if n < 2**31 else np.int64  # directed survivors: ~25 n of them
     gargs = (grid.cell_ptr, grid.cell_pts, grid.cx, grid.cy, grid.gx, grid.gy)
-    kconst = np.append(_KCONST, grid.h)
+    kconst = np.concatenate([_KCONST, [grid.h], grid.lo])  # + h and the grid's origin
     gmax = max(grid.gx, grid.gy)
     if kern:
         Pc = np.ascontiguousarray(P[grid.cell_pts], dtype=np.int64)
@@ -498,9 +498,10 @@ def diamond_candidates(
             pts = todo[s0 : s0 + chunk]
             if kern:
                 lv_arr = np.asarray(levels[level : top + 1], dtype=np.int64)
-                B, lev, done, sv = kernels.diamond_scan_parallel(
+                B, lev, done, sv, rings = kernels.diamond_scan_parallel(
                     P, Pc, pts, lv_arr, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn
                 )
+                del rings  # the rings scanned per point (not a stat: the numpy path has none)
                 src_parts.append(sv[:, 0].astype(idx))
                 dst_parts.append(sv[:, 1].astype(idx))
                 del sv
@@ -628,19 +629,23 @@ def _open_sector_pairs(
     n = P.shape[0]
     isq = np.full(n, -1)
     isq[Q] = np.arange(Q.size)
+    top = BQ.max(axis=1) * (1 + _REL)  # no sector bound of a exceeds top[isq[a]]
 
     def in_open_range(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        # b outside the block of a (a in Q) and inside an open sector bound of a
-        outside = (np.abs(grid.cx[b] - grid.cx[a]) > m) | (np.abs(grid.cy[b] - grid.cy[a]) > m)
+        # b outside the block of a (a in Q) and inside an open sector bound of a; the
+        # angles only for the pairs within the largest bound of a (the same verdicts:
+        # d <= bound implies d <= top, the float product being monotone)
+        ia = isq[a]  # index BQ directly: no (pairs, S) temporary
         dx = (P[b, 0] - P[a, 0]).astype(float)
         dy = (P[b, 1] - P[a, 1]).astype(float)
         d = np.sqrt(dx * dx + dy * dy)
-        th = np.mod(np.arctan2(dy, dx), _TWO_PI)
+        ok = (d <= top[ia]) & ((np.abs(grid.cx[b] - grid.cx[a]) > m) | (np.abs(grid.cy[b] - grid.cy[a]) > m))
+        k = np.flatnonzero(ok)
+        th = np.mod(np.arctan2(dy[k], dx[k]), _TWO_PI)
         sa = np.mod(np.floor((th - _MARG) / _W).astype(np.int64), _S)
         sb = np.mod(np.floor((th + _MARG) / _W).astype(np.int64), _S)
-        ia = isq[a]  # index BQ directly: no (pairs, S) temporary
-        bound = np.maximum(BQ[ia, sa], BQ[ia, sb]) * (1 + _REL)
-        return outside & (d <= bound)
+        ok[k] = d[k] <= np.maximum(BQ[ia[k], sa], BQ[ia[k], sb]) * (1 + _REL)
+        return ok
 
     out_s: list[np.ndarray] = []
     out_d: list[np.ndarray] = []

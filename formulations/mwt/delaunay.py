@@ -33,6 +33,7 @@ import numpy as np
 from formulations.mwt import kernels
 from formulations.mwt.candidates import DelaunayData
 from formulations.mwt.exact import orient
+from formulations.mwt.numba_support import njit, prange
 from geometry.errors import NotInGeneralPosition, SolverFailed
 
 __all__ = ["HAVE_TRIANGLE", "delaunay", "delaunay_data"]
@@ -66,8 +67,8 @@ def delaunay(P: np.ndarray, Pf: np.ndarray, hull: np.ndarray, backend: str | Non
         raise SolverFailed("the 'triangle' package is not installed")
     # Q quiet, z zero-based, n neighbours (opposite each corner, -1 outside), N no node output
     out = _triangle.triangulate({"vertices": np.ascontiguousarray(Pf, dtype=float)}, "QznN")
-    tri = np.asarray(out["triangles"], dtype=np.intp)
-    nbr = np.asarray(out["neighbors"], dtype=np.intp)
+    tri, nbr = out.pop("triangles"), out.pop("neighbors")  # int32; delaunay_data copies once
+    del out
     return delaunay_data(P, tri, nbr, hull, "Triangle's")
 
 
@@ -105,21 +106,87 @@ def delaunay_data(
         good, free = _neighbours_ok(tri, nbr), int((nbr < 0).sum())
     if not good or int(free) != hull.size:
         raise SolverFailed(f"{who} Delaunay triangulation has inconsistent neighbours")
-    # each interior edge once (from its side with u < v), each hull edge once (nbr -1)
-    u = tri.ravel()
-    v = tri[:, [1, 2, 0]].ravel()
-    once = (u < v) | (nbr[:, [2, 0, 1]].ravel() < 0)
-    keys = np.sort(np.minimum(u, v)[once].astype(np.int64) * n + np.maximum(u, v)[once])
-    del u, v, once
-    edges = np.stack([keys // n, keys % n], axis=1).astype(np.intp)
     if kernels.usable(P):
         vt_ptr, vt_tri = kernels.vertex_triangles(tri, n)
+        # the edges in lexicographic order from the triangles at each vertex: no sort of
+        # the 3n keys (at 10^7 points 3 * 10^7 of them, about 4 s)
+        edges, keys = _edges_by_vertex(tri, vt_ptr, vt_tri, n)
+        edges = edges.astype(np.intp, copy=False)
     else:
+        # each interior edge once (from its side with u < v), each hull edge once (nbr -1)
+        u = tri.ravel()
+        v = tri[:, [1, 2, 0]].ravel()
+        once = (u < v) | (nbr[:, [2, 0, 1]].ravel() < 0)
+        keys = np.sort(np.minimum(u, v)[once].astype(np.int64) * n + np.maximum(u, v)[once])
+        del u, v, once
+        edges = np.stack([keys // n, keys % n], axis=1).astype(np.intp)
         flat = tri.ravel()
         vt_tri = (np.argsort(flat, kind="stable") // 3).astype(np.intp)
         vt_ptr = np.zeros(n + 1, dtype=np.intp)
         np.cumsum(np.bincount(flat, minlength=n), out=vt_ptr[1:])
     return DelaunayData(tri, nbr, edges, keys, vt_ptr, vt_tri)
+
+
+@njit(cache=True, inline="always")
+def _larger_corners(u, tri, vt_ptr, vt_tri, buf):  # type: ignore[no-untyped-def]
+    # the distinct corners v > u of the triangles at u, sorted, into buf; returns their number
+    k = 0
+    for j in range(vt_ptr[u], vt_ptr[u + 1]):
+        t = vt_tri[j]
+        for q in range(3):
+            v = tri[t, q]
+            if v > u:
+                x = k  # insertion sort, duplicates dropped
+                while x > 0 and buf[x - 1] > v:
+                    x -= 1
+                if x > 0 and buf[x - 1] == v:
+                    continue
+                for y in range(k, x, -1):
+                    buf[y] = buf[y - 1]
+                buf[x] = v
+                k += 1
+    return k
+
+
+@njit(cache=True, parallel=True)
+def _edges_by_vertex(tri, vt_ptr, vt_tri, n):  # type: ignore[no-untyped-def]
+    # (edges, keys): the distinct pairs u < v of corners of a common triangle, in
+    # lexicographic order, and their keys u n + v (vt_ptr, vt_tri: the CSR of
+    # kernels.vertex_triangles); counted, then written, per block of 1024 vertices, so
+    # the result does not depend on the number of threads
+    nblk = (n + 1023) // 1024
+    cnt = np.zeros(nblk + 1, dtype=np.int64)
+    for bi in prange(nblk):
+        lo = bi * 1024
+        hi = min(n, lo + 1024)
+        dmax = 1
+        for u in range(lo, hi):
+            dmax = max(dmax, vt_ptr[u + 1] - vt_ptr[u])
+        buf = np.empty(2 * dmax, dtype=np.int64)
+        c = 0
+        for u in range(lo, hi):
+            c += _larger_corners(u, tri, vt_ptr, vt_tri, buf)
+        cnt[bi + 1] = c
+    for bi in range(nblk):
+        cnt[bi + 1] += cnt[bi]
+    edges = np.empty((cnt[nblk], 2), dtype=np.int64)
+    keys = np.empty(cnt[nblk], dtype=np.int64)
+    for bi in prange(nblk):
+        lo = bi * 1024
+        hi = min(n, lo + 1024)
+        dmax = 1
+        for u in range(lo, hi):
+            dmax = max(dmax, vt_ptr[u + 1] - vt_ptr[u])
+        buf = np.empty(2 * dmax, dtype=np.int64)
+        c = cnt[bi]
+        for u in range(lo, hi):
+            k = _larger_corners(u, tri, vt_ptr, vt_tri, buf)
+            for x in range(k):
+                edges[c, 0] = u
+                edges[c, 1] = buf[x]
+                keys[c] = u * n + buf[x]
+                c += 1
+    return edges, keys
 
 
 def _neighbours_ok(tri: np.ndarray, nbr: np.ndarray) -> bool:

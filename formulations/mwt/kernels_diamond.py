@@ -221,11 +221,11 @@ def _fast_bin(dx, dy, ftab):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, inline="always")
-def _scan_cells(Pc, p, px, py, a, b, cell_pts, two_pi, wb, marg, w, ftab, dmin, br, bd, bs, nb):  # type: ignore[no-untyped-def]
+def _scan_cells(Pc, p, px, py, a, b, cell_pts, consts, ftab, dmin, br, bd, bs, nb):  # type: ignore[no-untyped-def]
     # the points of cell_pts[a:b] into the per-bin nearest killers (the float operations
     # of diamond_bounds) and the scan buffer (r, d, 64 sa + sb: the sectors of the
     # survivor test of diamond_survivors); returns the buffer length
-    nbins = dmin.shape[0]
+    two_pi, wb, marg, w = consts[0], consts[1], consts[2], consts[3]
     for s in range(a, b):
         r = cell_pts[s]
         if r == p:
@@ -242,7 +242,7 @@ def _scan_cells(Pc, p, px, py, a, b, cell_pts, two_pi, wb, marg, w, ftab, dmin, 
             fb = th / wb
             bb = math.floor(fb)
             if (fb - bb) * wb > marg and (bb + 1 - fb) * wb > marg:
-                k = int(bb) % nbins
+                k = int(bb) % 256
             sa = math.floor((th - marg) / w) % 64
             sb = math.floor((th + marg) / w) % 64
         if k >= 0 and d < dmin[k]:
@@ -252,6 +252,116 @@ def _scan_cells(Pc, p, px, py, a, b, cell_pts, two_pi, wb, marg, w, ftab, dmin, 
         bs[nb] = sa * 64 + sb
         nb += 1
     return nb
+
+
+@njit(cache=True, inline="always")
+def _scan_annulus(
+    Pc, p, px, py, cxp, cyp, mp, rho, cell_ptr, cell_pts, gx, gy, consts, ftab, dmin, br, bd, bs, nb
+):  # type: ignore[no-untyped-def]
+    # the cells of the rings mp + 1 .. rho around the cell (cxp, cyp), clipped to the grid
+    # (mp = -1: the whole block), through _scan_cells: per column one run of cells, or the
+    # two runs below and above the inner block's rows; returns nb
+    ya = max(cyp - rho, 0)
+    yb = min(cyp + rho, gy - 1)
+    ia = max(cyp - mp, 0)
+    ib = min(cyp + mp, gy - 1)
+    for col in range(max(cxp - rho, 0), min(cxp + rho, gx - 1) + 1):
+        split = mp >= 0 and abs(col - cxp) <= mp
+        base = col * gy
+        for part in range(2 if split else 1):
+            if not split:
+                a, b = ya, yb + 1
+            elif part == 0:
+                a, b = ya, ia
+            else:
+                a, b = ib + 1, yb + 1
+            nb = _scan_cells(
+                Pc,
+                p,
+                px,
+                py,
+                cell_ptr[base + a],
+                cell_ptr[base + b],
+                cell_pts,
+                consts,
+                ftab,
+                dmin,
+                br,
+                bd,
+                bs,
+                nb,
+            )
+    return nb
+
+
+@njit(cache=True, inline="always")
+def _ring_gap(px, py, cxp, cyp, rho, gx, gy, lox, loy, h):  # type: ignore[no-untyped-def]
+    # a lower bound on the float distance (as _scan_cells computes it) from (px, py) to
+    # every point in a cell outside the block of rho rings: the nearest of the four lines
+    # bounding the block (a side at the grid's border has no cells beyond; inf when the
+    # block is the whole grid).  A point of column c has (x - lo) / h >= c up to the
+    # rounding of the grid's floor division (relative ~10^-16), far inside the slack
+    # 10^-9 (|c h| + |p - lo|) and the relative 10^-7 (which also covers the distance's
+    # own rounding)
+    ux = float(px) - lox
+    uy = float(py) - loy
+    g = np.inf
+    if cxp + rho + 1 <= gx - 1:
+        c = (cxp + rho + 1) * h
+        g = min(g, (c - ux) - 1e-9 * (abs(c) + abs(ux)))
+    if cxp - rho - 1 >= 0:
+        c = (cxp - rho) * h
+        g = min(g, (ux - c) - 1e-9 * (abs(c) + abs(ux)))
+    if cyp + rho + 1 <= gy - 1:
+        c = (cyp + rho + 1) * h
+        g = min(g, (c - uy) - 1e-9 * (abs(c) + abs(uy)))
+    if cyp - rho - 1 >= 0:
+        c = (cyp - rho) * h
+        g = min(g, (uy - c) - 1e-9 * (abs(c) + abs(uy)))
+    return g * (1 - 1e-7)
+
+
+@njit(cache=True, inline="always")
+def _open_sector(dmin, lo_, lf, ro_, rf, thr, s0):  # type: ignore[no-untyped-def]
+    # a sector whose bound (as _bounds_row computes it) is >= thr, searched from s0 on
+    # (the one that was open at the previous test, usually still open), or -1 when every
+    # bound is below thr; each side stops at its first product below thr
+    for j in range(64):
+        s = (s0 + j) & 63
+        ok = False
+        for q in range(lo_.shape[0]):
+            if dmin[(4 * s + lo_[q]) & 255] * lf[q] < thr:
+                ok = True
+                break
+        if not ok:
+            return s
+        ok = False
+        for q in range(ro_.shape[0]):
+            if dmin[(4 * s - 1 - ro_[q]) & 255] * rf[q] < thr:
+                ok = True
+                break
+        if not ok:
+            return s
+    return -1
+
+
+@njit(cache=True, inline="always")
+def _bounds_row(Bi, dmin, lo_, lf, ro_, rf):  # type: ignore[no-untyped-def]
+    # the sector bounds of diamond_bounds (the same products, mins and max) into Bi;
+    # returns their maximum (the bins mod 256 by a mask: a modulo by the array's length
+    # made the 64 x 46 products four times slower)
+    bmax = 0.0
+    for s in range(64):
+        bl = np.inf
+        for q in range(lo_.shape[0]):
+            bl = min(bl, dmin[(4 * s + lo_[q]) & 255] * lf[q])
+        bw = np.inf
+        for q in range(ro_.shape[0]):
+            bw = min(bw, dmin[(4 * s - 1 - ro_[q]) & 255] * rf[q])
+        v = max(bl, bw)
+        Bi[s] = v
+        bmax = max(bmax, v)
+    return bmax
 
 
 @njit(cache=True)
@@ -268,34 +378,55 @@ def _hull_dist(px, py, hxy, hn):  # type: ignore[no-untyped-def]
 
 @njit(cache=True)
 def diamond_scan(P, Pc, pts, levels, cell_ptr, cell_pts, cx, cy, gx, gy, consts, ftab, left, right, hxy, hn):  # type: ignore[no-untyped-def]
-    """Sector bounds and directed survivors in one pass over the block, level by level.
+    """Sector bounds and directed survivors in one pass over the block, ring by ring.
 
-    For each point the ``levels[0]``-block is scanned once: per-bin nearest killers as in
-    :func:`diamond_bounds` (the bins found without ``atan2`` by :func:`_fast_bin`, which
-    returns a bin only when the direction is ``2 * 10^-9`` inside it, so the ``atan2``
-    formula gives the same bin; nearer a boundary that formula itself runs), and every
-    point with its distance and survivor sectors in a buffer.  When all sector bounds are
-    below the block radius ``m h (1 - 10^-7)`` the point is *done*: its directed survivors
-    (the test of :func:`diamond_survivors`; all of them lie within the bound, so in the
-    block) come from the buffer.  Otherwise, when the point is at least ``m h (1 +
-    10^-5)`` from the hull boundary (the caller needs ``(1 + 10^-6)`` to send it to the
-    next level), only the ring between this block and the next level's is scanned and the
-    test repeats; else the point stops with the bounds of its block for the caller's
-    hull-extent step.  Returns ``(B, lev, done, survivors)``: the bounds of the block of
-    level ``lev`` (an index into ``levels``) where each point stopped, the done mask and
-    the ``(K, 2)`` directed survivors of the done points in point order.  ``consts`` is
-    ``(2 pi, w_bin, margin, w_sector, rel, h)``, ``left``/``right`` the factor tables of
-    :func:`diamond_bounds`, ``hxy`` the ``(2, h)`` hull vertices and ``hn`` the rows
-    ``(nx, ny, |n|)`` of the outward edge normals
+    For each point the cells around its cell are scanned block by block, then ring by ring
+    (Chebyshev rings of cells, nearest first, a coarse form of the distance-ordered search
+    of the C++ solver of Haas):
+    per-bin nearest killers as in :func:`diamond_bounds` (the bins found without
+    ``atan2`` by :func:`_fast_bin`, which returns a bin only when the direction is ``2 *
+    10^-9`` inside it, so the ``atan2`` formula gives the same bin; nearer a boundary that
+    formula itself runs), and every point with its distance and survivor sectors in a
+    buffer.
+
+    *Early stop.*  The first level's block is scanned at once (for uniform points its
+    bounds close at ring 5 or 6, and a test after ring 4 or 5 cost more than it saved);
+    after each ring ``rho`` of a later level (inside the block of ``m = levels[t]``,
+    ``t >= 1``) let ``R`` be a lower bound on the distance of every unscanned point
+    (:func:`_ring_gap`).  When every sector bound is below ``R`` and the largest, widened by
+    the survivor test's ``(1 + rel)``, is too, the point stops: an unscanned point can only
+    lower a bin's nearest killer to a distance ``>= R``, and its products with the factors
+    ``>= 1`` of the tables (``g >= 1`` on ``[0, alpha]``) are ``>= R`` too, so no minimum,
+    hence no bound, changes -- the bounds are bit for bit those of the whole level-``m``
+    block -- and every survivor (distance at most the widened largest bound ``< R``) has
+    been scanned.  If moreover the largest bound is below ``m h (1 - 10^-7)`` the point is
+    *done* exactly as the block scan would have decided.
+
+    At the level's block (``rho = m``): when all sector bounds are below the block radius
+    ``m h (1 - 10^-7)`` the point is *done*: its directed survivors (the test of
+    :func:`diamond_survivors`; all of them lie within the bound, so in the block) come
+    from the buffer.  Otherwise, when the point is at least ``m h (1 + 10^-5)`` from the
+    hull boundary (the caller needs ``(1 + 10^-6)`` to send it to the next level), the
+    rings go on to the next level's block and the tests repeat; else the point stops with
+    the bounds of its block for the caller's hull-extent step.  Returns ``(B, lev, done,
+    survivors, rings)``: the bounds of the block of level ``lev`` (an index into
+    ``levels``) where each point stopped, the done mask, the ``(K, 2)`` directed
+    survivors of the done points in point order and the rings scanned per point (the
+    survivors' order within a point differs from the column order of
+    :func:`diamond_survivors`; the set is the same).  ``consts`` is ``(2 pi, w_bin,
+    margin, w_sector, rel, h, lo_x, lo_y)`` (``lo`` the grid's origin), ``left``/``right``
+    the factor tables of :func:`diamond_bounds`, ``hxy`` the ``(2, h)`` hull vertices and
+    ``hn`` the rows ``(nx, ny, |n|)`` of the outward edge normals
     (:func:`formulations.mwt.candidates._hull_distance`).
     """
-    two_pi, wb, marg, w, rel, h = consts[0], consts[1], consts[2], consts[3], consts[4], consts[5]
+    rel, h, lox, loy = consts[4], consts[5], consts[6], consts[7]
     S = 64
     nbins = 256
     F = pts.shape[0]
     B = np.empty((F, S))
     lev = np.zeros(F, dtype=np.int64)
     done = np.zeros(F, dtype=np.bool_)
+    rings = np.zeros(F, dtype=np.int32)
     cap = 16 * F + 16
     out = np.empty((cap, 2), dtype=np.int64)
     k = 0
@@ -325,17 +456,18 @@ def diamond_scan(P, Pc, pts, levels, cell_ptr, cell_pts, cx, cy, gx, gy, consts,
         dmin[:] = np.inf
         nb = 0
         t = 0
-        mp = -1  # rings already scanned
+        rho = -1  # rings already scanned
+        sopen = 0  # the sector found open at the last early-stop test
         fin = False
+        bmax = 0.0
         while True:
             m = levels[t]
-            xa = max(cxp - m, 0)
-            xb = min(cxp + m, gx - 1)
+            radius = (m * h) * (1 - 1e-7)
+            # room in the buffer for the whole block of this level
+            need = nb
             ya = max(cyp - m, 0)
             yb = min(cyp + m, gy - 1)
-            # the annulus of rings mp + 1 .. m: per column one or two runs of cells
-            need = nb
-            for col in range(xa, xb + 1):
+            for col in range(max(cxp - m, 0), min(cxp + m, gx - 1) + 1):
                 need += cell_ptr[col * gy + yb + 1] - cell_ptr[col * gy + ya]
             if need > bcap:
                 bcap = max(need, 2 * bcap)
@@ -346,87 +478,44 @@ def diamond_scan(P, Pc, pts, levels, cell_ptr, cell_pts, cx, cy, gx, gy, consts,
                 bd2[:nb] = bd[:nb]
                 bs2[:nb] = bs[:nb]
                 br, bd, bs = br2, bd2, bs2
-            for col in range(xa, xb + 1):
-                if mp >= 0 and abs(col - cxp) <= mp:
-                    ia = max(cyp - mp, 0)  # the inner block's rows of this column
-                    ib = min(cyp + mp, gy - 1)
-                    nb = _scan_cells(
-                        Pc,
-                        p,
-                        px,
-                        py,
-                        cell_ptr[col * gy + ya],
-                        cell_ptr[col * gy + ia],
-                        cell_pts,
-                        two_pi,
-                        wb,
-                        marg,
-                        w,
-                        ftab,
-                        dmin,
-                        br,
-                        bd,
-                        bs,
-                        nb,
-                    )
-                    nb = _scan_cells(
-                        Pc,
-                        p,
-                        px,
-                        py,
-                        cell_ptr[col * gy + ib + 1],
-                        cell_ptr[col * gy + yb + 1],
-                        cell_pts,
-                        two_pi,
-                        wb,
-                        marg,
-                        w,
-                        ftab,
-                        dmin,
-                        br,
-                        bd,
-                        bs,
-                        nb,
-                    )
-                else:
-                    nb = _scan_cells(
-                        Pc,
-                        p,
-                        px,
-                        py,
-                        cell_ptr[col * gy + ya],
-                        cell_ptr[col * gy + yb + 1],
-                        cell_pts,
-                        two_pi,
-                        wb,
-                        marg,
-                        w,
-                        ftab,
-                        dmin,
-                        br,
-                        bd,
-                        bs,
-                        nb,
-                    )
-            mp = m
-            # the sector bounds of diamond_bounds (the same products, mins and max)
-            bmax = 0.0
-            for s in range(S):
-                bl = np.inf
-                for q in range(nl):
-                    v = dmin[(4 * s + lo_[q]) % nbins] * lf[q]
-                    if v < bl:
-                        bl = v
-                bw = np.inf
-                for q in range(nr):
-                    v = dmin[(4 * s - 1 - ro_[q]) % nbins] * rf[q]
-                    if v < bw:
-                        bw = v
-                v = max(bl, bw)
-                B[i, s] = v
-                if v > bmax:
-                    bmax = v
-            if bmax < (m * h) * (1 - 1e-7):
+            while rho < m:
+                # the first level's block at once, then ring by ring
+                nxt = m if t == 0 else rho + 1
+                nb = _scan_annulus(
+                    Pc,
+                    p,
+                    px,
+                    py,
+                    cxp,
+                    cyp,
+                    rho,
+                    nxt,
+                    cell_ptr,
+                    cell_pts,
+                    gx,
+                    gy,
+                    consts,
+                    ftab,
+                    dmin,
+                    br,
+                    bd,
+                    bs,
+                    nb,
+                )
+                rho = nxt
+                if rho < m:
+                    R = _ring_gap(px, py, cxp, cyp, rho, gx, gy, lox, loy, h)
+                    sopen = _open_sector(dmin, lo_, lf, ro_, rf, min(R * (1 - 1e-12), radius), sopen)
+                    if sopen < 0:
+                        sopen = 0
+                        bmax = _bounds_row(B[i], dmin, lo_, lf, ro_, rf)
+                        if bmax * (1 + rel) < R and bmax < radius:
+                            fin = True
+                            break
+            if fin:
+                break
+            bmax = _bounds_row(B[i], dmin, lo_, lf, ro_, rf)
+            if bmax < radius:
                 fin = True
                 break
             if t + 1 < levels.shape[0] and _hull_dist(px, py, hxy, hn) >= (m * h) * (1 + 1e-5):
@@ -434,6 +523,7 @@ def diamond_scan(P, Pc, pts, levels, cell_ptr, cell_pts, cx, cy, gx, gy, consts,
             else:
                 break
         lev[i] = t
+        rings[i] = rho
         if not fin:
             continue
         done[i] = True
@@ -450,7 +540,7 @@ def diamond_scan(P, Pc, pts, levels, cell_ptr, cell_pts, cx, cy, gx, gy, consts,
                 out[k, 0] = p
                 out[k, 1] = br[e]
                 k += 1
-    return B, lev, done, out[:k]
+    return B, lev, done, out[:k], rings
 
 
 @njit(cache=True, parallel=True)
@@ -465,17 +555,19 @@ def diamond_scan_parallel(
     B = np.empty((F, 64))
     lev = np.zeros(F, dtype=np.int64)
     done = np.zeros(F, dtype=np.bool_)
+    rings = np.zeros(F, dtype=np.int32)
     counts = np.zeros(nblk + 1, dtype=np.int64)
     parts = [np.empty((0, 2), dtype=np.int64)] * nblk
     for bi in prange(nblk):
         lo = bi * _BLOCK
         hi = min(F, lo + _BLOCK)
-        b, lv, dn, r = diamond_scan(
+        b, lv, dn, r, rg = diamond_scan(
             P, Pc, pts[lo:hi], levels, cell_ptr, cell_pts, cx, cy, gx, gy, consts, ftab, left, right, hxy, hn
         )
         B[lo:hi] = b
         lev[lo:hi] = lv
         done[lo:hi] = dn
+        rings[lo:hi] = rg
         parts[bi] = r
         counts[bi + 1] = r.shape[0]
     for i in range(nblk):
@@ -483,7 +575,7 @@ def diamond_scan_parallel(
     out = np.empty((counts[nblk], 2), dtype=np.int64)
     for bi in prange(nblk):
         out[counts[bi] : counts[bi + 1]] = parts[bi]
-    return B, lev, done, out
+    return B, lev, done, out, rings
 
 
 # ------------------------------------------------------------------------------ exact test
