@@ -65,9 +65,11 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.spatial import ConvexHull, Delaunay
+from scipy.spatial import ConvexHull
 
 from formulations.mwt import kernels
+from formulations.mwt.delaunay import DelaunayData
+from formulations.mwt.delaunay import qhull_delaunay as delaunay
 from formulations.mwt.exact import cross, dot, orient, scaled_less
 from formulations.mwt.grid import Grid, ragged_arange
 from geometry.errors import InvalidConfiguration, NotInGeneralPosition, SolverFailed
@@ -192,42 +194,6 @@ def _monotone_chain(P: np.ndarray) -> np.ndarray:
 
 
 # ------------------------------------------------------------------------------ Delaunay
-@dataclass
-class DelaunayData:
-    """A triangulation of all points (Qhull's Delaunay, verified exactly to be a triangulation).
-
-    Attributes
-    ----------
-    tri : (T, 3) int array, counter-clockwise
-    nbr : (T, 3) int array, ``nbr[t, k]`` the triangle across the edge opposite ``tri[t, k]``
-        (``-1`` on the hull)
-    edges : (m, 2) sorted unique edges ``(i < j)``
-    edge_keys : (m,) sorted int64 keys ``i * n + j``
-    vt_ptr, vt_tri : CSR map vertex -> incident triangles
-    """
-
-    tri: np.ndarray
-    nbr: np.ndarray
-    edges: np.ndarray
-    edge_keys: np.ndarray
-    vt_ptr: np.ndarray
-    vt_tri: np.ndarray
-
-
-def delaunay(P: np.ndarray, Pf: np.ndarray, hull: np.ndarray) -> DelaunayData:
-    """Qhull's Delaunay triangulation, made counter-clockwise and checked exactly.
-
-    It is used as a candidate source (beta-skeleton and mutual-nearest-neighbour edges are
-    Delaunay edges) and as the walking structure for crossing queries, so only its being a
-    triangulation of all points matters, and that is verified exactly
-    (:func:`formulations.mwt.verify.check_triangulation`).
-    """
-    from formulations.mwt.delaunay import delaunay_data
-
-    D = Delaunay(Pf)
-    return delaunay_data(P, D.simplices, D.neighbors, hull, "Qhull's")
-
-
 # ------------------------------------------------------------------------------ diamond
 @dataclass
 class Candidates:

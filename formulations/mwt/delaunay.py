@@ -10,7 +10,7 @@ triangulation that were not Delaunay would only fix fewer edges.
 :func:`delaunay` builds it with Triangle (Shewchuk 1996, the ``triangle`` package:
 divide and conquer with adaptive exact orientation and in-circle predicates; about 1.3 s
 at 10^6 points against 13.6 s for scipy's Qhull on the same machine) and falls back to
-Qhull (:func:`formulations.mwt.candidates.delaunay`) when the package is missing.
+Qhull (:func:`qhull_delaunay`) when the package is missing.
 Triangle's own licence allows research and other non-commercial use; commercial users
 uninstall ``triangle`` (or pass ``backend="qhull"``) and get the same verified result from
 Qhull, about 12 s slower at 10^6 points.
@@ -28,15 +28,16 @@ so their floats are exact and Triangle's predicates decide on the true points.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from formulations.mwt import kernels
-from formulations.mwt.candidates import DelaunayData
 from formulations.mwt.exact import orient
 from formulations.mwt.numba_support import njit, prange
 from geometry.errors import NotInGeneralPosition, SolverFailed
 
-__all__ = ["HAVE_TRIANGLE", "delaunay", "delaunay_data"]
+__all__ = ["HAVE_TRIANGLE", "DelaunayData", "delaunay", "delaunay_data", "qhull_delaunay"]
 
 try:  # pragma: no cover - exercised by the environment
     import triangle as _triangle
@@ -44,6 +45,44 @@ try:  # pragma: no cover - exercised by the environment
     HAVE_TRIANGLE = True
 except ImportError:  # pragma: no cover
     HAVE_TRIANGLE = False
+
+
+@dataclass
+class DelaunayData:
+    """A triangulation of all points (Triangle's or Qhull's Delaunay, verified exactly to be a
+    triangulation).
+
+    Attributes
+    ----------
+    tri : (T, 3) int array, counter-clockwise
+    nbr : (T, 3) int array, ``nbr[t, k]`` the triangle across the edge opposite ``tri[t, k]``
+        (``-1`` on the hull)
+    edges : (m, 2) sorted unique edges ``(i < j)``
+    edge_keys : (m,) sorted int64 keys ``i * n + j``
+    vt_ptr, vt_tri : CSR map vertex -> incident triangles
+    """
+
+    tri: np.ndarray
+    nbr: np.ndarray
+    edges: np.ndarray
+    edge_keys: np.ndarray
+    vt_ptr: np.ndarray
+    vt_tri: np.ndarray
+
+
+def qhull_delaunay(P: np.ndarray, Pf: np.ndarray, hull: np.ndarray) -> DelaunayData:
+    """Qhull's Delaunay triangulation, made counter-clockwise and checked exactly.
+
+    It is used as a candidate source (beta-skeleton and mutual-nearest-neighbour edges are
+    Delaunay edges) and as the walking structure for crossing queries, so only its being a
+    triangulation of all points matters, and that is verified exactly
+    (:func:`formulations.mwt.verify.check_triangulation`).  Also importable as
+    ``formulations.mwt.candidates.delaunay``.
+    """
+    from scipy.spatial import Delaunay
+
+    D = Delaunay(Pf)
+    return delaunay_data(P, D.simplices, D.neighbors, hull, "Qhull's")
 
 
 def delaunay(P: np.ndarray, Pf: np.ndarray, hull: np.ndarray, backend: str | None = None) -> DelaunayData:
@@ -58,8 +97,6 @@ def delaunay(P: np.ndarray, Pf: np.ndarray, hull: np.ndarray, backend: str | Non
     if backend is None:
         backend = "triangle" if HAVE_TRIANGLE else "qhull"
     if backend == "qhull" or P.shape[0] < 3:
-        from formulations.mwt.candidates import delaunay as qhull_delaunay
-
         return qhull_delaunay(P, Pf, hull)
     if backend != "triangle":
         raise ValueError(f"unknown Delaunay backend {backend!r}: use 'triangle' or 'qhull'")
@@ -75,7 +112,7 @@ def delaunay(P: np.ndarray, Pf: np.ndarray, hull: np.ndarray, backend: str | Non
 def delaunay_data(
     P: np.ndarray, tri: np.ndarray, nbr: np.ndarray, hull: np.ndarray, who: str
 ) -> DelaunayData:
-    """The :class:`~formulations.mwt.candidates.DelaunayData` of the triangles ``tri`` with
+    """The :class:`DelaunayData` of the triangles ``tri`` with
     the neighbours ``nbr`` (``nbr[t, k]`` across the edge opposite ``tri[t, k]``): turned
     counter-clockwise by exact orientations and checked exactly to be a triangulation."""
     from formulations.mwt.verify import check_triangulation
