@@ -79,13 +79,17 @@ def cone_extreme_rays_in(
     return out
 
 
-def cone_extreme_rays(rows: Sequence[Sequence[int]], n: int) -> list[tuple[int, ...]] | None:
+def cone_extreme_rays(
+    rows: Sequence[Sequence[int]], n: int, kernel: bool = True
+) -> list[tuple[int, ...]] | None:
     """The extreme rays of the pointed cone ``{d in R^n : a.d <= 0 for every row a}``.
 
     Parameters
     ----------
     rows : integer rows ``a`` (their rank must be ``n``: the cone is pointed)
     n : the dimension
+    kernel : add the rows by the numba kernel :func:`polytopes.orbit_kernels.dd_rows` when
+        numba is installed (False: the numpy loop below, its reference)
 
     Returns
     -------
@@ -100,6 +104,21 @@ def cone_extreme_rays(rows: Sequence[Sequence[int]], n: int) -> list[tuple[int, 
     if m < n or n == 0:
         return None
     A = np.array(rows, dtype=np.int64)
+    if kernel:
+        from polytopes.orbit_kernels import HAVE_NUMBA, dd_rows, simplicial_start
+
+        if HAVE_NUMBA and int(np.abs(A).max()) < 2**30:
+            # the basis and its rays by certified int64 elimination, then the rows
+            # (polytopes.orbit_kernels): the same basis, rays and order as below
+            b, R, status = simplicial_start(A, n)
+            if status == 1:
+                return None
+            if status == 0:
+                chosen = set(b.tolist())
+                A = A[b.tolist() + [i for i in range(m) if i not in chosen]]
+                amax = int(np.abs(A).sum(axis=1).max())
+                R, status = dd_rows(R, np.ascontiguousarray(A), n, amax, _BOUND)
+                return None if status else [tuple(r) for r in R.tolist()]
     Rt, _, rank = flint.fmpz_mat(A.T.tolist()).rref()
     if rank != n:
         return None
@@ -118,6 +137,12 @@ def cone_extreme_rays(rows: Sequence[Sequence[int]], n: int) -> list[tuple[int, 
     chosen = set(basis)
     A = A[basis + [i for i in range(m) if i not in chosen]]
     amax = int(np.abs(A).sum(axis=1).max())
+    if kernel:
+        from polytopes.orbit_kernels import HAVE_NUMBA, dd_rows
+
+        if HAVE_NUMBA:  # the same loop compiled (polytopes.orbit_kernels): the same rays, same order
+            R, status = dd_rows(R, np.ascontiguousarray(A), n, amax, _BOUND)
+            return None if status else [tuple(r) for r in R.tolist()]
     words = (m + 63) // 64
     # Z[r]: the zero set of ray r among the rows processed so far, as bits of uint64 words
     Z = np.zeros((n, words), dtype=np.uint64)

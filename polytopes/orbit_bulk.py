@@ -161,12 +161,19 @@ def _neighbour_info(
 
 
 def expand(
-    S: _System, G: SymmetryGroup, face: int | None, key: Packed, threads: int = 1, fast: bool = True
+    S: _System,
+    G: SymmetryGroup,
+    face: int | None,
+    key: Packed,
+    threads: int = 1,
+    fast: bool = True,
+    kernel: bool = True,
 ) -> tuple[list[Any], dict[str, Any]]:
     """The neighbours of one orbit representative: ``(key, size, tight rows, on face)`` per
-    neighbour orbit, and statistics.  ``fast``: the numpy path (:func:`_neighbours_np`)
-    where the numbers allow it; else (and as its reference) the path of
-    :mod:`polytopes.orbits` (:func:`_step`, :func:`_canonical_keys`)."""
+    neighbour orbit, and statistics.  ``fast``: the numba kernel (:func:`_neighbours_nb`,
+    unless ``kernel`` is False) or the numpy path (:func:`_neighbours_np`) where the numbers
+    allow it; else (and as their reference) the path of :mod:`polytopes.orbits`
+    (:func:`_step`, :func:`_canonical_keys`)."""
     from polytopes.orbit_cones import normaliz_available
     from polytopes.orbits import _auto_engine, _cone_rays, _one_per_stabilizer_orbit
 
@@ -187,7 +194,9 @@ def expand(
     n_rays = 0
     for part in chunks:
         n_rays += len(part)
-        got = _neighbours_np(S, G, face, q, V, slack, part, stats) if fast else None
+        got = _neighbours_nb(S, G, face, q, V, slack, part) if fast and kernel else None
+        if got is None and fast:
+            got = _neighbours_np(S, G, face, q, V, slack, part, stats)
         if got is None:
             reps = _one_per_stabilizer_orbit(G, V, part, stats)
             got = _neighbour_info(S, G, face, _step(S, q, V, slack, reps))
@@ -251,6 +260,82 @@ def _normaliz_rays_streamed(
                 raise SolverFailed(f"Normaliz announced {m} extreme rays and wrote {got}")
             if part:
                 yield part
+
+
+_KERNEL_DATA: dict[tuple[int, int], tuple[Any, ...]] = {}
+
+
+def _kernel_data(S: _System, G: SymmetryGroup) -> tuple[Any, ...] | None:
+    """The sparse rows, right-hand sides, largest row 1-norm and group elements (as index
+    arrays) of :func:`polytopes.orbit_kernels.step_canonical`, once per system and group;
+    None when the kernel does not apply (no numba, big entries, big group)."""
+    import numpy as np
+
+    from polytopes.orbit_kernels import HAVE_NUMBA, csr
+
+    got = _KERNEL_DATA.get((id(S), id(G)))
+    if got is not None and got[0] is S and got[1] is G:
+        return got[2:]
+    A = S.matrix()
+    if not HAVE_NUMBA or A is None or S.max_rhs >= 2**20 or not G._small():
+        return None
+    if G.generators:
+        G.elements()
+        inv = np.array(G._cache["element_inverses"], dtype=np.int64)
+    else:
+        inv = np.arange(G.degree, dtype=np.int64)[None, :]
+    ptr, idx, val = csr(A)
+    amax1 = int(np.abs(A).sum(axis=1).max()) if len(A) else 0
+    data = (ptr, idx, val, S.rhs_array().astype(np.int64), amax1, np.ascontiguousarray(inv))
+    _KERNEL_DATA[(id(S), id(G))] = (S, G, *data)
+    return data
+
+
+def _neighbours_nb(
+    S: _System,
+    G: SymmetryGroup,
+    face: int | None,
+    q: int,
+    V: tuple[int, ...],
+    slack: Sequence[int],
+    rays: list[tuple[int, ...]],
+) -> list[tuple[Packed, int, int, bool]] | None:
+    """:func:`_neighbours_np` by the numba kernel :func:`polytopes.orbit_kernels.step_canonical`:
+    every ray stepped with the exact minimum ratio, canonical forms, orbit sizes, tight rows
+    and face flags in one compiled loop (no stabilizer pass: the rays of one stabilizer
+    orbit give neighbours with one canonical form, so the neighbour orbits are the same).
+    None when the kernel does not apply or a bound could be exceeded (the caller then
+    takes the numpy or the exact path)."""
+    import numpy as np
+
+    from polytopes.orbit_kernels import step_bounds_ok, step_canonical
+
+    data = _kernel_data(S, G) if rays else None
+    if data is None:
+        return None
+    ptr, idx, val, rhs, amax1, inv = data
+    D = np.array(rays, dtype=np.int64)
+    sl = np.array(slack, dtype=np.int64)
+    dmax = int(np.abs(D).max())
+    smax = int(sl.max()) if len(sl) else 0
+    vmax = max(map(abs, V)) if V else 0
+    if q >= 2**30 or vmax >= 2**40 or smax >= 2**40 or not step_bounds_ok(amax1, dmax, smax, vmax, q):
+        return None
+    Vn = np.array(V, dtype=np.int64)
+    K, sizes, nt, onf, status = step_canonical(
+        ptr, idx, val, rhs, sl, q, Vn, D, inv, -1 if face is None else face
+    )
+    if status:
+        return None  # an unbounded edge (the exact path raises) or too large for int64
+    if int(K.min()) >= 0 and int(K.max()) < 256 and int(K[:, 0].min()) > 0:
+        keys: list[Packed] = [row.tobytes() for row in K.astype(np.uint8)]
+    else:
+        keys = [pack(int(row[0]), tuple(int(x) for x in row[1:])) for row in K]
+    out: dict[Packed, tuple[Packed, int, int, bool]] = {}
+    for k, z, t, f in zip(keys, sizes.tolist(), nt.tolist(), onf.tolist(), strict=True):
+        if k not in out:
+            out[k] = (k, z, t, f)
+    return list(out.values())
 
 
 def _neighbours_np(
@@ -460,6 +545,9 @@ def bulk_vertex_orbits(
         for k, (t, f) in zip(part, _tight_info(S, face, [unpack(k) for k in part]), strict=True):
             queue(k, t, f)
     del pending
+    from polytopes.orbit_kernels import warm_up
+
+    warm_up()  # numba: compiled once here, inherited by the forked workers
     gc.collect()
     gc.freeze()  # the workers are forked at the first task: they then copy no pages
 

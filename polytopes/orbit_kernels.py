@@ -1,0 +1,440 @@
+r"""numba kernels of the adjacency decomposition's inner loops (exact int64, bounds checked).
+
+Two loops dominate the cheap subproblems of the octagon search (P_rel of ``convex:8`` with
+all cuts: tangent cones of 25 to 50 rows in R^20, about 100 rays each): the double
+description of :mod:`polytopes.cone_dd` and the ray steps with canonical forms of
+:func:`polytopes.orbit_bulk._neighbours_np`.  In numpy both spend most of their time on
+the overhead of many small array operations (rows x rays temporaries, one numpy call per
+processed row); here they are plain loops compiled by numba:
+
+- :func:`dd_rows` adds the rows ``j >= n`` of a double description to the simplicial
+  start of :func:`polytopes.cone_dd.cone_extreme_rays` -- the same algorithm (Motzkin with
+  the combinatorial adjacency test on bitset zero sets), the same order of rays;
+- :func:`step_canonical` follows each integer ray ``D`` from ``V/q`` to the next vertex
+  with the *exact* minimum ratio (integer cross-multiplication over the sparse rows, no
+  float preselection), reduces it to lowest terms, takes the lexicographic minimum of its
+  orbit over the listed group elements and counts its tight rows (the same results as
+  :func:`polytopes.orbit_cones._step`, :meth:`polytopes.symmetry.SymmetryGroup.canonical_batch`
+  and :func:`polytopes.orbit_bulk._tight_info`).
+
+Exactness: integers only.  The callers check before each call that every product stays
+below ``2^62`` (:func:`step_bounds_ok`), and :func:`dd_rows` checks before each row that
+``max |ray entry| * max row 1-norm < 2^30`` as the numpy version does; on failure the
+kernels return a status and the callers take the numpy / exact Python path.  Without numba
+(:data:`HAVE_NUMBA` False) the callers never call them.
+
+Examples
+--------
+>>> import numpy as np
+>>> ptr, idx, val = csr(np.array([[1, 0], [0, 1], [-1, 0], [0, -1]]))
+>>> ptr.tolist(), idx.tolist(), val.tolist()
+([0, 1, 2, 3, 4], [0, 1, 0, 1], [1, 1, -1, -1])
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+try:  # pragma: no cover - exercised by the environment
+    from numba import njit
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover
+    HAVE_NUMBA = False
+
+    def njit(*args: Any, **kwargs: Any) -> Any:  # type: ignore[no-redef]
+        """Stand-in decorator: without numba the kernels are never called."""
+
+        def wrap(f: Any) -> Any:
+            return f
+
+        return wrap(args[0]) if args and callable(args[0]) else wrap
+
+
+__all__ = ["HAVE_NUMBA", "csr", "dd_rows", "simplicial_start", "step_bounds_ok", "step_canonical", "warm_up"]
+
+#: every product inside :func:`step_canonical` stays below this bound (checked by the caller)
+SAFE = 2**62
+
+
+def csr(A: Any) -> tuple[Any, Any, Any]:
+    """The rows of an integer matrix as compressed sparse rows ``(ptr, idx, val)`` (int64)."""
+    A = np.asarray(A, dtype=np.int64)
+    nz = A != 0
+    ptr = np.concatenate([[0], np.cumsum(nz.sum(axis=1))]).astype(np.int64)
+    rows, cols = np.nonzero(nz)
+    return ptr, cols.astype(np.int64), A[rows, cols].astype(np.int64)
+
+
+def warm_up() -> None:
+    """Compile (or load from numba's cache) every kernel on a tiny cone, so that forked
+    workers inherit the compiled code instead of compiling it once each.
+
+    >>> warm_up()
+    """
+    if not HAVE_NUMBA:
+        return
+    from polytopes.cone_dd import cone_extreme_rays
+
+    cone_extreme_rays([(-1, 0), (0, -1), (-1, -1)], 2)
+    ptr, idx, val = csr(np.array([[1, 0], [0, 1], [-1, 0], [0, -1]]))
+    rhs = np.array([1, 1, 0, 0], dtype=np.int64)
+    inv = np.array([[0, 1], [1, 0]], dtype=np.int64)
+    D = np.array([[1, 0], [0, 1]], dtype=np.int64)
+    step_canonical(ptr, idx, val, rhs, rhs.copy(), 1, np.zeros(2, dtype=np.int64), D, inv, 0)
+
+
+def step_bounds_ok(amax1: int, dmax: int, smax: int, vmax: int, q: int) -> bool:
+    """Whether :func:`step_canonical` stays exact in int64: ``a.D`` is at most
+    ``amax1 * dmax`` (``amax1`` the largest row 1-norm), and the products of the kernel are
+    ``s a.D``, ``a.D V + s D`` and ``q a.D``."""
+    ad = amax1 * dmax
+    return smax * ad < SAFE and ad * vmax + smax * dmax < SAFE and q * ad < SAFE and ad < 2**31
+
+
+@njit(cache=True, inline="always")
+def _gcd(a, b):  # type: ignore[no-untyped-def]
+    a = abs(a)
+    b = abs(b)
+    while b:
+        a, b = b, a % b
+    return a
+
+
+@njit(cache=True, inline="always")
+def _popcount(x):  # type: ignore[no-untyped-def]
+    x = x - ((x >> np.uint64(1)) & np.uint64(0x5555555555555555))
+    x = (x & np.uint64(0x3333333333333333)) + ((x >> np.uint64(2)) & np.uint64(0x3333333333333333))
+    x = (x + (x >> np.uint64(4))) & np.uint64(0x0F0F0F0F0F0F0F0F)
+    return (x * np.uint64(0x0101010101010101)) >> np.uint64(56)
+
+
+@njit(cache=True, inline="always")
+def _mul_ok(a, b):  # type: ignore[no-untyped-def]
+    # |a b| < 2^61 (so that a difference of two such products stays inside int64)
+    a = abs(a)
+    b = abs(b)
+    return a == 0 or b < (2**61) // a
+
+
+@njit(cache=True)
+def simplicial_start(A, n):  # type: ignore[no-untyped-def]
+    """The first ``n`` linearly independent rows of ``A`` (greedily, in order: the pivot
+    columns of ``rref(A^T)``) and the rays of the simplicial cone they define, the columns
+    of ``-B^{-1}`` as primitive integer vectors, by fraction-free elimination in int64.
+    Returns ``(basis, R0, status)``: status 0; 1 when the rank is less than ``n``; 2 when a
+    product could leave int64 (the caller then uses exact python-flint).  Each ray ``r_k``
+    is certified before it is returned: ``B r_k = -c e_k`` with ``c > 0``."""
+    m = A.shape[0]
+    basis = np.zeros(n, dtype=np.int64)
+    R0 = np.zeros((n, n), dtype=np.int64)
+    E = np.zeros((n, n), dtype=np.int64)  # echelon rows (gcd-reduced), pivot columns piv
+    piv = np.zeros(n, dtype=np.int64)
+    r = np.zeros(n, dtype=np.int64)
+    nb = 0
+    for i in range(m):
+        if nb == n:
+            break
+        for k in range(n):
+            r[k] = A[i, k]
+        for e in range(nb):
+            x = r[piv[e]]
+            if x == 0:
+                continue
+            y = E[e, piv[e]]
+            g = 0
+            for k in range(n):
+                if not (_mul_ok(y, r[k]) and _mul_ok(x, E[e, k])):
+                    return basis, R0, 2
+                r[k] = y * r[k] - x * E[e, k]
+                g = _gcd(g, r[k])
+            if g > 1:
+                for k in range(n):
+                    r[k] //= g
+        p = -1
+        for k in range(n):
+            if r[k] != 0:
+                p = k
+                break
+        if p < 0:
+            continue
+        for k in range(n):
+            E[nb, k] = r[k]
+        piv[nb] = p
+        basis[nb] = i
+        nb += 1
+    if nb < n:
+        return basis, R0, 1
+    # fraction-free Gauss-Jordan on [B | I]: every entry is a minor, the divisions are exact
+    M = np.zeros((n, 2 * n), dtype=np.int64)
+    for i in range(n):
+        for k in range(n):
+            M[i, k] = A[basis[i], k]
+        M[i, n + i] = 1
+    prev = 1
+    for k in range(n):
+        p = -1
+        for i in range(k, n):
+            if M[i, k] != 0:
+                p = i
+                break
+        if p < 0:
+            return basis, R0, 2  # cannot happen for independent rows
+        if p != k:
+            for j in range(2 * n):
+                t = M[k, j]
+                M[k, j] = M[p, j]
+                M[p, j] = t
+        for i in range(n):
+            if i == k:
+                continue
+            for j in range(2 * n):
+                if j == k:
+                    continue
+                if not (_mul_ok(M[k, k], M[i, j]) and _mul_ok(M[i, k], M[k, j])):
+                    return basis, R0, 2
+                M[i, j] = (M[k, k] * M[i, j] - M[i, k] * M[k, j]) // prev
+            M[i, k] = 0
+        prev = M[k, k]
+    # X = B^{-1} has X[i, j] = M[i, n + j] / M[i, i]; the diagonal is constant (det B)
+    c = M[0, 0]
+    for i in range(n):
+        if M[i, i] != c:
+            return basis, R0, 2
+    sgn = 1 if c > 0 else -1
+    for k in range(n):
+        g = 0
+        for i in range(n):
+            R0[k, i] = -sgn * M[i, n + k]
+            g = _gcd(g, R0[k, i])
+        if g == 0:
+            return basis, R0, 2
+        for i in range(n):
+            R0[k, i] //= g
+    # the certificate: B r_k = -c_k e_k, c_k > 0 (then r_k is the primitive ray exactly)
+    for k in range(n):
+        for i in range(n):
+            t = 0
+            for j in range(n):
+                if not _mul_ok(A[basis[i], j], R0[k, j]):
+                    return basis, R0, 2
+                t += A[basis[i], j] * R0[k, j]
+            if (i == k and t >= 0) or (i != k and t != 0):
+                return basis, R0, 2
+    return basis, R0, 0
+
+
+@njit(cache=True)
+def dd_rows(R0, A, n, amax, bound):  # type: ignore[no-untyped-def]
+    """The double description from the simplicial cone of rows ``A[:n]`` (rays ``R0``, ray
+    ``r`` tight at the rows ``i < n, i != r``) through the rows ``A[n:]``.  Returns
+    ``(R, status)``: status 0 and the extreme rays (primitive integers, in the order of the
+    numpy version), or status 1 when a row could leave int64 (``max|R| * amax >= bound``)."""
+    m = A.shape[0]
+    words = (m + 63) // 64
+    cap = max(64, 4 * n)
+    R = np.zeros((cap, n), dtype=np.int64)
+    Z = np.zeros((cap, words), dtype=np.uint64)
+    nr = n
+    for r in range(n):
+        for k in range(n):
+            R[r, k] = R0[r, k]
+        for i in range(n):
+            if i != r:
+                Z[r, i >> 6] |= np.uint64(1) << np.uint64(i & 63)
+    s = np.zeros(cap, dtype=np.int64)
+    common = np.zeros(words, dtype=np.uint64)
+    for j in range(n, m):
+        if nr == 0:
+            return R[:0].copy(), 0
+        mx = 0
+        for r in range(nr):
+            for k in range(n):
+                v = abs(R[r, k])
+                if v > mx:
+                    mx = v
+        if mx * amax >= bound:
+            return R[:0].copy(), 1
+        if s.shape[0] < nr:
+            s = np.zeros(2 * nr, dtype=np.int64)
+        bit = np.uint64(1) << np.uint64(j & 63)
+        wj = j >> 6
+        npos = 0
+        nneg = 0
+        for r in range(nr):
+            t = 0
+            for k in range(n):
+                t += R[r, k] * A[j, k]
+            s[r] = t
+            if t == 0:
+                Z[r, wj] |= bit
+            elif t > 0:
+                npos += 1
+            else:
+                nneg += 1
+        if npos == 0:
+            continue
+        pi = np.empty(npos, dtype=np.int64)
+        ni = np.empty(nneg, dtype=np.int64)
+        a = 0
+        b = 0
+        for r in range(nr):
+            if s[r] > 0:
+                pi[a] = r
+                a += 1
+            elif s[r] < 0:
+                ni[b] = r
+                b += 1
+        ncap = 16
+        NR = np.empty((ncap, n), dtype=np.int64)
+        NZ = np.empty((ncap, words), dtype=np.uint64)
+        nn = 0
+        for x in range(npos):
+            p = pi[x]
+            for y in range(nneg):
+                qq = ni[y]
+                cnt = 0
+                for w in range(words):
+                    common[w] = Z[p, w] & Z[qq, w]
+                    cnt += _popcount(common[w])
+                if cnt < n - 2:
+                    continue
+                ok = True
+                for r in range(nr):
+                    if r == p or r == qq:  # noqa: SIM109 (numba)
+                        continue
+                    inside = True
+                    for w in range(words):
+                        if common[w] & ~Z[r, w]:
+                            inside = False
+                            break
+                    if inside:
+                        ok = False
+                        break
+                if not ok:
+                    continue
+                if nn == ncap:
+                    ncap *= 2
+                    NR2 = np.empty((ncap, n), dtype=np.int64)
+                    NZ2 = np.empty((ncap, words), dtype=np.uint64)
+                    NR2[:nn] = NR[:nn]
+                    NZ2[:nn] = NZ[:nn]
+                    NR, NZ = NR2, NZ2
+                g = 0
+                for k in range(n):
+                    v = s[p] * R[qq, k] - s[qq] * R[p, k]
+                    NR[nn, k] = v
+                    g = _gcd(g, v)
+                for k in range(n):
+                    NR[nn, k] //= g
+                for w in range(words):
+                    NZ[nn, w] = common[w]
+                NZ[nn, wj] |= bit
+                nn += 1
+        # the rays with s <= 0 in their order, then the new ones (as the numpy version)
+        kept = 0
+        for r in range(nr):
+            if s[r] <= 0:
+                if kept != r:
+                    for k in range(n):
+                        R[kept, k] = R[r, k]
+                    for w in range(words):
+                        Z[kept, w] = Z[r, w]
+                kept += 1
+        total = kept + nn
+        if total > R.shape[0]:
+            cap = max(2 * R.shape[0], total)
+            R2 = np.zeros((cap, n), dtype=np.int64)
+            Z2 = np.zeros((cap, words), dtype=np.uint64)
+            R2[:kept] = R[:kept]
+            Z2[:kept] = Z[:kept]
+            R, Z = R2, Z2
+        R[kept:total] = NR[:nn]
+        Z[kept:total] = NZ[:nn]
+        nr = total
+    return R[:nr].copy(), 0
+
+
+@njit(cache=True)
+def step_canonical(ptr, idx, val, rhs, sl, q, V, D, inv, face):  # type: ignore[no-untyped-def]
+    """For each ray ``D[r]``: the neighbour ``W/den`` of ``V/q`` along it in lowest terms, its
+    canonical form (lexicographic minimum of ``W[inv[g]]`` over the elements ``g``), orbit
+    size ``len(inv) / |stabilizer|``, number of tight rows and whether row ``face`` is
+    tight (``face < 0``: never).  Returns ``(K, sizes, tight, on_face, status)`` with the
+    rows ``K[r] = (den, canonical W)``; status 1: an unbounded edge (no row with
+    ``a.D > 0``), 2: a denominator or numerator of at least ``2^30``."""
+    r_all = D.shape[0]
+    n = D.shape[1]
+    m = ptr.shape[0] - 1
+    ng = inv.shape[0]
+    K = np.zeros((r_all, n + 1), dtype=np.int64)
+    sizes = np.zeros(r_all, dtype=np.int64)
+    tight = np.zeros(r_all, dtype=np.int64)
+    onf = np.zeros(r_all, dtype=np.bool_)
+    W = np.zeros(n, dtype=np.int64)
+    best = np.zeros(n, dtype=np.int64)
+    img = np.zeros(n, dtype=np.int64)
+    for r in range(r_all):
+        bs = -1
+        bad = 1
+        for i in range(m):
+            ad = 0
+            for t in range(ptr[i], ptr[i + 1]):
+                ad += val[t] * D[r, idx[t]]
+            if ad > 0:
+                s = sl[i]
+                if bs < 0 or s * bad < bs * ad:
+                    bs = s
+                    bad = ad
+        if bs < 0:
+            return K, sizes, tight, onf, 1
+        den = q * bad
+        g = den
+        for k in range(n):
+            W[k] = bad * V[k] + bs * D[r, k]
+            g = _gcd(g, W[k])
+        den //= g
+        if den >= 2**30:
+            return K, sizes, tight, onf, 2
+        for k in range(n):
+            W[k] //= g
+            if abs(W[k]) >= 2**30:
+                return K, sizes, tight, onf, 2
+        stab = 0
+        for e in range(ng):
+            for k in range(n):
+                img[k] = W[inv[e, k]]
+            same = True
+            for k in range(n):
+                if img[k] != W[k]:
+                    same = False
+                    break
+            if same:
+                stab += 1
+            if e == 0:
+                for k in range(n):
+                    best[k] = img[k]
+            else:
+                for k in range(n):
+                    if img[k] != best[k]:
+                        if img[k] < best[k]:
+                            for kk in range(n):
+                                best[kk] = img[kk]
+                        break
+        K[r, 0] = den
+        for k in range(n):
+            K[r, k + 1] = best[k]
+        sizes[r] = ng // stab
+        nt = 0
+        for i in range(m):
+            a = 0
+            for t in range(ptr[i], ptr[i + 1]):
+                a += val[t] * best[idx[t]]
+            if rhs[i] * den == a:
+                nt += 1
+                if i == face:
+                    onf[r] = True
+        tight[r] = nt
+    return K, sizes, tight, onf, 0
