@@ -214,7 +214,8 @@ def _normaliz_rays_streamed(
     :func:`polytopes.orbit_cones._normaliz_cone_rays`: the homogeneous cone input of
     :func:`polytopes.normaliz.normaliz_input`), read from its ``.ext`` file line by line
     and yielded in chunks of :data:`CHUNK` primitive integer rays, so that 10^6 and more rays
-    never sit in memory at once (the whole file as tokens would take gigabytes)."""
+    never sit in memory at once (the whole file as tokens would take gigabytes).  Normaliz
+    runs with ``--LongLong`` first and again without it when 64 bits do not suffice."""
     import subprocess
     import tempfile
     from pathlib import Path
@@ -231,11 +232,28 @@ def _normaliz_rays_streamed(
         (Path(tmp) / "p.in").write_text(normaliz_input("cone", rows, lin, n))
         env = {**os.environ, "OMP_NUM_THREADS": str(threads)}
         t0 = time.perf_counter()
-        run = subprocess.run(
-            [_program(None), f"-x={threads}", "--ext", "p"], capture_output=True, text=True, cwd=tmp, env=env
-        )
-        stats["normaliz_seconds"] = stats.get("normaliz_seconds", 0.0) + time.perf_counter() - t0
         ext = Path(tmp) / "p.ext"
+        # --LongLong first: 64-bit arithmetic only, 15-25% less time and far less memory on
+        # the octagon's heavy cones; Normaliz checks every operation and stops (exit
+        # status 4, no .ext) where long long would overflow -- then it runs again as usual
+        run = subprocess.run(
+            [_program(None), f"-x={threads}", "--LongLong", "--ext", "p"],
+            capture_output=True,
+            text=True,
+            cwd=tmp,
+            env=env,
+        )
+        if run.returncode != 0 and "LongLong" in (run.stdout + run.stderr):
+            stats["normaliz_longlong_fallbacks"] = stats.get("normaliz_longlong_fallbacks", 0) + 1
+            ext.unlink(missing_ok=True)
+            run = subprocess.run(
+                [_program(None), f"-x={threads}", "--ext", "p"],
+                capture_output=True,
+                text=True,
+                cwd=tmp,
+                env=env,
+            )
+        stats["normaliz_seconds"] = stats.get("normaliz_seconds", 0.0) + time.perf_counter() - t0
         if run.returncode != 0 or not ext.exists():
             tail = " ".join((run.stderr or run.stdout).split())[-300:]
             raise SolverFailed(f"Normaliz failed (exit status {run.returncode}): {tail}")

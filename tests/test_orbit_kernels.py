@@ -161,3 +161,23 @@ def test_kernel_step_equals_numpy_and_exact_on_octagon_orbits() -> None:
                 seen.add(k)
                 todo.append(k)
     assert checked == 150
+
+
+def test_normaliz_longlong_falls_back_on_overflow() -> None:
+    """A cone whose coefficients (about 10^17) overflow Normaliz's ``--LongLong`` mode: the
+    streamed rays come from the second, arbitrary-precision run and equal cddlib's."""
+    import polytopes.orbit_bulk as ob
+    from polytopes.orbit_cones import normaliz_available
+
+    if not normaliz_available():
+        pytest.skip("Normaliz is not installed")
+    rng = random.Random(3)
+    n = 5
+    rows = [tuple(-(i == j) for j in range(n)) for i in range(n)]
+    rows += [(*(rng.randint(-(10**17), 10**17) for _ in range(n - 1)), -(10**18)) for _ in range(8)]
+    S = _System([Constraint(tuple(map(F, r)), F(0)) for r in rows], n)
+    stats: dict[str, float] = {}
+    tight = list(range(len(S.ineq)))
+    got = [r for part in ob._normaliz_rays_streamed(S, tight, 1, stats) for r in part]
+    assert stats.get("normaliz_longlong_fallbacks") == 1
+    assert sorted(got) == sorted(_cdd_cone_rays(S, tight)) and len(got) > n
