@@ -76,9 +76,9 @@ def warm_up() -> None:
     """
     if not HAVE_NUMBA:
         return
-    from polytopes.cone_dd import cone_extreme_rays
-
-    cone_extreme_rays([(-1, 0), (0, -1), (-1, -1)], 2)
+    A = np.array([[-1, 0], [0, -1], [-1, -1]], dtype=np.int64)
+    _, R0, _ = simplicial_start(A, 2)
+    dd_rows(R0, A, 2, 2, 2**30)
     ptr, idx, val = csr(np.array([[1, 0], [0, 1], [-1, 0], [0, -1]]))
     rhs = np.array([1, 1, 0, 0], dtype=np.int64)
     inv = np.array([[0, 1], [1, 0]], dtype=np.int64)
