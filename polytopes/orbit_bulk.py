@@ -13,7 +13,8 @@ forms of :mod:`polytopes.orbit_cones`) with
 - the subproblems on a fork process pool: cheap orbits (fewer than ``heavy`` tight rows)
   in batches, cheapest first, and the *heavy* tangent cones (Normaliz) on their own slots
   from the start, so that they do not all wait for the end;
-- the rays of a big cone stepped and brought to canonical form in chunks (bounded memory);
+- the rays of a big cone stepped and brought to canonical form in chunks (bounded memory),
+  by the numba kernels of :mod:`polytopes.orbit_kernels` where they apply;
   the workers also return each neighbour's number of tight rows and whether it lies on the
   face, so the main process only merges.
 
