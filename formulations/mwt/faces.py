@@ -9,9 +9,14 @@ the O(k^3) dynamic program of :mod:`formulations.mwt.dp` applies.  Otherwise (ho
 dangling edges, isolated points) the face goes to the LP/IP of :mod:`formulations.mwt.lp`.
 
 Half-edges are ordered around each vertex by exact angle (float ``atan2`` proposes, the
-exact half-plane/cross-product comparator verifies and repairs).  Face cycles are the
+exact half-plane/cross-product comparator verifies and repairs; with the compiled kernels
+an exact insertion sort per vertex, :func:`formulations.mwt.kernels_par.vertex_fans`).  Face cycles are the
 cycles of the permutation ``next(u->v) = v->w`` with ``w`` the clockwise neighbour of ``u``
 around ``v``.  Holes are located by an exact leftward ray from their leftmost vertex.
+From :data:`formulations.mwt.kernels.AUTO_MIN_WORK` edges on (and where the integer
+kernels may run) the links, the cycles' area signs, the location of directions and the
+repeated-vertex test run compiled and in parallel (:mod:`formulations.mwt.kernels_faces`:
+the same exact predicates, the same results).
 
 Examples
 --------
@@ -34,7 +39,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from formulations.mwt import kernels
+from formulations.mwt import kernels, kernels_faces
 from formulations.mwt.exact import cross, dot
 
 __all__ = ["Faces", "build_faces"]
@@ -67,6 +72,8 @@ class Faces:
     face_outer : outer (ccw) cycle of each face
     face_holes, face_points : the hole cycles and the isolated points of the faces that
         have any (sparse: ``face_holes.get(f, [])``; no Python list per face)
+    compiled : the exact parallel kernels of :mod:`formulations.mwt.kernels_faces` serve
+        :meth:`locate` and :meth:`simple_mask` (else the numpy twins)
     """
 
     P: np.ndarray
@@ -85,6 +92,7 @@ class Faces:
     face_points: dict[int, list[int]] = field(default_factory=dict)
     cyc_ptr: np.ndarray = field(default_factory=lambda: np.zeros(1, dtype=np.int64))
     cyc_he: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
+    compiled: bool = False
 
     def cycle_halfedges(self, c: int) -> np.ndarray:
         """Half-edges of cycle ``c`` in order."""
@@ -105,6 +113,8 @@ class Faces:
         ok[np.array(holed, dtype=np.int64)] = False
         if allow_repeated:
             return ok
+        if self.compiled:
+            return ok & ~kernels_faces.repeated_boundary(self.hu, self.cyc_ptr, self.cyc_he, self.face_outer)
         oc = self.face_outer
         sz = self.cyc_ptr[oc + 1] - self.cyc_ptr[oc]
         fid = np.repeat(np.arange(nf), sz)
@@ -150,8 +160,23 @@ class Faces:
         For each query, the face on the left of the last half-edge leaving ``u`` at or
         clockwise-before the direction ``u -> w``; for a point without edges, its face.
         Queries go in chunks of ``2^18`` (the block search's temporaries are ~8 entries a
-        query).
+        query).  With :attr:`compiled` one exact bisection per query in the fan, in parallel
+        (:func:`formulations.mwt.kernels_faces.locate_directions`: the same faces).
         """
+        if self.compiled:
+            return kernels_faces.locate_directions(
+                self.P,
+                self.out_ptr,
+                self.out_he,
+                self.hv,
+                self.cycle,
+                self.face_of_cycle,
+                self.isolated_face,
+                np.asarray(u, dtype=np.int64),
+                np.asarray(w, dtype=np.int64),
+            )
+        if self._ang.size != self.out_he.size:  # the float angles of the numpy search
+            self._ang = _angles(self.P, self.hu[self.out_he], self.hv[self.out_he])
         step = 1 << 18
         if u.size > step:
             return np.concatenate(
@@ -246,12 +271,13 @@ def build_faces(P: np.ndarray, edges: np.ndarray) -> Faces:
     hv = np.empty(2 * k, dtype=np.intp)
     hu[0::2], hv[0::2] = E[:, 0], E[:, 1]
     hu[1::2], hv[1::2] = E[:, 1], E[:, 0]
-    ang = _angles(P, hu, hv)
-    if k >= kernels.AUTO_MIN_WORK and kernels.usable(P):
+    compiled = k >= kernels.AUTO_MIN_WORK and kernels.usable(P)
+    if compiled:
         # the same exact counter-clockwise fans, compiled and in parallel (no lexsort)
         out_ptr, out_he = kernels.vertex_fans(P, hu, hv, n)
         badv: np.ndarray = np.zeros(0, dtype=np.intp)
     else:
+        ang = _angles(P, hu, hv)
         order = np.lexsort((ang, hu))
         badv = _misordered_vertices(P, hu, hv, order)
         out_ptr = np.zeros(n + 1, dtype=np.int64)
@@ -267,14 +293,17 @@ def build_faces(P: np.ndarray, edges: np.ndarray) -> Faces:
             return _ccw_cmp(d[x], d[y])
 
         out_he[a:b] = sorted(hs, key=cmp_to_key(cmp))
-    pos = np.empty(2 * k, dtype=np.int64)
-    pos[out_he] = np.arange(2 * k)
-    twin = np.arange(2 * k) ^ 1
-    # next(u->v) = the half-edge leaving v just clockwise of v->u
-    tp = pos[twin]
-    prev = np.where(tp == out_ptr[hv], out_ptr[hv + 1] - 1, tp - 1)
-    nxt = out_he[prev]
-    del pos, twin, tp, prev
+    if compiled:
+        nxt = kernels_faces.next_halfedges(out_ptr, out_he, hv)
+    else:
+        pos = np.empty(2 * k, dtype=np.int64)
+        pos[out_he] = np.arange(2 * k)
+        twin = np.arange(2 * k) ^ 1
+        # next(u->v) = the half-edge leaving v just clockwise of v->u
+        tp = pos[twin]
+        prev = np.where(tp == out_ptr[hv], out_ptr[hv + 1] - 1, tp - 1)
+        nxt = out_he[prev]
+        del pos, twin, tp, prev
     kern = kernels.enabled() and k >= kernels.AUTO_MIN_WORK
     if kern:  # one pass along nxt: the same labels and order, no sparse matrix
         cyc, cyc_ptr, cyc_he = kernels.cycles(np.ascontiguousarray(nxt, dtype=np.int64))
@@ -299,7 +328,10 @@ def build_faces(P: np.ndarray, edges: np.ndarray) -> Faces:
             cur[active] = nxt[cur[active]]
             step += 1
             active = active[sizes[active] > step]
-    sign = _cycle_signs(P, hu, hv, cyc_he, cyc_ptr, sizes)
+    if compiled:
+        sign = kernels_faces.cycle_signs(P, hu, hv, cyc_ptr, cyc_he)
+    else:
+        sign = _cycle_signs(P, hu, hv, cyc_he, cyc_ptr, sizes)
     ccw = np.flatnonzero(sign > 0)
     face_of_cycle = np.full(ncyc, -1, dtype=np.int64)
     face_of_cycle[ccw] = np.arange(ccw.size)
@@ -320,8 +352,10 @@ def build_faces(P: np.ndarray, edges: np.ndarray) -> Faces:
         face_points={},
         cyc_ptr=cyc_ptr,
         cyc_he=cyc_he,
+        compiled=compiled,
     )
-    F._ang = ang[out_he] if k else np.zeros(0)
+    if not compiled:
+        F._ang = ang[out_he] if k else np.zeros(0)
     # components that are not the outer one: locate them
     if k and kern:
         ncomp, comp = kernels.components(n, np.ascontiguousarray(E, dtype=np.int64))

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from formulations.mwt.numba_support import _grow2, _orient, _orient_xy, _sqd, njit, prange
+from formulations.mwt.numba_support import _grow2, _orient, _orient_xy, _sqd, csr_fill, njit, prange
 
 __all__ = ["lmt_fixpoint", "side_lists", "triangles", "triangles_signed", "unpack_signed"]
 
@@ -185,21 +185,10 @@ def side_lists(ts, start, inc):  # type: ignore[no-untyped-def]
     """Fill the CSR ``(start, inc)`` of the triangles at each side of each edge: side ``s``
     of edge ``e`` (``0`` left of ``i -> j``, ``1`` right) holds the incidences
     ``inc[start[2e+s]:start[2e+s+1]]``, packed as ``3 t + k`` with ``ts[t, k] = 2 e + s``
-    (triangle ``t = inc // 3``).  ``start`` (``2 m + 1`` zeros) and ``inc`` (``3 T``)
-    come from the caller, int32 when ``3 T < 2^31``."""
-    T = ts.shape[0]
-    m2 = start.shape[0] - 1
-    for t in range(T):
-        for k in range(3):
-            start[ts[t, k] + 1] += 1
-    for i in range(m2):
-        start[i + 1] += start[i]
-    fill = start[:-1].copy()
-    for t in range(T):
-        for k in range(3):
-            x = ts[t, k]
-            inc[fill[x]] = 3 * t + k
-            fill[x] += 1
+    (triangle ``t = inc // 3``), in increasing order.  ``start`` (``2 m + 1``) and ``inc``
+    (``3 T``) come from the caller, int32 when ``3 T < 2^31``
+    (:func:`formulations.mwt.numba_support.csr_fill`, in parallel)."""
+    csr_fill(ts.reshape(-1), np.empty(0, dtype=inc.dtype), start, inc)
 
 
 @njit(cache=True, inline="always")

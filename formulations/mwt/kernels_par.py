@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from formulations.mwt.numba_support import _orient, _sqd, njit, prange
+from formulations.mwt.numba_support import _orient, _sqd, csr_fill, njit, prange
 
 __all__ = [
     "lmt_tiles",
@@ -90,19 +90,14 @@ def triangulation_check(P, tri, hull_next):  # type: ignore[no-untyped-def]
             a, b, c = tri[t, 0], tri[t, 1], tri[t, 2]
             if (P[b, 0] - P[a, 0]) * (P[c, 1] - P[a, 1]) == (P[b, 1] - P[a, 1]) * (P[c, 0] - P[a, 0]):
                 return DEGENERATE, t, -1, 0, 0, 0
+    # per point its outgoing directed edges, in the triangles' order
     ptr = np.zeros(n + 1, dtype=np.int64)
-    for t in range(T):
-        for k in range(3):
-            ptr[ccw[t, k] + 1] += 1
-    for u in range(n):
-        ptr[u + 1] += ptr[u]
     out = np.empty(3 * T, dtype=np.int64)
-    fill = ptr[:-1].copy()
-    for t in range(T):  # serial: the order inside each list is the triangles' order
-        for k in range(3):
-            u = ccw[t, k]
-            out[fill[u]] = ccw[t, (k + 1) % 3]
-            fill[u] += 1
+    flat = ccw.reshape(-1)
+    csr_fill(flat, np.empty(0, dtype=np.int64), ptr, out)
+    for i in prange(3 * T):
+        x = out[i]
+        out[i] = flat[x - x % 3 + (x % 3 + 1) % 3]
     code = np.zeros(n, dtype=np.int64)
     other = np.full(n, -1, dtype=np.int64)
     nhull = 0
@@ -254,24 +249,15 @@ def lmt_tiles(P, edges, ts, tri_alive, start, inc, al, is_hull, blocks):  # type
     return total
 
 
-@njit(cache=True)
+@njit(cache=True, parallel=True)
 def vertex_triangles(tri, n):  # type: ignore[no-untyped-def]
     """The CSR ``(ptr, vt)`` of the triangles at each point, each list in increasing
     triangle order (a counting sort: the stable argsort of ``tri.ravel()`` divided by 3)."""
-    T = tri.shape[0]
     ptr = np.zeros(n + 1, dtype=np.int64)
-    for t in range(T):
-        for k in range(3):
-            ptr[tri[t, k] + 1] += 1
-    for u in range(n):
-        ptr[u + 1] += ptr[u]
-    vt = np.empty(3 * T, dtype=np.int64)
-    fill = ptr[:-1].copy()
-    for t in range(T):
-        for k in range(3):
-            u = tri[t, k]
-            vt[fill[u]] = t
-            fill[u] += 1
+    vt = np.empty(3 * tri.shape[0], dtype=np.int64)
+    csr_fill(np.ascontiguousarray(tri).reshape(-1), np.empty(0, dtype=np.int64), ptr, vt)
+    for i in prange(vt.shape[0]):
+        vt[i] //= 3
     return ptr, vt
 
 
@@ -346,18 +332,9 @@ def vertex_fans(P, hu, hv, n):  # type: ignore[no-untyped-def]
     order from the ``+x`` direction: ``(ptr, out)``, ``out[ptr[u]:ptr[u + 1]]`` the fan of
     ``u`` (a counting sort by ``hu``, then an insertion sort per point with exact int64
     orientations, in parallel over the points)."""
-    k2 = hu.shape[0]
     ptr = np.zeros(n + 1, dtype=np.int64)
-    for x in range(k2):
-        ptr[hu[x] + 1] += 1
-    for u in range(n):
-        ptr[u + 1] += ptr[u]
-    out = np.empty(k2, dtype=np.int64)
-    fill = ptr[:-1].copy()
-    for x in range(k2):
-        u = hu[x]
-        out[fill[u]] = x
-        fill[u] += 1
+    out = np.empty(hu.shape[0], dtype=np.int64)
+    csr_fill(hu, np.empty(0, dtype=np.int64), ptr, out)
     for u in prange(n):
         for i in range(ptr[u] + 1, ptr[u + 1]):
             x = out[i]

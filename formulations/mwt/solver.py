@@ -63,6 +63,7 @@ from typing import Any
 
 import numpy as np
 
+from formulations.mwt import kernels_faces
 from formulations.mwt.candidates import diamond_candidates, hull_polygon
 from formulations.mwt.conventions import GAP_RTOL, sorted_triangle_array, sorted_triangles
 from formulations.mwt.delaunay import delaunay
@@ -659,7 +660,27 @@ def _dp_faces(
     dsel = free[in_simple]
     drow = face_row[fu[in_simple]]
     del fu, in_simple, face_row
-    if sf.size:
+    if sf.size and F.compiled:
+        # each endpoint's position by a scan of its face, in parallel
+        # (kernels_faces.diagonal_positions; a repeated vertex by the exact wedge test)
+        del prow, ppos
+
+        def position(rows: np.ndarray, v: np.ndarray, w: np.ndarray) -> np.ndarray:
+            out = kernels_faces.diagonal_positions(pptr, vert, rows.astype(np.int64), v.astype(np.int64))
+            if (out == -1).any():
+                raise CertificateRejected("a diagonal endpoint is not on its face")
+            for i in np.flatnonzero(out == -2).tolist():
+                r, lo = int(rows[i]), int(pptr[rows[i]])
+                occ = np.flatnonzero(vert[lo : int(pptr[r + 1])] == v[i]).tolist()
+                out[i] = _occurrence(P, pptr, vert, r, occ, int(w[i]))
+            return out
+
+        pi = position(drow, edges[dsel, 0], edges[dsel, 1])
+        pj = position(drow, edges[dsel, 1], edges[dsel, 0])
+        a, b = np.minimum(pi, pj), np.maximum(pi, pj)
+        dl = np.sqrt(np.asarray(S.sqlen[dsel], dtype=float))
+        tri_dp, cost_dp, err_dp = triangulate_polygons_csr(pptr, vert, drow, a, b, dl)
+    elif sf.size:
         pkey = prow.astype(np.int64) * n + vert
         del prow
         order = np.argsort(pkey)
@@ -677,7 +698,11 @@ def _dp_faces(
             for i in np.flatnonzero((nxt > at) & (pkey[nxt] == k)).tolist():
                 # v is repeated on a weakly simple face: the occurrence whose interior
                 # wedge holds the direction v -> w (exact)
-                out[i] = _occurrence(P, pptr, vert, int(rows[i]), pposs, pkey, int(at[i]), int(w[i]))
+                j = e = int(at[i])
+                while e < pkey.size and pkey[e] == pkey[j]:
+                    e += 1
+                occ = [int(x) for x in pposs[j:e].tolist()]
+                out[i] = _occurrence(P, pptr, vert, int(rows[i]), occ, int(w[i]))
             return out
 
         pi = position(drow, edges[dsel, 0], edges[dsel, 1])
@@ -692,23 +717,13 @@ def _dp_faces(
     return tri_dp, cost_dp, err_dp, int(lens.max(initial=0))
 
 
-def _occurrence(
-    P: np.ndarray,
-    pptr: np.ndarray,
-    vert: np.ndarray,
-    row: int,
-    pposs: np.ndarray,
-    pkey: np.ndarray,
-    at: int,
-    w: int,
-) -> int:
+def _occurrence(P: np.ndarray, pptr: np.ndarray, vert: np.ndarray, row: int, occ: list[int], w: int) -> int:
     """The position of a repeated vertex ``v`` on the boundary walk of the weakly simple
-    face ``row`` at which the diagonal ``v -> w`` leaves into the face: the occurrence
-    whose interior wedge, counter-clockwise from the next boundary vertex to the previous
-    one, holds the direction strictly (exact integer test)."""
-    key = int(pkey[at])
+    face ``row`` at which the diagonal ``v -> w`` leaves into the face: of the positions
+    ``occ`` of ``v``, the occurrence whose interior wedge, counter-clockwise from the next
+    boundary vertex to the previous one, holds the direction strictly (exact integer test)."""
     lo, size = int(pptr[row]), int(pptr[row + 1] - pptr[row])
-    v = int(vert[lo + int(pposs[at])])
+    v = int(vert[lo + occ[0]])
     px, py = int(P[v, 0]), int(P[v, 1])
 
     def d(u: int) -> tuple[int, int]:
@@ -726,9 +741,7 @@ def _occurrence(
 
     dw = d(w)
     hits = []
-    i = at
-    while i < pkey.size and int(pkey[i]) == key:
-        p = int(pposs[i])
+    for p in occ:
         b = int(vert[lo + (p + 1) % size])  # next along the ccw walk
         a = int(vert[lo + (p - 1) % size])  # previous
         d0, d1 = d(b), d(a)
@@ -738,7 +751,6 @@ def _occurrence(
         )
         if inside:
             hits.append(p)
-        i += 1
     if len(hits) != 1:
         raise CertificateRejected(f"diagonal {v}-{w} meets {len(hits)} wedges of its weakly simple face")
     return hits[0]

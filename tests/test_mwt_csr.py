@@ -1,0 +1,75 @@
+"""The shared CSR counting sort of the MWT kernels (:func:`formulations.mwt.numba_support.csr_fill`)
+is the stable sort by key for every number of threads and every key distribution."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from formulations.mwt import kernels
+from formulations.mwt.numba_support import csr_fill
+
+pytestmark = pytest.mark.skipif(not kernels.HAVE_NUMBA, reason="numba is not installed")
+
+
+def _reference(keys: np.ndarray, K: int, values: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    ptr = np.zeros(K + 1, dtype=np.int64)
+    np.cumsum(np.bincount(keys, minlength=K), out=ptr[1:])
+    order = np.argsort(keys, kind="stable")
+    return ptr, order if values is None else values[order]
+
+
+def _threads(k: int) -> int:
+    import numba
+
+    old = int(numba.get_num_threads())
+    kernels.set_threads(k)
+    return old
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    keys=st.lists(st.integers(0, 40), min_size=0, max_size=300),
+    extra=st.integers(0, 5),
+    threads=st.sampled_from([1, 2]),
+    with_values=st.booleans(),
+)
+def test_csr_fill_is_the_stable_sort(keys: list[int], extra: int, threads: int, with_values: bool) -> None:
+    import numba
+
+    k = np.array(keys, dtype=np.int64)
+    K = (max(keys) + 1 if keys else 1) + extra
+    values = (np.arange(k.size, dtype=np.int64) * 7 + 3) if with_values else None
+    old = _threads(threads)
+    try:
+        for dt in (np.int32, np.int64):
+            ptr = np.full(K + 1, 99, dtype=dt)  # overwritten
+            out = np.empty(k.size, dtype=dt)
+            vals = values.astype(dt) if values is not None else np.empty(0, dtype=dt)
+            csr_fill(k.astype(dt), vals, ptr, out, 0)  # parallel_min 0: the parallel path
+            rp, ro = _reference(k, K, values)
+            assert ptr.tolist() == rp.tolist()
+            assert out.tolist() == ro.tolist()
+    finally:
+        numba.set_num_threads(old)
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_csr_fill_large_skewed(threads: int) -> None:
+    import numba
+
+    rng = np.random.default_rng(5)
+    # skewed: most items on few keys, many empty keys (unbalanced key ranges)
+    keys = np.concatenate([rng.integers(0, 10, 200_000), rng.integers(0, 5_000_000, 100_000)])
+    rng.shuffle(keys)
+    old = _threads(threads)
+    try:
+        ptr = np.zeros(5_000_001, dtype=np.int32)
+        out = np.empty(keys.size, dtype=np.int32)
+        csr_fill(keys, np.empty(0, dtype=np.int32), ptr, out)
+        rp, ro = _reference(keys, 5_000_000, None)
+        assert np.array_equal(ptr, rp) and np.array_equal(out, ro)
+    finally:
+        numba.set_num_threads(old)
