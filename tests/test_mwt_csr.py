@@ -73,3 +73,36 @@ def test_csr_fill_large_skewed(threads: int) -> None:
         assert np.array_equal(ptr, rp) and np.array_equal(out, ro)
     finally:
         numba.set_num_threads(old)
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_unique_edges_are_the_sorted_distinct_keys(threads: int) -> None:
+    from formulations.mwt.grid import unique_ints
+    from formulations.mwt.kernels_par import unique_edges
+
+    rng = np.random.default_rng(threads)
+    n = 5000
+    tri = rng.integers(0, n, size=(40_000, 3))  # repeated edges and vertices on purpose
+    u = tri.ravel()
+    v = tri[:, [1, 2, 0]].ravel()
+    keys = unique_ints(np.minimum(u, v) * n + np.maximum(u, v))
+    old = _threads(threads)
+    try:
+        a, b = unique_edges(tri, n)
+    finally:
+        kernels.set_threads(old)
+    assert np.array_equal(a * n + b, keys)
+
+
+def test_weight_interval_same_with_kernels(monkeypatch: pytest.MonkeyPatch) -> None:
+    from formulations.mwt.candidates import hull_polygon
+    from formulations.mwt.delaunay import delaunay
+    from formulations.mwt.solver import weight_interval
+
+    rng = np.random.default_rng(4)
+    P = np.unique(rng.integers(0, 2**27, size=(20_000, 2)), axis=0).astype(np.int64)
+    D = delaunay(P, P.astype(float), hull_polygon(P, P.astype(float)))
+    got = weight_interval(P, D.tri)
+    monkeypatch.setenv("TRIPOLY_MWT_KERNELS", "0")
+    want = weight_interval(P, D.tri)
+    assert got == want and want[2] == 3 * P.shape[0] - 3 - (2 * P.shape[0] - 2 - D.tri.shape[0])

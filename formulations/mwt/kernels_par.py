@@ -43,6 +43,7 @@ __all__ = [
     "polygon_dp",
     "renumber_signed",
     "triangulation_check",
+    "unique_edges",
     "vertex_fans",
     "vertex_triangles",
 ]
@@ -259,6 +260,54 @@ def vertex_triangles(tri, n):  # type: ignore[no-untyped-def]
     for i in prange(vt.shape[0]):
         vt[i] //= 3
     return ptr, vt
+
+
+@njit(cache=True, parallel=True)
+def unique_edges(tri, n):  # type: ignore[no-untyped-def]
+    """The distinct edges ``(a, b)``, ``a < b``, of the triangles ``tri`` in increasing
+    ``(a, b)`` order (``unique_ints`` of their keys ``a n + b``, without the sort): the
+    edge slots grouped by their smaller end (:func:`~formulations.mwt.numba_support.csr_fill`),
+    each group sorted and deduplicated in parallel."""
+    T = tri.shape[0]
+    lo = np.empty(3 * T, dtype=np.int64)
+    hi = np.empty(3 * T, dtype=np.int64)
+    for t in prange(T):
+        for k in range(3):
+            u = tri[t, k]
+            v = tri[t, (k + 1) % 3]
+            lo[3 * t + k] = min(u, v)
+            hi[3 * t + k] = max(u, v)
+    ptr = np.zeros(n + 1, dtype=np.int64)
+    col = np.empty(3 * T, dtype=np.int64)
+    csr_fill(lo, hi, ptr, col)
+    cnt = np.zeros(n + 1, dtype=np.int64)
+    for u in prange(n):
+        a0 = ptr[u]
+        a1 = ptr[u + 1]
+        for j in range(a0 + 1, a1):  # insertion sort of the (short) row
+            v = col[j]
+            x = j
+            while x > a0 and col[x - 1] > v:
+                col[x] = col[x - 1]
+                x -= 1
+            col[x] = v
+        c = 0
+        for j in range(a0, a1):
+            if j == a0 or col[j] != col[j - 1]:
+                c += 1
+        cnt[u + 1] = c
+    for u in range(n):
+        cnt[u + 1] += cnt[u]
+    a = np.empty(cnt[n], dtype=np.int64)
+    b = np.empty(cnt[n], dtype=np.int64)
+    for u in prange(n):
+        k = cnt[u]
+        for j in range(ptr[u], ptr[u + 1]):
+            if j == ptr[u] or col[j] != col[j - 1]:
+                a[k] = u
+                b[k] = col[j]
+                k += 1
+    return a, b
 
 
 @njit(cache=True)

@@ -109,11 +109,18 @@ def weight_interval(P: np.ndarray, tri: np.ndarray) -> tuple[float, float, int]:
     ``sqrt`` of the (possibly rounded) float, widened by two units in the last place; the
     sums are ``math.fsum`` (correctly rounded) widened by one unit outward.
     """
+    from formulations.mwt import kernels
+    from formulations.mwt.kernels_par import unique_edges
+
     n = P.shape[0]
-    u = np.concatenate([tri[:, 0], tri[:, 1], tri[:, 2]]).astype(np.int64)
-    v = np.concatenate([tri[:, 1], tri[:, 2], tri[:, 0]]).astype(np.int64)
-    keys = unique_ints(np.minimum(u, v) * n + np.maximum(u, v))
-    a, b = (keys // n).astype(np.intp), (keys % n).astype(np.intp)
+    if tri.size and kernels.choose(P, tri.shape[0], None):  # the same edges, compiled, parallel
+        a, b = unique_edges(np.ascontiguousarray(tri, dtype=np.int64), n)
+    else:
+        u = np.concatenate([tri[:, 0], tri[:, 1], tri[:, 2]]).astype(np.int64)
+        v = np.concatenate([tri[:, 1], tri[:, 2], tri[:, 0]]).astype(np.int64)
+        keys = unique_ints(np.minimum(u, v) * n + np.maximum(u, v))
+        a, b = (keys // n).astype(np.intp), (keys % n).astype(np.intp)
+        del u, v, keys
     s = np.asarray(sqdist(P, a, b), dtype=float)
     r = np.sqrt(s)
     lo = np.nextafter(np.nextafter(r, 0), 0)
@@ -121,7 +128,7 @@ def weight_interval(P: np.ndarray, tri: np.ndarray) -> tuple[float, float, int]:
     return (
         math.nextafter(math.fsum(lo.tolist()), 0.0),
         math.nextafter(math.fsum(hi.tolist()), math.inf),
-        int(keys.size),
+        int(a.size),
     )
 
 
