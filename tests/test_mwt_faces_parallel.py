@@ -184,3 +184,25 @@ def test_parallel_rules_match_serial(threads: int) -> None:
     with _Threads(threads):
         kernels_skel.crossed_in_triangles_par(P, E, alive, W.is_dt, tt[0], tt[1], c_par)
     assert np.array_equal(c_par, c_ser) and c_ser.sum() > 0
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_records_mark_matches_numpy(threads: int) -> None:
+    rng = np.random.default_rng(threads + 20)
+    m, k = 5000, 60_000
+    cseg = rng.integers(0, m, k)
+    cg = rng.integers(0, m, k)
+    alive = rng.random(m) < 0.6
+    fixed = rng.random(m) < 0.2
+    ok = rng.random(k) < 0.5
+    want = [np.zeros(m, dtype=bool) for _ in range(3)]
+    want[0][cseg[fixed[cg] & alive[cseg]]] = True
+    want[1][cg[alive[cseg] & ~ok]] = True
+    both = alive[cseg] & alive[cg]
+    want[2][cseg[both]] = True
+    want[2][cg[both]] = True
+    for mode in range(3):
+        got = np.zeros(m, dtype=bool)
+        with _Threads(threads):
+            kernels_skel.records_mark(mode, cseg, cg, alive, fixed, ok, got)
+        assert np.array_equal(got, want[mode]) and 0 < got.sum() < m

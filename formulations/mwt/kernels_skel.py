@@ -24,7 +24,20 @@ import numpy as np
 from formulations.mwt.kernels import beta_skeleton, crossed_in_triangles, yxy_records
 from formulations.mwt.numba_support import _sqd, njit, prange
 
-__all__ = ["beta_skeleton_par", "blocks", "crossed_in_triangles_par", "mnn_confirm", "yxy_records_par"]
+__all__ = [
+    "INDEPENDENCE",
+    "LIVE_CROSSINGS",
+    "YXY_BLOCKED",
+    "beta_skeleton_par",
+    "blocks",
+    "crossed_in_triangles_par",
+    "mnn_confirm",
+    "records_mark",
+    "yxy_records_par",
+]
+
+INDEPENDENCE, YXY_BLOCKED, LIVE_CROSSINGS = 0, 1, 2
+"""The modes of :func:`records_mark`."""
 
 BLOCKS = 64
 """Blocks of items per parallel call (the result does not depend on it)."""
@@ -75,6 +88,33 @@ def crossed_in_triangles_par(P, edges, alive, is_dt, tt_ptr, tt_seg, crossed):  
         a0, a1 = bd[b], bd[b + 1]
         if a1 > a0:
             crossed_in_triangles(P, edges, alive, is_dt, tt_ptr[a0 : a1 + 1], tt_seg, crossed)
+
+
+@njit(cache=True, parallel=True)
+def records_mark(mode, cseg, cg, alive, fixed_in, yxy_ok, mark):  # type: ignore[no-untyped-def]
+    """One pass over the crossing records ``(cseg[i], cg[i])`` (a candidate edge and the
+    Delaunay candidate it crosses), in parallel, setting marks (only to ``True``, so the
+    marks do not depend on the interleaving):
+
+    - ``INDEPENDENCE``: ``mark[cseg[i]]`` if ``cseg[i]`` is alive and ``cg[i]`` fixed in;
+    - ``YXY_BLOCKED``: ``mark[cg[i]]`` if ``cseg[i]`` is alive and the record fails the
+      static YXY test (``not yxy_ok[i]``);
+    - ``LIVE_CROSSINGS``: both ``mark[cseg[i]]`` and ``mark[cg[i]]`` if both are alive.
+    """
+    for i in prange(cseg.shape[0]):
+        a = cseg[i]
+        if not alive[a]:
+            continue
+        g = cg[i]
+        if mode == INDEPENDENCE:
+            if fixed_in[g]:
+                mark[a] = True
+        elif mode == YXY_BLOCKED:
+            if not yxy_ok[i]:
+                mark[g] = True
+        elif alive[g]:
+            mark[a] = True
+            mark[g] = True
 
 
 @njit(cache=True, parallel=True)

@@ -362,8 +362,12 @@ def closure(
         changed = False
         # independence: alive crossers of in-edges (Delaunay in-edges carry the records)
         kill = np.zeros(m, dtype=bool)
-        hit = fixed_in[cg] & alive[cseg]
-        kill[cseg[hit]] = True
+        if kern:
+            kernels_skel.records_mark(kernels_skel.INDEPENDENCE, cseg, cg, alive, fixed_in, yxy_ok, kill)
+        else:
+            hit = fixed_in[cg] & alive[cseg]
+            kill[cseg[hit]] = True
+            del hit
         if (kill & fixed_in).any():
             raise SolverFailed("two crossing edges were both proved in (heuristic inconsistency)")
         if kill.any():
@@ -371,9 +375,11 @@ def closure(
             alive &= ~kill
             changed = True
         if "yxy" in heuristics and dt_cands.size:
-            live = alive[cseg]
             badg = np.zeros(m, dtype=bool)
-            badg[cg[live & ~yxy_ok]] = True
+            if kern:
+                kernels_skel.records_mark(kernels_skel.YXY_BLOCKED, cseg, cg, alive, fixed_in, yxy_ok, badg)
+            else:
+                badg[cg[alive[cseg] & ~yxy_ok]] = True
             new = np.zeros(m, dtype=bool)
             new[dt_cands] = True
             new &= alive & ~badg & ~fixed_in
@@ -533,8 +539,6 @@ def _crossed_alive_kernel(
     """:func:`_crossed_alive` with the triangle-sharing pairs tested in a compiled loop."""
     m = edges.shape[0]
     crossed = np.zeros(m, dtype=bool)
-    live = alive[cseg] & alive[cg]
-    crossed[cseg[live]] = True
-    crossed[cg[live]] = True
+    kernels_skel.records_mark(kernels_skel.LIVE_CROSSINGS, cseg, cg, alive, alive, alive, crossed)
     kernels_skel.crossed_in_triangles_par(P, edges, alive, walk.is_dt, tt[0], tt[1], crossed)
     return crossed
