@@ -4,8 +4,10 @@ exact check of a triangulation (:func:`triangulation_check`) and of Triangle's n
 the edge-level LMT rule in spatial tiles (:func:`lmt_tiles`) and the renumbering of its
 surviving triangles (:func:`renumber_signed`), the per-point nearest incident edge of
 the mutual-nearest-neighbour rule (:func:`nearest_incident`), the exact counter-clockwise
-fans of the faces (:func:`vertex_fans`) and the DP of the simple faces
-(:func:`polygon_dp`).
+fans of the faces (:func:`vertex_fans`), the distinct edges of a triangulation
+(:func:`unique_edges`) and the DP of the simple faces (:func:`polygon_dp`).  Every
+grouping by point goes through the one parallel counting sort
+:func:`formulations.mwt.numba_support.csr_fill`.
 
 Re-exported by :mod:`formulations.mwt.kernels` (whose docstring states the exactness
 premise: int64 coordinates with differences below ``2^31``).  Every kernel gives the same

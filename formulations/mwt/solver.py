@@ -27,9 +27,10 @@ by Yousefi-Young Prop. 4.1 when their rules leave only simple faces (no LP solve
 ``"solved"`` when faces with holes were solved as LPs, ``"not-computed"`` otherwise;
 ``lp_only=True`` solves the relaxation over the diamond-candidate triangles instead (with
 ``formulation="edge"``: the cutting-plane LPs of the faces, without branching).
-The diamond filter, the triangle enumeration, the LMT pre-pass, the triangulation checks,
-the face fans and the DP run in parallel (numba ``prange``, ``threads``); integer arrays
-are accepted as input (:mod:`formulations.mwt.points_io`).
+The diamond filter, the triangle enumeration, the LMT pre-pass, the closure's rules, the
+triangulation checks, the faces (fans, links, cycle signs, location), the DP's diagonal
+positions and the DP run in parallel (numba ``prange``, ``threads``); integer arrays are
+accepted as input (:mod:`formulations.mwt.points_io`).
 
 What "optimal" means.  Every exclusion and fixing of an edge is an exact integer proof (or
 a float computation with margins far above its rounding error, see
@@ -296,9 +297,9 @@ def solve_mwt(
         a list of lists (no Python object per triangle; the CLI streams it out).
     threads : int, optional
         Threads of the parallel kernels (diamond filter, triangle enumeration, the LMT
-        pre-pass in spatial tiles, the exact triangulation checks, the vertex fans of the
-        faces, the DP of the simple faces; numba ``prange``, identical results for any
-        number); default:
+        pre-pass in spatial tiles, the closure's rules, the exact triangulation checks,
+        the faces, the DP's diagonal positions and the DP of the simple faces; numba
+        ``prange``, identical results for any number); default:
         all cores (``NUMBA_NUM_THREADS``).  Reported as ``threads``.
 
     Returns
