@@ -206,3 +206,22 @@ def test_records_mark_matches_numpy(threads: int) -> None:
         with _Threads(threads):
             kernels_skel.records_mark(mode, cseg, cg, alive, fixed, ok, got)
         assert np.array_equal(got, want[mode]) and 0 < got.sum() < m
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_renumber_and_unpack_match_numpy(threads: int) -> None:
+    from formulations.mwt.kernels_lmt import unpack_signed
+    from formulations.mwt.kernels_par import renumber_signed
+
+    rng = np.random.default_rng(threads + 40)
+    m, T = 3000, 20_000
+    E = np.sort(rng.integers(0, 1000, size=(m, 2)), axis=1).astype(np.int64)
+    ts = rng.integers(0, 2 * m, size=(T, 3)).astype(np.int32)
+    keep = rng.random(T) < 0.4
+    new_id = rng.permutation(m).astype(np.int64)
+    with _Threads(threads):
+        got = renumber_signed(ts, keep, new_id)
+        tri, te = unpack_signed(E, ts)
+    sel = ts[keep].astype(np.int64)
+    assert np.array_equal(got, 2 * new_id[sel >> 1] + (sel & 1))
+    assert np.array_equal(te, ts >> 1) and np.array_equal(tri, E[ts >> 1, ts & 1])

@@ -71,13 +71,13 @@ def triangles(P, Pc, edges, alive, cell_ptr, cell_pts, cx, cy, gy, parallel=Fals
     return unpack_signed(edges, ts)
 
 
-@njit(cache=True)
+@njit(cache=True, parallel=True)
 def unpack_signed(edges, ts):  # type: ignore[no-untyped-def]
     """``(tri, te)`` (int32) of the signed triangles ``ts`` (see the module docstring)."""
     T = ts.shape[0]
     tri = np.empty((T, 3), dtype=np.int32)
     te = np.empty((T, 3), dtype=np.int32)
-    for t in range(T):
+    for t in prange(T):
         for k in range(3):
             x = ts[t, k]
             e = x >> 1

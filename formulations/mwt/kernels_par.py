@@ -397,23 +397,31 @@ def vertex_fans(P, hu, hv, n):  # type: ignore[no-untyped-def]
     return ptr, out
 
 
-@njit(cache=True)
+@njit(cache=True, parallel=True)
 def renumber_signed(ts, keep, new_id):  # type: ignore[no-untyped-def]
     """The signed triangles ``ts[keep]`` with each edge id ``e`` replaced by
-    ``new_id[e]`` (side bits kept), in their order."""
+    ``new_id[e]`` (side bits kept), in their order (counted, then filled, per block of
+    triangles in parallel: the same output for every number of threads)."""
     T = ts.shape[0]
-    k = 0
-    for t in range(T):
-        if keep[t]:
-            k += 1
-    out = np.empty((k, 3), dtype=np.int32)
-    k = 0
-    for t in range(T):
-        if keep[t]:
-            for j in range(3):
-                x = ts[t, j]
-                out[k, j] = 2 * new_id[x >> 1] + (x & 1)
-            k += 1
+    nblk = 64
+    cnt = np.zeros(nblk + 1, dtype=np.int64)
+    for b in prange(nblk):
+        c = 0
+        for t in range(b * T // nblk, (b + 1) * T // nblk):
+            if keep[t]:
+                c += 1
+        cnt[b + 1] = c
+    for b in range(nblk):
+        cnt[b + 1] += cnt[b]
+    out = np.empty((cnt[nblk], 3), dtype=np.int32)
+    for b in prange(nblk):
+        k = cnt[b]
+        for t in range(b * T // nblk, (b + 1) * T // nblk):
+            if keep[t]:
+                for j in range(3):
+                    x = ts[t, j]
+                    out[k, j] = 2 * new_id[x >> 1] + (x & 1)
+                k += 1
     return out
 
 
