@@ -4,8 +4,10 @@ exact check of a triangulation (:func:`triangulation_check`) and of Triangle's n
 the edge-level LMT rule in spatial tiles (:func:`lmt_tiles`) and the renumbering of its
 surviving triangles (:func:`renumber_signed`), the per-point nearest incident edge of
 the mutual-nearest-neighbour rule (:func:`nearest_incident`), the exact counter-clockwise
-fans of the faces (:func:`vertex_fans`) and the DP of the simple faces
-(:func:`polygon_dp`).
+fans of the faces (:func:`vertex_fans`), the distinct edges of a triangulation
+(:func:`unique_edges`) and the DP of the simple faces (:func:`polygon_dp`).  Every
+grouping by point goes through the one parallel counting sort
+:func:`formulations.mwt.numba_support.csr_fill`.
 
 Re-exported by :mod:`formulations.mwt.kernels` (whose docstring states the exactness
 premise: int64 coordinates with differences below ``2^31``).  Every kernel gives the same
@@ -34,7 +36,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from formulations.mwt.numba_support import _orient, _sqd, njit, prange
+from formulations.mwt.numba_support import _orient, _sqd, csr_fill, njit, prange
 
 __all__ = [
     "lmt_tiles",
@@ -43,6 +45,7 @@ __all__ = [
     "polygon_dp",
     "renumber_signed",
     "triangulation_check",
+    "unique_edges",
     "vertex_fans",
     "vertex_triangles",
 ]
@@ -90,19 +93,14 @@ def triangulation_check(P, tri, hull_next):  # type: ignore[no-untyped-def]
             a, b, c = tri[t, 0], tri[t, 1], tri[t, 2]
             if (P[b, 0] - P[a, 0]) * (P[c, 1] - P[a, 1]) == (P[b, 1] - P[a, 1]) * (P[c, 0] - P[a, 0]):
                 return DEGENERATE, t, -1, 0, 0, 0
+    # per point its outgoing directed edges, in the triangles' order
     ptr = np.zeros(n + 1, dtype=np.int64)
-    for t in range(T):
-        for k in range(3):
-            ptr[ccw[t, k] + 1] += 1
-    for u in range(n):
-        ptr[u + 1] += ptr[u]
     out = np.empty(3 * T, dtype=np.int64)
-    fill = ptr[:-1].copy()
-    for t in range(T):  # serial: the order inside each list is the triangles' order
-        for k in range(3):
-            u = ccw[t, k]
-            out[fill[u]] = ccw[t, (k + 1) % 3]
-            fill[u] += 1
+    flat = ccw.reshape(-1)
+    csr_fill(flat, np.empty(0, dtype=np.int64), ptr, out)
+    for i in prange(3 * T):
+        x = out[i]
+        out[i] = flat[x - x % 3 + (x % 3 + 1) % 3]
     code = np.zeros(n, dtype=np.int64)
     other = np.full(n, -1, dtype=np.int64)
     nhull = 0
@@ -254,25 +252,64 @@ def lmt_tiles(P, edges, ts, tri_alive, start, inc, al, is_hull, blocks):  # type
     return total
 
 
-@njit(cache=True)
+@njit(cache=True, parallel=True)
 def vertex_triangles(tri, n):  # type: ignore[no-untyped-def]
     """The CSR ``(ptr, vt)`` of the triangles at each point, each list in increasing
     triangle order (a counting sort: the stable argsort of ``tri.ravel()`` divided by 3)."""
-    T = tri.shape[0]
     ptr = np.zeros(n + 1, dtype=np.int64)
-    for t in range(T):
-        for k in range(3):
-            ptr[tri[t, k] + 1] += 1
-    for u in range(n):
-        ptr[u + 1] += ptr[u]
-    vt = np.empty(3 * T, dtype=np.int64)
-    fill = ptr[:-1].copy()
-    for t in range(T):
+    vt = np.empty(3 * tri.shape[0], dtype=np.int64)
+    csr_fill(np.ascontiguousarray(tri).reshape(-1), np.empty(0, dtype=np.int64), ptr, vt)
+    for i in prange(vt.shape[0]):
+        vt[i] //= 3
+    return ptr, vt
+
+
+@njit(cache=True, parallel=True)
+def unique_edges(tri, n):  # type: ignore[no-untyped-def]
+    """The distinct edges ``(a, b)``, ``a < b``, of the triangles ``tri`` in increasing
+    ``(a, b)`` order (``unique_ints`` of their keys ``a n + b``, without the sort): the
+    edge slots grouped by their smaller end (:func:`~formulations.mwt.numba_support.csr_fill`),
+    each group sorted and deduplicated in parallel."""
+    T = tri.shape[0]
+    lo = np.empty(3 * T, dtype=np.int64)
+    hi = np.empty(3 * T, dtype=np.int64)
+    for t in prange(T):
         for k in range(3):
             u = tri[t, k]
-            vt[fill[u]] = t
-            fill[u] += 1
-    return ptr, vt
+            v = tri[t, (k + 1) % 3]
+            lo[3 * t + k] = min(u, v)
+            hi[3 * t + k] = max(u, v)
+    ptr = np.zeros(n + 1, dtype=np.int64)
+    col = np.empty(3 * T, dtype=np.int64)
+    csr_fill(lo, hi, ptr, col)
+    cnt = np.zeros(n + 1, dtype=np.int64)
+    for u in prange(n):
+        a0 = ptr[u]
+        a1 = ptr[u + 1]
+        for j in range(a0 + 1, a1):  # insertion sort of the (short) row
+            v = col[j]
+            x = j
+            while x > a0 and col[x - 1] > v:
+                col[x] = col[x - 1]
+                x -= 1
+            col[x] = v
+        c = 0
+        for j in range(a0, a1):
+            if j == a0 or col[j] != col[j - 1]:
+                c += 1
+        cnt[u + 1] = c
+    for u in range(n):
+        cnt[u + 1] += cnt[u]
+    a = np.empty(cnt[n], dtype=np.int64)
+    b = np.empty(cnt[n], dtype=np.int64)
+    for u in prange(n):
+        k = cnt[u]
+        for j in range(ptr[u], ptr[u + 1]):
+            if j == ptr[u] or col[j] != col[j - 1]:
+                a[k] = u
+                b[k] = col[j]
+                k += 1
+    return a, b
 
 
 @njit(cache=True)
@@ -346,18 +383,9 @@ def vertex_fans(P, hu, hv, n):  # type: ignore[no-untyped-def]
     order from the ``+x`` direction: ``(ptr, out)``, ``out[ptr[u]:ptr[u + 1]]`` the fan of
     ``u`` (a counting sort by ``hu``, then an insertion sort per point with exact int64
     orientations, in parallel over the points)."""
-    k2 = hu.shape[0]
     ptr = np.zeros(n + 1, dtype=np.int64)
-    for x in range(k2):
-        ptr[hu[x] + 1] += 1
-    for u in range(n):
-        ptr[u + 1] += ptr[u]
-    out = np.empty(k2, dtype=np.int64)
-    fill = ptr[:-1].copy()
-    for x in range(k2):
-        u = hu[x]
-        out[fill[u]] = x
-        fill[u] += 1
+    out = np.empty(hu.shape[0], dtype=np.int64)
+    csr_fill(hu, np.empty(0, dtype=np.int64), ptr, out)
     for u in prange(n):
         for i in range(ptr[u] + 1, ptr[u + 1]):
             x = out[i]
@@ -369,23 +397,31 @@ def vertex_fans(P, hu, hv, n):  # type: ignore[no-untyped-def]
     return ptr, out
 
 
-@njit(cache=True)
+@njit(cache=True, parallel=True)
 def renumber_signed(ts, keep, new_id):  # type: ignore[no-untyped-def]
     """The signed triangles ``ts[keep]`` with each edge id ``e`` replaced by
-    ``new_id[e]`` (side bits kept), in their order."""
+    ``new_id[e]`` (side bits kept), in their order (counted, then filled, per block of
+    triangles in parallel: the same output for every number of threads)."""
     T = ts.shape[0]
-    k = 0
-    for t in range(T):
-        if keep[t]:
-            k += 1
-    out = np.empty((k, 3), dtype=np.int32)
-    k = 0
-    for t in range(T):
-        if keep[t]:
-            for j in range(3):
-                x = ts[t, j]
-                out[k, j] = 2 * new_id[x >> 1] + (x & 1)
-            k += 1
+    nblk = 64
+    cnt = np.zeros(nblk + 1, dtype=np.int64)
+    for b in prange(nblk):
+        c = 0
+        for t in range(b * T // nblk, (b + 1) * T // nblk):
+            if keep[t]:
+                c += 1
+        cnt[b + 1] = c
+    for b in range(nblk):
+        cnt[b + 1] += cnt[b]
+    out = np.empty((cnt[nblk], 3), dtype=np.int32)
+    for b in prange(nblk):
+        k = cnt[b]
+        for t in range(b * T // nblk, (b + 1) * T // nblk):
+            if keep[t]:
+                for j in range(3):
+                    x = ts[t, j]
+                    out[k, j] = 2 * new_id[x >> 1] + (x & 1)
+                k += 1
     return out
 
 
