@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from formulations.mwt.numba_support import _grow2, _mul_cmp, njit, prange
+from formulations.mwt.numba_support import _grow2, _mul_cmp, csr_fill, njit, prange
 
 __all__ = [
     "diamond_bounds",
@@ -757,16 +757,8 @@ def mutual_pairs(src, dst, n):  # type: ignore[no-untyped-def]
     block of rows, so it does not depend on the number of threads."""
     N = src.shape[0]
     ptr = np.zeros(n + 1, dtype=np.int64)
-    for i in range(N):
-        ptr[src[i] + 1] += 1
-    for i in range(n):
-        ptr[i + 1] += ptr[i]
     col = np.empty(N, dtype=np.int32)
-    fill = ptr[:-1].copy()
-    for i in range(N):
-        a = src[i]
-        col[fill[a]] = dst[i]
-        fill[a] += 1
+    csr_fill(src, dst, ptr, col)
     nblk = (n + 1023) // 1024
     dup = np.zeros(nblk, dtype=np.bool_)
     cnt = np.zeros(nblk + 1, dtype=np.int64)
