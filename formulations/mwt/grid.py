@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-__all__ = ["Grid", "ragged_arange", "spatial_order", "unique_ints"]
+__all__ = ["Grid", "ragged_arange", "spatial_order", "stable_argsort", "unique_ints"]
 
 
 def ragged_arange(counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -72,11 +72,56 @@ def spatial_order(P: np.ndarray) -> np.ndarray:
     span = np.maximum(Pf.max(axis=0) - lo, 1.0)
     k = max(1, min(20, math.ceil(math.log2(max(n, 2)) / 2)))
     c = np.clip(((Pf - lo) / span * (2**k)).astype(np.int64), 0, 2**k - 1)
-    code = np.zeros(n, dtype=np.int64)
-    for b in range(k):
-        code |= ((c[:, 0] >> b) & 1) << (2 * b + 1)
-        code |= ((c[:, 1] >> b) & 1) << (2 * b)
-    return np.argsort(code, kind="stable")
+    code = (_spread_bits(c[:, 0]) << 1) | _spread_bits(c[:, 1])
+    return stable_argsort(code, 4**k)
+
+
+def _spread_bits(v: np.ndarray) -> np.ndarray:
+    """Bit ``b`` of each entry (``< 2^20``) moved to bit ``2 b`` (the Morton interleave).
+
+    >>> _spread_bits(np.array([0b1011])).tolist() == [0b1000101]
+    True
+    """
+    v = v & 0xFFFFF
+    v = (v | (v << 16)) & 0x0000FFFF0000FFFF
+    v = (v | (v << 8)) & 0x00FF00FF00FF00FF
+    v = (v | (v << 4)) & 0x0F0F0F0F0F0F0F0F
+    v = (v | (v << 2)) & 0x3333333333333333
+    return (v | (v << 1)) & 0x5555555555555555
+
+
+_COUNTING_SORT_MIN = 1 << 15
+"""From this many keys on, :func:`stable_argsort` is the compiled counting sort."""
+
+
+def stable_argsort(keys: np.ndarray, K: int) -> np.ndarray:
+    """``np.argsort(keys, kind="stable")`` for int64 keys in ``[0, K)``: the compiled
+    counting sort :func:`formulations.mwt.numba_support.csr_fill` when numba runs and
+    ``K`` is at most a few times the number of keys, else numpy's sort.
+
+    >>> stable_argsort(np.array([2, 0, 2, 1, 0]), 3).tolist()
+    [1, 4, 3, 0, 2]
+    """
+    ptr = _counting_sort(keys, K)
+    if ptr is None:
+        return np.argsort(keys, kind="stable")
+    return ptr[1]
+
+
+def _counting_sort(keys: np.ndarray, K: int) -> tuple[np.ndarray, np.ndarray] | None:
+    """``(ptr, order)`` of the stable counting sort of ``keys`` in ``[0, K)`` (the CSR of
+    the items by key), or ``None`` where numpy is the better (or the only) choice."""
+    from formulations.mwt import kernels
+
+    n = keys.shape[0]
+    if n < _COUNTING_SORT_MIN or 4 * n + 1024 < K or not kernels.enabled():
+        return None
+    from formulations.mwt.numba_support import csr_fill
+
+    ptr = np.zeros(K + 1, dtype=np.int64)
+    out = np.empty(n, dtype=np.int64)
+    csr_fill(np.ascontiguousarray(keys, dtype=np.int64), np.empty(0, dtype=np.int64), ptr, out)
+    return ptr, out
 
 
 class Grid:
@@ -101,11 +146,15 @@ class Grid:
         self.gy = int(span[1] // h) + 1
         cx, cy = self.cell_xy(Pf)
         cell = cx * self.gy + cy
-        order = np.argsort(cell, kind="stable")
-        self.cell_pts = order.astype(np.intp)
-        counts = np.bincount(cell, minlength=self.gx * self.gy)
-        self.cell_ptr = np.zeros(self.gx * self.gy + 1, dtype=np.int64)
-        np.cumsum(counts, out=self.cell_ptr[1:])
+        got = _counting_sort(cell, self.gx * self.gy)
+        if got is None:
+            self.cell_pts = np.argsort(cell, kind="stable").astype(np.intp)
+            counts = np.bincount(cell, minlength=self.gx * self.gy)
+            self.cell_ptr = np.zeros(self.gx * self.gy + 1, dtype=np.int64)
+            np.cumsum(counts, out=self.cell_ptr[1:])
+        else:
+            self.cell_ptr, self.cell_pts = got
+            counts = np.diff(self.cell_ptr)
         self.cx, self.cy = cx, cy
         self.max_count = int(counts.max()) if counts.size else 0
 
