@@ -124,13 +124,19 @@ def weight_interval(P: np.ndarray, tri: np.ndarray) -> tuple[float, float, int]:
         del u, v, keys
     s = np.asarray(sqdist(P, a, b), dtype=float)
     r = np.sqrt(s)
-    lo = np.nextafter(np.nextafter(r, 0), 0)
-    hi = np.nextafter(np.nextafter(r, np.inf), np.inf)
-    return (
-        math.nextafter(math.fsum(lo.tolist()), 0.0),
-        math.nextafter(math.fsum(hi.tolist()), math.inf),
-        int(a.size),
-    )
+    if kernels.enabled() and r.size >= _EXACT_SUM_KERNEL_MIN:
+        from formulations.mwt.kernels_sum import interval_sums
+
+        slo, shi = interval_sums(r)  # the same two fsums, compiled (no Python lists)
+    else:
+        slo = math.fsum(np.nextafter(np.nextafter(r, 0), 0).tolist())
+        shi = math.fsum(np.nextafter(np.nextafter(r, np.inf), np.inf).tolist())
+    return math.nextafter(slo, 0.0), math.nextafter(shi, math.inf), int(a.size)
+
+
+_EXACT_SUM_KERNEL_MIN = 1 << 15
+"""From this many edges on, :func:`weight_interval` sums by
+:func:`formulations.mwt.kernels_sum.interval_sums` (bit for bit ``math.fsum``)."""
 
 
 def _unscale(res: dict[str, Any], scale: int | Fraction) -> dict[str, Any]:
