@@ -90,6 +90,11 @@ COMMAND_MODULES: tuple[str, ...] = (
 )
 """Modules whose ``register(subparsers)`` adds commands; missing ones are skipped."""
 
+#: Commands whose parser :func:`main` builds from their own module alone (the other command
+#: modules and their imports cost about 0.1 s of start-up, e.g. before a 10^6-point
+#: ``tripoly mwt``).  ``tripoly --help`` and every other command use the full parser.
+COMMAND_HOME: dict[str, str] = {"mwt": "tripoly.commands.formulation"}
+
 PROG = "tripoly"
 
 #: ``tripoly info`` counts the empty d-simplices up to this many points (by dimension).
@@ -574,17 +579,27 @@ def _say(message: str) -> None:
     print(f"{PROG}: " + " ".join(message.split()), file=sys.stderr)
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def main(argv: Sequence[str] | None = None, exit_fast: bool = False) -> int:
     """Run the command line; returns the exit code (see the module docstring).
 
     Parameters
     ----------
     argv : sequence of str, optional
         The arguments (default ``sys.argv[1:]``).
+    exit_fast : bool
+        Only for the entry point of a process (``python -m tripoly``): when the command's
+        handler set ``args.exit_fast`` (it holds nothing that needs a clean shutdown: the
+        at-scale ``mwt`` path), flush stdout and stderr and end the process with
+        :func:`os._exit` instead of returning.  That skips the interpreter's shutdown
+        (the teardown of numba, llvmlite and the worker threads, the freeing of every
+        module and object, ``atexit`` handlers: about 1 s after a 10^6-point solve), so it
+        must not be used in-process (tests, notebooks) or after a command that leaves
+        files, temporary directories or threads to finish.
     """
     args_list, debug = _strip_debug(list(sys.argv[1:] if argv is None else argv))
     try:
-        parser = build_parser()
+        home = COMMAND_HOME.get(args_list[0]) if args_list else None
+        parser = build_parser(None if home is None else (home,))
         args = parser.parse_args(args_list)
         args.debug = debug
         if getattr(args, "json", False):
@@ -593,7 +608,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             swallow_banner()  # highspy's banner would corrupt the JSON on stdout
         rc = args.func(args)
         sys.stdout.flush()
-        return 0 if rc is None else int(rc)
+        code = 0 if rc is None else int(rc)
+        if exit_fast and getattr(args, "exit_fast", False):
+            sys.stderr.flush()
+            os._exit(code)
+        return code
     except SystemExit as e:  # --help, --version, or a handler calling sys.exit
         if e.code is None or isinstance(e.code, int):
             return e.code or 0

@@ -46,40 +46,59 @@ __all__ = ["read_integer_points", "write_triangles"]
 
 _DIGITS = "0123456789"
 _STRUCTURE = str.maketrans("", "", _DIGITS + "- \t\r\n")
-_TRANS = str.maketrans("[],", "   ")
 _NAME_COMMENT = re.compile(r"^\s*#\s*name\s*:\s*(.*?)\s*$", re.IGNORECASE | re.MULTILINE)
+_NOT_STRUCTURE = (_DIGITS + "- \t\r\n").encode("ascii")
+_BTRANS = bytes.maketrans(b"[],", b"   ")
+_POW10 = 10 ** np.arange(1, 19, dtype=np.int64)  # 10, ..., 10^18
 
 
-def _integers(text: str, count: int) -> np.ndarray | None:
-    """The ``count`` integers of ``text`` (only integer literals, at most 18 digits, and the
-    separators ``[ ] , whitespace``; the caller checked the character set), or ``None``."""
-    try:
-        b = np.frombuffer(text.encode("ascii"), dtype=np.uint8)
-    except UnicodeEncodeError:
+def _integers(raw: bytes, count: int) -> np.ndarray | None:
+    """The ``count`` integers of the ASCII text ``raw`` (integer literals and the separators
+    ``[ ] , whitespace``: the caller checked the character set), or ``None`` when a literal has more than 18 digits (int64 holds 18
+    exactly) or a sign stands alone.
+
+    Exactness: every literal is ``-?[0-9]+`` (the sign checks below), so numpy parses each
+    one into one number.  A literal of ``L <= 18`` digits is parsed exactly, and then its
+    value has at most ``L`` digits; a longer one gives some value, of at most 18 digits
+    when every value is below ``10^18`` in absolute value (checked).  So the digits of the
+    values add up to the digits of the text exactly when no literal has more than 18 (or a
+    leading zero); only otherwise are the digit runs measured one by one.
+    """
+    b = np.frombuffer(raw, dtype=np.uint8)
+    digit = (b - np.uint8(48)) < 10
+    signs = np.flatnonzero(b == ord("-"))
+    if signs.size:  # a sign is followed by a digit and not preceded by one
+        if signs[-1] + 1 >= b.size or not digit[signs + 1].all():
+            return None
+        if signs[0] == 0:
+            signs = signs[1:]
+        if digit[signs - 1].any():
+            return None
+    a = np.fromstring(raw.translate(_BTRANS), dtype=np.int64, sep=" ")  # validated: exact
+    if a.size != count or not ((a > -(10**18)) & (a < 10**18)).all():
         return None
-    digit = (b >= 48) & (b <= 57)
-    minus = b == 45
-    # a sign is followed by a digit and not preceded by one
-    if minus[-1:].any() or (minus[:-1] & ~digit[1:]).any() or (digit[:-1] & minus[1:]).any():
-        return None
-    # digit runs of at most 18 (int64 holds them exactly)
-    pad = np.zeros(b.size + 2, dtype=bool)
-    pad[1:-1] = digit
-    starts = np.flatnonzero(pad[1:] & ~pad[:-1])
-    ends = np.flatnonzero(~pad[1:] & pad[:-1])
-    if (ends - starts).max(initial=0) > 18:
-        return None
-    a = np.fromstring(text.translate(_TRANS), dtype=np.int64, sep=" ")  # validated: exact
-    return a if a.size == count else None
+    if int(np.count_nonzero(digit)) != int(np.searchsorted(_POW10, np.abs(a), side="right").sum()) + a.size:
+        # some literal has more digits than its value: leading zeros, or more than 18 digits
+        pad = np.zeros(b.size + 2, dtype=bool)
+        pad[1:-1] = digit
+        starts = np.flatnonzero(pad[1:] & ~pad[:-1])
+        ends = np.flatnonzero(~pad[1:] & pad[:-1])
+        if (ends - starts).max(initial=0) > 18:
+            return None
+    return a
 
 
 def _pairs(body: str) -> np.ndarray | None:
     """``[[x, y], ...]`` of integer literals as an ``(n, 2)`` array, else ``None``."""
-    shape = body.translate(_STRUCTURE)
-    n = shape.count("[") - 1
-    if n < 1 or shape != "[" + "[,],".join([""] * n) + "[,]]":
+    try:
+        raw = body.encode("ascii")
+    except UnicodeEncodeError:
         return None
-    a = _integers(body, 2 * n)
+    shape = raw.translate(None, _NOT_STRUCTURE)  # what is not a digit, sign or whitespace
+    n = (len(shape) - 1) // 4
+    if n < 1 or shape != b"[" + b"[,]," * (n - 1) + b"[,]]":
+        return None
+    a = _integers(raw, 2 * n)
     return None if a is None else a.reshape(n, 2)
 
 
@@ -161,7 +180,8 @@ def _read_text(text: str, path: str) -> tuple[np.ndarray, str] | None:
     body = "\n".join(lines)
     if body.translate(_STRUCTURE).translate(str.maketrans("", "", ",")):
         return None  # brackets or other characters
-    a = _integers(body.replace(",", " "), 2 * len(lines))
+    raw = body.replace(",", " ").encode("ascii")  # the checks above: ASCII only
+    a = _integers(raw, 2 * len(lines))
     if a is None:
         return None
     # two numbers per line: the count matches, and no line holds three (or one)
@@ -202,17 +222,89 @@ def read_integer_points(path: str | os.PathLike[str]) -> tuple[np.ndarray, str] 
     return _read_text(text, p)
 
 
+def _digits(v: np.ndarray) -> np.ndarray:
+    """For integers ``0 <= v < 10^8``: the ASCII digits of each, right-aligned in the 8
+    bytes of a ``uint64`` (memory order), the unused leading bytes zero."""
+    v = np.asarray(v, dtype=np.int64).ravel()
+    out = np.zeros((v.size, 8), dtype=np.uint8)
+    x = v.copy()
+    for j in range(7, -1, -1):
+        d = (x % 10).astype(np.uint8) + 48
+        out[:, j] = d if j == 7 else np.where(v >= 10 ** (7 - j), d, 0)
+        x //= 10
+    return out.view(np.uint64).ravel()
+
+
+def _digit_table(top: int) -> np.ndarray:
+    """``_digits(arange(top + 1))``, built in blocks (each index is formatted once, however
+    often it occurs; the temporaries stay small)."""
+    tab = np.empty(top + 1, dtype=np.uint64)
+    block = 1 << 20
+    for s in range(0, top + 1, block):
+        tab[s : s + block] = _digits(np.arange(s, min(s + block, top + 1)))
+    return tab
+
+
+def _row_bytes(t: np.ndarray, tab: np.ndarray | None, sep: bytes) -> bytes:
+    """The rows of the ``(m, 3)`` index array ``t`` as ASCII ``[i, j, k]`` each followed by
+    ``sep``: each row is laid out in a fixed-width ``uint8`` template of 8 digit slots per
+    number (from the table ``tab`` of :func:`_digit_table`, or :func:`_digits` of the
+    entries without one), and the zero bytes (the unused slots) are dropped with one mask."""
+    m = t.shape[0]
+    W = 30 + len(sep)  # "[" 8 ", " 8 ", " 8 "]" sep
+    buf = np.empty((m, W), dtype=np.uint8)
+    g = (_digits(t) if tab is None else tab[t]).view(np.uint8).reshape(m, 3, 8)
+    buf[:, 0] = ord("[")
+    for c in range(3):
+        lo = 1 + 10 * c
+        buf[:, lo : lo + 8] = g[:, c]
+        if c < 2:
+            buf[:, lo + 8] = ord(",")
+            buf[:, lo + 9] = ord(" ")
+    buf[:, 29] = ord("]")
+    buf[:, 30:] = np.frombuffer(sep, dtype=np.uint8)
+    f = buf.ravel()
+    return f[f != 0].tobytes()
+
+
 def write_triangles(fh, tri: np.ndarray, chunk: int = 1 << 16, sep: str = ", ") -> None:  # type: ignore[no-untyped-def]
     """Write the rows of ``tri`` as ``[i, j, k]`` separated by ``sep``, in chunks (the
-    triangulation of 10^6 points is never held as Python lists).
+    triangulation of 10^6 points is never held as Python lists or strings).
+
+    The text is exactly ``sep.join(f"[{a}, {b}, {c}]" for a, b, c in tri.tolist())``.
+    Point indices (integers in ``[0, 10^8)``) are formatted without Python numbers by
+    :func:`_row_bytes` (about 10x faster) and written as bytes to ``fh.buffer``, after
+    flushing ``fh``, when ``fh`` has one (``sys.stdout``), else as text; anything else is
+    formatted by Python.
 
     >>> import io; f = io.StringIO(); write_triangles(f, np.array([[0, 1, 2], [1, 2, 3]])); f.getvalue()
     '[0, 1, 2], [1, 2, 3]'
+    >>> f = io.StringIO(); write_triangles(f, np.array([[0, 9, 10], [99, 100, 12345]]), chunk=1); f.getvalue()
+    '[0, 9, 10], [99, 100, 12345]'
     """
     t = np.asarray(tri).reshape(-1, 3)
+    if not t.size:
+        return
+    top = int(t.max())
+    if t.dtype.kind not in "iu" or int(t.min()) < 0 or top >= 10**8 or "\0" in sep or not sep.isascii():
+        for s in range(0, t.shape[0], chunk):
+            block = t[s : s + chunk]
+            parts = [f"[{a}, {b}, {c}]" for a, b, c in block.tolist()]
+            if s:
+                fh.write(sep)
+            fh.write(sep.join(parts))
+        return
+    # a table of all values when the indices are dense (a triangulation: about 6 uses each)
+    tab = _digit_table(top) if top < 2 * t.size else None
+    raw = getattr(fh, "buffer", None)
+    if raw is not None:
+        fh.flush()  # the text written before goes first
+    bsep = sep.encode("ascii")
     for s in range(0, t.shape[0], chunk):
-        block = t[s : s + chunk]
-        parts = [f"[{a}, {b}, {c}]" for a, b, c in block.tolist()]
-        if s:
-            fh.write(sep)
-        fh.write(sep.join(parts))
+        b = _row_bytes(t[s : s + chunk], tab, bsep)
+        if s + chunk >= t.shape[0] and bsep:
+            b = b[: -len(bsep)]  # no separator after the last row
+        if raw is not None:
+            raw.write(b)
+        else:
+            fh.write(b.decode("ascii"))

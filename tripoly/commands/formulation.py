@@ -208,7 +208,6 @@ def _json_safe(obj: Any) -> Any:
 
 def run_mwt(args: argparse.Namespace) -> int:
     """Handler of ``tripoly mwt``."""
-    from formulations.solve import solve
     from tripoly.cli import UsageError, config_from_args, progress_for
 
     if args.limit < 0:
@@ -256,7 +255,12 @@ def run_mwt(args: argparse.Namespace) -> int:
             )
             out = dict(out)
             out.setdefault("solver", "formulations.mwt.solve_mwt")
+            # nothing is left to finish after the output: python -m tripoly may end the
+            # process without the interpreter's shutdown (tripoly.cli.main, exit_fast)
+            args.exit_fast = True
         else:
+            from formulations.solve import solve
+
             bar.set_postfix_str("solving")
             res = solve(
                 A,
