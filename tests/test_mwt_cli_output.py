@@ -205,3 +205,23 @@ def test_exit_fast_only_after_the_at_scale_path(capsys: pytest.CaptureFixture[st
     assert json.loads(capsys.readouterr().out)["solver"] == "formulations.solve.solve"
     assert main(["info", "convex:5", "--json"], exit_fast=True) == 0
     assert json.loads(capsys.readouterr().out)["n"] == 5
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    arrays(np.int64, st.tuples(st.integers(0, 30), st.just(3)), elements=st.integers(0, 40)),
+    st.sampled_from([1, 2**20, 2**21 - 41, 2**21, 2**31, 2**40]),
+    st.sampled_from([np.int64, np.int32]),
+)
+def test_property_sorted_triangle_array_equals_lexsort(t: np.ndarray, shift: int, dtype: type) -> None:
+    """The key-sort path (indices below 2^21) and the lexsort path give the reference order and dtype."""
+    from formulations.mwt.conventions import sorted_triangle_array
+
+    t = t + np.array([0, shift, 0], dtype=np.int64) * (t[:, :1] % 2)  # some large entries
+    if dtype is np.int32 and t.size and t.max() >= 2**31:
+        return
+    t = t.astype(dtype)
+    ref = np.sort(t, axis=1).astype(np.int32 if t.size and t.max() < 2**31 else np.int64)
+    ref = ref[np.lexsort((ref[:, 2], ref[:, 1], ref[:, 0]))]
+    got = sorted_triangle_array(t)
+    assert got.dtype == ref.dtype and got.tolist() == ref.tolist()
