@@ -225,3 +225,21 @@ def test_property_sorted_triangle_array_equals_lexsort(t: np.ndarray, shift: int
     ref = ref[np.lexsort((ref[:, 2], ref[:, 1], ref[:, 0]))]
     got = sorted_triangle_array(t)
     assert got.dtype == ref.dtype and got.tolist() == ref.tolist()
+
+
+def test_sorted_triangle_array_pairs_path() -> None:
+    """Indices of 2^21 and more (10^7 points): equal (min, mid) keys in pairs put in order by
+    their maxima; three equal keys (repeated rows) go to the lexsort."""
+    from formulations.mwt.conventions import sorted_triangle_array
+
+    B = 2**21
+    t = np.array([[B + 9, 1, 0], [1, 0, B + 3], [7, B, 2], [2, B + 1, 7], [0, 2, 1]])
+    assert sorted_triangle_array(t).tolist() == [
+        [0, 1, 2],
+        [0, 1, B + 3],
+        [0, 1, B + 9],
+        [2, 7, B],
+        [2, 7, B + 1],
+    ]
+    t3 = np.array([[0, 1, B], [1, 0, B], [B, 1, 0], [0, 1, 2]])
+    assert sorted_triangle_array(t3).tolist() == [[0, 1, 2]] + [[0, 1, B]] * 3

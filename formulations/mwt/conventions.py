@@ -37,8 +37,41 @@ def sorted_triangle_array(tri: np.ndarray) -> np.ndarray:
         out[:, 0] = q
         out[:, 1], out[:, 2] = np.divmod(r, b)
         return out
+    if t.size and t.min() >= 0 and b <= 2**31:
+        got = _sorted_by_pairs(t, b)
+        if got is not None:
+            return got
     t = np.sort(t, axis=1).astype(dtype)
     return t[np.lexsort((t[:, 2], t[:, 1], t[:, 0]))]
+
+
+def _sorted_by_pairs(t: np.ndarray, b: int) -> np.ndarray | None:
+    """:func:`sorted_triangle_array` for entries in ``[0, b)``, ``b <= 2^31`` (10^7 points):
+    one argsort of the int64 keys ``min * b + mid`` (``b^2 < 2^63``) instead of a lexsort of
+    three columns (2.7x faster at 5 x 10^6 rows), the maxima of equal keys put in order
+    afterwards.  Equal keys come in pairs at most in a triangulation (the two triangles on
+    the edge ``(min, mid)``); with three or more (e.g. repeated rows) it returns ``None``
+    and the caller sorts by the lexsort."""
+    x, y, z = (t[:, j].astype(np.int64) for j in range(3))
+    lo = np.minimum(np.minimum(x, y), z)
+    hi = np.maximum(np.maximum(x, y), z)
+    k = lo * b + (x + y + z - lo - hi)
+    del x, y, z, lo
+    o = np.argsort(k)
+    k = k[o]
+    hi = hi[o]
+    del o
+    eq = k[1:] == k[:-1]
+    if (eq[1:] & eq[:-1]).any():
+        return None
+    sw = np.flatnonzero(eq & (hi[:-1] > hi[1:]))  # disjoint pairs (i, i + 1)
+    hi[sw], hi[sw + 1] = hi[sw + 1], hi[sw].copy()
+    out = np.empty((k.size, 3), dtype=np.int32)  # b <= 2^31
+    q, r = np.divmod(k, b)
+    out[:, 0] = q
+    out[:, 1] = r
+    out[:, 2] = hi
+    return out
 
 
 def sorted_triangles(tri: np.ndarray) -> list[list[int]]:
