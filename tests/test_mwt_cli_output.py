@@ -243,3 +243,16 @@ def test_sorted_triangle_array_pairs_path() -> None:
     ]
     t3 = np.array([[0, 1, B], [1, 0, B], [B, 1, 0], [0, 1, 2]])
     assert sorted_triangle_array(t3).tolist() == [[0, 1, 2]] + [[0, 1, B]] * 3
+
+
+@pytest.mark.parametrize(("encoding", "sep"), [("utf-16", ", "), ("utf-8", ",\n"), ("latin-1", ", ")])
+def test_writer_text_streams_that_are_not_ascii_bytes(encoding: str, sep: str) -> None:
+    """A stream whose encoding is not ASCII-compatible (or a separator with a newline) gets text."""
+    raw = io.BytesIO()
+    fh = io.TextIOWrapper(raw, encoding=encoding, newline="\r\n")
+    fh.write("[")
+    t = np.array([[0, 1, 2], [1, 2, 3]])
+    write_triangles(fh, t, sep=sep)
+    fh.write("]")
+    fh.flush()
+    assert raw.getvalue().decode(encoding) == ("[" + _reference(t, sep) + "]").replace("\n", "\r\n")

@@ -267,6 +267,16 @@ def _row_bytes(t: np.ndarray, tab: np.ndarray | None, sep: bytes) -> bytes:
     return f[f != 0].tobytes()
 
 
+def _ascii_text_stream(fh, sep: str) -> bool:  # type: ignore[no-untyped-def]
+    """Whether bytes written to ``fh.buffer`` read as the same text: an ASCII-compatible
+    encoding, and no newline to translate."""
+    probe = "[], 0123456789" + sep
+    try:
+        return "\n" not in sep and probe.encode(getattr(fh, "encoding", None) or "ascii") == probe.encode()
+    except (LookupError, UnicodeError):
+        return False
+
+
 def write_triangles(fh, tri: np.ndarray, chunk: int = 1 << 16, sep: str = ", ") -> None:  # type: ignore[no-untyped-def]
     """Write the rows of ``tri`` as ``[i, j, k]`` separated by ``sep``, in chunks (the
     triangulation of 10^6 points is never held as Python lists or strings).
@@ -297,6 +307,8 @@ def write_triangles(fh, tri: np.ndarray, chunk: int = 1 << 16, sep: str = ", ") 
     # a table of all values when the indices are dense (a triangulation: about 6 uses each)
     tab = _digit_table(top) if top < 2 * t.size else None
     raw = getattr(fh, "buffer", None)
+    if raw is not None and not _ascii_text_stream(fh, sep):
+        raw = None
     if raw is not None:
         fh.flush()  # the text written before goes first
     bsep = sep.encode("ascii")
