@@ -256,3 +256,15 @@ def test_writer_text_streams_that_are_not_ascii_bytes(encoding: str, sep: str) -
     fh.write("]")
     fh.flush()
     assert raw.getvalue().decode(encoding) == ("[" + _reference(t, sep) + "]").replace("\n", "\r\n")
+
+
+def test_console_script_is_the_fast_exit_entry_point() -> None:
+    """The installed ``tripoly`` script ends the process like ``python -m tripoly``."""
+    import tomllib
+    from pathlib import Path
+
+    from tripoly import cli
+
+    meta = tomllib.loads((Path(__file__).resolve().parent.parent / "pyproject.toml").read_text())
+    assert meta["project"]["scripts"]["tripoly"] == "tripoly.cli:console_main"
+    assert callable(cli.console_main)

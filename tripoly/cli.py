@@ -579,6 +579,12 @@ def _say(message: str) -> None:
     print(f"{PROG}: " + " ".join(message.split()), file=sys.stderr)
 
 
+def console_main() -> int:
+    """The ``tripoly`` console script: :func:`main` as the entry point of its own process
+    (``exit_fast``, as ``python -m tripoly``)."""
+    return main(exit_fast=True)
+
+
 def main(argv: Sequence[str] | None = None, exit_fast: bool = False) -> int:
     """Run the command line; returns the exit code (see the module docstring).
 
