@@ -24,36 +24,39 @@ from __future__ import annotations
 
 import numpy as np
 
-from formulations.mwt.numba_support import _grow2, _orient, _orient_xy, _sqd, csr_fill, njit, prange
+from formulations.mwt.numba_support import _grow2, _orient, _sqd, csr_fill, njit, prange
 
 __all__ = ["lmt_fixpoint", "side_lists", "triangles", "triangles_signed", "unpack_signed"]
 
 
 @njit(cache=True)
 def _empty(P, Pc, a, b, c, cell_ptr, cell_pts, cx, cy, gy):  # type: ignore[no-untyped-def]
+    # no point of the cells of the bounding box lies in the closed ccw triangle a b c
+    # (vertices excluded): three exact int64 orientations per point (coordinate
+    # differences below 2^31), branch-free inside a grid column (about 10 points a
+    # triangle, only 2 of them in its bounding box: the test is cheaper than the branches)
     x0 = min(cx[a], cx[b], cx[c])
     x1 = max(cx[a], cx[b], cx[c])
     y0 = min(cy[a], cy[b], cy[c])
     y1 = max(cy[a], cy[b], cy[c])
-    X0 = min(P[a, 0], P[b, 0], P[c, 0])
-    X1 = max(P[a, 0], P[b, 0], P[c, 0])
-    Y0 = min(P[a, 1], P[b, 1], P[c, 1])
-    Y1 = max(P[a, 1], P[b, 1], P[c, 1])
+    ax, ay = P[a, 0], P[a, 1]
+    bx, by = P[b, 0], P[b, 1]
+    qx, qy = P[c, 0], P[c, 1]
+    ux, uy = bx - ax, by - ay
+    vx, vy = qx - bx, qy - by
+    wx, wy = ax - qx, ay - qy
     for col in range(x0, x1 + 1):
+        hit = False
         for s in range(cell_ptr[col * gy + y0], cell_ptr[col * gy + y1 + 1]):
             zx = Pc[s, 0]
             zy = Pc[s, 1]
-            if zx < X0 or zx > X1 or zy < Y0 or zy > Y1:
-                continue
             z = cell_pts[s]
-            if z == a or z == b or z == c:  # noqa: SIM109 (numba: plain comparisons)
-                continue
-            if (
-                _orient_xy(P, a, b, zx, zy) >= 0
-                and _orient_xy(P, b, c, zx, zy) >= 0
-                and _orient_xy(P, c, a, zx, zy) >= 0
-            ):
-                return False
+            o1 = ux * (zy - ay) - uy * (zx - ax)
+            o2 = vx * (zy - by) - vy * (zx - bx)
+            o3 = wx * (zy - qy) - wy * (zx - qx)
+            hit |= (o1 >= 0) & (o2 >= 0) & (o3 >= 0) & (z != a) & (z != b) & (z != c)
+        if hit:
+            return False
     return True
 
 
@@ -124,7 +127,7 @@ def _triangles_blocks(P, Pc, ptr, nb, eid, cell_ptr, cell_pts, cx, cy, gy):  # t
     for bi in prange(nblk):
         p0 = bi * blk
         p1 = min(n, p0 + blk)
-        cap = 2 * (ptr[p1] - ptr[p0]) + 16
+        cap = 3 * (ptr[p1] - ptr[p0]) + 16  # 2.6 triangles an edge at 10^6 uniform points
         t = _triangles_range(P, Pc, ptr, nb, eid, p0, p1, cap, cell_ptr, cell_pts, cx, cy, gy)
         parts[bi] = t
         counts[bi + 1] = t.shape[0]
@@ -176,7 +179,7 @@ def _triangles_range(P, Pc, ptr, nb, eid, p_lo, p_hi, cap, cell_ptr, cell_pts, c
                     ts = _grow2(ts, k + 1)
                 ts[k, 0], ts[k, 1], ts[k, 2] = f0, f1, f2
                 k += 1
-    return ts[:k].copy()
+    return ts[:k]  # a view: the caller copies it (the untouched rest is never resident)
 
 
 # ------------------------------------------------------------------------------ LMT
