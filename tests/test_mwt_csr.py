@@ -106,3 +106,31 @@ def test_weight_interval_same_with_kernels(monkeypatch: pytest.MonkeyPatch) -> N
     monkeypatch.setenv("TRIPOLY_MWT_KERNELS", "0")
     want = weight_interval(P, D.tri)
     assert got == want and want[2] == 3 * P.shape[0] - 3 - (2 * P.shape[0] - 2 - D.tri.shape[0])
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    recs=st.lists(st.tuples(st.integers(0, 30), st.integers(0, 20)), min_size=1, max_size=400),
+    dt=st.lists(st.booleans(), min_size=31, max_size=31),
+    threads=st.sampled_from([1, 2]),
+)
+def test_records_by_triangle_is_the_filtered_stable_sort(
+    recs: list[tuple[int, int]], dt: list[bool], threads: int
+) -> None:
+    import numba
+
+    seg = np.array([s for s, _ in recs], dtype=np.int64)
+    tri = np.array([t for _, t in recs], dtype=np.int64)
+    is_dt = np.array(dt, dtype=bool)
+    keep = ~is_dt[seg]
+    T = int(tri.max()) + 1
+    want_ptr = np.zeros(T + 1, dtype=np.int64)
+    np.cumsum(np.bincount(tri[keep], minlength=T), out=want_ptr[1:])
+    want = seg[keep][np.argsort(tri[keep], kind="stable")]
+    old = _threads(threads)
+    try:
+        ptr, out = kernels.records_by_triangle(seg, tri, is_dt)
+    finally:
+        numba.set_num_threads(old)
+    assert ptr.tolist() == want_ptr.tolist() and out.tolist() == want.tolist()
+    assert out.dtype == np.int32

@@ -198,16 +198,19 @@ def _edges_by_vertex(tri, vt_ptr, vt_tri, n):  # type: ignore[no-untyped-def]
     # (edges, keys): the distinct pairs u < v of corners of a common triangle, in
     # lexicographic order, and their keys u n + v (vt_ptr, vt_tri: the CSR of
     # kernels.vertex_triangles); counted, then written, per block of 1024 vertices, so
-    # the result does not depend on the number of threads
+    # the result does not depend on the number of threads (the buffer size of a block,
+    # twice its largest vertex degree, is found in the count pass and kept for the fill)
     nblk = (n + 1023) // 1024
     cnt = np.zeros(nblk + 1, dtype=np.int64)
+    dmax = np.ones(nblk, dtype=np.int64)
     for bi in prange(nblk):
         lo = bi * 1024
         hi = min(n, lo + 1024)
-        dmax = 1
+        d = 1
         for u in range(lo, hi):
-            dmax = max(dmax, vt_ptr[u + 1] - vt_ptr[u])
-        buf = np.empty(2 * dmax, dtype=np.int64)
+            d = max(d, vt_ptr[u + 1] - vt_ptr[u])
+        dmax[bi] = d
+        buf = np.empty(2 * d, dtype=np.int64)
         c = 0
         for u in range(lo, hi):
             c += _larger_corners(u, tri, vt_ptr, vt_tri, buf)
@@ -219,10 +222,7 @@ def _edges_by_vertex(tri, vt_ptr, vt_tri, n):  # type: ignore[no-untyped-def]
     for bi in prange(nblk):
         lo = bi * 1024
         hi = min(n, lo + 1024)
-        dmax = 1
-        for u in range(lo, hi):
-            dmax = max(dmax, vt_ptr[u + 1] - vt_ptr[u])
-        buf = np.empty(2 * dmax, dtype=np.int64)
+        buf = np.empty(2 * dmax[bi], dtype=np.int64)
         c = cnt[bi]
         for u in range(lo, hi):
             k = _larger_corners(u, tri, vt_ptr, vt_tri, buf)

@@ -79,7 +79,7 @@ from formulations.mwt.kernels_par import (
     vertex_fans,
     vertex_triangles,
 )
-from formulations.mwt.numba_support import HAVE_NUMBA, _mul_cmp, _orient, _sqd, njit
+from formulations.mwt.numba_support import HAVE_NUMBA, _mul_cmp, _orient, _sqd, csr_fill, njit
 
 __all__ = [
     "AUTO_MIN_WORK",
@@ -193,23 +193,27 @@ def yxy_records(P, edges, sqlen, cseg, cg):  # type: ignore[no-untyped-def]
 def records_by_triangle(seg, tri, is_dt):  # type: ignore[no-untyped-def]
     """Counting sort of the traversal records ``(seg[i], tri[i])`` of the segments that are
     not Delaunay edges by triangle: ``(ptr, segs)``, int32 segments, stable (an argsort of
-    ~3 * 10^7 records and its int64 permutation at 10^6 points otherwise)."""
+    ~3 * 10^7 records and its int64 permutation at 10^6 points otherwise).  The records
+    are filtered first, then grouped by the shared parallel counting sort
+    :func:`formulations.mwt.numba_support.csr_fill`."""
     T = 0
+    N = 0
     for i in range(tri.shape[0]):
         if tri[i] + 1 > T:
             T = tri[i] + 1
+        if not is_dt[seg[i]]:
+            N += 1
+    keys = np.empty(N, dtype=np.int32)  # triangle ids below 2^31, as everywhere in the kernels
+    vals = np.empty(N, dtype=np.int32)
+    k = 0
+    for i in range(tri.shape[0]):
+        if not is_dt[seg[i]]:
+            keys[k] = tri[i]
+            vals[k] = seg[i]
+            k += 1
     ptr = np.zeros(T + 1, dtype=np.int64)
-    for i in range(tri.shape[0]):
-        if not is_dt[seg[i]]:
-            ptr[tri[i] + 1] += 1
-    for t in range(T):
-        ptr[t + 1] += ptr[t]
-    out = np.empty(ptr[T], dtype=np.int32)
-    fill = ptr[:-1].copy()
-    for i in range(tri.shape[0]):
-        if not is_dt[seg[i]]:
-            out[fill[tri[i]]] = seg[i]
-            fill[tri[i]] += 1
+    out = np.empty(N, dtype=np.int32)
+    csr_fill(keys, vals, ptr, out)
     return ptr, out
 
 
