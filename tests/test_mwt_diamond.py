@@ -24,6 +24,7 @@ from formulations.mwt.candidates import (
     _KRIGHT,
     _MARG,
     _WB,
+    _cell_order,
     _fast_bin_table,
     _hull_normals,
     diamond_candidates,
@@ -92,7 +93,7 @@ def test_scan_matches_bounds_and_survivors(n: int, bound: int, per: float) -> No
     pts = np.arange(P.shape[0])
     for m in (2, 4, 6):
         B, lev, done, sv, _rings = scan(
-            P, Pc, pts, np.array([m]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn
+            P, Pc, pts, np.array([m]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn, *_cell_order(18)
         )
         Bref = bounds(P, Pc, pts, m, *gargs, _KCONST, _KLEFT, _KRIGHT)
         assert np.array_equal(B, Bref) and not lev.any()
@@ -102,7 +103,7 @@ def test_scan_matches_bounds_and_survivors(n: int, bound: int, per: float) -> No
     # levels: a point goes on only when it is far from the hull, and then its bounds are
     # those of the larger block
     B, lev, done, sv, _rings = scan(
-        P, Pc, pts, np.array([3, 5, 9]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn
+        P, Pc, pts, np.array([3, 5, 9]), *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn, *_cell_order(18)
     )
     for t, m in enumerate((3, 5, 9)):
         sel = np.flatnonzero(lev == t)
@@ -125,9 +126,11 @@ def test_scan_parallel_independent_of_threads() -> None:
     top = int(getattr(numba.config, "NUMBA_NUM_THREADS"))  # noqa: B009
     for th in sorted({1, min(2, top)}):
         kernels.set_threads(th)
-        out.append(scan_parallel(P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn))
+        out.append(
+            scan_parallel(P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn, *_cell_order(18))
+        )
     kernels.set_threads(None)
-    serial = scan(P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn)
+    serial = scan(P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn, *_cell_order(18))
     for r in out:
         for a, b in zip(r, serial, strict=True):
             assert np.array_equal(a, b)
@@ -259,19 +262,29 @@ def _mixed(seed: int, n: int, clusters: int, spread: int) -> np.ndarray:
     return P.astype(np.int64)
 
 
-def test_scan_rings_stop_early_with_the_block_bounds() -> None:
-    # the early stop of the later levels: a point may stop after fewer rings than its
-    # level's block, with the bounds (bit for bit) and the survivors of that block
+def _block_cells(G: Grid, P: np.ndarray, pts: np.ndarray, m: np.ndarray) -> np.ndarray:
+    # the grid cells of the block of m rings around each point's cell (clipped)
+    w = np.minimum(G.cx[pts] + m, G.gx - 1) - np.maximum(G.cx[pts] - m, 0) + 1
+    h = np.minimum(G.cy[pts] + m, G.gy - 1) - np.maximum(G.cy[pts] - m, 0) + 1
+    return w * h
+
+
+def test_scan_stops_early_with_the_block_bounds() -> None:
+    # the distance-ordered scan stops before its level's block is scanned, with the
+    # bounds (bit for bit) and the survivors of that block, at every level
     P = _mixed(11, 600, 4, 2**20)
-    _G, H, Pc, gargs, kconst = _args(P)
+    G, H, Pc, gargs, kconst = _args(P)
     ftab = _fast_bin_table()
     Hxy, Hn = _hull_normals(P, H)
     pts = np.arange(P.shape[0])
     lv = np.array([6, 9, 18])
-    B, lev, done, sv, rings = scan(P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn)
-    assert (rings <= lv[lev]).all() and (rings[~done] == lv[lev[~done]]).all()
-    early = done & (rings < lv[lev])
-    assert early.any() and (lev[early] >= 1).all()  # the first level is scanned as a block
+    B, lev, done, sv, cells = scan(
+        P, Pc, pts, lv, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn, *_cell_order(18)
+    )
+    full = _block_cells(G, P, pts, lv[lev])
+    assert (cells <= full).all() and (cells > 0).all()
+    early = done & (cells < full)
+    assert early.any() and (lev[early] >= 1).any() and (lev[early] == 0).any()
     ref_sv: list[tuple[int, int]] = []
     for t, m in enumerate(lv.tolist()):
         sel = np.flatnonzero(lev == t)
@@ -283,6 +296,57 @@ def test_scan_rings_stop_early_with_the_block_bounds() -> None:
                 ref = survivors(P, Pc, pts[dn], B[dn], m, *gargs, kconst)
                 ref_sv += list(map(tuple, ref.tolist()))
     assert sorted(map(tuple, sv.tolist())) == sorted(ref_sv)
+
+
+def test_scan_visits_fewer_cells_than_the_block_on_uniform_points() -> None:
+    # uniform points: about 120 of the 169 cells of the first block per point
+    P = _uniform(20_000, 9, 2**27)
+    G, H, Pc, gargs, kconst = _args(P)
+    pts = np.arange(P.shape[0])
+    lv = np.array([6, 9, 18])
+    _B, lev, done, _sv, cells = scan(
+        P,
+        Pc,
+        pts,
+        lv,
+        *gargs,
+        kconst,
+        _fast_bin_table(),
+        _KLEFT,
+        _KRIGHT,
+        *_hull_normals(P, H),
+        *_cell_order(18),
+    )
+    inner = done & (lev == 0) & (_block_cells(G, P, pts, lv[lev]) == 169)
+    assert inner.mean() > 0.5 and 100 < cells[inner].mean() < 135
+
+
+@pytest.mark.parametrize("q", [1, 2, 4, 8])
+def test_cell_order_is_a_lower_bound_on_the_distance(q: int) -> None:
+    # every point of a class's sub-square is at least cdist h from every point of the
+    # offset's cell (sampled, including the sub-square's and the cell's corners)
+    corder, cdist, clast = _cell_order(5, q)
+    rng = np.random.default_rng(q)
+    K = corder.shape[1]
+    assert sorted(map(tuple, corder[0, :, :2].tolist())) == [
+        (a, b) for a in range(-5, 6) for b in range(-5, 6)
+    ]
+    for c in range(q * q):
+        a, b = divmod(c, q)
+        f = np.concatenate([rng.random((40, 2)), [[0, 0], [0, 1], [1, 0], [1, 1]]])
+        fx = (a + f[:, 0]) / (2 * q)
+        fy = (b + f[:, 1]) / (2 * q)
+        g = np.concatenate([rng.random((40, 2)), [[0, 0], [0, 1], [1, 0], [1, 1]]])
+        for j in range(K):
+            dx, dy, ch = corder[c, j].tolist()
+            assert ch == max(abs(dx), abs(dy))
+            ux = dx + g[:, 0][None, :] - fx[:, None]
+            uy = dy + g[:, 1][None, :] - fy[:, None]
+            assert cdist[c, j] <= np.hypot(ux, uy).min() * (1 + 1e-12)
+        assert np.all(np.diff(cdist[c]) >= 0)
+        for m in range(6):
+            inside = np.flatnonzero(corder[c, :, 2] <= m)
+            assert clast[c, m] == inside[-1] + 1 and inside.size == (2 * m + 1) ** 2
 
 
 @settings(max_examples=12, deadline=None)

@@ -40,13 +40,15 @@ Step 1 runs in the compiled kernels of :mod:`formulations.mwt.kernels` when numb
 available: the same float formulas, constants and margins, point by point instead of in
 ragged numpy blocks, so the same error analysis applies (the candidate sets agree exactly,
 ``tests/test_mwt_kernel.py``).  One pass per point
-(:func:`formulations.mwt.kernels_diamond.diamond_scan`) computes the bounds, keeps the
-scanned points and takes the survivors from them when the bounds close inside the block;
-a point far inside the hull whose bounds do not close goes on to the next level's block
-by scanning only the ring between the two blocks (the numpy path rescans the larger
-block; the result is the same).  Its angular bins come from a tangent table instead of
-``atan2`` where the direction is ``2 * 10^-9`` inside a bin (the same bin as the
-``atan2`` formula, which runs for the others).
+(:func:`formulations.mwt.kernels_diamond.diamond_scan`) visits the cells of the block in
+order of distance (:func:`_cell_order`), lowers the sector bounds killer by killer, stops
+as soon as every bound is below the distance of the unvisited cells (the bounds are then
+those of the whole block) and takes the survivors from the scanned points; a point far
+inside the hull whose bounds do not close goes on to the next level's block with the
+cells it has not visited (the numpy path rescans the larger block; the result is the
+same).  Its angular bins come from a tangent table instead of ``atan2`` where the
+direction is ``2 * 10^-9`` inside a bin (the same bin as the ``atan2`` formula, which runs
+for the others).
 
 Examples
 --------
@@ -61,6 +63,7 @@ False
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -341,6 +344,61 @@ def _fast_bin_table() -> np.ndarray:
     return out
 
 
+_CELL_CLASSES = 4
+"""Classes per half side of a cell for the scan order of :func:`_cell_order` (``4^2``
+classes of the position in the cell's lower left quarter)."""
+
+
+@functools.lru_cache(maxsize=8)
+def _cell_order(M: int, q: int = _CELL_CLASSES) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The visit order of :func:`formulations.mwt.kernels_diamond.diamond_scan`:
+    ``(corder, cdist, clast)`` for the ``(2M+1)^2`` cell offsets ``(dx, dy)`` of the block of
+    ``M`` rings and the ``q^2`` classes ``(a, b)`` of a point's position ``(fx, fy)`` in its
+    cell folded into ``[0, 1/2]^2`` (``a = floor(2 q fx)``).  Per class the offsets are sorted
+    by ``cdist``, a lower bound (units of the cell side ``h``) on the distance from any point
+    of the class's sub-square to any point of the offset's cell: the gaps ``dx - fx`` (``dx
+    > 0``) and ``|dx| - 1 + fx`` (``dx < 0``) at the sub-square's worst corner, less an
+    absolute ``10^-6`` and a relative ``10^-7`` for the rounding of the grid's cell
+    coordinates (``~10^-12`` cells: at most 4097 cells a side) and of the distances
+    (relative ``~10^-16``).  ``corder[c, j]`` is ``(dx, dy, max(|dx|, |dy|))`` (int32),
+    ``clast[c, m]`` one past the last position whose offset is in the block of ``m``
+    rings.
+
+    >>> corder, cdist, clast = _cell_order(2, 2)
+    >>> corder.shape, cdist.shape, clast.shape, corder[0, 0].tolist(), float(cdist[0, 0])
+    ((4, 25, 3), (4, 25), (4, 3), [0, 0, 0], 0.0)
+    >>> bool((np.diff(cdist, axis=1) >= 0).all()), clast[:, 2].tolist() == [25] * 4
+    (True, True)
+    """
+    r = np.arange(-M, M + 1)
+    dx = np.repeat(r, r.size)
+    dy = np.tile(r, r.size)
+    cheb = np.maximum(np.abs(dx), np.abs(dy))
+    K = dx.size
+    corder = np.empty((q * q, K, 3), dtype=np.int32)
+    cdist = np.empty((q * q, K))
+    clast = np.zeros((q * q, M + 1), dtype=np.int64)
+
+    def gap(d: np.ndarray, lo: float, hi: float) -> np.ndarray:
+        # the least distance along one axis from [lo, hi] (in the cell) to the cell d away
+        return np.where(d > 0, d - hi, np.where(d < 0, -d - 1 + lo, 0.0))
+
+    for a in range(q):
+        gx = gap(dx, a / (2 * q), (a + 1) / (2 * q))
+        for b in range(q):
+            gy = gap(dy, b / (2 * q), (b + 1) / (2 * q))
+            L = np.maximum(np.hypot(gx, gy) - 1e-6, 0.0) * (1 - 1e-7)
+            o = np.lexsort((cheb, L))
+            c = a * q + b
+            corder[c] = np.stack([dx[o], dy[o], cheb[o]], axis=1)
+            cdist[c] = L[o]
+            for m in range(M + 1):
+                clast[c, m] = int(np.flatnonzero(cheb[o] <= m)[-1]) + 1
+    for arr in (corder, cdist, clast):
+        arr.flags.writeable = False
+    return corder, cdist, clast
+
+
 def _hull_normals(P: np.ndarray, hull: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The hull vertices ``(2, h)`` (integers) and the rows ``(nx, ny, |n|)`` of the
     outward edge normals, as :func:`_hull_distance` forms them."""
@@ -408,6 +466,7 @@ def diamond_candidates(
         Pc = np.ascontiguousarray(P[grid.cell_pts], dtype=np.int64)
         ftab = _fast_bin_table()
         Hxy, Hn = _hull_normals(P, hull)
+        corder, cdist, clast = _cell_order(max(levels))
 
     def finish(pts: np.ndarray, B: np.ndarray, level: int, geo: tuple[np.ndarray, ...] | None = None) -> None:
         # the hull-extent step and the survivors of the points that stop at this level
@@ -464,10 +523,10 @@ def diamond_candidates(
             pts = todo[s0 : s0 + chunk]
             if kern:
                 lv_arr = np.asarray(levels[level : top + 1], dtype=np.int64)
-                B, lev, done, sv, rings = kernels.diamond_scan_parallel(
-                    P, Pc, pts, lv_arr, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn
+                B, lev, done, sv, cells = kernels.diamond_scan_parallel(
+                    P, Pc, pts, lv_arr, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn, corder, cdist, clast
                 )
-                del rings  # the rings scanned per point (not a stat: the numpy path has none)
+                del cells  # the cells scanned per point (not a stat: the numpy path has none)
                 src_parts.append(sv[:, 0].astype(idx))
                 dst_parts.append(sv[:, 1].astype(idx))
                 del sv

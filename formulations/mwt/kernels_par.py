@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from formulations.mwt.numba_support import _orient, _sqd, csr_fill, njit, prange
+from formulations.mwt.numba_support import _orient, _sqd, csr_fill, njit, prange, sort_csr_row
 
 __all__ = [
     "lmt_tiles",
@@ -286,13 +286,7 @@ def unique_edges(tri, n):  # type: ignore[no-untyped-def]
     for u in prange(n):
         a0 = ptr[u]
         a1 = ptr[u + 1]
-        for j in range(a0 + 1, a1):  # insertion sort of the (short) row
-            v = col[j]
-            x = j
-            while x > a0 and col[x - 1] > v:
-                col[x] = col[x - 1]
-                x -= 1
-            col[x] = v
+        sort_csr_row(col, a0, a1)
         c = 0
         for j in range(a0, a1):
             if j == a0 or col[j] != col[j - 1]:

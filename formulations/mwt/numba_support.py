@@ -205,3 +205,23 @@ def trim_heap() -> bool:
 
 
 _LIBC: Any = None
+
+
+@njit(cache=True, inline="always")
+def sort_csr_row(col, a0, a1):  # type: ignore[no-untyped-def]
+    """Sort ``col[a0:a1]`` in place (insertion sort: the rows of the MWT's CSR graphs are
+    short, a dozen entries).
+
+    >>> import numpy as np
+    >>> c = np.array([9, 3, 1, 2, 0])
+    >>> sort_csr_row(c, 1, 4)
+    >>> c.tolist()
+    [9, 1, 2, 3, 0]
+    """
+    for j in range(a0 + 1, a1):
+        v = col[j]
+        x = j
+        while x > a0 and col[x - 1] > v:
+            col[x] = col[x - 1]
+            x -= 1
+        col[x] = v
