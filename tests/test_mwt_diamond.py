@@ -299,7 +299,7 @@ def test_scan_stops_early_with_the_block_bounds() -> None:
 
 
 def test_scan_visits_fewer_cells_than_the_block_on_uniform_points() -> None:
-    # uniform points: about 120 of the 169 cells of the first block per point
+    # uniform points: about 90 of the 169 cells of the first block per point
     P = _uniform(20_000, 9, 2**27)
     G, H, Pc, gargs, kconst = _args(P)
     pts = np.arange(P.shape[0])
@@ -318,14 +318,18 @@ def test_scan_visits_fewer_cells_than_the_block_on_uniform_points() -> None:
         *_cell_order(18),
     )
     inner = done & (lev == 0) & (_block_cells(G, P, pts, lv[lev]) == 169)
-    assert inner.mean() > 0.5 and 100 < cells[inner].mean() < 135
+    assert inner.mean() > 0.5 and 70 < cells[inner].mean() < 110
 
 
 @pytest.mark.parametrize("q", [1, 2, 4, 8])
 def test_cell_order_is_a_lower_bound_on_the_distance(q: int) -> None:
     # every point of a class's sub-square is at least cdist h from every point of the
-    # offset's cell (sampled, including the sub-square's and the cell's corners)
-    corder, cdist, clast = _cell_order(5, q)
+    # offset's cell, and the cell's sector mask holds the sectors its points can lower or
+    # survive in (sampled, including the sub-square's and the cell's corners)
+    from formulations.mwt.candidates import _WIN
+
+    corder, cdist, clast, cmask = _cell_order(5, q)
+    bits = (cmask.view(np.uint64)[:, :, None] >> np.arange(64, dtype=np.uint64)) & np.uint64(1)
     rng = np.random.default_rng(q)
     K = corder.shape[1]
     assert sorted(map(tuple, corder[0, :, :2].tolist())) == [
@@ -338,11 +342,17 @@ def test_cell_order_is_a_lower_bound_on_the_distance(q: int) -> None:
         fy = (b + f[:, 1]) / (2 * q)
         g = np.concatenate([rng.random((40, 2)), [[0, 0], [0, 1], [1, 0], [1, 1]]])
         for j in range(K):
-            dx, dy, ch = corder[c, j].tolist()
+            dx, dy, ch = corder[c, j, :3].tolist()
             assert ch == max(abs(dx), abs(dy))
             ux = dx + g[:, 0][None, :] - fx[:, None]
             uy = dy + g[:, 1][None, :] - fy[:, None]
             assert cdist[c, j] <= np.hypot(ux, uy).min() * (1 + 1e-12)
+            # the sector mask holds the sectors of the directions and _WIN + 1 around them
+            sec = np.floor(np.mod(np.arctan2(uy, ux), 2 * math.pi) / (2 * math.pi / 64)).astype(int)
+            need = np.unique((sec.ravel()[:, None] + np.arange(-_WIN - 1, _WIN + 2)[None, :]) % 64)
+            assert bits[c, j, need].all()
+            st, ln = corder[c, j, 3:].tolist()
+            assert sorted((st + np.arange(ln)) % 64) == np.flatnonzero(bits[c, j]).tolist()
         assert np.all(np.diff(cdist[c]) >= 0)
         for m in range(6):
             inside = np.flatnonzero(corder[c, :, 2] <= m)

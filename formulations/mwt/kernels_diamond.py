@@ -307,6 +307,7 @@ def diamond_scan(
     corder,
     cdist,
     clast,
+    cmask,
 ):  # type: ignore[no-untyped-def]
     """Sector bounds and directed survivors in one pass over the cells near each point, in
     order of distance.
@@ -403,7 +404,7 @@ def diamond_scan(
         t = 0
         pos = 0  # the class's list is scanned up to here (the cells of the current block)
         mprev = -1
-        sopen = 0  # the sectors before it are below R
+        openm = -1  # bit s of the class's (folded) frame: sector s not yet below R
         ncell = 0
         fin = False
         bmax = 0.0
@@ -441,13 +442,30 @@ def diamond_scan(
                 else:
                     if j >= end:
                         break
+                    if corder[c, j, 2] > m:
+                        j += 1
+                        continue
+                    # the cell is needed only if a sector of its range (its directions
+                    # widened by the windows) is not yet below R
                     R = cdist[c, j] * h
-                    while sopen < S and max(BL[sopen], BR[sopen]) * (1 + rel) < R:
-                        sopen += 1
-                    if sopen == S:
-                        break
+                    live = cmask[c, j] & openm
+                    st = corder[c, j, 3]
                     j += 1
-                    if corder[c, j - 1, 2] > m:
+                    if live != 0:
+                        for u in range(corder[c, j - 1, 4]):
+                            s2 = (st + u) & 63
+                            if (live >> s2) & 1:
+                                sr = s2 if sx > 0 else (31 - s2) & 63
+                                if sy < 0:
+                                    sr = 63 - sr
+                                if max(BL[sr], BR[sr]) * (1 + rel) < R:
+                                    openm &= ~(1 << s2)
+                                else:
+                                    break
+                        live &= openm
+                    if live == 0:
+                        if openm == 0:
+                            break
                         continue
                 xc = cxp + sx * corder[c, j - 1, 0]
                 yc = cyp + sy * corder[c, j - 1, 1]
@@ -538,6 +556,7 @@ def diamond_scan_parallel(
     corder,
     cdist,
     clast,
+    cmask,
 ):  # type: ignore[no-untyped-def]
     """:func:`diamond_scan` over blocks of points in parallel (numba ``prange``): the same
     per-point operations, the blocks' survivors concatenated in block order, so the
@@ -573,6 +592,7 @@ def diamond_scan_parallel(
             corder,
             cdist,
             clast,
+            cmask,
         )
         B[lo:hi] = b
         lev[lo:hi] = lv
