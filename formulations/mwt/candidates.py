@@ -631,8 +631,8 @@ def diamond_candidates(
     stats["sector_filter_edges"] = int(keys.size)
     if edges.size:
         # the exact diamond test against the sector filter's own neighbours of both ends
-        if kernels.choose(P, keys.size, use_kernels) and keys.size < 2**31:
-            dead = kernels.diamond_dead_sorted(P, edges, n, TAN_NUM, TAN_DEN)
+        if kernels.choose(P, keys.size, use_kernels) and keys.size < 2**30:
+            dead = kernels.diamond_dead_sorted(P, np.ascontiguousarray(edges), n, TAN_NUM, TAN_DEN)
         else:
             ptr, nbr = _adjacency(edges, n)
             dead = _diamond_dead_csr(P, edges, ptr, nbr)

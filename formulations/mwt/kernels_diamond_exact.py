@@ -100,23 +100,16 @@ def diamond_dead_sorted(P, edges, n, t_num, t_den):  # type: ignore[no-untyped-d
     meets its circle only at ``q``) are tested, with the exact test of
     :func:`diamond_dead_csr` (the same orientation ``p -> q``, ``p < q``).  The same
     killers are found, so the same edges die; rows run in parallel and write the flags of
-    their own end of each edge."""
+    their own end of each edge.  ``edges`` is C-contiguous with ``m < 2^30`` rows (the
+    half-edge ids ``2 e + end`` of the rows' counting sort are int32)."""
     m = edges.shape[0]
+    # the half-edges 2 e + end grouped by their point (the compiled counting sort, in
+    # parallel; stable, so each row lists its edges in increasing e), then e itself
     ptr = np.zeros(n + 1, dtype=np.int64)
-    for e in range(m):
-        ptr[edges[e, 0] + 1] += 1
-        ptr[edges[e, 1] + 1] += 1
-    for i in range(n):
-        ptr[i + 1] += ptr[i]
-    eid = np.empty(2 * m, dtype=np.int32)  # the caller keeps m < 2^31
-    fill = ptr[:-1].copy()
-    for e in range(m):
-        a = edges[e, 0]
-        b = edges[e, 1]
-        eid[fill[a]] = e
-        fill[a] += 1
-        eid[fill[b]] = e
-        fill[b] += 1
+    eid = np.empty(2 * m, dtype=np.int32)  # the caller keeps m < 2^30
+    csr_fill(edges.reshape(-1), np.empty(0, dtype=np.int32), ptr, eid)
+    for i in prange(2 * m):
+        eid[i] >>= 1
     # flags: bit 0 left, bit 1 right; at the end edges[e, 0] (fa) and edges[e, 1] (fb)
     fa = np.zeros(m, dtype=np.uint8)
     fb = np.zeros(m, dtype=np.uint8)
