@@ -378,3 +378,38 @@ def test_property_candidates_equal_the_reference(seed: int, n: int, clusters: in
     assert np.array_equal(Ck.keys, Cn.keys) and Ck.stats == Cn.stats
     assert np.array_equal(Ck.keys, Ck.edges[:, 0] * P.shape[0] + Ck.edges[:, 1])
     assert (Ck.edges[:, 0] < Ck.edges[:, 1]).all() and (np.diff(Ck.keys) > 0).all()
+
+
+@settings(max_examples=10, deadline=None)
+@given(
+    st.integers(0, 2**32 - 1),
+    st.integers(4, 18),
+    st.sampled_from([1, 3, 2**10, 2**20]),
+    st.sampled_from(["grid", "lines", "mixed"]),
+)
+def test_property_candidates_equal_the_reference_on_grids_and_lines(
+    seed: int, k: int, step: int, kind: str
+) -> None:
+    # degenerate interiors (a duplicate-free grid, collinear rows, both with random
+    # points) inside a quadrilateral in general position: the distance-ordered scan and
+    # the numpy reference path give the same candidate edges and counts
+    rng = np.random.default_rng(seed)
+    g = np.arange(k) * step
+    parts = []
+    if kind in ("grid", "mixed"):
+        parts.append(np.stack(np.meshgrid(g, g), axis=-1).reshape(-1, 2))
+    if kind in ("lines", "mixed"):
+        for y in rng.choice(k, size=3, replace=False):
+            parts.append(np.stack([np.arange(4 * k) * step // 4, np.full(4 * k, y * step)], axis=1))
+    if kind == "mixed":
+        parts.append(rng.integers(0, max(k * step, 2), size=(k * 4, 2)))
+    inner = np.unique(np.concatenate(parts), axis=0) + 1
+    L = int(inner.max()) + 2
+    hull = np.array([[-L, -L + 1], [2 * L + 1, -L], [2 * L, 2 * L + 2], [-L - 2, 2 * L]])
+    P = np.unique(np.concatenate([inner, hull]), axis=0).astype(np.int64)
+    Pf = P.astype(float)
+    H = hull_polygon(P, Pf)
+    G = Grid(P)
+    Ck = diamond_candidates(P, Pf, H, G, use_kernels=True)
+    Cn = diamond_candidates(P, Pf, H, G, use_kernels=False)
+    assert np.array_equal(Ck.keys, Cn.keys) and Ck.stats == Cn.stats
