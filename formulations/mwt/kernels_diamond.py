@@ -16,6 +16,7 @@ True
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -29,6 +30,7 @@ from formulations.mwt.kernels_diamond_exact import (
 from formulations.mwt.numba_support import _grow2, njit, prange
 
 __all__ = [
+    "cell_order",
     "diamond_bounds",
     "diamond_bounds_parallel",
     "diamond_dead_csr",
@@ -286,6 +288,85 @@ def _window_tables(left, right):  # type: ignore[no-untyped-def]
     return wf
 
 
+@functools.lru_cache(maxsize=8)
+def cell_order(M: int, q: int, win: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The visit order of :func:`formulations.mwt.kernels_diamond.diamond_scan`:
+    ``(corder, cdist, clast, cmask)`` for the ``(2M+1)^2`` cell offsets ``(dx, dy)`` of the
+    block of ``M`` rings and the ``q^2`` classes ``(a, b)`` of a point's position ``(fx,
+    fy)`` in its cell folded into ``[0, 1/2]^2`` (``a = floor(2 q fx)``).  Per class the
+    offsets are sorted by ``cdist``, a lower bound (units of the cell side ``h``) on the
+    distance from any point of the class's sub-square to any point of the offset's cell:
+    the gaps ``dx - fx`` (``dx > 0``) and ``|dx| - 1 + fx`` (``dx < 0``) at the sub-square's
+    worst corner, less an absolute ``10^-6`` and a relative ``10^-7`` for the rounding of
+    the grid's cell coordinates (``~10^-12`` cells: at most 4097 cells a side) and of the
+    distances (relative ``~10^-16``).  ``corder[c, j]`` is ``(dx, dy, max(|dx|, |dy|),
+    start, length)`` (int32), ``clast[c, m]`` one past the last position whose offset is
+    in the block of ``m`` rings, and the sectors ``start .. start + length - 1`` (mod 64;
+    bits of ``cmask``) those a point of the cell can lower or survive in: the sectors of
+    its directions from the sub-square (the corner angles of the difference rectangle,
+    widened by ``10^-6`` radians) and ``win + 1`` more on either side (``win``: the sectors
+    on either side of a killer's whose bounds it can lower, :func:`_lower`); all 64 when
+    the rectangle holds the origin.
+
+    >>> corder, cdist, clast, cmask = cell_order(2, 2, 6)
+    >>> corder.shape, cdist.shape, clast.shape, corder[0, 0].tolist(), float(cdist[0, 0])
+    ((4, 25, 5), (4, 25), (4, 3), [0, 0, 0, 0, 64], 0.0)
+    >>> bool((np.diff(cdist, axis=1) >= 0).all()), clast[:, 2].tolist() == [25] * 4
+    (True, True)
+    """
+    W = 2 * math.pi / 64  # the sector width
+    r = np.arange(-M, M + 1)
+    dx = np.repeat(r, r.size)
+    dy = np.tile(r, r.size)
+    cheb = np.maximum(np.abs(dx), np.abs(dy))
+    K = dx.size
+    corder = np.empty((q * q, K, 5), dtype=np.int32)
+    cdist = np.empty((q * q, K))
+    clast = np.zeros((q * q, M + 1), dtype=np.int64)
+    cmask = np.empty((q * q, K), dtype=np.int64)
+
+    def gap(d: np.ndarray, lo: float, hi: float) -> np.ndarray:
+        # the least distance along one axis from [lo, hi] (in the cell) to the cell d away
+        return np.where(d > 0, d - hi, np.where(d < 0, -d - 1 + lo, 0.0))
+
+    for a in range(q):
+        gx = gap(dx, a / (2 * q), (a + 1) / (2 * q))
+        x0, x1 = dx - (a + 1) / (2 * q), dx + 1 - a / (2 * q)
+        for b in range(q):
+            gy = gap(dy, b / (2 * q), (b + 1) / (2 * q))
+            y0, y1 = dy - (b + 1) / (2 * q), dy + 1 - b / (2 * q)
+            L = np.maximum(np.hypot(gx, gy) - 1e-6, 0.0) * (1 - 1e-7)
+            # the directions of the difference rectangle [x0, x1] x [y0, y1]
+            tc = np.arctan2((y0 + y1) / 2, (x0 + x1) / 2)
+            dev = [
+                np.mod(np.arctan2(yy, xx) - tc + np.pi, 2 * np.pi) - np.pi
+                for xx in (x0, x1)
+                for yy in (y0, y1)
+            ]
+            lo = tc + np.min(dev, axis=0) - 1e-6
+            hi = tc + np.max(dev, axis=0) + 1e-6
+            s0 = np.floor(lo / W).astype(np.int64) - (win + 1)
+            ln = np.floor(hi / W).astype(np.int64) + (win + 1) - s0 + 1
+            full = ((x0 <= 0) & (x1 >= 0) & (y0 <= 0) & (y1 >= 0)) | (ln >= 64)
+            s0 = np.where(full, 0, np.mod(s0, 64))
+            ln = np.where(full, 64, ln)
+            bits = [
+                sum(1 << ((s + u) % 64) for u in range(n))
+                for s, n in zip(s0.tolist(), ln.tolist(), strict=True)
+            ]
+            mask = np.array(bits, dtype=np.uint64).view(np.int64)
+            o = np.lexsort((cheb, L))
+            c = a * q + b
+            corder[c] = np.stack([dx[o], dy[o], cheb[o], s0[o], ln[o]], axis=1)
+            cdist[c] = L[o]
+            cmask[c] = mask[o]
+            for m in range(M + 1):
+                clast[c, m] = int(np.flatnonzero(cheb[o] <= m)[-1]) + 1
+    for arr in (corder, cdist, clast, cmask):
+        arr.flags.writeable = False
+    return corder, cdist, clast, cmask
+
+
 @njit(cache=True)
 def diamond_scan(
     P,
@@ -325,7 +406,7 @@ def diamond_scan(
 
     *Order and stop.*  The point's position in its cell, folded into the cell's lower left
     quarter by mirroring the offsets, falls into one of ``q^2`` classes (``corder``,
-    ``cdist``, ``clast``: :func:`formulations.mwt.candidates._cell_order`); the class lists
+    ``cdist``, ``clast``: :func:`cell_order`); the class lists
     the offsets of the cells around the cell sorted by ``cdist``, a lower bound (in units
     of ``h``, with the rounding slack subtracted) on the distance from any point of the
     class's sub-square to any point of the cell.  Before each cell let ``R = cdist h``:
