@@ -40,13 +40,15 @@ Step 1 runs in the compiled kernels of :mod:`formulations.mwt.kernels` when numb
 available: the same float formulas, constants and margins, point by point instead of in
 ragged numpy blocks, so the same error analysis applies (the candidate sets agree exactly,
 ``tests/test_mwt_kernel.py``).  One pass per point
-(:func:`formulations.mwt.kernels_diamond.diamond_scan`) computes the bounds, keeps the
-scanned points and takes the survivors from them when the bounds close inside the block;
-a point far inside the hull whose bounds do not close goes on to the next level's block
-by scanning only the ring between the two blocks (the numpy path rescans the larger
-block; the result is the same).  Its angular bins come from a tangent table instead of
-``atan2`` where the direction is ``2 * 10^-9`` inside a bin (the same bin as the
-``atan2`` formula, which runs for the others).
+(:func:`formulations.mwt.kernels_diamond.diamond_scan`) visits the cells of the block in
+order of distance (:func:`_cell_order`), lowers the sector bounds killer by killer, stops
+as soon as every bound is below the distance of the unvisited cells (the bounds are then
+those of the whole block) and takes the survivors from the scanned points; a point far
+inside the hull whose bounds do not close goes on to the next level's block with the
+cells it has not visited (the numpy path rescans the larger block; the result is the
+same).  Its angular bins come from a tangent table instead of ``atan2`` where the
+direction is ``2 * 10^-9`` inside a bin (the same bin as the ``atan2`` formula, which runs
+for the others).
 
 Examples
 --------
@@ -72,6 +74,7 @@ from formulations.mwt.delaunay import DelaunayData
 from formulations.mwt.delaunay import qhull_delaunay as delaunay
 from formulations.mwt.exact import cross, dot, orient, scaled_less
 from formulations.mwt.grid import Grid, ragged_arange
+from formulations.mwt.kernels_diamond import cell_order
 from geometry.errors import InvalidConfiguration, NotInGeneralPosition, SolverFailed
 
 __all__ = [
@@ -341,6 +344,22 @@ def _fast_bin_table() -> np.ndarray:
     return out
 
 
+_CELL_CLASSES = 4
+"""Classes per half side of a cell for the scan order of :func:`_cell_order` (``4^2``
+classes of the position in the cell's lower left quarter)."""
+
+
+_WIN = max(int(_KLEFT[:, 0].max()) // 4, int(_KRIGHT[:, 0].max()) // 4 + 1)
+"""The sectors on either side of a killer's whose bounds it can lower
+(:func:`formulations.mwt.kernels_diamond._lower`)."""
+
+
+def _cell_order(M: int, q: int = _CELL_CLASSES) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`formulations.mwt.kernels_diamond.cell_order` with the windows of the factor
+    tables (:data:`_WIN`)."""
+    return cell_order(M, q, _WIN)
+
+
 def _hull_normals(P: np.ndarray, hull: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The hull vertices ``(2, h)`` (integers) and the rows ``(nx, ny, |n|)`` of the
     outward edge normals, as :func:`_hull_distance` forms them."""
@@ -408,6 +427,7 @@ def diamond_candidates(
         Pc = np.ascontiguousarray(P[grid.cell_pts], dtype=np.int64)
         ftab = _fast_bin_table()
         Hxy, Hn = _hull_normals(P, hull)
+        corder, cdist, clast, cmask = _cell_order(max(levels))
 
     def finish(pts: np.ndarray, B: np.ndarray, level: int, geo: tuple[np.ndarray, ...] | None = None) -> None:
         # the hull-extent step and the survivors of the points that stop at this level
@@ -464,10 +484,24 @@ def diamond_candidates(
             pts = todo[s0 : s0 + chunk]
             if kern:
                 lv_arr = np.asarray(levels[level : top + 1], dtype=np.int64)
-                B, lev, done, sv, rings = kernels.diamond_scan_parallel(
-                    P, Pc, pts, lv_arr, *gargs, kconst, ftab, _KLEFT, _KRIGHT, Hxy, Hn
+                B, lev, done, sv, cells = kernels.diamond_scan_parallel(
+                    P,
+                    Pc,
+                    pts,
+                    lv_arr,
+                    *gargs,
+                    kconst,
+                    ftab,
+                    _KLEFT,
+                    _KRIGHT,
+                    Hxy,
+                    Hn,
+                    corder,
+                    cdist,
+                    clast,
+                    cmask,
                 )
-                del rings  # the rings scanned per point (not a stat: the numpy path has none)
+                del cells  # the cells scanned per point (not a stat: the numpy path has none)
                 src_parts.append(sv[:, 0].astype(idx))
                 dst_parts.append(sv[:, 1].astype(idx))
                 del sv
@@ -526,8 +560,8 @@ def diamond_candidates(
     stats["sector_filter_edges"] = int(keys.size)
     if edges.size:
         # the exact diamond test against the sector filter's own neighbours of both ends
-        if kernels.choose(P, keys.size, use_kernels) and keys.size < 2**31:
-            dead = kernels.diamond_dead_sorted(P, edges, n, TAN_NUM, TAN_DEN)
+        if kernels.choose(P, keys.size, use_kernels) and keys.size < 2**30:
+            dead = kernels.diamond_dead_sorted(P, np.ascontiguousarray(edges), n, TAN_NUM, TAN_DEN)
         else:
             ptr, nbr = _adjacency(edges, n)
             dead = _diamond_dead_csr(P, edges, ptr, nbr)
