@@ -1,0 +1,628 @@
+r"""Extreme rays of a large pointed cone by a search over its ray graph (adjacency decomposition).
+
+The heavy tangent cones of the octagon search (issue #11: 116-168 tight rows in R^20, up to
+hundreds of thousands of extreme rays) are the critical path when one Normaliz run
+enumerates each of them.  This module enumerates the extreme rays of a pointed cone
+``C = {y in R^n : A y <= 0}`` (rank ``n``) by the recursive adjacency decomposition of
+Bremner, Dutour Sikiric and Schuermann [BDS]_ without symmetry: the rays of ``C`` are the
+vertices of the polytope ``Q = C ∩ {f.y = 1}``, whose graph is connected, so a graph search
+from one ray finds them all.
+
+For a ray ``r`` with zero set ``Z = {i : a_i.r = 0}`` the edges of ``Q`` at ``r`` are the
+extreme rays of ``C_r = {y : a_i.y <= 0, i in Z}`` modulo the line ``R r``: with ``k`` a
+coordinate where ``r_k != 0``, ``C_r ∩ {y_k = 0}`` is a pointed cone of dimension ``n - 1``
+(its rays are found by the bitset double description of
+:func:`polytopes.orbit_kernels.dd_rows`, ``|Z|`` is 19-30 for most rays), and each of its
+rays ``d`` gives the neighbour ``r' = c d + e r`` with ``e / c = max_j (a_j.d) / (-a_j.r)``
+over the rows with ``a_j.r < 0`` (the exact minimum-ratio step along the 2-face
+``span(r, d) ∩ C``, by integer cross-multiplication).  Rays are primitive integer vectors,
+kept in an open-addressing hash table.  A ray whose sub-cone has more than ``heavy`` rows
+is handled the same way one dimension lower (its first sub-ray is the edge back to the ray
+it was found from, so no LP is needed below the top), down to ``max_depth``.
+
+Exactness: integers only.  The kernel checks the size of every product before the step
+(``2 amax1^2 max|r| max|d| < 2^62``, ``amax1`` the largest row 1-norm) and returns a
+status when a bound fails; the caller then gives up (returns None: use Normaliz).  The
+first ray comes from a floating-point LP (HiGHS) but is *certified* exactly (its zero set
+has rank ``n - 1``, exact python-flint null space, and ``A r <= 0`` in integers); a
+certificate that fails also returns None.
+
+References
+----------
+.. [BDS] D. Bremner, M. Dutour Sikiric, A. Schuermann, Polyhedral representation conversion
+   up to symmetries, CRM Proceedings 48 (2009), 45-71.
+
+Examples
+--------
+>>> sorted(map(tuple, cone_rays_recursive([(-1, 0, 0), (0, -1, 0), (0, 0, -1), (-1, -1, 1)]).tolist()))
+[(0, 1, 0), (0, 1, 1), (1, 0, 0), (1, 0, 1)]
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from polytopes.orbit_kernels import _gcd, dd_rows, njit, simplicial_start
+
+__all__ = ["cone_rays_recursive"]
+
+#: the double description of :mod:`polytopes.cone_dd` stays exact while ``max|R| * amax1 < _DD_BOUND``
+_DD_BOUND = 2**30
+
+
+@njit(cache=True, inline="always")
+def _slot(R, i, n, mask):  # type: ignore[no-untyped-def]
+    h = np.int64(1469598103934665603)
+    for k in range(n):
+        h = (h ^ R[i, k]) * np.int64(1099511628211)  # wraps: a hash, not arithmetic
+    h ^= h >> np.int64(29)
+    return h & mask
+
+
+@njit(cache=True)
+def _grow(R, P, table, nr):  # type: ignore[no-untyped-def]
+    """Double the ray store and rebuild the table when it is half full."""
+    n = R.shape[1]
+    if nr + 1 > R.shape[0]:
+        R2 = np.zeros((2 * R.shape[0], n), dtype=np.int64)
+        R2[:nr] = R[:nr]
+        P2 = np.full(2 * R.shape[0], -1, dtype=np.int64)
+        P2[:nr] = P[:nr]
+        R, P = R2, P2
+    if 2 * (nr + 1) > table.shape[0]:
+        table = np.full(2 * table.shape[0], -1, dtype=np.int64)
+        mask = table.shape[0] - 1
+        for i in range(nr):
+            h = _slot(R, i, n, mask)
+            while table[h] >= 0:
+                h = (h + 1) & mask
+            table[h] = i
+    return R, P, table
+
+
+@njit(cache=True)
+def _add(A, amax1, R, P, table, nr, i, s, k, D):  # type: ignore[no-untyped-def]
+    """The neighbours of ray ``R[i]`` (row products ``s = A R[i]``) along the sub-rays ``D``
+    (``n - 1`` columns: coordinate ``k`` deleted), inserted when new.  Returns
+    ``(R, P, table, nr, status)``; status 1: a product could leave int64."""
+    m, n = A.shape
+    rmax = 0
+    for t in range(n):
+        rmax = max(rmax, abs(R[i, t]))
+    d = np.zeros(n, dtype=np.int64)
+    for x in range(D.shape[0]):
+        dmax = 0
+        for t in range(n - 1):
+            v = D[x, t]
+            d[t if t < k else t + 1] = v
+            dmax = max(dmax, abs(v))
+        d[k] = 0
+        # |a.d| <= amax1 dmax, |a.r| <= amax1 rmax; the products below are at most twice theirs
+        if amax1 * dmax >= 2**30 or amax1 * rmax >= 2**30 or (amax1 * dmax) * (amax1 * rmax) >= 2**60:
+            return R, P, table, nr, 1
+        bc = 0
+        be = 0
+        for j in range(m):
+            c = -s[j]
+            if c <= 0:
+                continue
+            e = 0
+            for t in range(n):
+                e += A[j, t] * d[t]
+            if bc == 0 or e * bc > be * c:
+                bc = c
+                be = e
+        if bc == 0:
+            return R, P, table, nr, 2  # cannot happen for a pointed cone
+        R, P, table = _grow(R, P, table, nr)
+        g = 0
+        for t in range(n):
+            v = bc * d[t] + be * R[i, t]
+            R[nr, t] = v
+            g = _gcd(g, v)
+        for t in range(n):
+            R[nr, t] //= g
+        mask = table.shape[0] - 1
+        h = _slot(R, nr, n, mask)
+        new = True
+        while table[h] >= 0:
+            o = table[h]
+            same = True
+            for t in range(n):
+                if R[o, t] != R[nr, t]:
+                    same = False
+                    break
+            if same:
+                new = False
+                break
+            h = (h + 1) & mask
+        if new:
+            table[h] = nr
+            P[nr] = i
+            nr += 1
+    return R, P, table, nr, 0
+
+
+@njit(cache=True)
+def _simplicial_fast(A, n):  # type: ignore[no-untyped-def]
+    """:func:`polytopes.orbit_kernels.simplicial_start` (the same basis and rays) with the
+    overflow checks done by comparisons per elimination step (every operand below
+    ``2^30``, so each product is below ``2^60``) instead of a division per product; status 2
+    sends the caller to the checked version."""
+    m = A.shape[0]
+    basis = np.zeros(n, dtype=np.int64)
+    R0 = np.zeros((n, n), dtype=np.int64)
+    E = np.zeros((n, n), dtype=np.int64)
+    piv = np.zeros(n, dtype=np.int64)
+    r = np.zeros(n, dtype=np.int64)
+    lim = 2**30
+    nb = 0
+    for i in range(m):
+        if nb == n:
+            break
+        for k in range(n):
+            r[k] = A[i, k]
+        for e in range(nb):
+            x = r[piv[e]]
+            if x == 0:
+                continue
+            y = E[e, piv[e]]
+            if abs(x) >= lim or abs(y) >= lim:
+                return basis, R0, 2
+            g = 0
+            for k in range(n):
+                if abs(r[k]) >= lim:
+                    return basis, R0, 2
+                r[k] = y * r[k] - x * E[e, k]
+                g = _gcd(g, r[k])
+            if g > 1:
+                for k in range(n):
+                    r[k] //= g
+        p = -1
+        for k in range(n):
+            if r[k] != 0:
+                p = k
+                break
+        if p < 0:
+            continue
+        for k in range(n):
+            if abs(r[k]) >= lim:
+                return basis, R0, 2
+            E[nb, k] = r[k]
+        piv[nb] = p
+        basis[nb] = i
+        nb += 1
+    if nb < n:
+        return basis, R0, 1
+    M = np.zeros((n, 2 * n), dtype=np.int64)
+    for i in range(n):
+        for k in range(n):
+            M[i, k] = A[basis[i], k]
+        M[i, n + i] = 1
+    prev = 1
+    for k in range(n):
+        mx = 0
+        for i in range(n):
+            for j in range(2 * n):
+                mx = max(mx, abs(M[i, j]))
+        if mx >= lim:
+            return basis, R0, 2
+        p = -1
+        for i in range(k, n):
+            if M[i, k] != 0:
+                p = i
+                break
+        if p < 0:
+            return basis, R0, 2
+        if p != k:
+            for j in range(2 * n):
+                t = M[k, j]
+                M[k, j] = M[p, j]
+                M[p, j] = t
+        mkk = M[k, k]
+        for i in range(n):
+            if i == k:
+                continue
+            mik = M[i, k]
+            for j in range(2 * n):
+                if j == k:
+                    continue
+                M[i, j] = (mkk * M[i, j] - mik * M[k, j]) // prev
+            M[i, k] = 0
+        prev = mkk
+    c = M[0, 0]
+    for i in range(n):
+        if M[i, i] != c:
+            return basis, R0, 2
+    sgn = 1 if c > 0 else -1
+    amax1 = 0
+    for i in range(n):
+        t = 0
+        for j in range(n):
+            t += abs(A[basis[i], j])
+        amax1 = max(amax1, t)
+    for k in range(n):
+        g = 0
+        for i in range(n):
+            R0[k, i] = -sgn * M[i, n + k]
+            g = _gcd(g, R0[k, i])
+        if g == 0:
+            return basis, R0, 2
+        for i in range(n):
+            R0[k, i] //= g
+            if abs(R0[k, i]) * amax1 >= 2**62 // max(1, amax1):
+                return basis, R0, 2
+    # the certificate: B r_k = -c_k e_k, c_k > 0 (|B r_k| <= amax1 max|r_k|, checked above)
+    for k in range(n):
+        for i in range(n):
+            t = 0
+            for j in range(n):
+                t += A[basis[i], j] * R0[k, j]
+            if (i == k and t >= 0) or (i != k and t != 0):
+                return basis, R0, 2
+    return basis, R0, 0
+
+
+@njit(cache=True)
+def _simplicial_float(A, n):  # type: ignore[no-untyped-def]
+    """A basis of ``n`` independent rows of ``A`` and the rays of its simplicial cone, found
+    in floating point (greedy Gram-Schmidt, LAPACK inverse scaled by the determinant and
+    rounded) and *certified exactly*: every ray ``r_k`` satisfies ``B r_k = -c_k e_k`` with
+    ``c_k > 0`` in integers (so ``B`` is nonsingular and the rays are exact).  Status 0, or 2
+    when a step fails (the caller then uses the exact elimination)."""
+    m = A.shape[0]
+    basis = np.zeros(n, dtype=np.int64)
+    R0 = np.zeros((n, n), dtype=np.int64)
+    Qm = np.zeros((n, n))
+    nb = 0
+    v = np.zeros(n)
+    for i in range(m):
+        if nb == n:
+            break
+        nrm = 0.0
+        for k in range(n):
+            v[k] = A[i, k]
+            nrm += v[k] * v[k]
+        for e in range(nb):
+            dot = 0.0
+            for k in range(n):
+                dot += Qm[e, k] * v[k]
+            for k in range(n):
+                v[k] -= dot * Qm[e, k]
+        res = 0.0
+        for k in range(n):
+            res += v[k] * v[k]
+        if res <= 1e-16 * nrm:
+            continue
+        res = np.sqrt(res)
+        for k in range(n):
+            Qm[nb, k] = v[k] / res
+        basis[nb] = i
+        nb += 1
+    if nb < n:
+        return basis, R0, 2
+    B = np.zeros((n, n))
+    amax1 = 0
+    for i in range(n):
+        t = 0
+        for k in range(n):
+            B[i, k] = A[basis[i], k]
+            t += abs(A[basis[i], k])
+        amax1 = max(amax1, t)
+    if amax1 >= 2**21:
+        return basis, R0, 2
+    det = np.linalg.det(B)
+    if not abs(det) < 2.0**50 or abs(det) < 0.5:
+        return basis, R0, 2
+    adj = np.linalg.inv(B) * det
+    sgn = -1.0 if det > 0 else 1.0
+    for k in range(n):
+        g = 0
+        for i in range(n):
+            x = sgn * adj[i, k]
+            if not abs(x) < 2.0**40:
+                return basis, R0, 2
+            R0[k, i] = np.int64(np.round(x))
+            g = _gcd(g, R0[k, i])
+        if g == 0:
+            return basis, R0, 2
+        for i in range(n):
+            R0[k, i] //= g
+    # the exact certificate (|B r_k| <= amax1 2^40 < 2^61)
+    for k in range(n):
+        for i in range(n):
+            t = 0
+            for j in range(n):
+                t += A[basis[i], j] * R0[k, j]
+            if (i == k and t >= 0) or (i != k and t != 0):
+                return basis, R0, 2
+    return basis, R0, 0
+
+
+@njit(cache=True)
+def _search(A, amax1, R, P, table, nr, i, heavy):  # type: ignore[no-untyped-def]
+    """Expand the rays ``R[i:]`` (new ones are appended) until done or until a ray needs
+    Python: returns ``(R, P, table, nr, i, status)``; status 0: done; 1: ray ``i`` has more
+    than ``heavy`` tight rows; 2: its double description left the int64 bounds; 3: a step
+    could overflow (give up)."""
+    m, n = A.shape
+    s = np.zeros(m, dtype=np.int64)
+    while i < nr:
+        z = 0
+        for j in range(m):
+            t = 0
+            for u in range(n):
+                t += A[j, u] * R[i, u]
+            s[j] = t
+            if t == 0:
+                z += 1
+        if z > heavy:
+            return R, P, table, nr, i, 1
+        k = 0
+        while R[i, k] == 0:
+            k += 1
+        sub = np.zeros((z, n - 1), dtype=np.int64)
+        a = 0
+        for j in range(m):
+            if s[j] == 0:
+                for u in range(n - 1):
+                    sub[a, u] = A[j, u if u < k else u + 1]
+                a += 1
+        basis, R0, st = _simplicial_float(sub, n - 1)
+        if st == 2:
+            basis, R0, st = _simplicial_fast(sub, n - 1)
+        if st == 2:
+            basis, R0, st = simplicial_start(sub, n - 1)
+        if st != 0:
+            return R, P, table, nr, i, 2
+        used = np.zeros(z, dtype=np.bool_)
+        order = np.zeros((z, n - 1), dtype=np.int64)
+        for b in range(n - 1):
+            order[b] = sub[basis[b]]
+            used[basis[b]] = True
+        a = n - 1
+        amax = 0
+        for j in range(z):
+            if not used[j]:
+                order[a] = sub[j]
+                a += 1
+            t = 0
+            for u in range(n - 1):
+                t += abs(sub[j, u])
+            amax = max(amax, t)
+        D, st = dd_rows(R0, order, n - 1, amax, 2**30)
+        if st != 0:
+            return R, P, table, nr, i, 2
+        R, P, table, nr, st = _add(A, amax1, R, P, table, nr, i, s, k, D)
+        if st != 0:
+            return R, P, table, nr, i, 3
+        i += 1
+    return R, P, table, nr, i, 0
+
+
+def _lp_start(A: Any, seed: int = 12345) -> Any:
+    """One extreme ray of ``{y : A y <= 0}`` from an LP over ``Q = C ∩ {-sum(A) y = 1}``
+    (HiGHS, floats), certified exactly; None when the certificate fails."""
+    import flint
+    from scipy.optimize import linprog
+
+    m, n = A.shape
+    rng = np.random.default_rng(seed)
+    c = rng.integers(1, 1000, size=n).astype(float)
+    f = -A.sum(axis=0).astype(float)
+    res = linprog(
+        c,
+        A_ub=A.astype(float),
+        b_ub=np.zeros(m),
+        A_eq=f[None, :],
+        b_eq=[1.0],
+        bounds=[(None, None)] * n,
+        method="highs",
+    )
+    if res.status != 0:
+        return None
+    y = res.x
+    prod = A.astype(float) @ y
+    scale = float(np.abs(A).sum(axis=1).max() * max(1.0, np.abs(y).max()))
+    tight = np.nonzero(np.abs(prod) <= 1e-9 * scale)[0]
+    X, dim = flint.fmpz_mat(A[tight].tolist()).nullspace()
+    if dim != 1:
+        return None
+    r = np.array([int(X[t, 0]) for t in range(n)], dtype=object)
+    g = math.gcd(*(int(v) for v in r))
+    r = r // g
+    if float(np.dot(r.astype(float), y)) < 0:
+        r = -r
+    prod_exact = A.astype(object) @ r
+    if (prod_exact > 0).any() or max(abs(int(v)) for v in r) >= 2**40:
+        return None
+    return np.array([int(v) for v in r], dtype=np.int64)
+
+
+def _sub_rays_python(
+    sub: Any, first: Any, dd_max: int, heavy: int, depth: int, max_depth: int, stats: dict[str, Any]
+) -> Any:
+    """The rays of the pointed sub-cone ``{y : sub y <= 0}`` of a heavy ray: recursively
+    (from the known ray ``first``, else from an LP) when it has more than ``dd_max`` rows
+    and ``depth < max_depth``, else the double description of :mod:`polytopes.cone_dd`
+    (exact; cddlib when int64 does not suffice)."""
+    if depth < max_depth and len(sub) > dd_max:
+        if first is None:
+            first = _lp_start(sub)
+        got = None if first is None else _recursive(sub, first, dd_max, heavy, depth + 1, max_depth, stats)
+        if got is not None:
+            return got
+    from polytopes.cone_dd import cone_extreme_rays
+
+    rays = cone_extreme_rays(sub.tolist(), sub.shape[1])
+    if rays is None and len(sub) > 40:
+        from polytopes.normaliz import normaliz_available, run_normaliz
+        from polytopes.orbit_cones import _primitive_int
+
+        if normaliz_available():
+            out = run_normaliz("cone", [[0, *(-int(a) for a in row)] for row in sub], set(), sub.shape[1])
+            rays = [_primitive_int(r[:-1]) for r in out["ext"]]
+            stats["normaliz_subcones"] = stats.get("normaliz_subcones", 0) + 1
+    if rays is None:
+        import cdd
+        import cdd.gmp
+
+        from polytopes.orbit_cones import _primitive_int
+
+        rows = [[0, *(-int(a) for a in row)] for row in sub]
+        mat = cdd.gmp.matrix_from_array(rows, rep_type=cdd.RepType.INEQUALITY)
+        gen = cdd.gmp.copy_generators(cdd.gmp.polyhedron_from_matrix(mat))
+        rays = [_primitive_int(r[1:]) for r in gen.array if r[0] == 0 and any(r[1:])]
+        if any(abs(v) >= 2**40 for r in rays for v in r):
+            return None
+    return np.array(rays, dtype=np.int64).reshape(len(rays), sub.shape[1])
+
+
+def _expand_python(
+    A: Any, R: Any, P: Any, j: int, dd_max: int, heavy: int, depth: int, max_depth: int, stats: dict[str, Any]
+) -> tuple[Any, Any, int] | None:
+    """The sub-rays of ray ``R[j]`` computed in Python: ``(D, s, k)`` for :func:`_add`."""
+    r = R[j]
+    s = A @ r
+    k = int(np.nonzero(r)[0][0])
+    sub = np.delete(A[s == 0], k, axis=1)
+    first = None
+    if P[j] >= 0:  # the edge back to the parent: an extreme ray of the sub-cone
+        p = R[P[j]]
+        sg = 1 if r[k] > 0 else -1  # w_k = 0 and a.w = |r_k| a.p <= 0 on the rows tight at r
+        w = np.delete(abs(int(r[k])) * p.astype(object) - sg * int(p[k]) * r.astype(object), k)
+        g = math.gcd(*(int(v) for v in w))
+        first = np.array([int(v) // g for v in w], dtype=np.int64)
+    key = f"python_rays_depth{depth}"
+    stats[key] = stats.get(key, 0) + 1
+    D = _sub_rays_python(sub, first, dd_max, heavy, depth, max_depth, stats)
+    return None if D is None else (D, s, k)
+
+
+def _one_edge(A: Any, r: Any, tries: int = 8) -> tuple[Any, Any, int] | None:
+    """One sub-ray of ray ``r`` (an edge of ``Q`` at ``r``) by certified LPs with ``tries``
+    random objectives, the one whose neighbour has the fewest tight rows, for :func:`_add`
+    (the most degenerate rays are adjacent to one another, one objective would walk among them)."""
+    from fractions import Fraction
+
+    s = A @ r
+    k = int(np.nonzero(r)[0][0])
+    sub = np.delete(A[s == 0], k, axis=1)
+    best: tuple[int, Any] | None = None
+    for seed in range(tries):
+        d = _lp_start(sub, seed)
+        if d is None:
+            continue
+        dd = np.insert(d.astype(object), k, 0)
+        e = A.astype(object) @ dd
+        if not (s < 0).any():
+            return None
+        lam = max(Fraction(int(e[j]), -int(s[j])) for j in range(len(s)) if s[j] < 0)
+        w = dd * lam.denominator + r.astype(object) * lam.numerator
+        z = int(sum(1 for x in A.astype(object) @ w if x == 0))
+        if best is None or z < best[0]:
+            best = (z, d)
+    return None if best is None else (best[1][None, :], s, k)
+
+
+def _recursive(
+    A: Any, start: Any, dd_max: int, heavy: int, depth: int, max_depth: int, stats: dict[str, Any]
+) -> Any:
+    """The graph search from the certified ray ``start``.  Rays with more than ``heavy``
+    tight rows are deferred; once nothing else is left, the lightest deferred ray is
+    expanded in Python, until at most ``n - 2`` remain: those are never expanded (Balinski:
+    the graph of the ``(n - 1)``-polytope ``Q`` stays connected without any ``n - 2`` of its
+    vertices, and each of them has a neighbour outside, so every ray is still found)."""
+    n = A.shape[1]
+    amax1 = int(np.abs(A).sum(axis=1).max())
+    if amax1 >= 2**30:
+        return None
+    cap = 1024
+    R = np.zeros((cap, n), dtype=np.int64)
+    P = np.full(cap, -1, dtype=np.int64)
+    table = np.full(2 * cap, -1, dtype=np.int64)
+    R[0] = start
+    mask = table.shape[0] - 1
+    table[int(_slot(R, 0, n, mask))] = 0
+    nr, i = 1, 0
+    deferred: list[tuple[int, int]] = []  # (tight rows, ray index)
+    seeded = False  # whether a ray has been expanded (the search needs one outside the skipped)
+    while True:
+        i0 = i
+        R, P, table, nr, i, st = _search(A, amax1, R, P, table, nr, i, heavy)
+        seeded = seeded or i > i0
+        if st == 3:
+            return None
+        if st in (1, 2) and not seeded:
+            # a heavy first ray: defer it and step along one certified edge (an extreme ray
+            # of its sub-cone by LP) to a neighbour, until a light ray starts the search
+            got = _one_edge(A, R[i])
+            if got is not None:
+                D, s, k = got
+                R, P, table, nr2, st = _add(A, amax1, R, P, table, nr, i, s, k, D)
+                if st != 0:
+                    return None
+                if nr2 > nr:  # a new ray: go on from there
+                    deferred.append((int((s == 0).sum()), i))
+                    nr = nr2
+                    i += 1
+                    continue
+            j = i  # the edge led back to a known ray (or no LP): expand this one fully
+            i += 1
+        elif st in (1, 2):  # heavy, or its sub-cone left the kernel's bounds: defer it
+            deferred.append((int((A @ R[i] == 0).sum()), i))
+            i += 1
+            continue
+        else:
+            if len(deferred) <= n - 2 and seeded:
+                break
+            deferred.sort()
+            _, j = deferred.pop(0)
+        got = _expand_python(A, R, P, j, dd_max, heavy, depth, max_depth, stats)
+        if got is None:
+            return None
+        D, s, k = got
+        R, P, table, nr, st = _add(A, amax1, R, P, table, nr, j, s, k, D)
+        if st != 0:
+            return None
+    stats[f"skipped_depth{depth}"] = stats.get(f"skipped_depth{depth}", 0) + len(deferred)
+    return R[:nr].copy()
+
+
+def cone_rays_recursive(
+    rows: Sequence[Sequence[int]] | Any,
+    heavy: int = 40,
+    dd_max: int = 70,
+    max_depth: int = 2,
+    stats: dict[str, Any] | None = None,
+) -> Any:
+    """The extreme rays of the pointed cone ``{y : a.y <= 0 for every row a}`` (rank ``n``).
+
+    Parameters
+    ----------
+    rows : integer rows (``m x n``, rank ``n``)
+    heavy : a ray with more tight rows than this is deferred (expanded in Python, or never:
+        the ``n - 2`` heaviest are skipped)
+    dd_max : a deferred ray's sub-cone with more rows than this is expanded recursively (one
+        dimension lower) instead of by the double description
+    max_depth : recursion depth; at the last level every sub-cone takes the double description
+    stats : counters (``python_rays_depth<d>``: rays expanded in Python at depth d,
+        ``skipped_depth<d>``: rays never expanded)
+
+    Returns
+    -------
+    numpy.ndarray or None
+        The extreme rays as rows of primitive integers (int64, in the order found), or None
+        when the int64 bounds or the certificate of the first ray fail (use Normaliz).
+    """
+    A = np.ascontiguousarray(np.asarray(rows, dtype=np.int64))
+    if A.ndim != 2 or A.shape[0] < A.shape[1] or int(np.abs(A).max()) >= 2**20:
+        return None
+    start = _lp_start(A)
+    if start is None:
+        return None
+    return _recursive(A, start, dd_max, heavy, 0, max_depth, {} if stats is None else stats)

@@ -1,0 +1,142 @@
+"""The recursive adjacency decomposition of :mod:`polytopes.cone_recursive` against cddlib
+and Normaliz (random cones, the heptagon's and the octagon's integral tangent cones)."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from polytopes.cone_recursive import cone_rays_recursive
+from polytopes.orbit_cones import _primitive_int
+
+
+def _cdd_rays(A: np.ndarray) -> set[tuple[int, ...]]:
+    import cdd
+    import cdd.gmp
+
+    mat = cdd.gmp.matrix_from_array([[0, *(-int(a) for a in r)] for r in A], rep_type=cdd.RepType.INEQUALITY)
+    gen = cdd.gmp.copy_generators(cdd.gmp.polyhedron_from_matrix(mat))
+    assert not gen.lin_set
+    return {_primitive_int(r[1:]) for r in gen.array if r[0] == 0 and any(r[1:])}
+
+
+def _random_cone(rng: np.random.Generator) -> np.ndarray | None:
+    import flint
+
+    n = int(rng.integers(3, 7))
+    m = int(rng.integers(n + 1, 3 * n + 4))
+    A = np.vstack([rng.integers(-2, 3, size=(m, n)), -np.ones((1, n), dtype=np.int64)])
+    if flint.fmpz_mat(A.tolist()).rank() < n:
+        return None
+    return A
+
+
+def _as_set(R: np.ndarray) -> set[tuple[int, ...]]:
+    got = {tuple(r) for r in R.tolist()}
+    assert len(got) == len(R)  # no ray twice
+    return got
+
+
+def test_doc_cone() -> None:
+    R = cone_rays_recursive([(-1, 0, 0), (0, -1, 0), (0, 0, -1), (-1, -1, 1)])
+    assert sorted(map(tuple, R.tolist())) == [(0, 1, 0), (0, 1, 1), (1, 0, 0), (1, 0, 1)]
+
+
+@pytest.mark.parametrize("heavy", [1000, 2])
+def test_random_cones_equal_cddlib(heavy: int) -> None:
+    rng = np.random.default_rng(7)
+    tested = 0
+    while tested < 25:
+        A = _random_cone(rng)
+        if A is None:
+            continue
+        ref = _cdd_rays(A)
+        if not ref:
+            continue
+        stats: dict[str, int] = {}
+        R = cone_rays_recursive(A, heavy=heavy, max_depth=3, stats=stats)
+        assert R is not None
+        assert _as_set(R) == ref
+        if heavy == 2:  # every ray with more than 2 tight rows went through the recursion
+            assert sum(stats.values()) > 0 or all(int((A @ np.array(r) == 0).sum()) <= 2 for r in ref)
+        tested += 1
+
+
+def test_simplicial_cone() -> None:
+    A = -np.eye(5, dtype=np.int64)
+    assert _as_set(cone_rays_recursive(A)) == {tuple(int(i == j) for j in range(5)) for i in range(5)}
+
+
+def test_too_big_entries_give_none() -> None:
+    assert cone_rays_recursive([[-(2**21), 0], [0, -1]]) is None
+
+
+def _dissection_cones(config: str, k: int) -> list[tuple[int, np.ndarray]]:
+    """The tangent cones ``{d : a.d <= 0}`` at the integral k-dissection orbits of P_rel of
+    ``config`` with all cuts (as in ``benchmarks/bench_octagon.py --degrees``)."""
+    from geometry.named import by_name
+    from polytopes.orbit_bulk import prepare
+    from polytopes.orbit_cones import _tight
+    from tripoly.commands.polytope import build_polytope
+
+    P = build_polytope("P_rel", by_name(config), None, ["clique", "odd-cycle", "convex-polygon"])
+    n = P.ambient_dimension
+    S, G, _ = prepare(P.constraints, n)
+    diags = [tuple(int(t) for t in str(lab).strip("()").split(",")) for lab in P.labels]
+
+    def cross(e: tuple[int, ...], f: tuple[int, ...]) -> bool:
+        return e[0] < f[0] < e[1] < f[1] or f[0] < e[0] < f[1] < e[1]
+
+    reps = set()
+    for T in itertools.combinations(range(n), k):
+        if all(not cross(diags[i], diags[j]) for i, j in itertools.combinations(T, 2)):
+            reps.add(G.canonical(tuple(int(i in T) for i in range(n))))
+    out = []
+    for v in sorted(reps):
+        tight = _tight(S, 1, v)[0]
+        out.append((len(tight), np.array([S.ineq[i][0] for i in tight], dtype=np.int64)))
+    return sorted(out, key=lambda x: x[0])
+
+
+def _normaliz_rays(A: np.ndarray) -> set[tuple[int, ...]]:
+    from polytopes.normaliz import run_normaliz
+
+    rows = [[0, *(int(a) for a in r)] for r in A]  # a.d <= 0 as -a.d >= 0
+    out = run_normaliz("cone", rows, set(), A.shape[1])
+    return {_primitive_int(r[:-1]) for r in out["ext"]}
+
+
+def test_heptagon_integral_cones() -> None:
+    from polytopes.orbit_cones import normaliz_available
+
+    for t, A in _dissection_cones("convex:7", 4):
+        R = cone_rays_recursive(A, heavy=60)
+        assert R is not None
+        got = _as_set(R)
+        if t == 80:
+            assert len(got) == 2197
+        ref = _normaliz_rays(A) if normaliz_available() else _cdd_rays(A)
+        assert got == ref
+        # a forced recursion (every ray with more than 25 tight rows) finds the same rays
+        assert _as_set(cone_rays_recursive(A, heavy=25, max_depth=2)) == got
+
+
+@pytest.mark.slow
+def test_octagon_3_dissection_cones() -> None:
+    from polytopes.orbit_cones import normaliz_available
+
+    if not normaliz_available():
+        pytest.skip("Normaliz is not installed")
+    cones = _dissection_cones("convex:8", 3)
+    sizes = []
+    for t, A in cones:
+        if t not in (63, 89):
+            continue
+        R = cone_rays_recursive(A, heavy=60)
+        assert R is not None
+        got = _as_set(R)
+        assert got == _normaliz_rays(A)
+        sizes.append((t, len(got)))
+    assert (89, 22073) in sizes
