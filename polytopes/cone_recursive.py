@@ -578,7 +578,7 @@ def _recursive(
             i += 1
             continue
         else:
-            if len(deferred) <= n - 2 and seeded:
+            if not deferred or (len(deferred) <= n - 2 and seeded):
                 break
             deferred.sort()
             _, j = deferred.pop(0)
@@ -589,6 +589,7 @@ def _recursive(
         R, P, table, nr, st = _add(A, amax1, R, P, table, nr, j, s, k, D)
         if st != 0:
             return None
+        seeded = True
     stats[f"skipped_depth{depth}"] = stats.get(f"skipped_depth{depth}", 0) + len(deferred)
     return R[:nr].copy()
 

@@ -103,7 +103,7 @@ def _dissection_cones(config: str, k: int) -> list[tuple[int, np.ndarray]]:
 def _normaliz_rays(A: np.ndarray) -> set[tuple[int, ...]]:
     from polytopes.normaliz import run_normaliz
 
-    rows = [[0, *(int(a) for a in r)] for r in A]  # a.d <= 0 as -a.d >= 0
+    rows = [[0, *(-int(a) for a in r)] for r in A]  # a.d <= 0 as 0 - a.d >= 0
     out = run_normaliz("cone", rows, set(), A.shape[1])
     return {_primitive_int(r[:-1]) for r in out["ext"]}
 
