@@ -412,7 +412,9 @@ def _lp_start(A: Any, seed: int = 12345) -> Any:
 
     m, n = A.shape
     rng = np.random.default_rng(seed)
-    c = rng.integers(1, 1000, size=n).astype(float)
+    # minimise a.y for a random row a (plus a small random tilt): the optimum is slack at
+    # that row, which steers away from the most degenerate rays (tight at nearly every row)
+    c = A[int(rng.integers(m))].astype(float) + 1e-3 * rng.random(n)
     f = -A.sum(axis=0).astype(float)
     res = linprog(
         c,
@@ -623,7 +625,11 @@ def cone_rays_recursive(
     A = np.ascontiguousarray(np.asarray(rows, dtype=np.int64))
     if A.ndim != 2 or A.shape[0] < A.shape[1] or int(np.abs(A).max()) >= 2**20:
         return None
-    start = _lp_start(A)
+    start = None
+    for seed in range(8):  # the certified LP ray with the fewest tight rows
+        r = _lp_start(A, seed)
+        if r is not None and (start is None or (A @ r == 0).sum() < (A @ start == 0).sum()):
+            start = r
     if start is None:
         return None
     return _recursive(A, start, dd_max, heavy, 0, max_depth, {} if stats is None else stats)
