@@ -16,9 +16,15 @@ coordinate where ``r_k != 0``, ``C_r ∩ {y_k = 0}`` is a pointed cone of dimens
 rays ``d`` gives the neighbour ``r' = c d + e r`` with ``e / c = max_j (a_j.d) / (-a_j.r)``
 over the rows with ``a_j.r < 0`` (the exact minimum-ratio step along the 2-face
 ``span(r, d) ∩ C``, by integer cross-multiplication).  Rays are primitive integer vectors,
-kept in an open-addressing hash table.  A ray whose sub-cone has more than ``heavy`` rows
-is handled the same way one dimension lower (its first sub-ray is the edge back to the ray
-it was found from, so no LP is needed below the top), down to ``max_depth``.
+kept in an open-addressing hash table.  A ray with more than ``heavy`` tight rows is
+deferred; at the end the lightest deferred rays are expanded in Python (the double
+description, or the same search one dimension lower when the sub-cone has more than
+``dd_max`` rows; its first sub-ray is the edge back to the ray it was found from) until at
+most ``n - 2`` remain, which are never expanded (Balinski: the graph of the
+``(n - 1)``-polytope ``Q`` stays connected without them).  The most degenerate rays (the
+89-row octagon cone has four rays tight at 88 rows, each adjacent to every other ray) are
+so never expanded.  The first ray is the LP optimum of ``a.y`` for a random row ``a``
+(slack at that row, so rarely one of those degenerate rays).
 
 Exactness: integers only.  The kernel checks the size of every product before the step
 (``2 amax1^2 max|r| max|d| < 2^62``, ``amax1`` the largest row 1-norm) and returns a
