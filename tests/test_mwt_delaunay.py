@@ -72,18 +72,3 @@ def test_numpy_path_gives_the_same_structure(monkeypatch: pytest.MonkeyPatch) ->
         for f in ("tri", "nbr", "edges", "edge_keys", "vt_ptr", "vt_tri"):
             assert np.array_equal(getattr(Dk, f), getattr(Dn, f)), f
         assert Dk.edges.dtype == Dn.edges.dtype == np.intp
-
-
-def test_background_triangle_gives_the_same_triangulation() -> None:
-    from formulations.mwt import delaunay as dm
-    from formulations.mwt.candidates import hull_polygon
-
-    rng = np.random.default_rng(11)
-    P = np.unique(rng.integers(0, 2**27, size=(30_000, 2)), axis=0).astype(np.int64)
-    Pf = P.astype(float)
-    H = hull_polygon(P, Pf)
-    want = dm.delaunay(P, Pf, H)
-    assert dm.delaunay_async(Pf) is None  # below ASYNC_MIN: the caller runs delaunay()
-    got = dm.PendingDelaunay(Pf).result(P, H)
-    for name in ("tri", "nbr", "edges", "edge_keys", "vt_ptr", "vt_tri"):
-        assert np.array_equal(getattr(got, name), getattr(want, name)), name

@@ -37,15 +37,7 @@ from formulations.mwt.exact import orient
 from formulations.mwt.numba_support import njit, prange
 from geometry.errors import NotInGeneralPosition, SolverFailed
 
-__all__ = [
-    "HAVE_TRIANGLE",
-    "DelaunayData",
-    "PendingDelaunay",
-    "delaunay",
-    "delaunay_async",
-    "delaunay_data",
-    "qhull_delaunay",
-]
+__all__ = ["HAVE_TRIANGLE", "DelaunayData", "delaunay", "delaunay_data", "qhull_delaunay"]
 
 try:  # pragma: no cover - exercised by the environment
     import triangle as _triangle
@@ -257,54 +249,3 @@ def _neighbours_ok(tri: np.ndarray, nbr: np.ndarray) -> bool:
         if not ok.all():
             return False
     return True
-
-
-ASYNC_MIN = 1 << 17
-"""From this many points on, :func:`delaunay_async` runs Triangle in a background thread."""
-
-
-class PendingDelaunay:
-    """Triangle's Delaunay triangulation computed in a background thread while the pipeline
-    goes on (:func:`delaunay_async`); :meth:`result` waits for it and turns it into the
-    verified :class:`DelaunayData`, exactly as :func:`delaunay` does.
-
-    Triangle's C code releases the GIL, so at 10^6 points its ~1.5 s of CPU run beside the
-    single-threaded hull and grid stage and the first kernels of the diamond stage.  Its
-    working memory (~0.3 GB at 10^6 points) is freed when it returns, before the stages
-    with the pipeline's peak memory.
-    """
-
-    def __init__(self, Pf: np.ndarray) -> None:
-        import threading
-
-        self._out: dict[str, np.ndarray] | None = None
-        self._err: BaseException | None = None
-        pts = np.ascontiguousarray(Pf, dtype=float)
-
-        def run() -> None:
-            try:
-                out = _triangle.triangulate({"vertices": pts}, "QznN")
-                self._out = {"triangles": out.pop("triangles"), "neighbors": out.pop("neighbors")}
-            except BaseException as err:  # pragma: no cover - re-raised in result()
-                self._err = err
-
-        self._thread = threading.Thread(target=run, name="tripoly-triangle", daemon=True)
-        self._thread.start()
-
-    def result(self, P: np.ndarray, hull: np.ndarray) -> DelaunayData:
-        """Wait for Triangle and verify its triangulation (:func:`delaunay_data`)."""
-        self._thread.join()
-        if self._err is not None:
-            raise self._err
-        out, self._out = self._out, None
-        assert out is not None
-        return delaunay_data(P, out["triangles"], out["neighbors"], hull, "Triangle's")
-
-
-def delaunay_async(Pf: np.ndarray) -> PendingDelaunay | None:
-    """Start Triangle on the points ``Pf`` in a background thread (:class:`PendingDelaunay`),
-    or ``None`` below :data:`ASYNC_MIN` points or without the ``triangle`` package (then
-    the caller runs :func:`delaunay`)."""
-    if not HAVE_TRIANGLE or Pf.shape[0] < ASYNC_MIN:
-        return None
-    return PendingDelaunay(Pf)

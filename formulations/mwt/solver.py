@@ -67,7 +67,7 @@ import numpy as np
 from formulations.mwt import kernels_faces
 from formulations.mwt.candidates import diamond_candidates, hull_polygon
 from formulations.mwt.conventions import GAP_RTOL, sorted_triangle_array, sorted_triangles
-from formulations.mwt.delaunay import delaunay, delaunay_async
+from formulations.mwt.delaunay import delaunay
 from formulations.mwt.dp import triangulate_polygons_csr
 from formulations.mwt.exact import reduced_array, reduced_points, sqdist
 from formulations.mwt.faces import Faces, build_faces
@@ -430,12 +430,9 @@ def _pipeline(
     P = P[perm]
     n = P.shape[0]
     Pf = P.astype(float)
-    prepass = "diamond" in heur and "lmt" in heur
-    # Triangle in a background thread (it releases the GIL) beside the hull, the grid and
-    # the diamond stage; needed only after the LMT pre-pass
-    pending = delaunay_async(Pf) if prepass else None
     H = hull_polygon(P, Pf)
     grid = Grid(P)
+    prepass = "diamond" in heur and "lmt" in heur
     D = None if prepass else delaunay(P, Pf, H)  # after the LMT pre-pass (memory)
     t = tick("hull_grid" if prepass else "hull_delaunay_grid", t)
     pre_killed = 0
@@ -456,7 +453,7 @@ def _pipeline(
                 del keep, got
             keys = edges[:, 0].astype(np.int64) * n + edges[:, 1]
             t = tick("lmt_prepass", t)
-            D = pending.result(P, H) if pending is not None else delaunay(P, Pf, H)
+            D = delaunay(P, Pf, H)
             t = tick("delaunay", t)
     else:
         if n > 2000:
