@@ -153,6 +153,19 @@ def _add(A, amax1, R, P, table, nr, i, s, k, D):  # type: ignore[no-untyped-def]
     return R, P, table, nr, 0
 
 
+@njit(cache=True, inline="always")
+def _certified(A, basis, R0, n):  # type: ignore[no-untyped-def]
+    # B r_k = -c_k e_k with c_k > 0 for every k: the rows R0 are the simplicial cone's rays
+    for k in range(n):
+        for i in range(n):
+            t = 0
+            for j in range(n):
+                t += A[basis[i], j] * R0[k, j]
+            if (i == k and t >= 0) or (i != k and t != 0):
+                return False
+    return True
+
+
 @njit(cache=True)
 def _simplicial_fast(A, n):  # type: ignore[no-untyped-def]
     """:func:`polytopes.orbit_kernels.simplicial_start` (the same basis and rays) with the
@@ -263,14 +276,7 @@ def _simplicial_fast(A, n):  # type: ignore[no-untyped-def]
             if abs(R0[k, i]) * amax1 >= 2**62 // max(1, amax1):
                 return basis, R0, 2
     # the certificate: B r_k = -c_k e_k, c_k > 0 (|B r_k| <= amax1 max|r_k|, checked above)
-    for k in range(n):
-        for i in range(n):
-            t = 0
-            for j in range(n):
-                t += A[basis[i], j] * R0[k, j]
-            if (i == k and t >= 0) or (i != k and t != 0):
-                return basis, R0, 2
-    return basis, R0, 0
+    return basis, R0, 0 if _certified(A, basis, R0, n) else 2
 
 
 @njit(cache=True)
@@ -339,14 +345,7 @@ def _simplicial_float(A, n):  # type: ignore[no-untyped-def]
         for i in range(n):
             R0[k, i] //= g
     # the exact certificate (|B r_k| <= amax1 2^40 < 2^61)
-    for k in range(n):
-        for i in range(n):
-            t = 0
-            for j in range(n):
-                t += A[basis[i], j] * R0[k, j]
-            if (i == k and t >= 0) or (i != k and t != 0):
-                return basis, R0, 2
-    return basis, R0, 0
+    return basis, R0, 0 if _certified(A, basis, R0, n) else 2
 
 
 @njit(cache=True)
