@@ -28,6 +28,7 @@ import numpy as np
 from formulations.mwt import kernels
 from formulations.mwt.exact import orient, sqdist
 from formulations.mwt.grid import Grid, ragged_arange
+from formulations.mwt.numba_support import trim_heap
 from geometry.errors import SolverFailed
 
 __all__ = ["LMT_TILES", "candidate_triangles", "lmt_prepass"]
@@ -283,6 +284,7 @@ def lmt_prepass(
         return (kept, None) if keep_triangles else kept
     del keys
     ts = _grid_triangles(kernels.triangles_signed, P, grid, edges64, np.ones(m, dtype=bool))
+    trim_heap()  # the freed block outputs (as many bytes as ``ts``) stay resident otherwise
     start, inc = _signed_side_lists(ts, m)
     al = np.ones(m, dtype=bool)
     tri_alive = np.ones(ts.shape[0], dtype=bool)
