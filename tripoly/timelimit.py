@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from polytopes.lrs import EnumerationTimeout
+from geometry.errors import EnumerationTimeout
 
 #: Raised when the limit is reached (the class that :func:`run_limited` raises).
 TimeLimitReached = EnumerationTimeout
@@ -66,7 +66,6 @@ def run_limited(work: Any, seconds: float) -> Any:
     import signal
 
     from geometry.errors import SolverFailed, TripolyError
-    from polytopes.lrs import EnumerationTimeout
 
     ctx = mp.get_context("fork")
     recv, send = ctx.Pipe(duplex=False)
