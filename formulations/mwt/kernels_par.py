@@ -36,10 +36,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from formulations.mwt.kernels_lmt import _empty
 from formulations.mwt.numba_support import _orient, _sqd, csr_fill, njit, prange, sort_csr_row
 
 __all__ = [
     "lmt_tiles",
+    "lmt_tiles_lazy",
     "nearest_incident",
     "neighbours_consistent",
     "polygon_dp",
@@ -250,6 +252,222 @@ def lmt_tiles(P, edges, ts, tri_alive, start, inc, al, is_hull, blocks):  # type
     work = np.sort(work)
     _lmt_range(P, edges, ts, tri_alive, start, inc, al, is_hull, 0, m, work)
     return total
+
+
+# ------------------------------------------------------------------------------ lazy
+_TESTED = np.int32(-(2**31))  # the sign bit of ts[t, 0]: the triangle was tested empty
+_IDS = np.int32(2**31 - 1)
+
+
+@njit(cache=True, inline="always")
+def _third_m(edges, ts, x):  # type: ignore[no-untyped-def]
+    # :func:`_third` with the tested bit masked
+    t = x // 3
+    y = ts[t, (x - 3 * t + 2) % 3] & _IDS
+    return edges[y >> 1, y & 1]
+
+
+@njit(cache=True, inline="always")
+def _is_empty(P, Pc, edges, ts, t, cell_ptr, cell_pts, cx, cy, gy):  # type: ignore[no-untyped-def]
+    # the exact (closed) emptiness of triangle t, memoised in its tested bit
+    x0 = ts[t, 0]
+    if x0 < 0:
+        return True
+    x1 = ts[t, 1]
+    x2 = ts[t, 2]
+    a = edges[x0 >> 1, x0 & 1]
+    b = edges[x1 >> 1, x1 & 1]
+    c = edges[x2 >> 1, x2 & 1]
+    if _empty(P, Pc, a, b, c, cell_ptr, cell_pts, cx, cy, gy):
+        ts[t, 0] = x0 | _TESTED  # every writer writes this value
+        return True
+    return False
+
+
+@njit(cache=True)
+def _supported_lazy(P, Pc, edges, ts, tri_alive, start, inc, e, cell_ptr, cell_pts, cx, cy, gy):  # type: ignore[no-untyped-def]
+    # some pair of live *empty* triangles at the two sides of e is locally minimal; the
+    # emptiness of a triangle is tested only once it is in a locally minimal pair, and a
+    # triangle found non-empty dies (it was never read as support: nothing to push)
+    p, q = edges[e, 0], edges[e, 1]
+    for i in range(start[2 * e], start[2 * e + 1]):
+        ti = inc[i] // 3
+        if not tri_alive[ti]:
+            continue
+        rL = _third_m(edges, ts, inc[i])
+        ok_l = ts[ti, 0] < 0
+        for j in range(start[2 * e + 1], start[2 * e + 2]):
+            tj = inc[j] // 3
+            if not tri_alive[tj]:
+                continue
+            rR = _third_m(edges, ts, inc[j])
+            o1 = _orient(P, rL, rR, p)
+            o2 = _orient(P, rL, rR, q)
+            if o1 * o2 < 0 and _sqd(P, rL, rR) < _sqd(P, p, q):
+                continue
+            if not ok_l:
+                if not _is_empty(P, Pc, edges, ts, ti, cell_ptr, cell_pts, cx, cy, gy):
+                    tri_alive[ti] = False
+                    break
+                ok_l = True
+            if _is_empty(P, Pc, edges, ts, tj, cell_ptr, cell_pts, cx, cy, gy):
+                return True
+            tri_alive[tj] = False
+    return False
+
+
+@njit(cache=True)
+def _lmt_range_lazy(
+    P, Pc, edges, ts, tri_alive, start, inc, al, is_hull, e0, e1, work, cell_ptr, cell_pts, cx, cy, gy
+):  # type: ignore[no-untyped-def]
+    # :func:`_lmt_range` with :func:`_supported_lazy` (the tested bit masked)
+    size = e1 - e0
+    est = np.empty(size, dtype=np.int32)
+    einq = np.zeros(size, dtype=np.bool_)
+    ne = 0
+    for x in range(work.shape[0] - 1, -1, -1):
+        e = work[x]
+        if al[e] and not is_hull[e] and not einq[e - e0]:
+            est[ne] = e
+            einq[e - e0] = True
+            ne += 1
+    border = np.empty(64, dtype=np.int32)
+    nb = 0
+    while ne > 0:
+        ne -= 1
+        e = est[ne]
+        einq[e - e0] = False
+        if not al[e] or _supported_lazy(
+            P, Pc, edges, ts, tri_alive, start, inc, e, cell_ptr, cell_pts, cx, cy, gy
+        ):
+            continue
+        al[e] = False
+        for i in range(start[2 * e], start[2 * e + 2]):
+            t = inc[i] // 3
+            if not tri_alive[t]:
+                continue
+            tri_alive[t] = False
+            for k in range(3):
+                f = (ts[t, k] & _IDS) >> 1
+                if not al[f] or is_hull[f]:
+                    continue
+                if e0 <= f < e1:
+                    if not einq[f - e0]:
+                        est[ne] = f
+                        einq[f - e0] = True
+                        ne += 1
+                else:
+                    if nb == border.shape[0]:
+                        grown = np.empty(2 * nb, dtype=np.int32)
+                        grown[:nb] = border
+                        border = grown
+                    border[nb] = f
+                    nb += 1
+    return border[:nb].copy()
+
+
+@njit(cache=True)
+def _longest_first(P, edges, e0, e1):  # type: ignore[no-untyped-def]
+    # the edges [e0, e1) about longest first: a counting sort on 256 levels of the length
+    # relative to the longest (any order gives the same fixpoint; this one tests fewest)
+    size = e1 - e0
+    L = np.empty(size, dtype=np.float64)
+    top = 1.0
+    for e in range(e0, e1):
+        v = np.sqrt(float(_sqd(P, edges[e, 0], edges[e, 1])))
+        L[e - e0] = v
+        if v > top:
+            top = v
+    key = np.empty(size, dtype=np.int32)
+    cnt = np.zeros(257, dtype=np.int64)
+    for x in range(size):
+        k = min(255, int((1.0 - L[x] / top) * 256.0))
+        key[x] = k
+        cnt[k + 1] += 1
+    for k in range(256):
+        cnt[k + 1] += cnt[k]
+    out = np.empty(size, dtype=np.int32)
+    for x in range(size):
+        k = key[x]
+        out[cnt[k]] = e0 + x
+        cnt[k] += 1
+    return out
+
+
+@njit(cache=True, parallel=True)
+def lmt_tiles_lazy(
+    P, edges, ts, tri_alive, start, inc, al, is_hull, blocks, Pc, cell_ptr, cell_pts, cx, cy, gy
+):  # type: ignore[no-untyped-def]
+    """:func:`lmt_tiles` on a superset ``ts`` of the empty triangles (the closed ones of
+    ``triangles_signed(..., lazy=True)``) with *lazy emptiness*: a triangle's exact
+    emptiness (:func:`~formulations.mwt.kernels_lmt._empty`, on the grid ``Pc, cell_ptr,
+    cell_pts, cx, cy, gy`` of :func:`formulations.mwt.lmt._grid_triangles`) is tested only
+    when it is in a locally minimal pair that would support an edge, memoised in the sign
+    bit of ``ts[t, 0]`` (written by every thread with the same value, the other bits never
+    change); a non-empty triangle dies.  Each tile examines its edges about longest first
+    (:func:`_longest_first`: their deaths remove the pairs of most triangles before those
+    are tested).  At the end the live triangles not tested yet are tested (in parallel), so
+    ``tri_alive`` and ``al`` are exactly those of :func:`lmt_tiles` on the empty triangles
+    (a non-empty triangle is dead from the start there, and here it never supported an
+    edge: every death is a death of that fixpoint, and every live edge has an empty locally
+    minimal pair); the tested bits are cleared again.  Returns the number of tests.
+    """
+    m = edges.shape[0]
+    T = ts.shape[0]
+    for t in prange(T):
+        if tri_alive[t] and not (al[ts[t, 0] >> 1] and al[ts[t, 1] >> 1] and al[ts[t, 2] >> 1]):
+            tri_alive[t] = False
+    nblk = max(1, min(blocks, m))
+    borders = [np.empty(0, dtype=np.int32)] * nblk
+    for b in prange(nblk):
+        e0 = b * m // nblk
+        e1 = (b + 1) * m // nblk
+        borders[b] = _lmt_range_lazy(
+            P,
+            Pc,
+            edges,
+            ts,
+            tri_alive,
+            start,
+            inc,
+            al,
+            is_hull,
+            e0,
+            e1,
+            _longest_first(P, edges, e0, e1),
+            cell_ptr,
+            cell_pts,
+            cx,
+            cy,
+            gy,
+        )
+    total = 0
+    for b in range(nblk):
+        total += borders[b].shape[0]
+    work = np.empty(total, dtype=np.int32)
+    k = 0
+    for b in range(nblk):
+        nb = borders[b].shape[0]
+        work[k : k + nb] = borders[b]
+        k += nb
+    work = np.sort(work)
+    _lmt_range_lazy(
+        P, Pc, edges, ts, tri_alive, start, inc, al, is_hull, 0, m, work, cell_ptr, cell_pts, cx, cy, gy
+    )
+    tested = np.zeros(nblk, dtype=np.int64)
+    for b in prange(nblk):
+        c = 0
+        for t in range(b * T // nblk, (b + 1) * T // nblk):
+            if ts[t, 0] < 0:
+                c += 1
+                ts[t, 0] &= _IDS
+            elif tri_alive[t]:
+                c += 1
+                if not _is_empty(P, Pc, edges, ts, t, cell_ptr, cell_pts, cx, cy, gy):
+                    tri_alive[t] = False
+                ts[t, 0] &= _IDS
+        tested[b] = c
+    return tested.sum()
 
 
 @njit(cache=True, parallel=True)
