@@ -60,42 +60,6 @@ def _empty(P, Pc, a, b, c, cell_ptr, cell_pts, cx, cy, gy):  # type: ignore[no-u
     return True
 
 
-@njit(cache=True, inline="always")
-def _cell_hit(P, Pc, a, b, c, ci, cell_ptr, cell_pts):  # type: ignore[no-untyped-def]
-    # some point of grid cell ``ci`` (not a vertex) lies in the closed ccw triangle a b c
-    ax, ay = P[a, 0], P[a, 1]
-    bx, by = P[b, 0], P[b, 1]
-    qx, qy = P[c, 0], P[c, 1]
-    hit = False
-    for s in range(cell_ptr[ci], cell_ptr[ci + 1]):
-        zx = Pc[s, 0]
-        zy = Pc[s, 1]
-        z = cell_pts[s]
-        o1 = (bx - ax) * (zy - ay) - (by - ay) * (zx - ax)
-        o2 = (qx - bx) * (zy - by) - (qy - by) * (zx - bx)
-        o3 = (ax - qx) * (zy - qy) - (ay - qy) * (zx - qx)
-        hit |= (o1 >= 0) & (o2 >= 0) & (o3 >= 0) & (z != a) & (z != b) & (z != c)
-    return hit
-
-
-@njit(cache=True)
-def _maybe_empty(P, Pc, a, b, c, cell_ptr, cell_pts, cx, cy, gy):  # type: ignore[no-untyped-def]
-    # the partial scan of the lazy enumeration: no point of the cells of the three
-    # vertices and of the mean cell lies in the closed ccw triangle a b c (False: the
-    # triangle is not empty; True: it may be, :func:`_empty` decides later)
-    ca = cx[a] * gy + cy[a]
-    cb = cx[b] * gy + cy[b]
-    cc = cx[c] * gy + cy[c]
-    cm = ((cx[a] + cx[b] + cx[c]) // 3) * gy + (cy[a] + cy[b] + cy[c]) // 3
-    if _cell_hit(P, Pc, a, b, c, ca, cell_ptr, cell_pts):
-        return False
-    if cb != ca and _cell_hit(P, Pc, a, b, c, cb, cell_ptr, cell_pts):
-        return False
-    if cc != ca and cc != cb and _cell_hit(P, Pc, a, b, c, cc, cell_ptr, cell_pts):
-        return False
-    return cm in (ca, cb, cc) or not _cell_hit(P, Pc, a, b, c, cm, cell_ptr, cell_pts)
-
-
 @njit(cache=True)
 def triangles(P, Pc, edges, alive, cell_ptr, cell_pts, cx, cy, gy, parallel=False):  # type: ignore[no-untyped-def]
     """Empty counter-clockwise triangles whose three edges are alive candidates.
@@ -126,11 +90,9 @@ def unpack_signed(edges, ts):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True)
-def triangles_signed(P, Pc, edges, alive, cell_ptr, cell_pts, cx, cy, gy, parallel=False, lazy=False):  # type: ignore[no-untyped-def]
+def triangles_signed(P, Pc, edges, alive, cell_ptr, cell_pts, cx, cy, gy, parallel=False):  # type: ignore[no-untyped-def]
     """The triangles of :func:`triangles` as signed edge ids ``(T, 3)`` int32 (module
-    docstring; needs ``2 m + 1 < 2^31``).  With ``lazy`` the closed triangles that the
-    partial scan :func:`_maybe_empty` does not reject (a superset of the empty ones, in the
-    same order; for :func:`formulations.mwt.kernels_par.lmt_tiles_lazy`)."""
+    docstring; needs ``2 m + 1 < 2^31``)."""
     n = P.shape[0]
     m = edges.shape[0]
     ptr = np.zeros(n + 1, dtype=np.int64)
@@ -149,12 +111,12 @@ def triangles_signed(P, Pc, edges, alive, cell_ptr, cell_pts, cx, cy, gy, parall
             eid[fill[u]] = e
             fill[u] += 1
     if parallel:
-        return _triangles_blocks(P, Pc, ptr, nb, eid, cell_ptr, cell_pts, cx, cy, gy, lazy)
-    return _triangles_range(P, Pc, ptr, nb, eid, 0, n, 2 * m + 16, cell_ptr, cell_pts, cx, cy, gy, lazy)
+        return _triangles_blocks(P, Pc, ptr, nb, eid, cell_ptr, cell_pts, cx, cy, gy)
+    return _triangles_range(P, Pc, ptr, nb, eid, 0, n, 2 * m + 16, cell_ptr, cell_pts, cx, cy, gy)
 
 
 @njit(cache=True, parallel=True)
-def _triangles_blocks(P, Pc, ptr, nb, eid, cell_ptr, cell_pts, cx, cy, gy, lazy):  # type: ignore[no-untyped-def]
+def _triangles_blocks(P, Pc, ptr, nb, eid, cell_ptr, cell_pts, cx, cy, gy):  # type: ignore[no-untyped-def]
     """:func:`_triangles_range` over blocks of apexes in parallel, concatenated in order
     (the same triangles in the same order as the serial loop)."""
     n = P.shape[0]
@@ -166,7 +128,7 @@ def _triangles_blocks(P, Pc, ptr, nb, eid, cell_ptr, cell_pts, cx, cy, gy, lazy)
         p0 = bi * blk
         p1 = min(n, p0 + blk)
         cap = 3 * (ptr[p1] - ptr[p0]) + 16  # 2.6 triangles an edge at 10^6 uniform points
-        t = _triangles_range(P, Pc, ptr, nb, eid, p0, p1, cap, cell_ptr, cell_pts, cx, cy, gy, lazy)
+        t = _triangles_range(P, Pc, ptr, nb, eid, p0, p1, cap, cell_ptr, cell_pts, cx, cy, gy)
         parts[bi] = t
         counts[bi + 1] = t.shape[0]
     for i in range(nblk):
@@ -180,10 +142,9 @@ def _triangles_blocks(P, Pc, ptr, nb, eid, cell_ptr, cell_pts, cx, cy, gy, lazy)
 
 
 @njit(cache=True)
-def _triangles_range(P, Pc, ptr, nb, eid, p_lo, p_hi, cap, cell_ptr, cell_pts, cx, cy, gy, lazy):  # type: ignore[no-untyped-def]
+def _triangles_range(P, Pc, ptr, nb, eid, p_lo, p_hi, cap, cell_ptr, cell_pts, cx, cy, gy):  # type: ignore[no-untyped-def]
     """The signed triangles found from the apexes ``p`` in ``[p_lo, p_hi)`` (``p`` is the
-    smallest vertex: the neighbours ``nb`` are the larger endpoints); with ``lazy`` those
-    not rejected by the partial scan."""
+    smallest vertex: the neighbours ``nb`` are the larger endpoints)."""
     ts = np.empty((cap, 3), dtype=np.int32)
     k = 0
     for p in range(p_lo, p_hi):
@@ -212,10 +173,7 @@ def _triangles_range(P, Pc, ptr, nb, eid, p_lo, p_hi, cap, cell_ptr, cell_pts, c
                 else:  # p -> r -> q: pr forward, rq backward, qp backward
                     t0, t1, t2 = p, r, q
                     f0, f1, f2 = 2 * eid[b], 2 * e_qr + 1, 2 * eid[a] + 1
-                if lazy:
-                    if not _maybe_empty(P, Pc, t0, t1, t2, cell_ptr, cell_pts, cx, cy, gy):
-                        continue
-                elif not _empty(P, Pc, t0, t1, t2, cell_ptr, cell_pts, cx, cy, gy):
+                if not _empty(P, Pc, t0, t1, t2, cell_ptr, cell_pts, cx, cy, gy):
                     continue
                 if k >= ts.shape[0]:
                     ts = _grow2(ts, k + 1)

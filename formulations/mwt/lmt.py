@@ -28,7 +28,6 @@ import numpy as np
 from formulations.mwt import kernels
 from formulations.mwt.exact import orient, sqdist
 from formulations.mwt.grid import Grid, ragged_arange
-from formulations.mwt.kernels_par import lmt_tiles_lazy
 from formulations.mwt.numba_support import trim_heap
 from geometry.errors import SolverFailed
 
@@ -217,27 +216,24 @@ def _lm_chunk(P, edges, tri, t, slot, startk, nR, row, off):
 
 
 def _grid_triangles(
-    kernel: Callable[..., Any],
-    P: np.ndarray,
-    grid: Grid,
-    edges64: np.ndarray,
-    alive: np.ndarray,
-    lazy: bool = False,
+    kernel: Callable[..., Any], P: np.ndarray, grid: Grid, edges64: np.ndarray, alive: np.ndarray
 ) -> Any:
     """The empty candidate triangles over the ``alive`` edges by ``kernel``
     (:func:`formulations.mwt.kernels_lmt.triangles` as vertex triples and edge ids, or
     :func:`~formulations.mwt.kernels_lmt.triangles_signed` as signed edge ids), compiled,
-    in parallel, on the points' grid; with ``lazy`` (signed only) the closed triangles the
-    partial scan does not reject, for :func:`~formulations.mwt.kernels_par.lmt_tiles_lazy`."""
-    args = _grid_args(P, grid)
-    if lazy:
-        return kernel(P, args[0], edges64, alive, *args[1:], True, True)
-    return kernel(P, args[0], edges64, alive, *args[1:], True)
-
-
-def _grid_args(P: np.ndarray, grid: Grid) -> tuple[Any, ...]:
-    """The grid arguments ``Pc, cell_ptr, cell_pts, cx, cy, gy`` of the emptiness scans."""
-    return (P[grid.cell_pts], grid.cell_ptr, grid.cell_pts.astype(np.int64), grid.cx, grid.cy, grid.gy)
+    in parallel, on the points' grid."""
+    return kernel(
+        P,
+        P[grid.cell_pts],
+        edges64,
+        alive,
+        grid.cell_ptr,
+        grid.cell_pts.astype(np.int64),
+        grid.cx,
+        grid.cy,
+        grid.gy,
+        True,
+    )
 
 
 LMT_TILES = 64
@@ -287,15 +283,14 @@ def lmt_prepass(
         kept = ~_lmt_fixpoint(edges, tri, te, tri_alive, pairs, ones, is_hull, m, "edge")
         return (kept, None) if keep_triangles else kept
     del keys
-    ts = _grid_triangles(kernels.triangles_signed, P, grid, edges64, np.ones(m, dtype=bool), lazy=True)
+    ts = _grid_triangles(kernels.triangles_signed, P, grid, edges64, np.ones(m, dtype=bool))
     trim_heap()  # the freed block outputs (as many bytes as ``ts``) stay resident otherwise
     start, inc = _signed_side_lists(ts, m)
     al = np.ones(m, dtype=bool)
     tri_alive = np.ones(ts.shape[0], dtype=bool)
-    # the worklist in spatial tiles on all threads, then serially across their borders,
-    # testing emptiness lazily (kernels_par.lmt_tiles_lazy: the same fixpoint as
-    # lmt_fixpoint on the empty triangles for any thread count)
-    lmt_tiles_lazy(P, edges64, ts, tri_alive, start, inc, al, is_hull, LMT_TILES, *_grid_args(P, grid))
+    # the worklist in spatial tiles on all threads, then serially across their borders
+    # (kernels_par.lmt_tiles: the same fixpoint as lmt_fixpoint for any thread count)
+    kernels.lmt_tiles(P, edges64, ts, tri_alive, start, inc, al, is_hull, LMT_TILES)
     if not keep_triangles:
         return al
     del start, inc
