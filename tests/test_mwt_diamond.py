@@ -172,10 +172,15 @@ def test_sorted_exact_step_kills_what_the_csr_step_kills(n: int, bound: int) -> 
     for th in (1, 2):
         kernels.set_threads(th)
         assert np.array_equal(dead_sorted(P, E, P.shape[0], TAN_NUM, TAN_DEN), ref)
+        # the int32 rows of mutual_pairs, as diamond_candidates passes them
+        E32 = E.astype(np.int32)
+        assert np.array_equal(dead_sorted(P, E32, P.shape[0], TAN_NUM, TAN_DEN), ref)
     kernels.set_threads(None)
 
 
 def test_mutual_pairs_against_sorting() -> None:
+    from formulations.mwt.kernels_diamond_exact import directed_csr
+
     rng = np.random.default_rng(4)
     n = 500
     a = rng.integers(0, n, size=6000)
@@ -184,17 +189,22 @@ def test_mutual_pairs_against_sorting() -> None:
     D = D[rng.permutation(D.shape[0])]
     src, dst = D[:, 0].astype(np.int32), D[:, 1].astype(np.int32)
     mp: Any = kernels.mutual_pairs
+    dcsr: Any = directed_csr
+    keys = np.sort(np.minimum(src, dst).astype(np.int64) * n + np.maximum(src, dst))
+    u, c = np.unique(keys, return_counts=True)
+    ref = u[c == 2]
     for th in (1, 2):
         kernels.set_threads(th)
-        E, K, ok = mp(src, dst, n)
-        assert np.array_equal(K, E[:, 0] * n + E[:, 1])
-        keys = np.sort(np.minimum(src, dst).astype(np.int64) * n + np.maximum(src, dst))
-        u, c = np.unique(keys, return_counts=True)
-        ref = u[c == 2]
-        assert ok and np.array_equal(E[:, 0] * n + E[:, 1], ref) and ref.size > 0
+        ptr, col, ok = dcsr(src, dst, n)
+        # the CSR: each row the sorted targets of its source
+        for v in (0, 7, 499):
+            assert col[ptr[v] : ptr[v + 1]].tolist() == sorted(dst[src == v].tolist())
+        E = mp(ptr, col, n)
+        assert ok and E.dtype == np.int32 and E.shape == (ref.size, 2) and ref.size > 0
+        assert np.array_equal(E[:, 0].astype(np.int64) * n + E[:, 1], ref)
     kernels.set_threads(None)
     # a repeated directed pair: the caller must count by sorting
-    _, _, ok = mp(np.append(src, src[0]), np.append(dst, dst[0]), n)
+    _, _, ok = dcsr(np.append(src, src[0]), np.append(dst, dst[0]), n)
     assert not ok
 
 
@@ -413,3 +423,25 @@ def test_property_candidates_equal_the_reference_on_grids_and_lines(
     Ck = diamond_candidates(P, Pf, H, G, use_kernels=True)
     Cn = diamond_candidates(P, Pf, H, G, use_kernels=False)
     assert np.array_equal(Ck.keys, Cn.keys) and Ck.stats == Cn.stats
+
+
+def test_open_sector_pairs_compiled_prefilter_matches_numpy() -> None:
+    from formulations.mwt.candidates import _open_sector_pairs
+
+    rng = np.random.default_rng(7)
+    P = _uniform(4000, 3, 2**20)
+    grid = Grid(P)
+    Q = np.sort(rng.choice(P.shape[0], size=400, replace=False))
+    # bounds up to 30 cells (many pairs within them), some sectors closed
+    BQ = rng.uniform(0, 30 * grid.h, size=(Q.size, 64))
+    BQ[rng.random(BQ.shape) < 0.3] = 0.0
+    src = rng.integers(0, P.shape[0], size=20000).astype(np.int32)
+    dst = rng.integers(0, P.shape[0], size=20000).astype(np.int32)
+    dst[:5000] = rng.choice(Q, size=5000)
+    ref_s, ref_d = _open_sector_pairs(P, grid, Q, BQ, 2, src, dst, kern=False)
+    assert ref_s.size > 1000
+    for th in (1, 2):
+        kernels.set_threads(th)
+        s, d = _open_sector_pairs(P, grid, Q, BQ, 2, src, dst, kern=True)
+        assert np.array_equal(s, ref_s) and np.array_equal(d, ref_d)
+    kernels.set_threads(None)

@@ -74,7 +74,8 @@ from formulations.mwt.delaunay import DelaunayData
 from formulations.mwt.delaunay import qhull_delaunay as delaunay
 from formulations.mwt.exact import cross, dot, orient, scaled_less
 from formulations.mwt.grid import Grid, ragged_arange
-from formulations.mwt.kernels_diamond import cell_order
+from formulations.mwt.kernels_diamond import cell_order, open_pair_candidates
+from formulations.mwt.kernels_diamond_exact import directed_csr
 from geometry.errors import InvalidConfiguration, NotInGeneralPosition, SolverFailed
 
 __all__ = [
@@ -411,15 +412,14 @@ def diamond_candidates(
     if grid is None:
         grid = Grid(P)
     stats: dict[str, int] = {}
-    src_parts: list[np.ndarray] = []
-    dst_parts: list[np.ndarray] = []
+    idx = np.int32 if n < 2**31 else np.int64  # directed survivors: ~25 n of them
+    pairs = _Pairs(24 * n, idx)
     levels = [m0, (3 * m0) // 2, 3 * m0]
     pending: list[list[np.ndarray]] = [[np.arange(n)]] + [[] for _ in levels[1:]]
     reached = [0] * len(levels)
     q_pts: list[np.ndarray] = []
     q_B: list[np.ndarray] = []
     kern = kernels.choose(P, 12 * n, use_kernels, integer=False)
-    idx = np.int32 if n < 2**31 else np.int64  # directed survivors: ~25 n of them
     gargs = (grid.cell_ptr, grid.cell_pts, grid.cx, grid.cy, grid.gx, grid.gy)
     kconst = np.concatenate([_KCONST, [grid.h], grid.lo])  # + h and the grid's origin
     gmax = max(grid.gx, grid.gy)
@@ -453,8 +453,7 @@ def diamond_candidates(
         if ei.size:
             if kern:
                 sv = kernels.diamond_survivors_parallel(P, Pc, pts[ei], B[ei], m, *gargs, kconst)
-                src_parts.append(sv[:, 0].astype(idx))
-                dst_parts.append(sv[:, 1].astype(idx))
+                pairs.add(sv[:, 0], sv[:, 1])
                 del sv
             else:
                 assert geo is not None
@@ -462,8 +461,7 @@ def diamond_candidates(
                 sa = np.mod(np.floor((th - _MARG) / _W).astype(np.int64), _S)
                 sb = np.mod(np.floor((th + _MARG) / _W).astype(np.int64), _S)
                 surv = (d <= np.maximum(B[qi, sa], B[qi, sb]) * (1 + _REL)) & emit[qi]
-                src_parts.append(pts[qi[surv]].astype(idx))
-                dst_parts.append(r[surv].astype(idx))
+                pairs.add(pts[qi[surv]], r[surv])
         if need.any():
             if last:
                 q_pts.append(pts[need])
@@ -502,8 +500,7 @@ def diamond_candidates(
                     cmask,
                 )
                 del cells  # the cells scanned per point (not a stat: the numpy path has none)
-                src_parts.append(sv[:, 0].astype(idx))
-                dst_parts.append(sv[:, 1].astype(idx))
+                pairs.add(sv[:, 0], sv[:, 1])
                 del sv
                 for t in range(1, top - level + 1):
                     reached[level + t] += int(np.count_nonzero(lev >= t))
@@ -517,78 +514,108 @@ def diamond_candidates(
     for level in range(len(levels)):
         if reached[level]:
             stats[f"level{level}_points"] = reached[level]
-    src = _gather(src_parts, idx)
-    dst = _gather(dst_parts, idx)
     if q_pts:
+        src, dst = pairs.view()
         extra_s, extra_d = _open_sector_pairs(
-            P, grid, np.concatenate(q_pts), np.concatenate(q_B), levels[-1], src, dst
+            P, grid, np.concatenate(q_pts), np.concatenate(q_B), levels[-1], src, dst, kern
         )
         stats["open_points"] = int(sum(x.size for x in q_pts))
-        if extra_s.size:  # grow in place (realloc) rather than concatenating a copy
-            k0 = src.size
-            src.resize(k0 + extra_s.size, refcheck=False)
-            dst.resize(k0 + extra_s.size, refcheck=False)
-            src[k0:] = extra_s
-            dst[k0:] = extra_d
+        del src, dst
+        pairs.add(extra_s, extra_d)
         del extra_s, extra_d
+    src, dst = pairs.take()  # the buffer keeps no reference
     stats["levels"] = len(levels)
     stats["directed_survivors"] = int(src.size)
-    edges: np.ndarray | None = None
-    if kern and src.size:
-        # the pairs present in both directions, in lexicographic order (compiled)
-        E2, K2, ok = kernels.mutual_pairs(src, dst, n)
-        if ok:
-            edges, keys = np.asarray(E2, dtype=np.intp), K2
-        del E2, K2
-    if edges is None:
-        # keys of the edges that survive from both ends (exactly twice), sorted in place
-        # (no np.unique temporaries: at 10^6 points there are ~3 10^7 directed survivors)
-        allk = np.minimum(src, dst).astype(np.int64)
-        allk *= n
-        allk += np.maximum(src, dst)
-        allk.sort()
-        if allk.size:
-            starts = np.flatnonzero(np.concatenate(([True], allk[1:] != allk[:-1])))
-            counts = np.diff(np.append(starts, allk.size))
-            keys = allk[starts[counts == 2]]
-            del starts, counts
-        else:
-            keys = allk
-        del allk
-        edges = np.stack([keys // n, keys % n], axis=1).astype(np.intp)
+    sd = [src, dst]  # the only references, so each stage below can release them early
     del src, dst
-    stats["sector_filter_edges"] = int(keys.size)
-    if edges.size:
+    edges = _sector_pairs(sd, n, kern)  # (m, 2) pairs i < j in lexicographic order
+    stats["sector_filter_edges"] = int(edges.shape[0])
+    if edges.shape[0]:
         # the exact diamond test against the sector filter's own neighbours of both ends
-        if kernels.choose(P, keys.size, use_kernels) and keys.size < 2**30:
+        if kernels.choose(P, edges.shape[0], use_kernels) and edges.shape[0] < 2**30:
             dead = kernels.diamond_dead_sorted(P, np.ascontiguousarray(edges), n, TAN_NUM, TAN_DEN)
         else:
+            edges = edges.astype(np.intp, copy=False)
             ptr, nbr = _adjacency(edges, n)
             dead = _diamond_dead_csr(P, edges, ptr, nbr)
             del ptr, nbr
-        edges, keys = edges[~dead], keys[~dead]
+        np.logical_not(dead, out=dead)
+        edges = edges[dead]
         del dead
+    edges = edges.astype(np.intp, copy=False)
     if refine_killers is not None and edges.size:
-        dead = exact_diamond_dead(P, edges, refine_killers)
-        edges = edges[~dead]
-        keys = keys[~dead]
+        edges = edges[~exact_diamond_dead(P, edges, refine_killers)]
+    keys = edges[:, 0].astype(np.int64)
+    keys *= n
+    keys += edges[:, 1]
     stats["candidate_edges"] = int(keys.size)
     return Candidates(edges, keys, stats)
 
 
-def _gather(parts: list[np.ndarray], dtype: type) -> np.ndarray:
-    """The concatenation of ``parts`` (emptied on the way): one array of the total size,
-    filled part by part while each part is released, so the peak is the total plus one
-    part rather than twice the total (at 10^7 points 3 * 10^8 directed survivors)."""
-    out: np.ndarray = np.empty(sum(int(a.size) for a in parts), dtype=dtype)
-    off = 0
-    parts.reverse()
-    while parts:
-        a = parts.pop()
-        out[off : off + a.size] = a
-        off += a.size
-        del a
-    return out
+def _sector_pairs(sd: list[np.ndarray], n: int, kern: bool) -> np.ndarray:
+    """The pairs ``i < j`` present in both directions among the directed survivors
+    ``sd = [src, dst]`` (emptied on the way), as ``(m, 2)`` rows in lexicographic order
+    (int32 from the kernels, else intp).  The kernels build the sorted directed CSR, then
+    release the survivors before the pairs are collected, so at most two of the three
+    (survivors, CSR, pairs) are alive at once (at 10^7 points each is 1-2.5 GB)."""
+    if kern and sd[0].size:
+        ptr, col, ok = directed_csr(sd[0], sd[1], n)
+        if ok:
+            sd.clear()
+            out: np.ndarray = kernels.mutual_pairs(ptr, col, n)
+            return out
+        del ptr, col
+    src, dst = sd
+    sd.clear()
+    # keys of the edges that survive from both ends (exactly twice), sorted in place
+    # (no np.unique temporaries: at 10^6 points there are ~3 10^7 directed survivors)
+    allk = np.minimum(src, dst).astype(np.int64)
+    allk *= n
+    allk += np.maximum(src, dst)
+    del src, dst
+    allk.sort()
+    if allk.size:
+        starts = np.flatnonzero(np.concatenate(([True], allk[1:] != allk[:-1])))
+        counts = np.diff(np.append(starts, allk.size))
+        keys = allk[starts[counts == 2]]
+        del starts, counts
+    else:
+        keys = allk
+    del allk
+    return np.stack([keys // n, keys % n], axis=1).astype(np.intp)
+
+
+class _Pairs:
+    """Directed pairs appended to two arrays that grow in place (``ndarray.resize``, a
+    ``realloc``: large blocks are remapped, not copied), so each part is copied once and
+    no list of parts and no concatenation copy exist (at 10^7 points 3 * 10^8 pairs)."""
+
+    def __init__(self, cap: int, dtype: type) -> None:
+        self.src: np.ndarray = np.empty(max(cap, 1024), dtype=dtype)
+        self.dst: np.ndarray = np.empty(max(cap, 1024), dtype=dtype)
+        self.size = 0
+
+    def add(self, s: np.ndarray, d: np.ndarray) -> None:
+        k0 = self.size
+        k1 = k0 + s.shape[0]
+        if k1 > self.src.size:
+            cap = max(k1, self.src.size + self.src.size // 4)
+            self.src.resize(cap, refcheck=False)
+            self.dst.resize(cap, refcheck=False)
+        self.src[k0:k1] = s
+        self.dst[k0:k1] = d
+        self.size = k1
+
+    def view(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.src[: self.size], self.dst[: self.size]
+
+    def take(self) -> tuple[np.ndarray, np.ndarray]:
+        """The pairs, trimmed to their size (the buffer is released to the caller)."""
+        src, dst = self.src, self.dst
+        self.src = self.dst = np.empty(0, dtype=src.dtype)
+        src.resize(self.size, refcheck=False)
+        dst.resize(self.size, refcheck=False)
+        return src, dst
 
 
 def _adjacency(edges: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -617,6 +644,7 @@ def _open_sector_pairs(
     m: int,
     src: np.ndarray,
     dst: np.ndarray,
+    kern: bool = False,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Directed survivors of the *open* points ``Q`` outside their examined blocks.
 
@@ -624,11 +652,14 @@ def _open_sector_pairs(
     outside its block in such a sector within the bound is a (conservative) survivor.  Only
     pairs whose other end also lets the edge survive matter, so it suffices to add (a) the
     reverse of explicit survivors ``p -> q`` with ``q`` in ``Q`` and ``p`` outside the block
-    of ``q``, and (b) pairs of open points outside each other's blocks.
+    of ``q``, and (b) pairs of open points outside each other's blocks (with ``kern`` from
+    the compiled superset :func:`formulations.mwt.kernels_diamond.open_pair_candidates`).
     """
     n = P.shape[0]
-    isq = np.full(n, -1)
+    isq = np.full(n, -1, dtype=np.int32 if Q.size < 2**31 else np.int64)
     isq[Q] = np.arange(Q.size)
+    inq = np.zeros(n, dtype=bool)
+    inq[Q] = True
     top = BQ.max(axis=1) * (1 + _REL)  # no sector bound of a exceeds top[isq[a]]
 
     def in_open_range(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -649,22 +680,30 @@ def _open_sector_pairs(
 
     out_s: list[np.ndarray] = []
     out_d: list[np.ndarray] = []
-    sel = np.flatnonzero(isq[dst] >= 0)
+    sel = np.flatnonzero(inq[dst])  # a bool gather: no int64 copy of all the survivors
     if sel.size:
         a, b = dst[sel], src[sel]
         ok = in_open_range(a, b)
         out_s.append(a[ok])
         out_d.append(b[ok])
     if Q.size >= 2:
-        step = max(1, 4_000_000 // Q.size)
-        for s0 in range(0, Q.size, step):
-            a = np.repeat(Q[s0 : s0 + step], Q.size)
-            b = np.tile(Q, min(step, Q.size - s0))
-            k = a != b
-            a, b = a[k], b[k]
+        # the pairs of open points outside each other's blocks within both largest
+        # bounds (compiled; a superset), then the same exact verdicts as for (a)
+        if kern:
+            a, b = open_pair_candidates(P, np.ascontiguousarray(Q, dtype=np.int64), top, grid.cx, grid.cy, m)
             ok = in_open_range(a, b) & in_open_range(b, a)
             out_s.append(a[ok])
             out_d.append(b[ok])
+        else:
+            step = max(1, 4_000_000 // Q.size)
+            for s0 in range(0, Q.size, step):
+                a = np.repeat(Q[s0 : s0 + step], Q.size)
+                b = np.tile(Q, min(step, Q.size - s0))
+                k = a != b
+                a, b = a[k], b[k]
+                ok = in_open_range(a, b) & in_open_range(b, a)
+                out_s.append(a[ok])
+                out_d.append(b[ok])
     if not out_s:
         z = np.zeros(0, dtype=np.intp)
         return z, z

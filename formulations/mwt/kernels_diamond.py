@@ -40,6 +40,7 @@ __all__ = [
     "diamond_survivors",
     "diamond_survivors_parallel",
     "mutual_pairs",
+    "open_pair_candidates",
     "undirected_csr",
 ]
 
@@ -687,3 +688,43 @@ def diamond_scan_parallel(
     for bi in prange(nblk):
         out[counts[bi] : counts[bi + 1]] = parts[bi]
     return B, lev, done, out, cells
+
+
+@njit(cache=True, inline="always")
+def _open_pair_ok(P, Q, top, cx, cy, m, i, j):  # type: ignore[no-untyped-def]
+    a = Q[i]
+    b = Q[j]
+    if abs(cx[b] - cx[a]) <= m and abs(cy[b] - cy[a]) <= m:
+        return False
+    dx = float(P[b, 0] - P[a, 0])
+    dy = float(P[b, 1] - P[a, 1])
+    return math.sqrt(dx * dx + dy * dy) <= min(top[i], top[j]) * (1 + 1e-9)
+
+
+@njit(cache=True, parallel=True)
+def open_pair_candidates(P, Q, top, cx, cy, m):  # type: ignore[no-untyped-def]
+    """``(a, b)``: the pairs of distinct points ``a = Q[i]``, ``b = Q[j]`` (in the order
+    of ``i``, then ``j``) that lie outside each other's blocks of ``m`` rings of cells and
+    nearer than ``min(top[i], top[j])`` (with a relative slack of ``10^-9``: a superset of
+    the pairs within both largest bounds, which the caller tests exactly as before).
+    Counted, then filled, per row: the same output for every number of threads."""
+    k = Q.shape[0]
+    cnt = np.zeros(k + 1, dtype=np.int64)
+    for i in prange(k):
+        c = 0
+        for j in range(k):
+            if j != i and _open_pair_ok(P, Q, top, cx, cy, m, i, j):
+                c += 1
+        cnt[i + 1] = c
+    for i in range(k):
+        cnt[i + 1] += cnt[i]
+    a = np.empty(cnt[k], dtype=np.int64)
+    b = np.empty(cnt[k], dtype=np.int64)
+    for i in prange(k):
+        c = cnt[i]
+        for j in range(k):
+            if j != i and _open_pair_ok(P, Q, top, cx, cy, m, i, j):
+                a[c] = Q[i]
+                b[c] = Q[j]
+                c += 1
+    return a, b

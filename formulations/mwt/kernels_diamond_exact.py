@@ -1,6 +1,6 @@
 """The compiled exact step of the diamond filter and its CSR helpers
 (:func:`formulations.mwt.candidates.diamond_candidates`, step 2): the directed survivors of
-the sector filter paired up (:func:`mutual_pairs`), the undirected CSR of the edges and the
+the sector filter paired up (:func:`directed_csr`, :func:`mutual_pairs`), the undirected CSR of the edges and the
 exact integer diamond test of every edge against the neighbours of its ends
 (:func:`diamond_dead_csr`, :func:`diamond_dead_sorted`).  Re-exported by
 :mod:`formulations.mwt.kernels_diamond` and :mod:`formulations.mwt.kernels`.
@@ -22,6 +22,7 @@ from formulations.mwt.numba_support import _mul_cmp, csr_fill, njit, prange, sor
 __all__ = [
     "diamond_dead_csr",
     "diamond_dead_sorted",
+    "directed_csr",
     "mutual_pairs",
     "undirected_csr",
 ]
@@ -189,21 +190,18 @@ def diamond_dead_sorted(P, edges, n, t_num, t_den):  # type: ignore[no-untyped-d
 
 
 @njit(cache=True, parallel=True)
-def mutual_pairs(src, dst, n):  # type: ignore[no-untyped-def]
-    """The pairs ``p < r`` with both ``p -> r`` and ``r -> p`` among the directed pairs
-    ``(src, dst)``, as ``(m, 2)`` rows in lexicographic order (the edges that survive the
-    sector filter from both ends) with their keys ``p n + r``, and ``True``; or empty
-    arrays and ``False`` when some directed pair occurs twice (the caller then counts occurrences by sorting keys).  The
-    directed pairs go into a CSR by source, each row sorted (in parallel), and ``p`` is
-    looked up in the row of ``r`` by bisection; the output is counted, then filled, per
-    block of rows, so it does not depend on the number of threads."""
+def directed_csr(src, dst, n):  # type: ignore[no-untyped-def]
+    """``(ptr, col, ok)``: the directed pairs ``(src, dst)`` as a CSR by source (int64
+    starts, int32 targets), each row sorted (in parallel), and ``True``; ``False`` when some
+    directed pair occurs twice (the caller then counts occurrences by sorting keys).  The
+    input arrays are no longer needed afterwards, so the caller can release them before
+    :func:`mutual_pairs` allocates its output."""
     N = src.shape[0]
     ptr = np.zeros(n + 1, dtype=np.int64)
     col = np.empty(N, dtype=np.int32)
     csr_fill(src, dst, ptr, col)
     nblk = (n + 1023) // 1024
     dup = np.zeros(nblk, dtype=np.bool_)
-    cnt = np.zeros(nblk + 1, dtype=np.int64)
     for bi in prange(nblk):
         lo = bi * 1024
         hi = min(n, lo + 1024)
@@ -214,9 +212,22 @@ def mutual_pairs(src, dst, n):  # type: ignore[no-untyped-def]
             for j in range(a0 + 1, a1):
                 if col[j] == col[j - 1]:
                     dup[bi] = True
+    ok = True
     for bi in range(nblk):
         if dup[bi]:
-            return np.empty((0, 2), dtype=np.int64), np.empty(0, dtype=np.int64), False
+            ok = False
+    return ptr, col, ok
+
+
+@njit(cache=True, parallel=True)
+def mutual_pairs(ptr, col, n):  # type: ignore[no-untyped-def]
+    """The pairs ``p < r`` with both ``p -> r`` and ``r -> p`` in the sorted directed CSR
+    ``(ptr, col)`` of :func:`directed_csr` (the edges that survive the sector filter from
+    both ends), as ``(m, 2)`` int32 rows in lexicographic order.  ``p`` is looked up in the
+    row of ``r`` by bisection; the output is counted, then filled, per block of rows, so it
+    does not depend on the number of threads."""
+    nblk = (n + 1023) // 1024
+    cnt = np.zeros(nblk + 1, dtype=np.int64)
     for bi in prange(nblk):
         lo = bi * 1024
         hi = min(n, lo + 1024)
@@ -229,8 +240,7 @@ def mutual_pairs(src, dst, n):  # type: ignore[no-untyped-def]
         cnt[bi + 1] = c
     for bi in range(nblk):
         cnt[bi + 1] += cnt[bi]
-    out = np.empty((cnt[nblk], 2), dtype=np.int64)
-    keys = np.empty(cnt[nblk], dtype=np.int64)
+    out = np.empty((cnt[nblk], 2), dtype=np.int32)
     for bi in prange(nblk):
         lo = bi * 1024
         hi = min(n, lo + 1024)
@@ -241,9 +251,8 @@ def mutual_pairs(src, dst, n):  # type: ignore[no-untyped-def]
                 if r > u and _row_has(col, ptr[r], ptr[r + 1], u):
                     out[c, 0] = u
                     out[c, 1] = r
-                    keys[c] = u * n + r
                     c += 1
-    return out, keys, True
+    return out
 
 
 @njit(cache=True, inline="always")
