@@ -440,8 +440,8 @@ def test_open_sector_pairs_compiled_prefilter_matches_numpy() -> None:
     dst[:5000] = rng.choice(Q, size=5000)
     ref_s, ref_d = _open_sector_pairs(P, grid, Q, BQ, 2, src, dst, kern=False)
     assert ref_s.size > 1000
-    for th in (1, 2):
+    for th, step in ((1, 1 << 21), (2, 1 << 21), (2, 999)):  # 999: chunked verdicts
         kernels.set_threads(th)
-        s, d = _open_sector_pairs(P, grid, Q, BQ, 2, src, dst, kern=True)
+        s, d = _open_sector_pairs(P, grid, Q, BQ, 2, src, dst, kern=True, step=step)
         assert np.array_equal(s, ref_s) and np.array_equal(d, ref_d)
     kernels.set_threads(None)

@@ -514,16 +514,19 @@ def diamond_candidates(
     for level in range(len(levels)):
         if reached[level]:
             stats[f"level{level}_points"] = reached[level]
+    src, dst = pairs.take()  # trimmed (no growth slack); the buffer keeps no reference
     if q_pts:
-        src, dst = pairs.view()
         extra_s, extra_d = _open_sector_pairs(
             P, grid, np.concatenate(q_pts), np.concatenate(q_B), levels[-1], src, dst, kern
         )
         stats["open_points"] = int(sum(x.size for x in q_pts))
-        del src, dst
-        pairs.add(extra_s, extra_d)
+        if extra_s.size:  # grow in place (realloc) by exactly the extra pairs
+            k0 = src.size
+            src.resize(k0 + extra_s.size, refcheck=False)
+            dst.resize(k0 + extra_s.size, refcheck=False)
+            src[k0:] = extra_s
+            dst[k0:] = extra_d
         del extra_s, extra_d
-    src, dst = pairs.take()  # the buffer keeps no reference
     stats["levels"] = len(levels)
     stats["directed_survivors"] = int(src.size)
     sd = [src, dst]  # the only references, so each stage below can release them early
@@ -606,9 +609,6 @@ class _Pairs:
         self.dst[k0:k1] = d
         self.size = k1
 
-    def view(self) -> tuple[np.ndarray, np.ndarray]:
-        return self.src[: self.size], self.dst[: self.size]
-
     def take(self) -> tuple[np.ndarray, np.ndarray]:
         """The pairs, trimmed to their size (the buffer is released to the caller)."""
         src, dst = self.src, self.dst
@@ -645,6 +645,7 @@ def _open_sector_pairs(
     src: np.ndarray,
     dst: np.ndarray,
     kern: bool = False,
+    step: int = 1 << 21,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Directed survivors of the *open* points ``Q`` outside their examined blocks.
 
@@ -680,20 +681,26 @@ def _open_sector_pairs(
 
     out_s: list[np.ndarray] = []
     out_d: list[np.ndarray] = []
-    sel = np.flatnonzero(inq[dst])  # a bool gather: no int64 copy of all the survivors
-    if sel.size:
-        a, b = dst[sel], src[sel]
-        ok = in_open_range(a, b)
-        out_s.append(a[ok])
-        out_d.append(b[ok])
+    # ``step`` pairs at a time: bounded temporaries (at 10^7 points 3 * 10^8 survivors)
+    for s0 in range(0, dst.size, step):
+        sel = np.flatnonzero(inq[dst[s0 : s0 + step]]) + s0  # a bool gather, no int64 copy
+        if sel.size:
+            a, b = dst[sel], src[sel]
+            ok = in_open_range(a, b)
+            out_s.append(a[ok])
+            out_d.append(b[ok])
     if Q.size >= 2:
         # the pairs of open points outside each other's blocks within both largest
         # bounds (compiled; a superset), then the same exact verdicts as for (a)
         if kern:
-            a, b = open_pair_candidates(P, np.ascontiguousarray(Q, dtype=np.int64), top, grid.cx, grid.cy, m)
-            ok = in_open_range(a, b) & in_open_range(b, a)
-            out_s.append(a[ok])
-            out_d.append(b[ok])
+            Qc = np.ascontiguousarray(Q, dtype=np.int64)
+            rows = max(1, step // Q.size)  # rows of at most ``step`` pairs
+            for r0 in range(0, Q.size, rows):
+                r1 = min(Q.size, r0 + rows)
+                a, b = open_pair_candidates(P, Qc, top, grid.cx, grid.cy, m, r0, r1)
+                ok = in_open_range(a, b) & in_open_range(b, a)
+                out_s.append(a[ok])
+                out_d.append(b[ok])
         else:
             step = max(1, 4_000_000 // Q.size)
             for s0 in range(0, Q.size, step):

@@ -702,26 +702,29 @@ def _open_pair_ok(P, Q, top, cx, cy, m, i, j):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, parallel=True)
-def open_pair_candidates(P, Q, top, cx, cy, m):  # type: ignore[no-untyped-def]
-    """``(a, b)``: the pairs of distinct points ``a = Q[i]``, ``b = Q[j]`` (in the order
-    of ``i``, then ``j``) that lie outside each other's blocks of ``m`` rings of cells and
-    nearer than ``min(top[i], top[j])`` (with a relative slack of ``10^-9``: a superset of
-    the pairs within both largest bounds, which the caller tests exactly as before).
-    Counted, then filled, per row: the same output for every number of threads."""
+def open_pair_candidates(P, Q, top, cx, cy, m, r0, r1):  # type: ignore[no-untyped-def]
+    """``(a, b)``: the pairs of distinct points ``a = Q[i]`` (``r0 <= i < r1``), ``b = Q[j]``
+    (in the order of ``i``, then ``j``) that lie outside each other's blocks of ``m`` rings
+    of cells and nearer than ``min(top[i], top[j])`` (with a relative slack of ``10^-9``: a
+    superset of the pairs within both largest bounds, which the caller tests exactly as
+    before).  Counted, then filled, per row: the same output for every number of threads."""
     k = Q.shape[0]
-    cnt = np.zeros(k + 1, dtype=np.int64)
-    for i in prange(k):
+    nr = r1 - r0
+    cnt = np.zeros(nr + 1, dtype=np.int64)
+    for t in prange(nr):
+        i = r0 + t
         c = 0
         for j in range(k):
             if j != i and _open_pair_ok(P, Q, top, cx, cy, m, i, j):
                 c += 1
-        cnt[i + 1] = c
-    for i in range(k):
-        cnt[i + 1] += cnt[i]
-    a = np.empty(cnt[k], dtype=np.int64)
-    b = np.empty(cnt[k], dtype=np.int64)
-    for i in prange(k):
-        c = cnt[i]
+        cnt[t + 1] = c
+    for t in range(nr):
+        cnt[t + 1] += cnt[t]
+    a = np.empty(cnt[nr], dtype=np.int64)
+    b = np.empty(cnt[nr], dtype=np.int64)
+    for t in prange(nr):
+        i = r0 + t
+        c = cnt[t]
         for j in range(k):
             if j != i and _open_pair_ok(P, Q, top, cx, cy, m, i, j):
                 a[c] = Q[i]
