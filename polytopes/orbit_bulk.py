@@ -59,6 +59,11 @@ __all__ = ["bulk_vertex_orbits", "iter_store", "pack", "store_summary", "unpack"
 #: Normaliz (as :data:`polytopes.orbits.AUTO_NORMALIZ_EXCESS`) on a slot of its own
 HEAVY_EXCESS = 30
 
+#: a heavy tangent cone with at least this many tight rows goes to the ray-graph search of
+#: :func:`polytopes.cone_recursive.cone_rays_recursive` first (Normaliz when it gives up):
+#: the same rays, 14x less time on the octagon's 124-row cone (docs/performance.md, session 10)
+RECURSIVE_ROWS = 120
+
 #: rays stepped and brought to canonical form at a time (``A @ D`` is ``rows x CHUNK``)
 CHUNK = 8192
 
@@ -184,7 +189,11 @@ def expand(
     t0 = time.perf_counter()
     dim = S.n - len(S.eq)
     chunks: Iterator[list[tuple[int, ...]]]
-    if len(tight) > dim + HEAVY_EXCESS and normaliz_available():
+    heavy = len(tight) > dim + HEAVY_EXCESS
+    by_search = _recursive_rays(S, tight, stats) if heavy and len(tight) >= RECURSIVE_ROWS else None
+    if by_search is not None:
+        chunks = by_search
+    elif heavy and normaliz_available():
         stats["normaliz"] = 1
         chunks = _normaliz_rays_streamed(S, tight, threads, stats)
     else:
@@ -206,6 +215,32 @@ def expand(
     stats["rays"] = n_rays
     stats["cone_seconds"] = time.perf_counter() - t0
     return [(k, *v) for k, v in found.items()], stats
+
+
+def _recursive_rays(
+    S: _System, tight: list[int], stats: dict[str, Any]
+) -> Iterator[list[tuple[int, ...]]] | None:
+    """The extreme rays of the tangent cone ``{d : a_i.d <= 0, i tight}`` by the ray-graph
+    search of :func:`polytopes.cone_recursive.cone_rays_recursive`, as chunks of
+    :data:`CHUNK` rays; None when it does not apply (equations, tight rows of rank below
+    ``n``, int64 bounds, an uncertified first ray): then Normaliz."""
+    if S.eq:
+        return None
+    import flint
+    import numpy as np
+
+    from polytopes.cone_recursive import cone_rays_recursive
+
+    rows = [list(S.ineq[i][0]) for i in tight]
+    if flint.fmpz_mat(rows).rank() < S.n:  # the search needs a pointed cone of rank n
+        return None
+    t0 = time.perf_counter()
+    R = cone_rays_recursive(np.array(rows, dtype=np.int64))
+    if R is None:
+        return None
+    stats["recursive"] = stats.get("recursive", 0) + 1
+    stats["recursive_seconds"] = stats.get("recursive_seconds", 0.0) + time.perf_counter() - t0
+    return ([tuple(int(x) for x in r) for r in R[i : i + CHUNK].tolist()] for i in range(0, len(R), CHUNK))
 
 
 def _normaliz_rays_streamed(

@@ -140,3 +140,61 @@ def test_octagon_3_dissection_cones() -> None:
         assert got == _normaliz_rays(A)
         sizes.append((t, len(got)))
     assert (89, 22073) in sizes
+
+
+def test_expand_by_the_search_equals_the_normaliz_path_on_the_heptagon(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """orbit_bulk's heavy cones through the search (RECURSIVE_ROWS = 0) give the same
+    neighbour orbits, sizes, tight rows and face flags as through Normaliz (or cddlib)."""
+    from geometry.named import by_name
+    from polytopes import orbit_bulk
+    from polytopes.orbit_cones import _tight
+    from tripoly.commands.polytope import build_polytope
+
+    P = build_polytope("P_rel", by_name("convex:7"), None, ["clique", "odd-cycle", "convex-polygon"])
+    n = P.ambient_dimension
+    S, G, _ = orbit_bulk.prepare(P.constraints, n)
+    face = next(i for i, (a, _) in enumerate(S.ineq) if all(x == 1 for x in a))
+    diags = [tuple(int(t) for t in str(lab).strip("()").split(",")) for lab in P.labels]
+
+    def cross(e: tuple[int, ...], f: tuple[int, ...]) -> bool:
+        return e[0] < f[0] < e[1] < f[1] or f[0] < e[0] < f[1] < e[1]
+
+    keys = []
+    for T in itertools.combinations(range(n), 4):
+        if any(cross(diags[i], diags[j]) for i, j in itertools.combinations(T, 2)):
+            continue
+        v = G.canonical(tuple(int(i in T) for i in range(n)))
+        if len(_tight(S, 1, v)[0]) > n + orbit_bulk.HEAVY_EXCESS:
+            keys.append(orbit_bulk.pack(1, v))
+    keys = sorted(set(keys))[:2]  # the two cheapest suffice (each Normaliz + search)
+    assert keys
+    for k in keys:
+        monkeypatch.setattr(orbit_bulk, "RECURSIVE_ROWS", 0)
+        got, stats = orbit_bulk.expand(S, G, face, k)
+        assert stats.get("recursive") == 1
+        monkeypatch.setattr(orbit_bulk, "RECURSIVE_ROWS", 10**9)
+        ref, stats_ref = orbit_bulk.expand(S, G, face, k)
+        assert "recursive" not in stats_ref
+        assert sorted(got) == sorted(ref)
+        assert stats["rays"] == stats_ref["rays"]
+
+
+@pytest.mark.slow
+def test_octagon_4_dissection_cones() -> None:
+    """The octagon's heavy 4-dissection cones of 109-112 tight rows (41,707-164,749 rays)."""
+    from polytopes.orbit_cones import normaliz_available
+
+    if not normaliz_available():
+        pytest.skip("Normaliz is not installed")
+    seen = []
+    for t, A in _dissection_cones("convex:8", 4):
+        if not 109 <= t <= 112:
+            continue
+        R = cone_rays_recursive(A)
+        assert R is not None
+        got = _as_set(R)
+        assert got == _normaliz_rays(A)
+        seen.append((t, len(got)))
+    assert sorted(seen) == [(109, 163759), (110, 109470), (111, 113400), (112, 164749)]
