@@ -11,8 +11,10 @@ forms of :mod:`polytopes.orbit_cones`) with
   finished task: new orbits and the orbits done; resumes after ``kill -9``); the result is
   read back from the store (:func:`store_summary`), never held as a list;
 - the subproblems on a fork process pool: cheap orbits (fewer than ``heavy`` tight rows)
-  in batches, cheapest first, and the *heavy* tangent cones (Normaliz) on their own slots
-  from the start, so that they do not all wait for the end;
+  in batches, cheapest first, and the *heavy* tangent cones on their own slots from the
+  start, so that they do not all wait for the end (their rays by
+  :mod:`polytopes.heavy_cones`: the ray-graph search of :mod:`polytopes.cone_recursive`
+  from :data:`RECURSIVE_ROWS` tight rows, else Normaliz);
 - the rays of a big cone stepped and brought to canonical form in chunks (bounded memory),
   by the numba kernels of :mod:`polytopes.orbit_kernels` where they apply;
   the workers also return each neighbour's number of tight rows and whether it lies on the
@@ -50,6 +52,7 @@ from typing import Any
 from urllib.parse import quote
 
 from polytopes.constraint import Constraint
+from polytopes.heavy_cones import CHUNK, _normaliz_rays_streamed, _recursive_rays
 from polytopes.orbit_cones import _step, _System, _tight
 from polytopes.symmetry import SymmetryGroup, h_symmetry_group
 
@@ -63,9 +66,6 @@ HEAVY_EXCESS = 30
 #: :func:`polytopes.cone_recursive.cone_rays_recursive` first (Normaliz when it gives up):
 #: the same rays, 14x less time on the octagon's 124-row cone (docs/performance.md, session 10)
 RECURSIVE_ROWS = 120
-
-#: rays stepped and brought to canonical form at a time (``A @ D`` is ``rows x CHUNK``)
-CHUNK = 8192
 
 Packed = bytes | str
 
@@ -215,105 +215,6 @@ def expand(
     stats["rays"] = n_rays
     stats["cone_seconds"] = time.perf_counter() - t0
     return [(k, *v) for k, v in found.items()], stats
-
-
-def _recursive_rays(
-    S: _System, tight: list[int], stats: dict[str, Any]
-) -> Iterator[list[tuple[int, ...]]] | None:
-    """The extreme rays of the tangent cone ``{d : a_i.d <= 0, i tight}`` by the ray-graph
-    search of :func:`polytopes.cone_recursive.cone_rays_recursive`, as chunks of
-    :data:`CHUNK` rays; None when it does not apply (equations, tight rows of rank below
-    ``n``, int64 bounds, an uncertified first ray): then Normaliz."""
-    if S.eq:
-        return None
-    import flint
-    import numpy as np
-
-    from polytopes.cone_recursive import cone_rays_recursive
-
-    rows = [list(S.ineq[i][0]) for i in tight]
-    if flint.fmpz_mat(rows).rank() < S.n:  # the search needs a pointed cone of rank n
-        return None
-    t0 = time.perf_counter()
-    R = cone_rays_recursive(np.array(rows, dtype=np.int64))
-    if R is None:
-        return None
-    stats["recursive"] = stats.get("recursive", 0) + 1
-    stats["recursive_seconds"] = stats.get("recursive_seconds", 0.0) + time.perf_counter() - t0
-    return ([tuple(int(x) for x in r) for r in R[i : i + CHUNK].tolist()] for i in range(0, len(R), CHUNK))
-
-
-def _normaliz_rays_streamed(
-    S: _System, tight: list[int], threads: int, stats: dict[str, Any]
-) -> Iterator[list[tuple[int, ...]]]:
-    """The extreme rays of the tangent cone by Normaliz (as
-    :func:`polytopes.orbit_cones._normaliz_cone_rays`: the homogeneous cone input of
-    :func:`polytopes.normaliz.normaliz_input`), read from its ``.ext`` file line by line
-    and yielded in chunks of :data:`CHUNK` primitive integer rays, so that 10^6 and more rays
-    never sit in memory at once (the whole file as tokens would take gigabytes).  Normaliz
-    runs with ``--LongLong`` first and again without it when 64 bits do not suffice."""
-    import subprocess
-    import tempfile
-    from pathlib import Path
-
-    from geometry.errors import SolverFailed
-    from polytopes.normaliz import _program, normaliz_input
-    from polytopes.orbit_cones import _primitive_int
-
-    n = S.n
-    rows = [[0, *(-a for a in S.ineq[i][0])] for i in tight]
-    rows += [[0, *(-a for a in e)] for e, _ in S.eq]
-    lin = set(range(len(tight), len(rows)))
-    with tempfile.TemporaryDirectory(prefix="tripoly-nmz-") as tmp:
-        (Path(tmp) / "p.in").write_text(normaliz_input("cone", rows, lin, n))
-        env = {**os.environ, "OMP_NUM_THREADS": str(threads)}
-        t0 = time.perf_counter()
-        ext = Path(tmp) / "p.ext"
-        # --LongLong first: 64-bit arithmetic only, 15-25% less time and far less memory on
-        # the octagon's heavy cones; Normaliz checks every operation and stops (exit
-        # status 4, no .ext) where long long would overflow -- then it runs again as usual
-        run = subprocess.run(
-            [_program(None), f"-x={threads}", "--LongLong", "--ext", "p"],
-            capture_output=True,
-            text=True,
-            cwd=tmp,
-            env=env,
-        )
-        if run.returncode != 0 and "LongLong" in (run.stdout + run.stderr):
-            stats["normaliz_longlong_fallbacks"] = stats.get("normaliz_longlong_fallbacks", 0) + 1
-            ext.unlink(missing_ok=True)
-            run = subprocess.run(
-                [_program(None), f"-x={threads}", "--ext", "p"],
-                capture_output=True,
-                text=True,
-                cwd=tmp,
-                env=env,
-            )
-        stats["normaliz_seconds"] = stats.get("normaliz_seconds", 0.0) + time.perf_counter() - t0
-        if run.returncode != 0 or not ext.exists():
-            tail = " ".join((run.stderr or run.stdout).split())[-300:]
-            raise SolverFailed(f"Normaliz failed (exit status {run.returncode}): {tail}")
-        with ext.open() as fh:
-            m, width = int(fh.readline()), int(fh.readline())
-            if width != n:
-                raise SolverFailed(f"Normaliz's extreme rays do not have {n} entries")
-            part: list[tuple[int, ...]] = []
-            got = 0
-            for line in fh:
-                if not line.strip():
-                    continue
-                r = [int(t) for t in line.split()]
-                if len(r) != n:
-                    raise SolverFailed("Normaliz output ends inside a row (killed or truncated?)")
-                part.append(_primitive_int(r))
-                got += 1
-                if len(part) >= CHUNK:
-                    yield part
-                    part = []
-            if got != m:
-                raise SolverFailed(f"Normaliz announced {m} extreme rays and wrote {got}")
-            if part:
-                yield part
 
 
 _KERNEL_DATA: dict[tuple[int, int], tuple[Any, ...]] = {}

@@ -273,6 +273,7 @@ def test_numpy_step_equals_the_exact_path_on_the_heptagon() -> None:
 def test_streamed_normaliz_rays_equal_the_whole_file(monkeypatch: pytest.MonkeyPatch) -> None:
     """The heavy tangent cones of the heptagon (more than dim + 30 tight rows): the rays read
     from Normaliz's file in chunks (of 7 here) are the rays of cddlib's double description."""
+    import polytopes.heavy_cones as hc
     import polytopes.orbit_bulk as ob
     from polytopes.orbit_bulk import HEAVY_EXCESS, prepare
     from polytopes.orbit_cones import _tight
@@ -280,7 +281,7 @@ def test_streamed_normaliz_rays_equal_the_whole_file(monkeypatch: pytest.MonkeyP
     P = build_polytope("P_rel", by_name("convex:7"), None, ALL)
     n = P.ambient_dimension
     S, _, _ = prepare(P.constraints, n)
-    monkeypatch.setattr(ob, "CHUNK", 7)
+    monkeypatch.setattr(hc, "CHUNK", 7)
     R = vertex_orbits(P.constraints, n)
     heavy = 0
     for o in R.orbits:
