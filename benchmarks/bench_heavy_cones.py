@@ -12,7 +12,7 @@ rays and the SHA-256 of the sorted primitive rays (identical sets have identical
     .venv/bin/python benchmarks/bench_heavy_cones.py /tmp/heavy/c116_*.json --methods nmz,nmz:-x=2,rec
 
 Methods: ``nmz[:OPT OPT]`` (Normaliz 3.9 ``--ext``; default options ``-x=1 --LongLong`` as
-:func:`polytopes.orbit_bulk._normaliz_rays_streamed`), ``nmzred[:OPT]`` (the same after
+:func:`polytopes.heavy_cones._normaliz_rays_streamed`), ``nmzred[:OPT]`` (the same after
 dropping the rows that are not facets of the cone, exact cddlib redundancy removal, its time
 included), ``lrs`` (lrslib, ``.ine``), ``cdd`` (pycddlib, exact), ``rec`` (the recursion of
 :func:`polytopes.cone_recursive.cone_rays_recursive`).

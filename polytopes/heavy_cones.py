@@ -38,7 +38,15 @@ def _recursive_rays(
     """The extreme rays of the tangent cone ``{d : a_i.d <= 0, i tight}`` by the ray-graph
     search of :func:`polytopes.cone_recursive.cone_rays_recursive`, as chunks of
     :data:`CHUNK` rays; None when it does not apply (equations, tight rows of rank below
-    ``n``, int64 bounds, an uncertified first ray): then Normaliz."""
+    ``n``, entries of ``2^31`` or more, the search's int64 bounds, an uncertified first ray,
+    rays that do not span ``R^n``): then Normaliz.
+
+    The search's Balinski skip (never expanding up to ``n - 2`` rays) is valid for a
+    full-dimensional cone; a hidden equation among the tight rows would make the cone
+    lower-dimensional and could lose rays.  So the rays found must contain ``n`` linearly
+    independent ones (exact rank of an evenly spaced sample by python-flint): a pointed cone
+    whose extreme rays span ``R^n`` is full-dimensional.  A sample of lower rank sends the
+    cone to Normaliz (sound, only slower)."""
     if S.eq:
         return None
     import flint
@@ -47,15 +55,20 @@ def _recursive_rays(
     from polytopes.cone_recursive import cone_rays_recursive
 
     rows = [list(S.ineq[i][0]) for i in tight]
+    if max(abs(a) for row in rows for a in row) >= 2**31:
+        return None
     if flint.fmpz_mat(rows).rank() < S.n:  # the search needs a pointed cone of rank n
         return None
     t0 = time.perf_counter()
     R = cone_rays_recursive(np.array(rows, dtype=np.int64))
-    if R is None:
+    sample = None if R is None else R[:: max(1, len(R) // 512)].tolist()
+    if R is None or not sample or flint.fmpz_mat(sample).rank() < S.n:
+        stats["recursive_gave_up"] = stats.get("recursive_gave_up", 0) + 1
+        stats["recursive_seconds"] = stats.get("recursive_seconds", 0.0) + time.perf_counter() - t0
         return None
     stats["recursive"] = stats.get("recursive", 0) + 1
     stats["recursive_seconds"] = stats.get("recursive_seconds", 0.0) + time.perf_counter() - t0
-    return ([tuple(int(x) for x in r) for r in R[i : i + CHUNK].tolist()] for i in range(0, len(R), CHUNK))
+    return ([tuple(r) for r in R[i : i + CHUNK].tolist()] for i in range(0, len(R), CHUNK))
 
 
 def _normaliz_rays_streamed(

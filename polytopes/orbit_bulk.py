@@ -58,8 +58,9 @@ from polytopes.symmetry import SymmetryGroup, h_symmetry_group
 
 __all__ = ["bulk_vertex_orbits", "iter_store", "pack", "store_summary", "unpack"]
 
-#: a tangent cone with more than ``dim + HEAVY_EXCESS`` tight rows is *heavy*: it goes to
-#: Normaliz (as :data:`polytopes.orbits.AUTO_NORMALIZ_EXCESS`) on a slot of its own
+#: a tangent cone with more than ``dim + HEAVY_EXCESS`` tight rows is *heavy*: it runs on a
+#: slot of its own, its rays by :mod:`polytopes.heavy_cones` (the ray-graph search from
+#: :data:`RECURSIVE_ROWS` rows, else Normaliz, as :data:`polytopes.orbits.AUTO_NORMALIZ_EXCESS`)
 HEAVY_EXCESS = 30
 
 #: a heavy tangent cone with at least this many tight rows goes to the ray-graph search of

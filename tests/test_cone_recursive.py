@@ -168,7 +168,7 @@ def test_expand_by_the_search_equals_the_normaliz_path_on_the_heptagon(
         v = G.canonical(tuple(int(i in T) for i in range(n)))
         if len(_tight(S, 1, v)[0]) > n + orbit_bulk.HEAVY_EXCESS:
             keys.append(orbit_bulk.pack(1, v))
-    keys = sorted(set(keys))[:2]  # the two cheapest suffice (each Normaliz + search)
+    keys = sorted(set(keys))[:2]  # two orbits suffice (each Normaliz + search)
     assert keys
     for k in keys:
         monkeypatch.setattr(orbit_bulk, "RECURSIVE_ROWS", 0)

@@ -612,7 +612,7 @@ class _Pairs:
     def take(self) -> tuple[np.ndarray, np.ndarray]:
         """The pairs, trimmed to their size (the buffer is released to the caller)."""
         src, dst = self.src, self.dst
-        self.src = self.dst = np.empty(0, dtype=src.dtype)
+        self.src, self.dst = np.empty(0, dtype=src.dtype), np.empty(0, dtype=dst.dtype)
         src.resize(self.size, refcheck=False)
         dst.resize(self.size, refcheck=False)
         return src, dst
